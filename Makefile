@@ -1,0 +1,112 @@
+# imuq -- plain Makefile build (first-class; CMake builds the same lists from sources.mk).
+#
+#   make            build/libimuq.a (+ host tools from mk/*.mk)
+#   make test       build and run every host test suite; last line "N passed, M failed"
+#   make sanitize   the same suites under ASan + UBSan
+#   make cross      compile the library for Cortex-M0/M4F/M7 and RV32, check for double/float leaks
+#   make clean
+
+include sources.mk
+
+CC ?= cc
+ifeq ($(origin CC),default)
+CC := cc
+endif
+AR ?= ar
+BUILD ?= build
+STD ?= c99
+OPT ?= -O2 -g
+SANFLAGS ?=
+
+IMUQ_WARN := -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wdouble-promotion \
+	     -Wfloat-equal -Wshadow -Wundef -Wcast-align -Wmissing-prototypes -Werror
+
+CFLAGS_ALL := -std=$(STD) $(OPT) $(IMUQ_WARN) -Iinclude $(SANFLAGS) $(EXTRA_CFLAGS)
+LDFLAGS_ALL := $(SANFLAGS) $(EXTRA_LDFLAGS)
+LDLIBS_ALL := -lm
+
+IMUQ_LIB_SRCS := $(IMUQ_SRCS_CORE) $(IMUQ_SRCS_DUALQUAT) $(IMUQ_SRCS_FIXED) \
+	         $(IMUQ_SRCS_FIXED_CONV) $(IMUQ_SRCS_FILTER) $(IMUQ_SRCS_FILTER_FIXED) \
+	         $(IMUQ_SRCS_CAN)
+IMUQ_LIB_OBJS := $(IMUQ_LIB_SRCS:%.c=$(BUILD)/obj/%.o)
+IMUQ_LIB := $(BUILD)/libimuq.a
+
+IMUQ_TESTS := $(IMUQ_TESTS_CORE) $(IMUQ_TESTS_DUALQUAT) $(IMUQ_TESTS_FIXED) \
+	      $(IMUQ_TESTS_FILTER) $(IMUQ_TESTS_CAN) $(IMUQ_TESTS_HOST)
+IMUQ_TEST_BINS := $(IMUQ_TESTS:%=$(BUILD)/test/%)
+HARNESS_OBJ := $(BUILD)/obj/test/harness/imuq_test.o
+
+# Extra objects a suite links (host_sim modules and such): set IMUQ_TEST_EXTRA_<suite>.
+.SECONDEXPANSION:
+
+.PHONY: all lib test sanitize cross clean tools
+all: lib tools
+
+# Host tools (host_sim/): mk/*.mk fragments add prerequisites.
+tools:
+
+lib: $(IMUQ_LIB)
+
+$(IMUQ_LIB): $(IMUQ_LIB_OBJS)
+	@mkdir -p $(@D)
+	rm -f $@
+	$(AR) rcs $@ $^
+
+$(BUILD)/obj/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) -MMD -MP -c $< -o $@
+
+$(BUILD)/test/%: test/%.c $(HARNESS_OBJ) $$(IMUQ_TEST_EXTRA_$$*) $(IMUQ_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) -Itest/harness -Itest -Ihost_sim $(LDFLAGS_ALL) -o $@ \
+	    $< $(HARNESS_OBJ) $(IMUQ_TEST_EXTRA_$*) $(IMUQ_LIB) $(LDLIBS_ALL)
+
+$(HARNESS_OBJ): test/harness/imuq_test.c test/harness/imuq_test.h
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) -c $< -o $@
+
+test: $(IMUQ_TEST_BINS)
+	@sh test/scripts/run_suites.sh $(IMUQ_TEST_BINS)
+
+sanitize:
+	$(MAKE) BUILD=build/sanitize CC=$(SAN_CC) \
+	    SANFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+	    test
+SAN_CC ?= $(CC)
+
+# ---- cross compilation and the double/float leak check ---------------------------------
+ARM_CC ?= arm-none-eabi-gcc
+RV_CC ?= riscv64-unknown-elf-gcc
+CROSS_CFLAGS := -std=$(STD) -O2 -fno-math-errno -ffunction-sections -fdata-sections \
+	        $(IMUQ_WARN) -Iinclude
+CROSS_TARGETS := m0 m4f m7 rv32
+CROSS_FLAGS_m0 := -mcpu=cortex-m0 -mthumb
+CROSS_FLAGS_m4f := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+CROSS_FLAGS_m7 := -mcpu=cortex-m7 -mthumb -mfpu=fpv5-sp-d16 -mfloat-abi=hard
+CROSS_FLAGS_rv32 := -march=rv32imac -mabi=ilp32 -ffreestanding
+CROSS_CC_m0 := $(ARM_CC)
+CROSS_CC_m4f := $(ARM_CC)
+CROSS_CC_m7 := $(ARM_CC)
+CROSS_CC_rv32 := $(RV_CC)
+IMUQ_FIXED_PATH_SRCS := $(IMUQ_SRCS_FIXED) $(IMUQ_SRCS_FILTER_FIXED)
+
+define cross_rules
+$(BUILD)/cross/$(1)/%.o: %.c
+	@mkdir -p $$(@D)
+	$$(CROSS_CC_$(1)) $$(CROSS_CFLAGS) $$(CROSS_FLAGS_$(1)) -c $$< -o $$@
+cross-$(1): $$(IMUQ_LIB_SRCS:%.c=$(BUILD)/cross/$(1)/%.o)
+	@sh test/scripts/check_symbols.sh $(1) double $$^
+	@sh test/scripts/check_symbols.sh $(1) fixed $$(IMUQ_FIXED_PATH_SRCS:%.c=$(BUILD)/cross/$(1)/%.o)
+endef
+$(foreach t,$(CROSS_TARGETS),$(eval $(call cross_rules,$(t))))
+
+cross: $(CROSS_TARGETS:%=cross-%)
+	@echo "cross: library built for $(CROSS_TARGETS); no double-precision or fixed-path float symbols"
+
+clean:
+	rm -rf build build-cmake
+
+-include $(IMUQ_LIB_OBJS:.o=.d)
+
+# Module fragments: extra tools and targets owned by each module.
+include $(sort $(wildcard mk/*.mk))

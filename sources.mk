@@ -1,0 +1,22 @@
+# The one list of sources, read by the Makefile and by CMakeLists.txt (which parses the
+# "NAME := files" lines below, so keep each list on one line, paths relative to the top).
+#
+# Library sources by module. The "fixed" list is the integer-only path: `make cross` checks
+# that its Cortex-M0 objects reference no float or double helper.
+IMUQ_SRCS_CORE := src/status.c src/vec3_f32.c src/quat_f32.c src/convert_f32.c src/interp_f32.c
+IMUQ_SRCS_DUALQUAT := src/dualquat_f32.c
+IMUQ_SRCS_FIXED := src/fixed.c src/quat_q30.c
+IMUQ_SRCS_FIXED_CONV := src/fixed_conv.c
+IMUQ_SRCS_FILTER :=
+IMUQ_SRCS_FILTER_FIXED :=
+IMUQ_SRCS_CAN :=
+
+# Public headers (installed).
+IMUQ_HDRS := include/imuq/imuq.h include/imuq/config.h include/imuq/status.h include/imuq/conventions.h include/imuq/vec3_f32.h include/imuq/quat_f32.h include/imuq/convert_f32.h include/imuq/interp_f32.h include/imuq/dualquat_f32.h include/imuq/fixed.h include/imuq/quat_q30.h include/imuq/fixed_conv.h
+
+# Host test suites: each NAME is test/NAME.c linked with the harness and libimuq.
+IMUQ_TESTS_CORE := test_harness
+IMUQ_TESTS_DUALQUAT :=
+IMUQ_TESTS_FIXED :=
+IMUQ_TESTS_FILTER :=
+IMUQ_TESTS_CAN :=

@@ -1,0 +1,3 @@
+/* convert_f32: implementation in progress. */
+#include "imuq/config.h"
+typedef int imuq_convert_f32_placeholder_t;

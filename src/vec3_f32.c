@@ -1,0 +1,3 @@
+/* vec3_f32: implementation in progress. */
+#include "imuq/config.h"
+typedef int imuq_vec3_f32_placeholder_t;
