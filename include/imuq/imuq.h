@@ -16,4 +16,6 @@
 #include "imuq/fixed.h"
 #include "imuq/quat_q30.h"
 
+#include "imuq/can.h"
+
 #endif /* IMUQ_IMUQ_H */
