@@ -36,6 +36,11 @@ IMUQ_TESTS := $(IMUQ_TESTS_CORE) $(IMUQ_TESTS_DUALQUAT) $(IMUQ_TESTS_FIXED) \
 IMUQ_TEST_BINS := $(IMUQ_TESTS:%=$(BUILD)/test/%)
 HARNESS_OBJ := $(BUILD)/obj/test/harness/imuq_test.o
 
+IMUQ_HOST_SRCS := $(IMUQ_HOST_SRCS_COMMON) $(IMUQ_HOST_SRCS_REPLAY) $(IMUQ_HOST_SRCS_ROBUST) \
+                  $(IMUQ_HOST_SRCS_CAN) $(IMUQ_HOST_SRCS_SIM)
+IMUQ_HOST_OBJS := $(IMUQ_HOST_SRCS:%.c=$(BUILD)/obj/%.o)
+IMUQ_HOST_LIB := $(BUILD)/libimuqhost.a
+
 # Extra objects a suite links (host_sim modules and such): set IMUQ_TEST_EXTRA_<suite>.
 .SECONDEXPANSION:
 
@@ -43,7 +48,7 @@ HARNESS_OBJ := $(BUILD)/obj/test/harness/imuq_test.o
 all: lib tools
 
 # Host tools (host_sim/): mk/*.mk fragments add prerequisites.
-tools:
+tools: $(IMUQ_HOST_LIB)
 
 lib: $(IMUQ_LIB)
 
@@ -52,14 +57,27 @@ $(IMUQ_LIB): $(IMUQ_LIB_OBJS)
 	rm -f $@
 	$(AR) rcs $@ $^
 
+$(IMUQ_HOST_LIB): $(IMUQ_HOST_OBJS)
+	@mkdir -p $(@D)
+	rm -f $@
+	$(AR) rcs $@ $^
+
+# host_sim/ code sees the library headers and host_sim/ itself.
+$(BUILD)/obj/host_sim/%.o: host_sim/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) -Ihost_sim -MMD -MP -c $< -o $@
+
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -MMD -MP -c $< -o $@
 
-$(BUILD)/test/%: test/%.c $(HARNESS_OBJ) $$(IMUQ_TEST_EXTRA_$$*) $(IMUQ_LIB)
+# A suite links the harness, its IMUQ_TEST_EXTRA_<suite> objects (set in mk/*.mk), the host
+# library when IMUQ_TEST_HOST_<suite> is set to 1, and libimuq.
+$(BUILD)/test/%: test/%.c $(HARNESS_OBJ) $$(IMUQ_TEST_EXTRA_$$*) $$(if $$(IMUQ_TEST_HOST_$$*),$(IMUQ_HOST_LIB)) $(IMUQ_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -Itest/harness -Itest -Ihost_sim $(LDFLAGS_ALL) -o $@ \
-	    $< $(HARNESS_OBJ) $(IMUQ_TEST_EXTRA_$*) $(IMUQ_LIB) $(LDLIBS_ALL)
+	    $< $(HARNESS_OBJ) $(IMUQ_TEST_EXTRA_$*) $(if $(IMUQ_TEST_HOST_$*),$(IMUQ_HOST_LIB)) \
+	    $(IMUQ_LIB) $(LDLIBS_ALL)
 
 $(HARNESS_OBJ): test/harness/imuq_test.c test/harness/imuq_test.h
 	@mkdir -p $(@D)
@@ -88,7 +106,7 @@ CROSS_CC_m0 := $(ARM_CC)
 CROSS_CC_m4f := $(ARM_CC)
 CROSS_CC_m7 := $(ARM_CC)
 CROSS_CC_rv32 := $(RV_CC)
-IMUQ_FIXED_PATH_SRCS := $(IMUQ_SRCS_FIXED) $(IMUQ_SRCS_FILTER_FIXED)
+IMUQ_FIXED_PATH_SRCS := $(IMUQ_SRCS_FIXED) $(IMUQ_SRCS_FILTER_FIXED) $(IMUQ_SRCS_ROBUST_FIXED)
 
 define cross_rules
 $(BUILD)/cross/$(1)/%.o: %.c
@@ -106,7 +124,7 @@ cross: $(CROSS_TARGETS:%=cross-%)
 clean:
 	rm -rf build build-cmake
 
--include $(IMUQ_LIB_OBJS:.o=.d)
+-include $(IMUQ_LIB_OBJS:.o=.d) $(IMUQ_HOST_OBJS:.o=.d)
 
 # Module fragments: extra tools and targets owned by each module.
 include $(sort $(wildcard mk/*.mk))

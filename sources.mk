@@ -9,6 +9,8 @@ IMUQ_SRCS_FIXED := src/fixed.c src/quat_q30.c
 IMUQ_SRCS_FIXED_CONV := src/fixed_conv.c
 IMUQ_SRCS_FILTER :=
 IMUQ_SRCS_FILTER_FIXED :=
+IMUQ_SRCS_ROBUST :=
+IMUQ_SRCS_ROBUST_FIXED :=
 IMUQ_SRCS_CAN :=
 
 # Public headers (installed).
@@ -20,3 +22,13 @@ IMUQ_TESTS_DUALQUAT :=
 IMUQ_TESTS_FIXED :=
 IMUQ_TESTS_FILTER :=
 IMUQ_TESTS_CAN :=
+IMUQ_TESTS_ROBUST :=
+IMUQ_TESTS_HOST :=
+
+# Host-only code (host_sim/, POSIX allowed): linked into build/libimuqhost.a for the tools
+# (build/bin/) and for the suites that test host code.
+IMUQ_HOST_SRCS_COMMON := host_sim/filter_registry.c
+IMUQ_HOST_SRCS_REPLAY := host_sim/adapter_madgwick.c
+IMUQ_HOST_SRCS_ROBUST := host_sim/adapter_robust.c
+IMUQ_HOST_SRCS_CAN :=
+IMUQ_HOST_SRCS_SIM :=
