@@ -1,0 +1,25 @@
+# CMake toolchain file: imuq for Cortex-M with arm-none-eabi-gcc.
+#   cmake -S . -B build-m4f -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake -DIMUQ_ARM_CPU=m4f
+# IMUQ_ARM_CPU: m0 (Cortex-M0/M0+, no FPU), m3, m4f (FPv4-SP, hard float, default), m7 (FPv5-SP).
+set(CMAKE_SYSTEM_NAME Generic)
+set(CMAKE_SYSTEM_PROCESSOR arm)
+set(CMAKE_C_COMPILER arm-none-eabi-gcc)
+set(CMAKE_AR arm-none-eabi-ar)
+set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
+
+set(IMUQ_ARM_CPU "m4f" CACHE STRING "Cortex-M core: m0, m3, m4f or m7")
+if(IMUQ_ARM_CPU STREQUAL "m0")
+  set(_imuq_cpu "-mcpu=cortex-m0 -mthumb")
+elseif(IMUQ_ARM_CPU STREQUAL "m3")
+  set(_imuq_cpu "-mcpu=cortex-m3 -mthumb")
+elseif(IMUQ_ARM_CPU STREQUAL "m4f")
+  set(_imuq_cpu "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard")
+elseif(IMUQ_ARM_CPU STREQUAL "m7")
+  set(_imuq_cpu "-mcpu=cortex-m7 -mthumb -mfpu=fpv5-sp-d16 -mfloat-abi=hard")
+else()
+  message(FATAL_ERROR "IMUQ_ARM_CPU must be m0, m3, m4f or m7 (got '${IMUQ_ARM_CPU}')")
+endif()
+set(CMAKE_C_FLAGS_INIT "${_imuq_cpu} -ffunction-sections -fdata-sections")
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
