@@ -11,7 +11,7 @@ IMUQ_SRCS_FILTER :=
 IMUQ_SRCS_FILTER_FIXED :=
 IMUQ_SRCS_ROBUST :=
 IMUQ_SRCS_ROBUST_FIXED :=
-IMUQ_SRCS_CAN :=
+IMUQ_SRCS_CAN := src/can.c src/can_crc.c
 
 # Public headers (installed).
 IMUQ_HDRS := include/imuq/imuq.h include/imuq/config.h include/imuq/status.h include/imuq/conventions.h include/imuq/vec3_f32.h include/imuq/quat_f32.h include/imuq/convert_f32.h include/imuq/interp_f32.h include/imuq/dualquat_f32.h include/imuq/fixed.h include/imuq/quat_q30.h include/imuq/fixed_conv.h include/imuq/can.h

@@ -245,7 +245,9 @@ imuq_status_t imuq_can_rx_init(imuq_can_rx_t *rx, const imuq_can_rx_config_t *cf
 /// counter state are untouched. The quaternion is renormalised; an all-zero quaternion
 /// gives the identity and IMUQ_ERR_DEGENERATE, a non-finite FD float gives 0 (identity for
 /// the quaternion) and IMUQ_ERR_NOT_FINITE (the other fields are still written).
-/// Reserved bits are ignored (they are covered by the CRC).
+/// Reserved bits are ignored (they are covered by the CRC). Precedence of the returned
+/// status when several apply: IMUQ_ERR_SEQUENCE, then IMUQ_ERR_NOT_FINITE, then
+/// IMUQ_ERR_DEGENERATE; result->lost and result->repeated are set on every decoded frame.
 /// @return as above; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT.
 imuq_status_t imuq_can_rx_decode(imuq_can_rx_t *rx, const imuq_can_frame_t *frame,
                                  imuq_can_values_t *values, imuq_can_rx_result_t *result);
