@@ -1,0 +1,174 @@
+/// @file robust_f32.h
+/// @brief imuq's robust orientation filter (6D and 9D), float32: rest detection and gyro
+///        bias, low-passed accelerometer in a quasi-inertial frame, tap gating, horizontal-only
+///        magnetic heading with disturbance rejection.
+///
+/// Conventions (conventions.h): quaternion components (w, x, y, z), Hamilton product; the
+/// estimate q maps sensor to earth, v_E = q (0, v_S) q*, in the earth frame chosen in the
+/// config (ENU, NED or NWU; internally ENU). Gyroscope in rad/s and accelerometer in m/s^2
+/// (specific force, +9.81 along "up" at rest; the rest and tap thresholds are in m/s^2), both
+/// in the sensor frame; magnetometer in any unit (its thresholds are relative); dt in seconds,
+/// per call. Vectors are passed by value, so arguments may alias freely.
+///
+/// The estimate is composed as q = q_z(delta) (x) q_a (x) q_g: q_g integrates the bias-
+/// corrected gyro; q_a turns the 0.1 Hz low-pass of the accelerometer, taken in the frame of
+/// q_g, to "up"; delta rotates about the vertical towards magnetic north. Heading never
+/// touches q_a, so a magnetic disturbance cannot tilt the estimate. Design, numerics and the
+/// parameter table: docs/robust-filter.md.
+///
+/// State lives in a caller-owned imuq_robust_f32_t (no globals, no allocation). Every function
+/// taking `self` requires a successful imuq_robust_init_f32 first.
+///
+/// Bad-input contract (update_imu / update_marg), as for the Madgwick filter:
+/// - NULL self: IMUQ_ERR_NULL, nothing happens.
+/// - NaN or Inf in any input (gyro, acc, mag or dt): sample rejected, state unchanged except
+///   the rejection counter and IMUQ_ROBUST_FLAG_REJECTED; returns IMUQ_ERR_NOT_FINITE.
+/// - dt <= 0 or dt > cfg.dt_max_s: sample rejected as above; returns IMUQ_ERR_RANGE.
+/// - acceleration of (near) zero length, below 1e-3 m/s^2: gyroscope-only integration for
+///   this sample (the low-pass holds), IMUQ_ROBUST_FLAG_GYRO_ONLY set, returns IMUQ_OK.
+/// - magnetometer of zero length, or within about 0.6 degrees of vertical (no horizontal
+///   component): IMU update for this sample, IMUQ_ROBUST_FLAG_IMU_ONLY set, returns IMUQ_OK.
+/// No input sequence produces a NaN or a non-unit quaternion.
+#ifndef IMUQ_ROBUST_F32_H
+#define IMUQ_ROBUST_F32_H
+
+#include <stdint.h>
+
+#include "imuq/conventions.h"
+#include "imuq/convert_f32.h"
+#include "imuq/quat_f32.h"
+#include "imuq/status.h"
+#include "imuq/vec3_f32.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Filter configuration. Validated by imuq_robust_init_f32 (every field finite; ranges below).
+/// Times are in seconds, rates in rad/s, accelerations in m/s^2.
+typedef struct imuq_robust_config_f32 {
+    float tau_acc_s;          ///< s, [0.05, 100]: accelerometer low-pass time constant; the
+                              ///< 2nd-order Butterworth has f_c = sqrt(2) / (2 pi tau).
+    float tau_heading_s;      ///< s, [0.05, 1000]: heading (magnetometer) time constant.
+    float rest_tau_s;         ///< s, [0.01, 10]: low-pass of gyro and acc for rest detection.
+    float rest_min_s;         ///< s, [0, 100]: time the rest conditions must hold.
+    float rest_gyr_rad_s;     ///< rad/s, > 0: max |gyro - its low-pass| at rest.
+    float rest_acc_m_s2;      ///< m/s^2, > 0: max |acc - its low-pass| at rest.
+    float rest_rate_rad_s;    ///< rad/s, > 0: max |low-passed gyro - bias| at rest.
+    float tau_bias_s;         ///< s, [0.01, 1000]: bias follows the low-passed gyro at rest.
+    float bias_max_rad_s;     ///< rad/s, [0, 1]: bias estimate clipped to this norm (0: off).
+    float jerk_m_s2;          ///< m/s^2, > 0: |acc - previous acc| above this starts the gate.
+    float jerk_hold_s;        ///< s, [0, 10]: low-pass input paused this long after a jerk.
+    float tau_mag_ref_s;      ///< s, [0.1, 10000]: learning of the field norm/dip references.
+    float mag_norm_rel;       ///< 1, (0, 1]: relative norm deviation where the weight is 0.
+    float mag_dip_rad;        ///< rad, (0, 1.5]: dip deviation where the weight is 0.
+    float mag_new_field_s;    ///< s, [0.1, 10000]: continuous rejection after which the
+                              ///< current field is accepted as the new reference.
+    float mag_latency_s;      ///< s, [-0.1, 0.1]: magnetometer latency compensation
+                              ///< m += tau (m x omega) (0: off; see docs).
+    float init_s;             ///< s, [0, 10]: initial alignment window (running means).
+    float dt_max_s;           ///< s, (0, 10]: a sample with a larger dt is rejected.
+    imuq_earth_frame_t earth; ///< Earth frame of every output and of set_quaternion.
+} imuq_robust_config_f32_t;
+
+/// Recommended defaults (see docs/robust-filter.md for the table and the reasons): tau_acc 3 s,
+/// tau_heading 10 s, rest: tau 0.5 s, 1.5 s, 2 deg/s, 0.5 m/s^2, 4 deg/s; tau_bias 3 s,
+/// bias_max 2 deg/s; jerk gate 10 m/s^2, 30 ms; tau_mag_ref 20 s, norm 6 %, dip 0.2 rad, new
+/// field after 60 s; latency 0; init 1 s; dt_max 0.5 s; ENU.
+extern const imuq_robust_config_f32_t imuq_robust_default_config_f32;
+
+/// Flags word bits (imuq_robust_get_flags_f32). All but INITIALISED describe the last update.
+#define IMUQ_ROBUST_FLAG_INITIALISED (1u << 0) ///< A valid sample has set the orientation.
+#define IMUQ_ROBUST_FLAG_GYRO_ONLY (1u << 1)   ///< Acc unusable: gyro integration only.
+#define IMUQ_ROBUST_FLAG_IMU_ONLY (1u << 2)    ///< MARG call, mag unusable: IMU update.
+#define IMUQ_ROBUST_FLAG_REJECTED (1u << 3)    ///< Sample rejected (non-finite or bad dt).
+#define IMUQ_ROBUST_FLAG_AT_REST (1u << 4)     ///< Rest detected.
+#define IMUQ_ROBUST_FLAG_BIAS_LEARNING (1u << 5) ///< Bias estimate updated by this sample.
+#define IMUQ_ROBUST_FLAG_ACC_GATED (1u << 6)   ///< Jerk gate active: low-pass input paused.
+#define IMUQ_ROBUST_FLAG_MAG_REJECTED (1u << 7) ///< Field disturbed: heading weight zero.
+#define IMUQ_ROBUST_FLAG_MAG_NEW_FIELD (1u << 8) ///< This sample accepted a new field reference.
+
+/// Filter state. Caller-owned; treat the members as private (use the functions below).
+typedef struct imuq_robust_f32 {
+    float qg[4];      ///< Gyro strapdown quaternion (w, x, y, z).
+    float qa[4];      ///< Tilt correction (earth-frame rotation applied after qg).
+    float delta;      ///< rad: heading correction about the vertical.
+    float bias[3];    ///< rad/s: gyro bias estimate.
+    float gyr_lp[3];  ///< rad/s: rest-detection low-pass of the gyro.
+    float acc_lp[3];  ///< m/s^2: rest-detection low-pass of the acc.
+    float lp_y[3];    ///< m/s^2: acc low-pass output, quasi-inertial frame.
+    float lp_p[3];    ///< m/s^2: acc low-pass rate state (h * dy/dt, h = dt/2).
+    float lp_u[3];    ///< m/s^2: previous low-pass input.
+    float acc_prev[3]; ///< m/s^2: previous acc (jerk gate).
+    float mag_norm;   ///< Field norm reference (mag unit).
+    float mag_dip;    ///< rad: dip reference (approximate-angle scale).
+    float cand_norm;  ///< New-field candidate norm.
+    float cand_dip;   ///< New-field candidate dip.
+    float rest_t;     ///< s: time the rest conditions have held.
+    float gate_t;     ///< s: remaining jerk-gate time.
+    float reject_t;   ///< s: continuous magnetic rejection time.
+    float t;          ///< s: time since start-up (saturates at init_s).
+    float acc_n;      ///< Samples in the initial low-pass mean.
+    float mag_n;      ///< Samples in the initial heading/reference means.
+    float dt_c;       ///< s: dt the cached gains below belong to (0: none).
+    float k_e;        ///< Cached acc low-pass gains (error and rate terms, Tustin form).
+    float k_p;
+    float k_rest;     ///< Cached first-order gains: rest low-pass, bias, mag references.
+    float k_bias;
+    float k_ref;
+    float k_head;
+    imuq_robust_config_f32_t cfg; ///< Copy of the validated config.
+    uint32_t flags;   ///< IMUQ_ROBUST_FLAG_* bits.
+    uint32_t rejected; ///< Samples rejected since init/reset (saturates).
+    uint8_t ready;    ///< Init marker.
+    uint8_t reserved[3];
+} imuq_robust_f32_t;
+
+/// Validates cfg and initialises self (identity, zero bias, counters zero).
+/// @return IMUQ_OK; IMUQ_ERR_NULL if self or cfg is NULL; IMUQ_ERR_CONFIG if a field is out of
+///         range or not finite (self is then left unusable: updates return IMUQ_ERR_NOT_INIT).
+imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_config_f32_t *cfg);
+
+/// Forgets orientation, bias, references, flags and counters; keeps the config.
+/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT before a successful init.
+imuq_status_t imuq_robust_reset_f32(imuq_robust_f32_t *self);
+
+/// One IMU (6-axis) update: gyro rad/s, acc m/s^2, dt s. Heading is then free (gyro only).
+/// Bad input: see the file comment. Cost: O(1), no trigonometric call for rates below about
+/// 57 rad/s at 286 Hz (see docs/robust-filter.md for instruction counts).
+/// @return IMUQ_OK (also for gyro-only samples); IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT;
+///         IMUQ_ERR_NOT_FINITE or IMUQ_ERR_RANGE (sample rejected, state unchanged).
+imuq_status_t imuq_robust_update_imu_f32(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr_rad_s,
+                                         imuq_vec3_f32_t acc_m_s2, float dt_s);
+
+/// One MARG (9-axis) update: gyro rad/s, acc m/s^2, mag any unit, dt s. A mag that is zero or
+/// vertical falls back to the IMU update. Bad input: see the file comment.
+/// @return as imuq_robust_update_imu_f32.
+imuq_status_t imuq_robust_update_marg_f32(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr_rad_s,
+                                          imuq_vec3_f32_t acc_m_s2, imuq_vec3_f32_t mag,
+                                          float dt_s);
+
+/// Current estimate, sensor -> earth in cfg.earth, unit. Identity for NULL or before init.
+imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self);
+
+/// Euler ZYX angles (rad) of the estimate in cfg.earth.
+/// @return IMUQ_OK; IMUQ_INFO_GIMBAL_LOCK (see imuq_quat_to_euler_f32); IMUQ_ERR_NULL.
+imuq_status_t imuq_robust_get_euler_f32(const imuq_robust_f32_t *self, imuq_euler_f32_t *out);
+
+/// Unit "up" vector (what the accelerometer reads at rest) in the sensor frame. (0,0,1) for NULL.
+imuq_vec3_f32_t imuq_robust_get_gravity_f32(const imuq_robust_f32_t *self);
+
+/// Gyro bias estimate, rad/s, sensor frame. Zero for NULL.
+imuq_vec3_f32_t imuq_robust_get_bias_f32(const imuq_robust_f32_t *self);
+
+/// The flags word (IMUQ_ROBUST_FLAG_* bits); 0 for NULL.
+uint32_t imuq_robust_get_flags_f32(const imuq_robust_f32_t *self);
+
+/// Number of samples rejected since init or reset (saturates at UINT32_MAX); 0 for NULL.
+uint32_t imuq_robust_get_rejected_f32(const imuq_robust_f32_t *self);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* IMUQ_ROBUST_F32_H */
