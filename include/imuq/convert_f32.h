@@ -30,6 +30,8 @@ typedef struct imuq_euler_f32 {
 
 /// Rotation matrix of q (q need not be unit: it is normalised first; zero/non-finite -> identity).
 imuq_mat3_f32_t imuq_quat_to_mat3_f32(imuq_quat_f32_t q);
+/// Product m v (3x3 row-major matrix times column vector). NULL m returns (0, 0, 0).
+imuq_vec3_f32_t imuq_mat3_mul_vec3_f32(const imuq_mat3_f32_t *m, imuq_vec3_f32_t v);
 /// Unit quaternion (w >= 0) of rotation matrix m, accurate for every trace (Shepperd's method).
 /// Non-finite entries write identity and return IMUQ_ERR_NOT_FINITE.
 imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t *out);
@@ -49,6 +51,15 @@ imuq_status_t imuq_quat_to_euler_f32(imuq_quat_f32_t q, imuq_euler_f32_t *out);
 /// Tilt-only orientation (zero heading component) from a specific-force (accelerometer) vector
 /// measured at rest, which points up in the earth frame. Zero/non-finite acc writes identity.
 imuq_status_t imuq_quat_from_gravity_f32(imuq_vec3_f32_t acc, imuq_earth_frame_t frame,
+                                        imuq_quat_f32_t *out);
+
+/// Quaternion that re-expresses earth-frame vectors: v_to = q (0, v_from) q*. To change the
+/// earth frame of an orientation, q_S->to = q (x) q_S->from. ENU->NED is a half turn about
+/// (1, 1, 0)/sqrt(2), ENU->NWU is -90 deg about z, NED->NWU a half turn about x; the reverse
+/// directions are the conjugates, from == to gives the identity.
+/// @return IMUQ_OK; IMUQ_ERR_RANGE (out = identity) for a value outside imuq_earth_frame_t;
+///         IMUQ_ERR_NULL if out is NULL.
+imuq_status_t imuq_quat_earth_frame_f32(imuq_earth_frame_t from, imuq_earth_frame_t to,
                                         imuq_quat_f32_t *out);
 
 #ifdef __cplusplus
