@@ -593,7 +593,7 @@ imuq_status_t imuq_can_rx_decode(imuq_can_rx_t *rx, const imuq_can_frame_t *fram
     const uint32_t offset = frame->id - rx->cfg.base_id;
     const imuq_can_msg_t msg = (imuq_can_msg_t)(offset >> 4);
     const uint8_t node = (uint8_t)(offset & 0x0FU);
-    if (((rx->cfg.node_mask >> node) & 1U) == 0U) {
+    if ((((uint32_t)rx->cfg.node_mask >> node) & 1U) == 0U) {
         return IMUQ_ERR_UNKNOWN_ID;
     }
     result->msg = msg;
