@@ -30,5 +30,5 @@ IMUQ_TESTS_HOST := test_host_transport
 IMUQ_HOST_SRCS_COMMON := host_sim/filter_registry.c
 IMUQ_HOST_SRCS_REPLAY := host_sim/adapter_madgwick.c
 IMUQ_HOST_SRCS_ROBUST := host_sim/adapter_robust.c
-IMUQ_HOST_SRCS_CAN :=
+IMUQ_HOST_SRCS_CAN := host_sim/can_values.c
 IMUQ_HOST_SRCS_SIM := host_sim/transport.c host_sim/transport_candump.c host_sim/transport_pcap.c host_sim/transport_socketcan.c
