@@ -14,8 +14,6 @@
 #define ACC_MIN_SQ 1e-6f
 /* sin^2(0.6 deg): a field closer than this to vertical carries no heading. */
 #define MAG_HORIZ_MIN_SQ 1.0966e-4f
-/* Relative change of dt that triggers a recomputation of the cached gains. */
-#define DT_GAIN_TOL 1e-3f
 
 const imuq_robust_config_f32_t imuq_robust_default_config_f32 = {
     .tau_acc_s = 3.0f,
@@ -114,37 +112,98 @@ static float wrap_pi(float a)
     return a;
 }
 
-/* 1 - exp(-dt / tau), accurate also for dt << tau (no cancellation). */
-static float first_order_gain(float dt, float tau)
-{
-    const float x = dt / tau;
-    if (x < 0.01f) {
-        return x * (1.0f - x * (0.5f - x * (1.0f / 6.0f)));
-    }
-    return 1.0f - IMUQ_EXPF(-x);
-}
-
 static bool finite3(imuq_vec3_f32_t v)
 {
     return IMUQ_ISFINITE(v.x) && IMUQ_ISFINITE(v.y) && IMUQ_ISFINITE(v.z);
 }
 
-/* Gains for one sample period dt. Acc low-pass: 2nd-order Butterworth by the bilinear
- * transform with prewarping, w_c = sqrt(2) / tau_acc, C = tan(w_c dt / 2), written in the
- * increment form of the trapezoidal rule (see docs): dp = k_e (e0 + e1) - k_p p. */
-static void update_gains(imuq_robust_f32_t *s, float dt)
+/* 2nd-order Butterworth low-pass, bilinear transform with prewarping: w_c = sqrt(2) / tau,
+ * C = tan(w_c dt / 2), D = 1 + sqrt(2) C + C^2 (the textbook biquad b0 = C^2 / D, ...).
+ * Increment form of the same system (trapezoidal rule on y' = v, v' = w^2 (x - y) - sqrt(2) w v
+ * with p = (dt / 2) v): dp = k_e (e0 + e1) - k_p p, y += 2 p + dp, p += dp, where e0 = x_prev - y
+ * and e1 = x - y. Every product is of a small gain with a small difference, and no coefficient
+ * near 1 ever multiplies the large output y (docs/robust-filter.md, "Numerics"). */
+static void lp2_gains(float half_wc, float dt, float *k_e, float *k_p)
 {
-    const imuq_robust_config_f32_t *c = &s->cfg;
-    const float half = 0.5f * dt * (SQRT2_F / c->tau_acc_s);
-    const float cc = IMUQ_SINF(half) / IMUQ_COSF(half);
-    const float d = 1.0f + SQRT2_F * cc + cc * cc;
-    s->k_e = cc * cc / d;
-    s->k_p = (2.0f * SQRT2_F * cc + 2.0f * cc * cc) / d;
-    s->k_rest = first_order_gain(dt, c->rest_tau_s);
-    s->k_bias = first_order_gain(dt, c->tau_bias_s);
-    s->k_ref = first_order_gain(dt, c->tau_mag_ref_s);
-    s->k_head = first_order_gain(dt, c->tau_heading_s);
-    s->dt_c = dt;
+    const float x = half_wc * dt;
+    /* C = tan(x): x < 0.1 rad at any sane rate (tau >= 20 dt); the series' next term is
+     * 2x^5/15 < 1.4e-6 relative */
+    const float cc = x < 0.1f ? x * (1.0f + x * x * (1.0f / 3.0f)) : IMUQ_SINF(x) / IMUQ_COSF(x);
+    const float inv_d = 1.0f / (1.0f + SQRT2_F * cc + cc * cc);
+    *k_e = cc * cc * inv_d;
+    *k_p = (2.0f * SQRT2_F * cc + 2.0f * cc * cc) * inv_d;
+}
+
+static inline void lp2_step(float k_e, float k_p, float *y, float *lo, float *p, float *u, float x)
+{
+    const float e0 = *u - *y;
+    const float e1 = x - *y;
+    const float dp = k_e * (e0 + e1) - k_p * *p;
+    /* y += increment with error feedback (Fast2Sum, |y| >= |inc|): the increment is ~1e-5 of
+     * y and varies slowly, so plain rounding errs the same way for thousands of samples */
+    const float inc = 2.0f * *p + dp + *lo;
+    const float yn = *y + inc;
+    *lo = inc - (yn - *y);
+    *y = yn;
+    *p += dp;
+    *u = x;
+}
+
+imuq_status_t imuq_robust_lp2_init_f32(imuq_robust_lp2_f32_t *lp, float tau_s, float dt_s, float y0)
+{
+    if (lp == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    lp->y = 0.0f;
+    lp->lo = 0.0f;
+    lp->p = 0.0f;
+    lp->u = 0.0f;
+    lp->k_e = 0.0f;
+    lp->k_p = 0.0f;
+    if (!IMUQ_ISFINITE(tau_s) || !IMUQ_ISFINITE(dt_s) || !IMUQ_ISFINITE(y0)) {
+        return IMUQ_ERR_NOT_FINITE;
+    }
+    if (!(dt_s > 0.0f) || !(tau_s >= dt_s)) {
+        return IMUQ_ERR_RANGE;
+    }
+    lp2_gains(SQRT_HALF_F / tau_s, dt_s, &lp->k_e, &lp->k_p);
+    lp->y = y0;
+    lp->u = y0;
+    return IMUQ_OK;
+}
+
+float imuq_robust_lp2_step_f32(imuq_robust_lp2_f32_t *lp, float x)
+{
+    if (lp == NULL) {
+        return 0.0f;
+    }
+    if (IMUQ_ISFINITE(x)) {
+        lp2_step(lp->k_e, lp->k_p, &lp->y, &lp->lo, &lp->p, &lp->u, x);
+    }
+    return lp->y;
+}
+
+/* Gains of one sample: computed per call from dt (no cache), so a varying dt is exact. */
+typedef struct {
+    float k_e, k_p;                      /* acc low-pass (lp2_gains) */
+    float k_rest, k_bias, k_ref, k_head; /* first-order: dt / tau, at most 1 */
+} gains_t;
+
+static float gain1(float dt, float inv_tau)
+{
+    const float k = dt * inv_tau;
+    return k < 1.0f ? k : 1.0f;
+}
+
+static gains_t make_gains(const imuq_robust_params_f32_t *c, float dt)
+{
+    gains_t g;
+    lp2_gains(c->half_wc, dt, &g.k_e, &g.k_p);
+    g.k_rest = gain1(dt, c->inv_tau_rest);
+    g.k_bias = gain1(dt, c->inv_tau_bias);
+    g.k_ref = gain1(dt, c->inv_tau_ref);
+    g.k_head = gain1(dt, c->inv_tau_head);
+    return g;
 }
 
 static bool in_range(float v, float lo, float hi)
@@ -174,6 +233,7 @@ static void reset_state(imuq_robust_f32_t *s)
         s->gyr_lp[i] = 0.0f;
         s->acc_lp[i] = 0.0f;
         s->lp_y[i] = 0.0f;
+        s->lp_lo[i] = 0.0f;
         s->lp_p[i] = 0.0f;
         s->lp_u[i] = 0.0f;
         s->acc_prev[i] = 0.0f;
@@ -193,15 +253,8 @@ static void reset_state(imuq_robust_f32_t *s)
     s->gate_t = 0.0f;
     s->reject_t = 0.0f;
     s->t = 0.0f;
-    s->acc_n = 0.0f;
-    s->mag_n = 0.0f;
-    s->dt_c = 0.0f;
-    s->k_e = 0.0f;
-    s->k_p = 0.0f;
-    s->k_rest = 0.0f;
-    s->k_bias = 0.0f;
-    s->k_ref = 0.0f;
-    s->k_head = 0.0f;
+    s->acc_n = 0u;
+    s->mag_n = 0u;
     s->flags = 0u;
     s->rejected = 0u;
 }
@@ -215,7 +268,26 @@ imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_co
     if (!config_valid(cfg)) {
         return IMUQ_ERR_CONFIG;
     }
-    self->cfg = *cfg;
+    imuq_robust_params_f32_t *p = &self->par;
+    p->half_wc = SQRT_HALF_F / cfg->tau_acc_s;
+    p->inv_tau_rest = 1.0f / cfg->rest_tau_s;
+    p->inv_tau_bias = 1.0f / cfg->tau_bias_s;
+    p->inv_tau_ref = 1.0f / cfg->tau_mag_ref_s;
+    p->inv_tau_head = 1.0f / cfg->tau_heading_s;
+    p->rest_min_s = cfg->rest_min_s;
+    p->rest_gyr_sq = cfg->rest_gyr_rad_s * cfg->rest_gyr_rad_s;
+    p->rest_acc_sq = cfg->rest_acc_m_s2 * cfg->rest_acc_m_s2;
+    p->rest_rate_sq = cfg->rest_rate_rad_s * cfg->rest_rate_rad_s;
+    p->bias_max = cfg->bias_max_rad_s;
+    p->jerk_sq = cfg->jerk_m_s2 * cfg->jerk_m_s2;
+    p->jerk_hold_s = cfg->jerk_hold_s;
+    p->inv_norm_rel = 1.0f / cfg->mag_norm_rel;
+    p->inv_dip = 1.0f / cfg->mag_dip_rad;
+    p->new_field_s = cfg->mag_new_field_s;
+    p->latency_s = cfg->mag_latency_s;
+    p->init_s = cfg->init_s;
+    p->dt_max_s = cfg->dt_max_s;
+    self->earth = (uint8_t)cfg->earth;
     reset_state(self);
     self->ready = 1u;
     return IMUQ_OK;
@@ -234,29 +306,26 @@ imuq_status_t imuq_robust_reset_f32(imuq_robust_f32_t *self)
 }
 
 /* Rest detection and bias learning; returns the flags it sets. */
-static uint32_t rest_step(imuq_robust_f32_t *s, const float g[3], const float a[3], bool acc_ok,
-                          float dt)
+static uint32_t rest_step(imuq_robust_f32_t *s, const gains_t *k, const float g[3],
+                          const float a[3], bool acc_ok, float dt)
 {
-    const imuq_robust_config_f32_t *c = &s->cfg;
-    const float k = s->k_rest;
+    const imuq_robust_params_f32_t *c = &s->par;
     float dg2 = 0.0f;
     float da2 = 0.0f;
     float dr2 = 0.0f;
     for (int i = 0; i < 3; ++i) {
-        s->gyr_lp[i] += k * (g[i] - s->gyr_lp[i]);
+        s->gyr_lp[i] += k->k_rest * (g[i] - s->gyr_lp[i]);
         const float dg = g[i] - s->gyr_lp[i];
         const float dr = s->gyr_lp[i] - s->bias[i];
         dg2 += dg * dg;
         dr2 += dr * dr;
         if (acc_ok) {
-            s->acc_lp[i] += k * (a[i] - s->acc_lp[i]);
+            s->acc_lp[i] += k->k_rest * (a[i] - s->acc_lp[i]);
             const float da = a[i] - s->acc_lp[i];
             da2 += da * da;
         }
     }
-    if (acc_ok && dg2 < c->rest_gyr_rad_s * c->rest_gyr_rad_s &&
-        da2 < c->rest_acc_m_s2 * c->rest_acc_m_s2 &&
-        dr2 < c->rest_rate_rad_s * c->rest_rate_rad_s) {
+    if (acc_ok && dg2 < c->rest_gyr_sq && da2 < c->rest_acc_sq && dr2 < c->rest_rate_sq) {
         if (s->rest_t < c->rest_min_s) {
             s->rest_t += dt;
         }
@@ -268,11 +337,11 @@ static uint32_t rest_step(imuq_robust_f32_t *s, const float g[3], const float a[
     }
     float b2 = 0.0f;
     for (int i = 0; i < 3; ++i) {
-        s->bias[i] += s->k_bias * (s->gyr_lp[i] - s->bias[i]);
+        s->bias[i] += k->k_bias * (s->gyr_lp[i] - s->bias[i]);
         b2 += s->bias[i] * s->bias[i];
     }
-    if (b2 > c->bias_max_rad_s * c->bias_max_rad_s) {
-        const float f = c->bias_max_rad_s / IMUQ_SQRTF(b2);
+    if (b2 > c->bias_max * c->bias_max) {
+        const float f = c->bias_max / IMUQ_SQRTF(b2);
         for (int i = 0; i < 3; ++i) {
             s->bias[i] *= f;
         }
@@ -280,7 +349,8 @@ static uint32_t rest_step(imuq_robust_f32_t *s, const float g[3], const float a[
     return IMUQ_ROBUST_FLAG_AT_REST | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
 }
 
-/* q_g <- q_g (x) exp((0, w dt / 2)), exact exponential map (series below 0.1 rad half-angle). */
+/* q_g <- q_g (x) exp((0, w dt / 2)), exact exponential map (series below 0.1 rad half-angle,
+ * where its truncation error is below 3e-13). */
 static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
 {
     const float hx = 0.5f * dt * w[0];
@@ -303,16 +373,16 @@ static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
 }
 
 /* Accelerometer: jerk gate, low-pass in the quasi-inertial frame, tilt correction of q_a. */
-static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
+static uint32_t acc_step(imuq_robust_f32_t *s, const gains_t *k, const float a[3], float dt)
 {
-    const imuq_robust_config_f32_t *c = &s->cfg;
+    const imuq_robust_params_f32_t *c = &s->par;
     uint32_t fl = 0u;
     float ai[3];
     qrotate(s->qg, a, ai);
     const float dx = a[0] - s->acc_prev[0];
     const float dy = a[1] - s->acc_prev[1];
     const float dz = a[2] - s->acc_prev[2];
-    const bool jerk = s->acc_n > 0.0f && dx * dx + dy * dy + dz * dz > c->jerk_m_s2 * c->jerk_m_s2;
+    const bool jerk = s->acc_n > 0u && dx * dx + dy * dy + dz * dz > c->jerk_sq;
     s->acc_prev[0] = a[0];
     s->acc_prev[1] = a[1];
     s->acc_prev[2] = a[2];
@@ -322,26 +392,22 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
     if (s->gate_t > 0.0f) {
         s->gate_t -= dt;
         fl |= IMUQ_ROBUST_FLAG_ACC_GATED;
-    } else if (s->t < c->init_s || s->acc_n < 1.0f) {
+    } else if (s->t < c->init_s || s->acc_n == 0u) {
         /* initial alignment: running mean, rate state zero */
-        s->acc_n += 1.0f;
-        const float k = 1.0f / s->acc_n;
+        if (s->acc_n < UINT16_MAX) {
+            s->acc_n++;
+        }
+        const float kn = 1.0f / (float)s->acc_n;
         for (int i = 0; i < 3; ++i) {
-            s->lp_y[i] += k * (ai[i] - s->lp_y[i]);
+            s->lp_y[i] += kn * (ai[i] - s->lp_y[i]);
+            s->lp_lo[i] = 0.0f;
             s->lp_p[i] = 0.0f;
             s->lp_u[i] = ai[i];
         }
     } else {
-        /* Trapezoidal (bilinear) Butterworth in increment form: the states are the output y
-         * and p = (dt/2) dy/dt, both updated by small increments computed from differences,
-         * so no coefficient near 1 multiplies a large state (see docs/robust-filter.md). */
+        /* Butterworth in increment form (lp2_step): float32 holds its accuracy */
         for (int i = 0; i < 3; ++i) {
-            const float e0 = s->lp_u[i] - s->lp_y[i];
-            const float e1 = ai[i] - s->lp_y[i];
-            const float dp = s->k_e * (e0 + e1) - s->k_p * s->lp_p[i];
-            s->lp_y[i] += 2.0f * s->lp_p[i] + dp;
-            s->lp_p[i] += dp;
-            s->lp_u[i] = ai[i];
+            lp2_step(k->k_e, k->k_p, &s->lp_y[i], &s->lp_lo[i], &s->lp_p[i], &s->lp_u[i], ai[i]);
         }
     }
     /* tilt: rotate q_a so that R(q_a) y points up */
@@ -372,12 +438,13 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
 }
 
 /* Magnetometer: disturbance weighting, reference learning, heading. Returns flags. */
-static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float w[3], float dt)
+static uint32_t mag_step(imuq_robust_f32_t *s, const gains_t *k, const float m_in[3],
+                         const float w[3], float dt)
 {
-    const imuq_robust_config_f32_t *c = &s->cfg;
+    const imuq_robust_params_f32_t *c = &s->par;
     float m[3] = {m_in[0], m_in[1], m_in[2]};
-    if (c->mag_latency_s > 0.0f || c->mag_latency_s < 0.0f) {
-        const float td = c->mag_latency_s;
+    if (c->latency_s > 0.0f || c->latency_s < 0.0f) {
+        const float td = c->latency_s;
         m[0] += td * (m_in[1] * w[2] - m_in[2] * w[1]);
         m[1] += td * (m_in[2] * w[0] - m_in[0] * w[2]);
         m[2] += td * (m_in[0] * w[1] - m_in[1] * w[0]);
@@ -396,39 +463,42 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
     const float dip = atan2_approx(me[2], hn);
     const float err = wrap_pi(atan2_approx(me[0], me[1]) - s->delta);
     uint32_t fl = 0u;
-    if (s->mag_n < 1.0f || s->t < c->init_s) {
-        s->mag_n += 1.0f;
-        const float k = 1.0f / s->mag_n;
-        s->mag_norm += k * (norm - s->mag_norm);
-        s->mag_dip += k * (dip - s->mag_dip);
+    if (s->mag_n == 0u || s->t < c->init_s) {
+        /* initial alignment: running means of the references and of the heading */
+        if (s->mag_n < UINT16_MAX) {
+            s->mag_n++;
+        }
+        const float kn = 1.0f / (float)s->mag_n;
+        s->mag_norm += kn * (norm - s->mag_norm);
+        s->mag_dip += kn * (dip - s->mag_dip);
         s->cand_norm = s->mag_norm;
         s->cand_dip = s->mag_dip;
-        s->delta = wrap_pi(s->delta + k * err);
+        s->delta = wrap_pi(s->delta + kn * err);
         return 0u;
     }
-    const float dn = (norm - s->mag_norm) / (c->mag_norm_rel * s->mag_norm);
-    const float dd = (dip - s->mag_dip) / c->mag_dip_rad;
+    const float dn = (norm - s->mag_norm) * c->inv_norm_rel / s->mag_norm;
+    const float dd = (dip - s->mag_dip) * c->inv_dip;
     const float wn = 1.0f - dn * dn;
     const float wd = 1.0f - dd * dd;
     float wt = 0.0f;
     if (wn > 0.0f && wd > 0.0f) {
         wt = wn * wd;
-        const float k = s->k_ref * wt;
-        s->mag_norm += k * (norm - s->mag_norm);
-        s->mag_dip += k * (dip - s->mag_dip);
+        const float kr = k->k_ref * wt;
+        s->mag_norm += kr * (norm - s->mag_norm);
+        s->mag_dip += kr * (dip - s->mag_dip);
         s->cand_norm = norm;
         s->cand_dip = dip;
         s->reject_t = 0.0f;
     } else {
         fl |= IMUQ_ROBUST_FLAG_MAG_REJECTED;
         /* a new field is a candidate while it stays within the thresholds of itself */
-        const float cn = (norm - s->cand_norm) / (c->mag_norm_rel * s->cand_norm);
-        const float cd = (dip - s->cand_dip) / c->mag_dip_rad;
+        const float cn = (norm - s->cand_norm) * c->inv_norm_rel / s->cand_norm;
+        const float cd = (dip - s->cand_dip) * c->inv_dip;
         if (cn * cn < 1.0f && cd * cd < 1.0f) {
-            s->cand_norm += s->k_ref * (norm - s->cand_norm);
-            s->cand_dip += s->k_ref * (dip - s->cand_dip);
+            s->cand_norm += k->k_ref * (norm - s->cand_norm);
+            s->cand_dip += k->k_ref * (dip - s->cand_dip);
             s->reject_t += dt;
-            if (s->reject_t >= c->mag_new_field_s) {
+            if (s->reject_t >= c->new_field_s) {
                 s->mag_norm = s->cand_norm;
                 s->mag_dip = s->cand_dip;
                 s->reject_t = 0.0f;
@@ -440,7 +510,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
             s->reject_t = 0.0f;
         }
     }
-    s->delta = wrap_pi(s->delta + s->k_head * wt * err);
+    s->delta = wrap_pi(s->delta + k->k_head * wt * err);
     return fl;
 }
 
@@ -457,7 +527,7 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
     imuq_status_t st = IMUQ_OK;
     if (!finite3(gyr) || !finite3(acc) || (mag != NULL && !finite3(*mag)) || !IMUQ_ISFINITE(dt)) {
         st = IMUQ_ERR_NOT_FINITE;
-    } else if (!(dt > 0.0f) || dt > self->cfg.dt_max_s) {
+    } else if (!(dt > 0.0f) || dt > self->par.dt_max_s) {
         st = IMUQ_ERR_RANGE;
     }
     if (st != IMUQ_OK) {
@@ -467,10 +537,7 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
         self->flags = keep | IMUQ_ROBUST_FLAG_REJECTED;
         return st;
     }
-    const float d = dt - self->dt_c;
-    if (d > DT_GAIN_TOL * self->dt_c || d < -DT_GAIN_TOL * self->dt_c) {
-        update_gains(self, dt);
-    }
+    const gains_t k = make_gains(&self->par, dt);
     const float g[3] = {gyr.x, gyr.y, gyr.z};
     const float a[3] = {acc.x, acc.y, acc.z};
     const bool acc_ok = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > ACC_MIN_SQ;
@@ -482,24 +549,24 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
             self->acc_lp[i] = a[i];
         }
     }
-    fl |= rest_step(self, g, a, acc_ok, dt);
+    fl |= rest_step(self, &k, g, a, acc_ok, dt);
     const float w[3] = {g[0] - self->bias[0], g[1] - self->bias[1], g[2] - self->bias[2]};
     strapdown(self, w, dt);
     if (acc_ok) {
-        fl |= acc_step(self, a, dt);
+        fl |= acc_step(self, &k, a, dt);
         fl |= IMUQ_ROBUST_FLAG_INITIALISED;
     } else {
         fl |= IMUQ_ROBUST_FLAG_GYRO_ONLY;
     }
     if (mag != NULL) {
         const float m[3] = {mag->x, mag->y, mag->z};
-        if (self->acc_n > 0.0f) {
-            fl |= mag_step(self, m, w, dt);
+        if (self->acc_n > 0u) {
+            fl |= mag_step(self, &k, m, w, dt);
         } else {
             fl |= IMUQ_ROBUST_FLAG_IMU_ONLY;
         }
     }
-    if (self->t < self->cfg.init_s) {
+    if (self->t < self->par.init_s) {
         self->t += dt;
     }
     if (self->t <= 0.0f) {
@@ -541,10 +608,10 @@ imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self)
     }
     float q[4];
     quat_enu(self, q);
-    if (self->cfg.earth == IMUQ_EARTH_NWU) {
+    if ((imuq_earth_frame_t)self->earth == IMUQ_EARTH_NWU) {
         const float r[4] = {SQRT_HALF_F, 0.0f, 0.0f, -SQRT_HALF_F};
         qmul(r, q, q);
-    } else if (self->cfg.earth == IMUQ_EARTH_NED) {
+    } else if ((imuq_earth_frame_t)self->earth == IMUQ_EARTH_NED) {
         const float r[4] = {0.0f, SQRT_HALF_F, SQRT_HALF_F, 0.0f};
         qmul(r, q, q);
     }

@@ -88,7 +88,29 @@ extern const imuq_robust_config_f32_t imuq_robust_default_config_f32;
 #define IMUQ_ROBUST_FLAG_MAG_REJECTED (1u << 7) ///< Field disturbed: heading weight zero.
 #define IMUQ_ROBUST_FLAG_MAG_NEW_FIELD (1u << 8) ///< This sample accepted a new field reference.
 
-/// Filter state. Caller-owned; treat the members as private (use the functions below).
+/// Parameters derived from the config by init (private).
+typedef struct imuq_robust_params_f32 {
+    float half_wc;       ///< rad/s: w_c / 2 = sqrt(2) / (2 tau_acc).
+    float inv_tau_rest;  ///< 1/s.
+    float inv_tau_bias;  ///< 1/s.
+    float inv_tau_ref;   ///< 1/s.
+    float inv_tau_head;  ///< 1/s.
+    float rest_min_s;    ///< s.
+    float rest_gyr_sq;   ///< (rad/s)^2.
+    float rest_acc_sq;   ///< (m/s^2)^2.
+    float rest_rate_sq;  ///< (rad/s)^2.
+    float bias_max;      ///< rad/s.
+    float jerk_sq;       ///< (m/s^2)^2.
+    float jerk_hold_s;   ///< s.
+    float inv_norm_rel;  ///< 1 / mag_norm_rel.
+    float inv_dip;       ///< 1/rad.
+    float new_field_s;   ///< s.
+    float latency_s;     ///< s.
+    float init_s;        ///< s.
+    float dt_max_s;      ///< s.
+} imuq_robust_params_f32_t;
+
+/// Filter state (252 bytes). Caller-owned; treat the members as private (use the functions below).
 typedef struct imuq_robust_f32 {
     float qg[4];      ///< Gyro strapdown quaternion (w, x, y, z).
     float qa[4];      ///< Tilt correction (earth-frame rotation applied after qg).
@@ -97,31 +119,26 @@ typedef struct imuq_robust_f32 {
     float gyr_lp[3];  ///< rad/s: rest-detection low-pass of the gyro.
     float acc_lp[3];  ///< m/s^2: rest-detection low-pass of the acc.
     float lp_y[3];    ///< m/s^2: acc low-pass output, quasi-inertial frame.
+    float lp_lo[3];   ///< m/s^2: rounding residue of lp_y (error feedback).
     float lp_p[3];    ///< m/s^2: acc low-pass rate state (h * dy/dt, h = dt/2).
     float lp_u[3];    ///< m/s^2: previous low-pass input.
     float acc_prev[3]; ///< m/s^2: previous acc (jerk gate).
     float mag_norm;   ///< Field norm reference (mag unit).
-    float mag_dip;    ///< rad: dip reference (approximate-angle scale).
+    float mag_dip;    ///< rad: dip reference.
     float cand_norm;  ///< New-field candidate norm.
-    float cand_dip;   ///< New-field candidate dip.
-    float rest_t;     ///< s: time the rest conditions have held.
+    float cand_dip;   ///< rad: new-field candidate dip.
+    float rest_t;     ///< s: time the rest conditions have held (saturates at rest_min_s).
     float gate_t;     ///< s: remaining jerk-gate time.
     float reject_t;   ///< s: continuous magnetic rejection time.
     float t;          ///< s: time since start-up (saturates at init_s).
-    float acc_n;      ///< Samples in the initial low-pass mean.
-    float mag_n;      ///< Samples in the initial heading/reference means.
-    float dt_c;       ///< s: dt the cached gains below belong to (0: none).
-    float k_e;        ///< Cached acc low-pass gains (error and rate terms, Tustin form).
-    float k_p;
-    float k_rest;     ///< Cached first-order gains: rest low-pass, bias, mag references.
-    float k_bias;
-    float k_ref;
-    float k_head;
-    imuq_robust_config_f32_t cfg; ///< Copy of the validated config.
+    imuq_robust_params_f32_t par; ///< From the validated config.
     uint32_t flags;   ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t rejected; ///< Samples rejected since init/reset (saturates).
+    uint16_t acc_n;   ///< Samples in the initial low-pass mean (saturates).
+    uint16_t mag_n;   ///< Samples in the initial heading/reference means (saturates).
+    uint8_t earth;    ///< imuq_earth_frame_t of the outputs.
     uint8_t ready;    ///< Init marker.
-    uint8_t reserved[3];
+    uint8_t reserved[2];
 } imuq_robust_f32_t;
 
 /// Validates cfg and initialises self (identity, zero bias, counters zero).
@@ -166,6 +183,30 @@ uint32_t imuq_robust_get_flags_f32(const imuq_robust_f32_t *self);
 
 /// Number of samples rejected since init or reset (saturates at UINT32_MAX); 0 for NULL.
 uint32_t imuq_robust_get_rejected_f32(const imuq_robust_f32_t *self);
+
+/// The filter's accelerometer low-pass on its own (one channel), for tests and reuse: a
+/// 2nd-order Butterworth, f_c = sqrt(2) / (2 pi tau), by the bilinear transform with
+/// prewarping (the same transfer function as the textbook biquad b0 = C^2/D, b1 = 2 b0,
+/// b2 = b0, a1 = 2 (C^2 - 1)/D, a2 = (1 - sqrt(2) C + C^2)/D, C = tan(pi f_c dt),
+/// D = 1 + sqrt(2) C + C^2), computed in an increment form that keeps float32 accurate at
+/// f_c / f_s ~ 1e-4 (docs/robust-filter.md). Members private.
+typedef struct imuq_robust_lp2_f32 {
+    float y;   ///< Output.
+    float lo;  ///< Rounding residue of y (error feedback).
+    float p;   ///< (dt/2) dy/dt.
+    float u;   ///< Previous input.
+    float k_e; ///< C^2 / D.
+    float k_p; ///< (2 sqrt(2) C + 2 C^2) / D.
+} imuq_robust_lp2_f32_t;
+
+/// Sets the gains for time constant tau_s and period dt_s and starts at rest at y0.
+/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE unless 0 < dt_s <= tau_s
+///         (on error the filter is zeroed and passes nothing: gains 0).
+imuq_status_t imuq_robust_lp2_init_f32(imuq_robust_lp2_f32_t *lp, float tau_s, float dt_s,
+                                       float y0);
+
+/// One sample; returns the new output. A non-finite x is ignored (the output holds); NULL gives 0.
+float imuq_robust_lp2_step_f32(imuq_robust_lp2_f32_t *lp, float x);
 
 #ifdef __cplusplus
 }
