@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Writes the small seed corpora of the fuzz targets (test/fuzz/corpus/<target>/).
+
+The seeds are inputs in each target's own byte format (see the target's comment): they start
+the fuzzer on valid, interesting paths (every message, every operation, the special float
+values). Run from the top of the tree: python3 test/fuzz/make_seeds.py"""
+import os
+import struct
+
+
+def phys(x):
+    """fz_float tag >= 128: int16 * 2^-10."""
+    return bytes([200]) + struct.pack('<h', int(max(-32767, min(32767, round(x * 1024)))))
+
+
+def spec(k):
+    """fz_float tag < 64: special value k (NaN, Inf, 0, denormal, ...)."""
+    return bytes([k])
+
+
+def raw(f):
+    """fz_float tag 64..127: raw IEEE-754 bits."""
+    return bytes([64]) + struct.pack('<f', f)
+
+
+def write(target, seeds):
+    d = os.path.join('test', 'fuzz', 'corpus', target)
+    os.makedirs(d, exist_ok=True)
+    for name, data in seeds.items():
+        with open(os.path.join(d, name), 'wb') as f:
+            f.write(data)
+
+
+def quat_f32():
+    unit = phys(0.5) * 4 + phys(0.1) + phys(-0.2) + phys(0.3) + phys(0.7) + phys(1.0)
+    return {
+        'unit_ops': b''.join(bytes([op]) + unit for op in range(6)),
+        'specials': b''.join(bytes([op]) + b''.join(spec(k) for k in range(20)) for op in range(6)),
+        'huge_tiny': b''.join(bytes([op]) + raw(3e38) + raw(-3e38) + raw(1e-40) + raw(1e-45) +
+                              raw(2e19) + raw(-1e-30) + raw(1.0) + raw(0.0) + raw(5e18)
+                              for op in range(6)),
+        'antiparallel': bytes([5]) + phys(1) + phys(0) + phys(0) + phys(-1) + phys(0) + phys(0),
+    }
+
+
+def can_values(q=(1, 0, 0, 0), e=(0.1, -0.2, 0.3), g=(0.5, -1, 2), a=(0, 0, 9.81)):
+    b = b''.join(phys(x) for x in q + e + g + a)
+    return b + struct.pack('<IIIII', 5, 3, 1, 1234, 1000000)
+
+
+def can():
+    seeds = {}
+    # Default base, 11-bit, every node; encode then decode every message for nodes 0 and 7.
+    enc = b''
+    for node in (0, 7):
+        for msg in range(6):
+            enc += bytes([1]) + can_values((0.7071, 0.7071, 0, 0)) + bytes([msg, node, 3]) + b'\0\0'
+    seeds['encode_all'] = bytes([0]) + enc
+    flips = b''.join(bytes([2]) + can_values() + bytes([msg, 1, 5]) + struct.pack('<H', 13 * msg)
+                     for msg in range(1, 6))
+    seeds['flips'] = bytes([0]) + flips
+    seeds['specials'] = bytes([0, 1]) + b''.join(spec(k) for k in range(13)) + b'\0' * 20 + bytes([4, 2, 0, 0])
+    # Raw frames: valid IDs, right lengths, CRC fixed (flag 8), and some wrong lengths.
+    rawf = b''
+    for k in (0, 8, 16, 24, 32, 40, 5, 13):
+        rawf += bytes([0, k, 8]) + bytes(range(1, 65))
+        rawf += bytes([0, k, 4 | 8, 9]) + bytes(range(9))
+        rawf += bytes([0, k, 2 | 4, 200]) + bytes(64)
+    seeds['raw'] = bytes([0]) + rawf
+    seeds['extended'] = bytes([3]) + struct.pack('<I', 0x18FF0000) + enc
+    seeds['tx'] = bytes([0, 3]) + can_values() + bytes([7, 25, 0, 0, 3]) + bytes([1, 2, 2, 2, 4, 1])
+    return seeds
+
+
+if __name__ == '__main__':
+    write('quat_f32', quat_f32())
+    write('can', can())
