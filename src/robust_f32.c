@@ -288,6 +288,8 @@ imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_co
     p->init_s = cfg->init_s;
     p->dt_max_s = cfg->dt_max_s;
     self->earth = (uint8_t)cfg->earth;
+    self->reserved[0] = 0u;
+    self->reserved[1] = 0u;
     reset_state(self);
     self->ready = 1u;
     return IMUQ_OK;
