@@ -1,3 +1,146 @@
-/* fixed_conv: implementation in progress. */
-#include "imuq/config.h"
-typedef int imuq_fixed_conv_placeholder_t;
+/* float32 <-> fixed-point conversions (include/imuq/fixed_conv.h). Float arithmetic only
+ * (no double); not part of the integer-only path. */
+#include "imuq/fixed_conv.h"
+
+/* 2^n as a float, 0 <= n <= 62 (exact). */
+static float pow2f(unsigned n)
+{
+    float p = 1.0f;
+    while (n >= 16u) {
+        p *= 65536.0f;
+        n -= 16u;
+    }
+    return p * (float)(1u << n);
+}
+
+/* Round-to-nearest float -> int64 for |v| < 2^62; NaN -> 0. */
+static int64_t round_to_i64(float v)
+{
+    if (!(v >= 0.0f) && !(v < 0.0f)) { /* NaN */
+        return 0;
+    }
+    if (v >= 0.0f) {
+        return v >= 8388608.0f ? (int64_t)v : (int64_t)(v + 0.5f);
+    }
+    return v <= -8388608.0f ? (int64_t)v : -(int64_t)(-v + 0.5f);
+}
+
+int32_t imuq_fixed_from_f32(float x, unsigned frac_bits)
+{
+    float v;
+    if (frac_bits > 62u) {
+        frac_bits = 62u;
+    }
+    if (!(x >= 0.0f) && !(x < 0.0f)) { /* NaN */
+        return 0;
+    }
+    v = x * pow2f(frac_bits);
+    if (v >= 2147483648.0f) {
+        return INT32_MAX;
+    }
+    if (v <= -2147483648.0f) {
+        return INT32_MIN;
+    }
+    {
+        const int64_t r = round_to_i64(v);
+        return r > INT32_MAX ? INT32_MAX : (r < INT32_MIN ? INT32_MIN : (int32_t)r);
+    }
+}
+
+float imuq_fixed_to_f32(int32_t x, unsigned frac_bits)
+{
+    if (frac_bits > 62u) {
+        frac_bits = 62u;
+    }
+    return (float)x / pow2f(frac_bits);
+}
+
+imuq_q30_t imuq_q30_from_f32(float x) { return imuq_fixed_from_f32(x, 30u); }
+float imuq_q30_to_f32(imuq_q30_t x) { return imuq_fixed_to_f32(x, 30u); }
+imuq_q16_t imuq_q16_from_f32(float x) { return imuq_fixed_from_f32(x, 16u); }
+float imuq_q16_to_f32(imuq_q16_t x) { return imuq_fixed_to_f32(x, 16u); }
+imuq_angle_q29_t imuq_angle_q29_from_f32(float rad) { return imuq_fixed_from_f32(rad, 29u); }
+float imuq_angle_q29_to_f32(imuq_angle_q29_t a) { return imuq_fixed_to_f32(a, 29u); }
+imuq_rate_q25_t imuq_rate_q25_from_f32(float rad_s) { return imuq_fixed_from_f32(rad_s, 25u); }
+float imuq_rate_q25_to_f32(imuq_rate_q25_t r) { return imuq_fixed_to_f32(r, 25u); }
+
+imuq_dt_q32_t imuq_dt_q32_from_f32(float dt_s)
+{
+    float v;
+    if (!(dt_s > 0.0f)) { /* also NaN */
+        return 0u;
+    }
+    if (dt_s >= 1.0f) {
+        return UINT32_MAX;
+    }
+    v = dt_s * 4294967296.0f;
+    if (v >= 4294967296.0f) {
+        return UINT32_MAX;
+    }
+    return (imuq_dt_q32_t)round_to_i64(v);
+}
+
+float imuq_dt_q32_to_f32(imuq_dt_q32_t dt)
+{
+    return (float)dt / 4294967296.0f;
+}
+
+imuq_quat_q30_t imuq_quat_q30_from_f32(imuq_quat_f32_t q)
+{
+    imuq_quat_q30_t r;
+    r.w = imuq_q30_from_f32(q.w);
+    r.x = imuq_q30_from_f32(q.x);
+    r.y = imuq_q30_from_f32(q.y);
+    r.z = imuq_q30_from_f32(q.z);
+    return r;
+}
+
+imuq_quat_f32_t imuq_quat_q30_to_f32(imuq_quat_q30_t q)
+{
+    imuq_quat_f32_t r;
+    r.w = imuq_q30_to_f32(q.w);
+    r.x = imuq_q30_to_f32(q.x);
+    r.y = imuq_q30_to_f32(q.y);
+    r.z = imuq_q30_to_f32(q.z);
+    return r;
+}
+
+#define VEC_CONV(name_from, name_to, vtype, frac)                                            \
+    vtype name_from(imuq_vec3_f32_t v)                                                       \
+    {                                                                                        \
+        vtype r;                                                                             \
+        r.x = imuq_fixed_from_f32(v.x, frac);                                                \
+        r.y = imuq_fixed_from_f32(v.y, frac);                                                \
+        r.z = imuq_fixed_from_f32(v.z, frac);                                                \
+        return r;                                                                            \
+    }                                                                                        \
+    imuq_vec3_f32_t name_to(vtype v)                                                         \
+    {                                                                                        \
+        imuq_vec3_f32_t r;                                                                   \
+        r.x = imuq_fixed_to_f32(v.x, frac);                                                  \
+        r.y = imuq_fixed_to_f32(v.y, frac);                                                  \
+        r.z = imuq_fixed_to_f32(v.z, frac);                                                  \
+        return r;                                                                            \
+    }
+
+VEC_CONV(imuq_vec3_q30_from_f32, imuq_vec3_q30_to_f32, imuq_vec3_q30_t, 30u)
+VEC_CONV(imuq_vec3_q16_from_f32, imuq_vec3_q16_to_f32, imuq_vec3_q16_t, 16u)
+VEC_CONV(imuq_vec3_q25_from_f32, imuq_vec3_q25_to_f32, imuq_vec3_q25_t, 25u)
+
+imuq_euler_f32_t imuq_euler_q29_to_f32(imuq_euler_q29_t e)
+{
+    imuq_euler_f32_t r;
+    r.roll = imuq_angle_q29_to_f32(e.roll);
+    r.pitch = imuq_angle_q29_to_f32(e.pitch);
+    r.yaw = imuq_angle_q29_to_f32(e.yaw);
+    return r;
+}
+
+imuq_euler_q29_t imuq_euler_q29_from_f32(imuq_euler_f32_t e)
+{
+    imuq_euler_q29_t r;
+    r.roll = imuq_angle_q29_from_f32(e.roll);
+    r.pitch = imuq_angle_q29_from_f32(e.pitch);
+    r.yaw = imuq_angle_q29_from_f32(e.yaw);
+    return r;
+}

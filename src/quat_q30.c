@@ -1,3 +1,643 @@
-/* quat_q30: implementation in progress. */
-#include "imuq/config.h"
-typedef int imuq_quat_q30_placeholder_t;
+/* Integer-only Q1.30 quaternions (include/imuq/quat_q30.h). No float, no libm. */
+#include "imuq/quat_q30.h"
+
+#include "fixed_internal.h"
+
+/* Defined in fixed.c: sin and cos of angle / 2 without losing the halved bit. */
+void imuq_fx_sincos_half_q30(imuq_angle_q29_t angle, imuq_q30_t *s, imuq_q30_t *c);
+
+#define ONE_Q30 ((int32_t)1 << 30)
+
+static imuq_quat_q30_t quat(int32_t w, int32_t x, int32_t y, int32_t z)
+{
+    imuq_quat_q30_t q;
+    q.w = w;
+    q.x = x;
+    q.y = y;
+    q.z = z;
+    return q;
+}
+
+/* Sum of four 32x32 products (Q60), rounded to Q30 and saturated. Each product is halved
+ * twice first (floor, error < 2^-28 LSB) so that the sum of four cannot overflow. */
+static int32_t sum4(int64_t p0, int64_t p1, int64_t p2, int64_t p3)
+{
+    const int64_t s = fx_asr64(p0, 2u) + fx_asr64(p1, 2u) + fx_asr64(p2, 2u) + fx_asr64(p3, 2u);
+    return fx_sat32(fx_rshr64(s, 28u));
+}
+
+imuq_quat_q30_t imuq_quat_identity_q30(void)
+{
+    return quat(ONE_Q30, 0, 0, 0);
+}
+
+imuq_quat_q30_t imuq_quat_add_q30(imuq_quat_q30_t a, imuq_quat_q30_t b)
+{
+    return quat(fx_sat32((int64_t)a.w + b.w), fx_sat32((int64_t)a.x + b.x),
+                fx_sat32((int64_t)a.y + b.y), fx_sat32((int64_t)a.z + b.z));
+}
+
+imuq_quat_q30_t imuq_quat_sub_q30(imuq_quat_q30_t a, imuq_quat_q30_t b)
+{
+    return quat(fx_sat32((int64_t)a.w - b.w), fx_sat32((int64_t)a.x - b.x),
+                fx_sat32((int64_t)a.y - b.y), fx_sat32((int64_t)a.z - b.z));
+}
+
+imuq_quat_q30_t imuq_quat_scale_q30(imuq_quat_q30_t q, imuq_q30_t s)
+{
+    return quat(fx_sat32(fx_rshr64(fx_mul64(q.w, s), 30u)),
+                fx_sat32(fx_rshr64(fx_mul64(q.x, s), 30u)),
+                fx_sat32(fx_rshr64(fx_mul64(q.y, s), 30u)),
+                fx_sat32(fx_rshr64(fx_mul64(q.z, s), 30u)));
+}
+
+imuq_quat_q30_t imuq_quat_mul_q30(imuq_quat_q30_t a, imuq_quat_q30_t b)
+{
+    imuq_quat_q30_t r;
+    r.w = sum4(fx_mul64(a.w, b.w), -fx_mul64(a.x, b.x), -fx_mul64(a.y, b.y), -fx_mul64(a.z, b.z));
+    r.x = sum4(fx_mul64(a.w, b.x), fx_mul64(a.x, b.w), fx_mul64(a.y, b.z), -fx_mul64(a.z, b.y));
+    r.y = sum4(fx_mul64(a.w, b.y), -fx_mul64(a.x, b.z), fx_mul64(a.y, b.w), fx_mul64(a.z, b.x));
+    r.z = sum4(fx_mul64(a.w, b.z), fx_mul64(a.x, b.y), -fx_mul64(a.y, b.x), fx_mul64(a.z, b.w));
+    return r;
+}
+
+imuq_quat_q30_t imuq_quat_conj_q30(imuq_quat_q30_t q)
+{
+    return quat(q.w, imuq_neg_sat_i32(q.x), imuq_neg_sat_i32(q.y), imuq_neg_sat_i32(q.z));
+}
+
+imuq_q30_t imuq_quat_dot_q30(imuq_quat_q30_t a, imuq_quat_q30_t b)
+{
+    return sum4(fx_mul64(a.w, b.w), fx_mul64(a.x, b.x), fx_mul64(a.y, b.y), fx_mul64(a.z, b.z));
+}
+
+imuq_q30_t imuq_quat_norm_sq_q30(imuq_quat_q30_t q)
+{
+    return imuq_quat_dot_q30(q, q);
+}
+
+/* Normalises a 4-vector of int32 components of any common scale. */
+static imuq_status_t normalize4(int32_t w, int32_t x, int32_t y, int32_t z, imuq_quat_q30_t *out)
+{
+    uint32_t m = fx_uabs32(w);
+    unsigned sh;
+    uint64_t n;
+    uint32_t r;
+    int e = 0;
+    if (fx_uabs32(x) > m) {
+        m = fx_uabs32(x);
+    }
+    if (fx_uabs32(y) > m) {
+        m = fx_uabs32(y);
+    }
+    if (fx_uabs32(z) > m) {
+        m = fx_uabs32(z);
+    }
+    if (m == 0u) {
+        *out = quat(ONE_Q30, 0, 0, 0);
+        return IMUQ_ERR_DEGENERATE;
+    }
+    /* Exact scaling so that the largest magnitude lies in [2^30, 2^31]. */
+    sh = fx_clz32(m);
+    sh = sh > 0u ? sh - 1u : 0u;
+    if (sh != 0u) {
+        w = (int32_t)fx_shl64(w, sh);
+        x = (int32_t)fx_shl64(x, sh);
+        y = (int32_t)fx_shl64(y, sh);
+        z = (int32_t)fx_shl64(z, sh);
+    }
+    /* n = |q|^2 / 4 (each square <= 2^62; the quarter keeps the sum of four in range). */
+    n = ((uint64_t)fx_mul64(w, w) >> 2) + ((uint64_t)fx_mul64(x, x) >> 2) +
+        ((uint64_t)fx_mul64(y, y) >> 2) + ((uint64_t)fx_mul64(z, z) >> 2);
+    r = imuq_rsqrt_u64(n, &e); /* 1/sqrt(n) = r 2^(-30-e); 1/|q| = r 2^(-31-e) */
+    /* out = q 2^30 / |q| = q r 2^(-1-e) */
+    out->w = fx_scale_round(w, r, (unsigned)e + 1u);
+    out->x = fx_scale_round(x, r, (unsigned)e + 1u);
+    out->y = fx_scale_round(y, r, (unsigned)e + 1u);
+    out->z = fx_scale_round(z, r, (unsigned)e + 1u);
+    return IMUQ_OK;
+}
+
+/* Normalises a 4-vector of int64 components (exact Q60 sums and such): the components are
+ * first shifted (rounded) so that the largest fits in [2^30, 2^31). */
+static imuq_status_t normalize4_i64(int64_t w, int64_t x, int64_t y, int64_t z,
+                                    imuq_quat_q30_t *out)
+{
+    uint64_t m = 0u;
+    const int64_t c[4] = {w, x, y, z};
+    int32_t s[4];
+    unsigned i;
+    unsigned lz;
+    for (i = 0u; i < 4u; ++i) {
+        const uint64_t a = c[i] < 0 ? 0u - (uint64_t)c[i] : (uint64_t)c[i];
+        if (a > m) {
+            m = a;
+        }
+    }
+    if (m == 0u) {
+        *out = quat(ONE_Q30, 0, 0, 0);
+        return IMUQ_ERR_DEGENERATE;
+    }
+    lz = fx_clz64(m);
+    for (i = 0u; i < 4u; ++i) {
+        s[i] = lz >= 33u ? (int32_t)c[i] : fx_sat32(fx_rshr64(c[i], 33u - lz));
+    }
+    return normalize4(s[0], s[1], s[2], s[3], out);
+}
+
+imuq_status_t imuq_quat_normalize_q30(imuq_quat_q30_t q, imuq_quat_q30_t *out)
+{
+    return normalize4(q.w, q.x, q.y, q.z, out);
+}
+
+/* Homogeneous rotation-matrix entries of q in Q58, |q|^2 R(q / |q|), and |q|^2 in Q58.
+ * The products are quartered (floor, error 2^-58) so that no sum overflows for any int32 q. */
+typedef struct mat58 {
+    int64_t m[9];
+    int64_t n2;
+} mat58_t;
+
+static mat58_t mat58_of(imuq_quat_q30_t q)
+{
+    const int64_t ww = fx_asr64(fx_mul64(q.w, q.w), 2u);
+    const int64_t xx = fx_asr64(fx_mul64(q.x, q.x), 2u);
+    const int64_t yy = fx_asr64(fx_mul64(q.y, q.y), 2u);
+    const int64_t zz = fx_asr64(fx_mul64(q.z, q.z), 2u);
+    const int64_t xy = fx_asr64(fx_mul64(q.x, q.y), 2u);
+    const int64_t xz = fx_asr64(fx_mul64(q.x, q.z), 2u);
+    const int64_t yz = fx_asr64(fx_mul64(q.y, q.z), 2u);
+    const int64_t wx = fx_asr64(fx_mul64(q.w, q.x), 2u);
+    const int64_t wy = fx_asr64(fx_mul64(q.w, q.y), 2u);
+    const int64_t wz = fx_asr64(fx_mul64(q.w, q.z), 2u);
+    mat58_t r;
+    r.m[0] = ww + xx - yy - zz;
+    r.m[1] = 2 * (xy - wz);
+    r.m[2] = 2 * (xz + wy);
+    r.m[3] = 2 * (xy + wz);
+    r.m[4] = ww - xx + yy - zz;
+    r.m[5] = 2 * (yz - wx);
+    r.m[6] = 2 * (xz - wy);
+    r.m[7] = 2 * (yz + wx);
+    r.m[8] = ww - xx - yy + zz;
+    r.n2 = ww + xx + yy + zz;
+    return r;
+}
+
+/* |n2 - 1| (Q58) below which the first-order correction 1/|q|^2 ~ 2 - |q|^2 is exact to
+ * 2^-28 relative. */
+#define NEAR_UNIT_Q58 ((int64_t)1 << 44)
+
+/* out = R(q/|q|) v (transpose = 0) or R^T v (transpose = 1). R in Q31 (entries of the
+ * homogeneous matrix, saturated), v any Qm.n; the three products are halved so that their
+ * sum stays in range, rounded once, then scaled by 1/|q|^2 ~ 2 - |q|^2. A q far from unit
+ * is normalised first; a zero q leaves v unchanged. */
+static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int transpose,
+                    int32_t out[3])
+{
+    mat58_t m = mat58_of(q);
+    static const unsigned char k_transposed[9] = {0, 3, 6, 1, 4, 7, 2, 5, 8};
+    int32_t r[9];
+    int64_t k31;
+    unsigned i;
+    if (m.n2 - ((int64_t)1 << 58) > NEAR_UNIT_Q58 || ((int64_t)1 << 58) - m.n2 > NEAR_UNIT_Q58) {
+        imuq_quat_q30_t u;
+        if (normalize4(q.w, q.x, q.y, q.z, &u) != IMUQ_OK) {
+            out[0] = vx;
+            out[1] = vy;
+            out[2] = vz;
+            return;
+        }
+        m = mat58_of(u);
+    }
+    k31 = fx_rshr64(((int64_t)1 << 59) - m.n2, 27u); /* (2 - |q|^2) in Q31, ~2^31 */
+    for (i = 0u; i < 9u; ++i) {
+        const unsigned k = transpose ? k_transposed[i] : i;
+        r[i] = fx_sat32(fx_rshr64(m.m[k], 27u));
+    }
+    for (i = 0u; i < 3u; ++i) {
+        const int64_t acc = fx_asr64(fx_mul64(r[3u * i], vx), 1u) +
+                            fx_asr64(fx_mul64(r[3u * i + 1u], vy), 1u) +
+                            fx_asr64(fx_mul64(r[3u * i + 2u], vz), 1u);
+        int64_t o = fx_rshr64(acc, 30u); /* |o| <= sqrt(3) 2^31 < 2^32 */
+        if (o > ((int64_t)1 << 32)) {
+            o = (int64_t)1 << 32;
+        } else if (o < -((int64_t)1 << 32)) {
+            o = -((int64_t)1 << 32);
+        }
+        out[i] = fx_sat32(fx_rshr64(o * k31, 31u));
+    }
+}
+
+imuq_vec3_q30_t imuq_quat_rotate_q30(imuq_quat_q30_t q, imuq_vec3_q30_t v)
+{
+    int32_t o[3];
+    imuq_vec3_q30_t r;
+    rotate3(q, v.x, v.y, v.z, 0, o);
+    r.x = o[0];
+    r.y = o[1];
+    r.z = o[2];
+    return r;
+}
+
+imuq_vec3_q30_t imuq_quat_rotate_inv_q30(imuq_quat_q30_t q, imuq_vec3_q30_t v)
+{
+    int32_t o[3];
+    imuq_vec3_q30_t r;
+    rotate3(q, v.x, v.y, v.z, 1, o);
+    r.x = o[0];
+    r.y = o[1];
+    r.z = o[2];
+    return r;
+}
+
+imuq_vec3_q16_t imuq_quat_rotate_q16(imuq_quat_q30_t q, imuq_vec3_q16_t v)
+{
+    int32_t o[3];
+    imuq_vec3_q16_t r;
+    rotate3(q, v.x, v.y, v.z, 0, o);
+    r.x = o[0];
+    r.y = o[1];
+    r.z = o[2];
+    return r;
+}
+
+imuq_vec3_q16_t imuq_quat_rotate_inv_q16(imuq_quat_q30_t q, imuq_vec3_q16_t v)
+{
+    int32_t o[3];
+    imuq_vec3_q16_t r;
+    rotate3(q, v.x, v.y, v.z, 1, o);
+    r.x = o[0];
+    r.y = o[1];
+    r.z = o[2];
+    return r;
+}
+
+/* 1/(2k)! and 1/(2k+1)! in Q31 (cos and sinc series in a^2). */
+static const int64_t k_cos_series[7] = {2147483648, 1073741824, 89478485, 2982616, 53261, 592,
+                                        4};
+static const int64_t k_sinc_series[6] = {2147483648, 357913941, 17895697, 426088, 5918, 54};
+
+/* exp((0, h)) for |h_i| <= 2^29 (0.5 rad) in Q30: (cos a, sinc(a) h), a = |h|. Returns the
+ * scalar part in Q30 and the vector part in Q30. */
+static void exp_small(const int32_t h[3], int32_t e[4])
+{
+    /* a^2 in Q31 (<= 0.75) */
+    const int64_t a2 =
+        fx_rshr64(fx_mul64(h[0], h[0]) + fx_mul64(h[1], h[1]) + fx_mul64(h[2], h[2]), 29u);
+    int64_t c = k_cos_series[6];
+    int64_t s = k_sinc_series[5];
+    int i;
+    for (i = 5; i >= 1; --i) {
+        c = k_cos_series[i] - fx_rshr64(c * a2, 31u);
+    }
+    for (i = 4; i >= 0; --i) {
+        s = k_sinc_series[i] - fx_rshr64(s * a2, 31u);
+    }
+    /* c now holds 1/2 - a^2/24 + ...; cos = 1 - a^2 c. s = sinc(a) in Q31. */
+    e[0] = (int32_t)(ONE_Q30 - fx_rshr64(c * a2, 32u));
+    for (i = 0; i < 3; ++i) {
+        e[i + 1] = (int32_t)fx_rshr64(s * h[i], 31u);
+    }
+}
+
+imuq_status_t imuq_quat_integrate_q30(imuq_quat_q30_t q, imuq_vec3_q25_t omega_rad_s,
+                                      imuq_dt_q32_t dt_s, imuq_quat_q30_t *out)
+{
+    /* h = omega dt / 2: Q25 x UQ32 = Q57; / 2 and to Q30: shift 28. |h| < 2^35. */
+    int64_t h64[3];
+    int32_t h[3];
+    int32_t e[4];
+    uint64_t m = 0u;
+    unsigned k = 0u;
+    unsigned i;
+    imuq_quat_q30_t qe;
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) {
+        *out = quat(ONE_Q30, 0, 0, 0);
+        return IMUQ_ERR_DEGENERATE;
+    }
+    h64[0] = fx_rshr64((int64_t)omega_rad_s.x * (int64_t)dt_s, 28u);
+    h64[1] = fx_rshr64((int64_t)omega_rad_s.y * (int64_t)dt_s, 28u);
+    h64[2] = fx_rshr64((int64_t)omega_rad_s.z * (int64_t)dt_s, 28u);
+    for (i = 0u; i < 3u; ++i) {
+        const uint64_t a = h64[i] < 0 ? 0u - (uint64_t)h64[i] : (uint64_t)h64[i];
+        if (a > m) {
+            m = a;
+        }
+    }
+    /* Large steps: exp(h) = exp(h / 2^k)^(2^k). */
+    while ((m >> k) > ((uint64_t)1 << 29)) {
+        ++k;
+    }
+    for (i = 0u; i < 3u; ++i) {
+        h[i] = (int32_t)(k == 0u ? h64[i] : fx_rshr64(h64[i], k));
+    }
+    exp_small(h, e);
+    for (i = 0u; i < k; ++i) {
+        /* (w, v)^2 = (w^2 - v.v, 2 w v), then renormalise to stop the error from growing. */
+        const int32_t w2 = sum4(fx_mul64(e[0], e[0]), -fx_mul64(e[1], e[1]),
+                                -fx_mul64(e[2], e[2]), -fx_mul64(e[3], e[3]));
+        imuq_quat_q30_t sq;
+        sq.w = w2;
+        sq.x = fx_sat32(fx_rshr64(fx_mul64(e[0], e[1]), 29u));
+        sq.y = fx_sat32(fx_rshr64(fx_mul64(e[0], e[2]), 29u));
+        sq.z = fx_sat32(fx_rshr64(fx_mul64(e[0], e[3]), 29u));
+        (void)normalize4(sq.w, sq.x, sq.y, sq.z, &sq);
+        e[0] = sq.w;
+        e[1] = sq.x;
+        e[2] = sq.y;
+        e[3] = sq.z;
+    }
+    qe = imuq_quat_mul_q30(q, quat(e[0], e[1], e[2], e[3]));
+    return normalize4(qe.w, qe.x, qe.y, qe.z, out);
+}
+
+imuq_status_t imuq_quat_to_mat3_q30(imuq_quat_q30_t q, imuq_mat3_q30_t *out)
+{
+    imuq_quat_q30_t u;
+    mat58_t m;
+    int64_t k31;
+    unsigned i;
+    const imuq_status_t st = normalize4(q.w, q.x, q.y, q.z, &u);
+    m = mat58_of(u);
+    k31 = fx_rshr64(((int64_t)1 << 59) - m.n2, 27u); /* 1/|u|^2 to first order, Q31 */
+    for (i = 0u; i < 9u; ++i) {
+        const int64_t e31 = fx_rshr64(m.m[i], 27u); /* |e31| <= 2^31 (+tiny) */
+        int32_t v = fx_sat32(fx_rshr64(e31 * k31, 32u));
+        if (v > ONE_Q30) {
+            v = ONE_Q30;
+        } else if (v < -ONE_Q30) {
+            v = -ONE_Q30;
+        }
+        out->m[i] = v;
+    }
+    return st;
+}
+
+/* A Q58 matrix entry to Q1.30. */
+static int32_t q58_to_q30(int64_t v)
+{
+    return fx_sat32(fx_rshr64(v, 28u));
+}
+
+imuq_status_t imuq_quat_to_euler_q30(imuq_quat_q30_t q, imuq_euler_q29_t *out)
+{
+    imuq_quat_q30_t u;
+    mat58_t m;
+    uint64_t c2;
+    uint32_t cp;
+    if (normalize4(q.w, q.x, q.y, q.z, &u) != IMUQ_OK) {
+        out->roll = 0;
+        out->pitch = 0;
+        out->yaw = 0;
+        return IMUQ_ERR_DEGENERATE;
+    }
+    m = mat58_of(u);
+    /* cos(pitch) = sqrt(m00^2 + m10^2), in Q30 from the Q30-rounded entries (exact sum). */
+    {
+        const int32_t m00 = q58_to_q30(m.m[0]);
+        const int32_t m10 = q58_to_q30(m.m[3]);
+        c2 = (uint64_t)fx_mul64(m00, m00) + (uint64_t)fx_mul64(m10, m10);
+        cp = imuq_isqrt_u64(c2);
+        if (c2 - fx_umul64(cp, cp) > (uint64_t)cp) {
+            cp += 1u;
+        }
+        if (cp > (uint32_t)INT32_MAX) {
+            cp = (uint32_t)INT32_MAX;
+        }
+        out->pitch = imuq_atan2_q29(fx_sat32(-(int64_t)q58_to_q30(m.m[6])), (int32_t)cp);
+        if (cp < (1u << 18)) {
+            /* Gimbal lock: roll = 0, yaw = atan2(-m01, m11) holds the whole rotation about
+             * the vertical. */
+            out->roll = 0;
+            out->yaw = imuq_atan2_q29(fx_sat32(-(int64_t)q58_to_q30(m.m[1])), q58_to_q30(m.m[4]));
+            return IMUQ_INFO_GIMBAL_LOCK;
+        }
+        out->roll = imuq_atan2_q29(q58_to_q30(m.m[7]), q58_to_q30(m.m[8]));
+        out->yaw = imuq_atan2_q29(m10, m00);
+    }
+    return IMUQ_OK;
+}
+
+imuq_quat_q30_t imuq_quat_from_euler_q30(imuq_euler_q29_t e)
+{
+    int32_t sr;
+    int32_t cr;
+    int32_t sp;
+    int32_t cp;
+    int32_t sy;
+    int32_t cy;
+    int32_t a;
+    int32_t b;
+    int32_t c;
+    int32_t d;
+    imuq_quat_q30_t q;
+    imuq_fx_sincos_half_q30(e.roll, &sr, &cr);
+    imuq_fx_sincos_half_q30(e.pitch, &sp, &cp);
+    imuq_fx_sincos_half_q30(e.yaw, &sy, &cy);
+    a = (int32_t)fx_rshr64(fx_mul64(cp, cy), 30u);
+    b = (int32_t)fx_rshr64(fx_mul64(sp, sy), 30u);
+    c = (int32_t)fx_rshr64(fx_mul64(sp, cy), 30u);
+    d = (int32_t)fx_rshr64(fx_mul64(cp, sy), 30u);
+    q.w = fx_sat32(fx_rshr64(fx_mul64(cr, a) + fx_mul64(sr, b), 30u));
+    q.x = fx_sat32(fx_rshr64(fx_mul64(sr, a) - fx_mul64(cr, b), 30u));
+    q.y = fx_sat32(fx_rshr64(fx_mul64(cr, c) + fx_mul64(sr, d), 30u));
+    q.z = fx_sat32(fx_rshr64(fx_mul64(cr, d) - fx_mul64(sr, c), 30u));
+    return q;
+}
+
+imuq_status_t imuq_quat_from_axis_angle_q30(imuq_vec3_q30_t axis, imuq_angle_q29_t angle,
+                                            imuq_quat_q30_t *out)
+{
+    imuq_vec3_q30_t u;
+    int32_t s;
+    int32_t c;
+    if (imuq_vec3_normalize_q30(axis, &u) != IMUQ_OK) {
+        *out = quat(ONE_Q30, 0, 0, 0);
+        return IMUQ_ERR_DEGENERATE;
+    }
+    imuq_fx_sincos_half_q30(angle, &s, &c);
+    *out = quat(c, (int32_t)fx_rshr64(fx_mul64(s, u.x), 30u),
+                (int32_t)fx_rshr64(fx_mul64(s, u.y), 30u),
+                (int32_t)fx_rshr64(fx_mul64(s, u.z), 30u));
+    return IMUQ_OK;
+}
+
+imuq_angle_q29_t imuq_quat_angle_between_q29(imuq_quat_q30_t a, imuq_quat_q30_t b)
+{
+    /* d = a* (x) b from exact Q60 sums (the halving keeps four products in range). */
+    const int64_t dw = fx_asr64(fx_mul64(a.w, b.w), 2u) + fx_asr64(fx_mul64(a.x, b.x), 2u) +
+                       fx_asr64(fx_mul64(a.y, b.y), 2u) + fx_asr64(fx_mul64(a.z, b.z), 2u);
+    const int64_t dx = fx_asr64(fx_mul64(a.w, b.x), 2u) - fx_asr64(fx_mul64(a.x, b.w), 2u) -
+                       fx_asr64(fx_mul64(a.y, b.z), 2u) + fx_asr64(fx_mul64(a.z, b.y), 2u);
+    const int64_t dy = fx_asr64(fx_mul64(a.w, b.y), 2u) + fx_asr64(fx_mul64(a.x, b.z), 2u) -
+                       fx_asr64(fx_mul64(a.y, b.w), 2u) - fx_asr64(fx_mul64(a.z, b.x), 2u);
+    const int64_t dz = fx_asr64(fx_mul64(a.w, b.z), 2u) - fx_asr64(fx_mul64(a.x, b.y), 2u) +
+                       fx_asr64(fx_mul64(a.y, b.x), 2u) - fx_asr64(fx_mul64(a.z, b.w), 2u);
+    imuq_quat_q30_t d;
+    uint64_t v2;
+    uint32_t vn;
+    int32_t wabs;
+    /* Normalising keeps the relative precision of tiny vector parts. */
+    if (normalize4_i64(dw, dx, dy, dz, &d) != IMUQ_OK) {
+        return 0;
+    }
+    if (a.w == 0 && a.x == 0 && a.y == 0 && a.z == 0) {
+        return 0;
+    }
+    v2 = (uint64_t)fx_mul64(d.x, d.x) + (uint64_t)fx_mul64(d.y, d.y) +
+         (uint64_t)fx_mul64(d.z, d.z);
+    vn = imuq_isqrt_u64(v2);
+    if (v2 - fx_umul64(vn, vn) > (uint64_t)vn) {
+        vn += 1u;
+    }
+    wabs = imuq_abs_sat_i32(d.w);
+    if (vn > (uint32_t)INT32_MAX) {
+        vn = (uint32_t)INT32_MAX;
+    }
+    {
+        const int64_t ang = 2 * (int64_t)imuq_atan2_q29((int32_t)vn, wabs);
+        return (imuq_angle_q29_t)(ang > IMUQ_ANGLE_Q29_PI ? IMUQ_ANGLE_Q29_PI : ang);
+    }
+}
+
+imuq_quat_q30_t imuq_quat_canonical_q30(imuq_quat_q30_t q)
+{
+    int neg = 0;
+    if (q.w < 0) {
+        neg = 1;
+    } else if (q.w == 0) {
+        if (q.x != 0) {
+            neg = q.x < 0;
+        } else if (q.y != 0) {
+            neg = q.y < 0;
+        } else {
+            neg = q.z < 0;
+        }
+    }
+    if (!neg) {
+        return q;
+    }
+    return quat(imuq_neg_sat_i32(q.w), imuq_neg_sat_i32(q.x), imuq_neg_sat_i32(q.y),
+                imuq_neg_sat_i32(q.z));
+}
+
+/* a + t (b' - a) with b' = +/-b on a's side, in int64, then normalised. */
+static imuq_status_t nlerp_raw(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t t,
+                               imuq_quat_q30_t *out)
+{
+    const int64_t sgn = fx_asr64(fx_mul64(a.w, b.w), 2u) + fx_asr64(fx_mul64(a.x, b.x), 2u) +
+                                fx_asr64(fx_mul64(a.y, b.y), 2u) +
+                                fx_asr64(fx_mul64(a.z, b.z), 2u) <
+                            0
+                        ? -1
+                        : 1;
+    const int64_t aw = a.w;
+    const int64_t ax = a.x;
+    const int64_t ay = a.y;
+    const int64_t az = a.z;
+    /* (b' - a) < 2^32 in magnitude, t <= 2^31: products < 2^63. Result in Q60 halved. */
+    const int64_t rw = fx_shl64(aw, 29u) + fx_asr64((sgn * b.w - aw) * t, 1u);
+    const int64_t rx = fx_shl64(ax, 29u) + fx_asr64((sgn * b.x - ax) * t, 1u);
+    const int64_t ry = fx_shl64(ay, 29u) + fx_asr64((sgn * b.y - ay) * t, 1u);
+    const int64_t rz = fx_shl64(az, 29u) + fx_asr64((sgn * b.z - az) * t, 1u);
+    return normalize4_i64(rw, rx, ry, rz, out);
+}
+
+imuq_status_t imuq_quat_nlerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t t,
+                                  imuq_quat_q30_t *out)
+{
+    if ((a.w == 0 && a.x == 0 && a.y == 0 && a.z == 0) ||
+        (b.w == 0 && b.x == 0 && b.y == 0 && b.z == 0)) {
+        *out = quat(ONE_Q30, 0, 0, 0);
+        return IMUQ_ERR_DEGENERATE;
+    }
+    return nlerp_raw(a, b, t, out);
+}
+
+imuq_status_t imuq_quat_slerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t t,
+                                  imuq_quat_q30_t *out)
+{
+    imuq_quat_q30_t ua;
+    imuq_quat_q30_t ub;
+    int64_t dot;
+    imuq_angle_q29_t omega;
+    int32_t s0;
+    int32_t s1;
+    if (normalize4(a.w, a.x, a.y, a.z, &ua) != IMUQ_OK ||
+        normalize4(b.w, b.x, b.y, b.z, &ub) != IMUQ_OK) {
+        *out = quat(ONE_Q30, 0, 0, 0);
+        return IMUQ_ERR_DEGENERATE;
+    }
+    if (t < 0) {
+        t = 0;
+    } else if (t > ONE_Q30) {
+        t = ONE_Q30;
+    }
+    dot = fx_mul64(ua.w, ub.w) + fx_mul64(ua.x, ub.x) + fx_mul64(ua.y, ub.y) +
+          fx_mul64(ua.z, ub.z);
+    if (dot < 0) {
+        ub = quat(-ub.w, -ub.x, -ub.y, -ub.z);
+    }
+    /* 4-D angle between ua and ub: half the rotation angle between them. */
+    omega = imuq_quat_angle_between_q29(ua, ub) >> 1; /* >= 0 */
+    if (omega < (1 << 22)) { /* 2^-7 rad: nlerp's deviation from slerp is < 2e-8 rad */
+        return nlerp_raw(ua, ub, t, out);
+    }
+    /* sin((1 - t) omega) ua + sin(t omega) ub has norm sin(omega): normalising it replaces
+     * the division by sin(omega). */
+    s0 = imuq_sin_q30((imuq_angle_q29_t)fx_rshr64(fx_mul64(ONE_Q30 - t, omega), 30u));
+    s1 = imuq_sin_q30((imuq_angle_q29_t)fx_rshr64(fx_mul64(t, omega), 30u));
+    return normalize4_i64(fx_mul64(s0, ua.w) + fx_mul64(s1, ub.w),
+                          fx_mul64(s0, ua.x) + fx_mul64(s1, ub.x),
+                          fx_mul64(s0, ua.y) + fx_mul64(s1, ub.y),
+                          fx_mul64(s0, ua.z) + fx_mul64(s1, ub.z), out);
+}
+
+imuq_status_t imuq_quat_from_two_vectors_q30(imuq_vec3_q30_t from, imuq_vec3_q30_t to,
+                                             imuq_quat_q30_t *out)
+{
+    imuq_vec3_q30_t u;
+    imuq_vec3_q30_t v;
+    int64_t d;
+    int64_t cx;
+    int64_t cy;
+    int64_t cz;
+    if (imuq_vec3_normalize_q30(from, &u) != IMUQ_OK ||
+        imuq_vec3_normalize_q30(to, &v) != IMUQ_OK) {
+        *out = quat(ONE_Q30, 0, 0, 0);
+        return IMUQ_ERR_DEGENERATE;
+    }
+    /* Exact Q60: q ~ (1 + u.v, u x v). */
+    d = fx_mul64(u.x, v.x) + fx_mul64(u.y, v.y) + fx_mul64(u.z, v.z);
+    cx = fx_mul64(u.y, v.z) - fx_mul64(u.z, v.y);
+    cy = fx_mul64(u.z, v.x) - fx_mul64(u.x, v.z);
+    cz = fx_mul64(u.x, v.y) - fx_mul64(u.y, v.x);
+    {
+        const int64_t w = ((int64_t)1 << 60) + d;
+        const uint64_t c2 = (uint64_t)(cx < 0 ? -cx : cx) + (uint64_t)(cy < 0 ? -cy : cy) +
+                            (uint64_t)(cz < 0 ? -cz : cz);
+        if (w <= ((int64_t)1 << 32) && c2 <= ((uint64_t)1 << 32)) {
+            /* Antiparallel within rounding: 180 degrees about an axis perpendicular to u,
+             * u x e with e the basis vector on which u is smallest. */
+            const uint32_t ax = fx_uabs32(u.x);
+            const uint32_t ay = fx_uabs32(u.y);
+            const uint32_t az = fx_uabs32(u.z);
+            imuq_vec3_q30_t p;
+            if (ax <= ay && ax <= az) {
+                p.x = 0; /* u x (1,0,0) = (0, u.z, -u.y) */
+                p.y = u.z;
+                p.z = -u.y;
+            } else if (ay <= az) {
+                p.x = -u.z; /* u x (0,1,0) = (-u.z, 0, u.x) */
+                p.y = 0;
+                p.z = u.x;
+            } else {
+                p.x = u.y; /* u x (0,0,1) = (u.y, -u.x, 0) */
+                p.y = -u.x;
+                p.z = 0;
+            }
+            return normalize4(0, p.x, p.y, p.z, out);
+        }
+        return normalize4_i64(w, cx, cy, cz, out);
+    }
+}

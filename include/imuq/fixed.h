@@ -140,21 +140,24 @@ uint32_t imuq_isqrt_u64(uint64_t x);
 imuq_q30_t imuq_sqrt_q30(imuq_q30_t x);
 /// 1 / sqrt(x) in Q1.30. Scaling and overflow behaviour: input Q1.30; the documented accurate
 /// range is x in [0.25, 2) (output (0.7071, 2]), error <= 1 LSB; 1/sqrt(0.25) = 2 and inputs
-/// x < 0.25 (including x <= 0) saturate to INT32_MAX. Table-free: normalisation, a linear
-/// seed and three Newton steps (9 products of 32x32->64), no division.
+/// x < 0.25 (including x <= 0) saturate to INT32_MAX. Table-free, no division: see
+/// imuq_rsqrt_u64.
 imuq_q30_t imuq_rsqrt_q30(imuq_q30_t x);
 /// General inverse square root of an unsigned 64-bit value, in floating form:
 /// returns m in [2^30, 2^31] (Q1.30 mantissa in [1, 2]) and sets *exp so that
-/// 1/sqrt(x) ~= m * 2^(-30 - *exp) (*exp in [-32, 1]), relative error <= 2^-30 (1 LSB of m).
-/// x == 0 returns 0 and *exp = 0. Used by every normalisation in imuq.
+/// 1/sqrt(x) ~= m * 2^(-30 - *exp) (*exp in [1, 32]); error <= 1 LSB of m (measured 0.51).
+/// x == 0 returns 0 and *exp = 0; exp may be NULL. Used by every normalisation in imuq.
+/// Method: even-shift normalisation to X in [1, 4), a linear minimax seed (2.2 %) and two
+/// Newton steps (12 products of 32x32->64), or, when X is within 2^-10 of 1 or 4 (nearly
+/// unit vectors), the seed (3 - X) / 2; then one Newton step in extended precision.
 uint32_t imuq_rsqrt_u64(uint64_t x, int *exp);
 
 // ---- trigonometry -------------------------------------------------------------------------
 
 /// sin and cos of an angle in Q2.29 rad (any int32 value, [-4, 4) rad), in Q1.30.
 /// Method: exact reduction by pi/2 in 64-bit, then Taylor polynomials of degree 11 / 12 in
-/// [-pi/4, pi/4] (truncation < 7e-12). Error <= 2 LSB Q1.30 (1.9e-9) measured; the bound
-/// asserted by the tests is 2e-8. Output in [-1, 1]: cannot saturate. 15 products.
+/// [-pi/4, pi/4] (truncation < 7e-12). Error <= 2 LSB Q1.30 (1.9e-9; measured 1.06 LSB); the
+/// bound asserted by the tests is 2e-8. Output in [-1, 1]: cannot saturate. 15 products.
 /// Either pointer may be NULL.
 void imuq_sincos_q30(imuq_angle_q29_t angle, imuq_q30_t *sin_out, imuq_q30_t *cos_out);
 /// sin(angle), see imuq_sincos_q30.
@@ -163,8 +166,9 @@ imuq_q30_t imuq_sin_q30(imuq_angle_q29_t angle);
 imuq_q30_t imuq_cos_q30(imuq_angle_q29_t angle);
 /// atan2(y, x) in Q2.29 rad, (-pi, pi]. y and x in any one common format (the ratio matters).
 /// atan2(0, 0) returns 0; atan2(0, x < 0) returns +pi. Method: CORDIC vectoring, 31
-/// iterations on operands pre-normalised to 2^29, a 31-entry atan table (124 bytes); no
-/// multiply, no divide. Error <= 1e-8 rad measured (bound asserted: 1.7e-5 rad).
+/// iterations with rounded shifts on operands pre-normalised to [2^28, 2^29], a 31-entry atan
+/// table (124 bytes); no multiply, no divide. Error <= 2e-8 rad measured (bound asserted:
+/// 1.7e-5 rad).
 imuq_angle_q29_t imuq_atan2_q29(int32_t y, int32_t x);
 /// asin(x) in Q2.29 rad, [-pi/2, pi/2], for x in Q1.30. Inputs outside [-1, 1] clamp to
 /// +/-pi/2. Computed as atan2(x, sqrt(1 - x^2)); error as imuq_atan2_q29.

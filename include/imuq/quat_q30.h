@@ -23,7 +23,7 @@
 ///
 /// Accuracy (measured by test/test_quat_q30.c and `make fixed-report`; see
 /// docs/fixed-point.md): mul, rotate and normalize <= 4 LSB per component, | |q| - 1 | <= 4
-/// LSB after normalize, Euler / angle_between <= 1.7e-5 rad (typically < 1e-8).
+/// LSB after normalize, Euler / angle_between <= 1.7e-5 rad (typically < 3e-8).
 #ifndef IMUQ_QUAT_Q30_H
 #define IMUQ_QUAT_Q30_H
 
@@ -82,11 +82,11 @@ imuq_q30_t imuq_quat_norm_sq_q30(imuq_quat_q30_t q);
 /// identity and returns IMUQ_ERR_DEGENERATE. 4 + 3 + 4 products, no division; a nearly unit
 /// q (|q|^2 within 2^-7 of 1, the filter case) skips the seed computation.
 imuq_status_t imuq_quat_normalize_q30(imuq_quat_q30_t q, imuq_quat_q30_t *out);
-/// Rotates v (Q1.30, |v| < 2) by unit q: q (0, v) q* (sensor -> earth), computed as
-/// v + 2 w (u x v) + 2 u x (u x v) with 64-bit sums. Error <= 4 LSB per component (measured
-/// <= 2) for unit q. Scaling and overflow behaviour: the formula is format-agnostic, so v may
-/// be any Qm.n int32 vector (see imuq_quat_rotate_q16); components that leave the int32 range
-/// saturate. 15 products.
+/// Rotates v by q / |q|: q (0, v) q* (sensor -> earth), as R v with the homogeneous matrix in
+/// Q31 and a first-order 1/|q|^2 correction (a q with | |q|^2 - 1 | > 2^-14 is normalised
+/// first; a zero q returns v). Error <= 4 LSB per component (measured < 2). Scaling and
+/// overflow behaviour: the product is format-agnostic, so v may be any Qm.n int32 vector
+/// (see imuq_quat_rotate_q16); components that leave the int32 range saturate. 22 products.
 imuq_vec3_q30_t imuq_quat_rotate_q30(imuq_quat_q30_t q, imuq_vec3_q30_t v);
 /// Rotates v by the inverse of unit q: q* (0, v) q (earth -> sensor); as imuq_quat_rotate_q30.
 imuq_vec3_q30_t imuq_quat_rotate_inv_q30(imuq_quat_q30_t q, imuq_vec3_q30_t v);
@@ -109,7 +109,7 @@ imuq_status_t imuq_quat_integrate_q30(imuq_quat_q30_t q, imuq_vec3_q25_t omega_r
 /// Zero q writes the identity matrix and returns IMUQ_ERR_DEGENERATE.
 imuq_status_t imuq_quat_to_mat3_q30(imuq_quat_q30_t q, imuq_mat3_q30_t *out);
 /// ZYX Euler angles of q (normalised first), each Q2.29 rad, error <= 1.7e-5 rad (measured
-/// < 2e-8 away from gimbal lock). pitch = atan2(-m20, sqrt(m00^2 + m10^2)) stays accurate
+/// < 1e-7 away from gimbal lock). pitch = atan2(-m20, sqrt(m00^2 + m10^2)) stays accurate
 /// near +/-90 degrees. When cos(pitch) < 2^-12 returns IMUQ_INFO_GIMBAL_LOCK with roll = 0
 /// and the whole rotation about the vertical in yaw. Zero q writes zeros and returns
 /// IMUQ_ERR_DEGENERATE.
@@ -135,8 +135,8 @@ imuq_status_t imuq_quat_nlerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30
                                   imuq_quat_q30_t *out);
 /// Spherical linear interpolation (constant angular speed) from a to b on the shortest path,
 /// t in Q1.30 in [0, 1] (values outside are clamped). Inputs are normalised. Falls back to
-/// nlerp when the angle between a and b is below 2^-10 rad. Error <= 1e-7 rad.
-/// Uses one division per call (sin of the full angle), acceptable off the per-sample path.
+/// nlerp when the 4-D angle between a and b is below 2^-7 rad (deviation < 2e-8 rad). The
+/// division by sin(omega) is replaced by a normalisation. Error <= 2e-7 rad.
 /// Zero input writes the identity and returns IMUQ_ERR_DEGENERATE.
 imuq_status_t imuq_quat_slerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t t,
                                   imuq_quat_q30_t *out);

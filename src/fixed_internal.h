@@ -1,0 +1,104 @@
+/* Private helpers of the integer-only fixed-point path (src/fixed.c, src/quat_q30.c).
+ * Everything is static inline and integer-only; no float, no libm, no undefined behaviour:
+ * right shifts of negative values go through the complement (C99 6.5.7p5 leaves `>>` of a
+ * negative value implementation-defined), left shifts of signed values are multiplications. */
+#ifndef IMUQ_FIXED_INTERNAL_H
+#define IMUQ_FIXED_INTERNAL_H
+
+#include <stdint.h>
+
+/* Exact 32x32 -> 64 signed product. */
+static inline int64_t fx_mul64(int32_t a, int32_t b)
+{
+    return (int64_t)a * (int64_t)b;
+}
+
+/* Exact 32x32 -> 64 unsigned product. */
+static inline uint64_t fx_umul64(uint32_t a, uint32_t b)
+{
+    return (uint64_t)a * (uint64_t)b;
+}
+
+/* floor(x / 2^n), 0 <= n <= 63, defined for every x. */
+static inline int64_t fx_asr64(int64_t x, unsigned n)
+{
+    return x >= 0 ? (x >> n) : ~((~x) >> n);
+}
+
+/* floor(x / 2^n), 0 <= n <= 31. */
+static inline int32_t fx_asr32(int32_t x, unsigned n)
+{
+    return x >= 0 ? (x >> n) : ~((~x) >> n);
+}
+
+/* round(x / 2^n) to nearest, ties up, 1 <= n <= 63; never overflows. */
+static inline int64_t fx_rshr64(int64_t x, unsigned n)
+{
+    return fx_asr64(x, n) + (int64_t)(((uint64_t)x >> (n - 1u)) & 1u);
+}
+
+/* round(x / 2^n), 1 <= n <= 31, for int32 x. */
+static inline int32_t fx_rshr32(int32_t x, unsigned n)
+{
+    return fx_asr32(x, n) + (int32_t)(((uint32_t)x >> (n - 1u)) & 1u);
+}
+
+static inline int32_t fx_sat32(int64_t x)
+{
+    return x > INT32_MAX ? INT32_MAX : (x < INT32_MIN ? INT32_MIN : (int32_t)x);
+}
+
+/* |x| as uint32 (|INT32_MIN| = 2^31 is representable). */
+static inline uint32_t fx_uabs32(int32_t x)
+{
+    return x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
+}
+
+/* x * 2^n for |x * 2^n| < 2^63 (signed left shift without UB). */
+static inline int64_t fx_shl64(int64_t x, unsigned n)
+{
+    return x * ((int64_t)1 << n);
+}
+
+/* Number of leading zero bits of a non-zero uint32 / uint64 (portable, no builtins). */
+static inline unsigned fx_clz32(uint32_t x)
+{
+    unsigned n = 0u;
+    if ((x & 0xFFFF0000u) == 0u) {
+        n += 16u;
+        x <<= 16;
+    }
+    if ((x & 0xFF000000u) == 0u) {
+        n += 8u;
+        x <<= 8;
+    }
+    if ((x & 0xF0000000u) == 0u) {
+        n += 4u;
+        x <<= 4;
+    }
+    if ((x & 0xC0000000u) == 0u) {
+        n += 2u;
+        x <<= 2;
+    }
+    if ((x & 0x80000000u) == 0u) {
+        n += 1u;
+    }
+    return n;
+}
+
+static inline unsigned fx_clz64(uint64_t x)
+{
+    const uint32_t hi = (uint32_t)(x >> 32);
+    return hi != 0u ? fx_clz32(hi) : 32u + fx_clz32((uint32_t)x);
+}
+
+/* round(x * m / 2^n) with sign-magnitude rounding (ties away from zero), saturated, for any
+ * int32 x, uint32 m and 1 <= n <= 63 (|x| m < 2^63). */
+static inline int32_t fx_scale_round(int32_t x, uint32_t m, unsigned n)
+{
+    const uint64_t p = ((uint64_t)fx_uabs32(x) * (uint64_t)m + ((uint64_t)1 << (n - 1u))) >> n;
+    const int64_t v = p > (uint64_t)INT32_MAX + 1u ? (int64_t)INT32_MAX + 1 : (int64_t)p;
+    return fx_sat32(x < 0 ? -v : v);
+}
+
+#endif /* IMUQ_FIXED_INTERNAL_H */
