@@ -87,8 +87,8 @@ size_t imuq_can_format_decoded(const imuq_can_frame_t *f, imuq_status_t status,
         add(&l, "%s", imuq_can_msg_name(r->msg));
         switch (r->msg) {
         case IMUQ_CAN_MSG_QUAT:
-            /* multiples of 2^-14 are exact in float and need at most 14 decimals */
-            add(&l, " QW=%.14g QX=%.14g QY=%.14g QZ=%.14g", (double)r->quat_wire.w,
+            /* multiples of 2^-14 are exact in float; %.17g prints them exactly (<= 15 digits) */
+            add(&l, " QW=%.17g QX=%.17g QY=%.17g QZ=%.17g", (double)r->quat_wire.w,
                 (double)r->quat_wire.x, (double)r->quat_wire.y, (double)r->quat_wire.z);
             break;
         case IMUQ_CAN_MSG_EULER:
