@@ -72,6 +72,31 @@ def can():
     return seeds
 
 
+def sample(op, g, a, m, dt):
+    b = bytes([op]) + b''.join(phys(x) for x in g) + b''.join(phys(x) for x in a)
+    if op & 0x10:
+        b += b''.join(phys(x) for x in m)
+    return b + raw(dt)
+
+
+def filter_f32(cfg_byte=0):
+    """Seeds for the float filter targets: op & 0x10 selects MARG, op % 16 >= 3 updates."""
+    rest = b''.join(sample(0x13, (0.01, -0.02, 0.0), (0.1, 0.2, 9.81), (20, 3, -40), 0.01)
+                    for _ in range(50))
+    turn = b''.join(sample(0x13 if i % 2 else 0x03, (0.5, -1.0, 2.0), (1.0, 2.0, 9.5),
+                           (15, 10, -40), 0.005) for i in range(50))
+    bad = b''.join(sample(0x13, (0, 0, 0), tuple([0] * 3), (0, 0, 0), 0.01) +
+                   sample(0x13, (1, 1, 1), (0, 0, 9.8), (0, 0, 9.8), 0.01) +
+                   bytes([0x13]) + spec(k) * 9 + spec(k) for k in range(20))
+    misc = bytes([0x01]) + phys(0.5) * 4 + bytes([0x02]) + phys(0) * 2 + phys(9.8) + phys(9.8) + \
+        bytes([0x00]) + rest[:200]
+    return {'rest': bytes([cfg_byte]) + rest, 'turn': bytes([cfg_byte]) + turn,
+            'bad': bytes([cfg_byte]) + bad, 'misc': bytes([cfg_byte]) + misc,
+            'identity_start': bytes([cfg_byte | 0x20]) + turn}
+
+
 if __name__ == '__main__':
+    write('madgwick_f32', filter_f32())
+    write('robust_f32', filter_f32())
     write('quat_f32', quat_f32())
     write('can', can())
