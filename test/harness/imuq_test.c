@@ -7,7 +7,14 @@
 #include <stdio.h>
 #include <string.h>
 
+/* The default output: stdout on a host; a target build names its own character output at
+ * compile time with -DIMUQ_TEST_PUTC=function (void function(char)), e.g. semihosting. */
+#ifdef IMUQ_TEST_PUTC
+void IMUQ_TEST_PUTC(char c);
+static void default_putc(char c) { IMUQ_TEST_PUTC(c); }
+#else
 static void default_putc(char c) { (void)putchar(c); }
+#endif
 
 static imuq_test_putc_fn g_putc = default_putc;
 static jmp_buf g_abort_case;

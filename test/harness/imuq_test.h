@@ -18,6 +18,15 @@ extern "C" {
 
 typedef void (*imuq_test_putc_fn)(char c);
 
+/* Iteration-count divisor for long loops. Host builds run every iteration (1); the target
+ * images under QEMU (mk/target.mk) may set IMUQ_TEST_SCALE higher, and define
+ * IMUQ_TEST_TARGET. A suite writes `for (i = 0; i < IMUQ_TEST_ITERS(100000); ++i)`; the
+ * result is never below 1. */
+#ifndef IMUQ_TEST_SCALE
+#define IMUQ_TEST_SCALE 1
+#endif
+#define IMUQ_TEST_ITERS(n) (((n) / IMUQ_TEST_SCALE > 0) ? (n) / IMUQ_TEST_SCALE : 1)
+
 /* Each suite defines these two (they may be empty). */
 void setUp(void);
 void tearDown(void);

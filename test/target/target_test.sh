@@ -1,0 +1,56 @@
+#!/bin/sh
+# Runs every target's test images under QEMU (test/target/run_qemu.sh) through
+# test/scripts/run_suites.sh, prints each target's totals and, as the very last line, the
+# grand total "N passed, M failed[, K skipped]". A suite that did not build counts as failed.
+# Usage: target_test.sh TARGET_DIR "TARGETS" "SUITES" "HOST_ONLY_SUITES" "t:suite:reason..."
+dir=$1
+targets=$2
+suites=$3
+hostonly=$4
+skips=$5
+here=$(dirname "$0")
+tp=0
+tf=0
+ts=0
+summary=""
+for t in $targets; do
+    images=""
+    for s in $suites; do
+        skipped=""
+        for e in $skips; do
+            case "$e" in "$t:$s:"*) skipped=${e#"$t:$s:"} ;; esac
+        done
+        if [ -n "$skipped" ]; then
+            summary="$summary
+  $t: $s not run: $(echo "$skipped" | tr '_' ' ')"
+            continue
+        fi
+        images="$images $dir/$t/test/$s.elf"
+    done
+    echo "== target $t"
+    if [ -z "$images" ]; then
+        line="0 passed, 0 failed"
+    else
+        # shellcheck disable=SC2086
+        line=$(sh "$here/../scripts/run_suites.sh" -r "sh $here/run_qemu.sh $t" $images | tee "$dir/$t/run.txt" | tail -n 1)
+        sed '$d' "$dir/$t/run.txt"
+    fi
+    echo "target $t: $line"
+    p=$(echo "$line" | sed -E 's/^([0-9]+) passed.*/\1/')
+    f=$(echo "$line" | sed -E 's/^[0-9]+ passed, ([0-9]+) failed.*/\1/')
+    k=$(echo "$line" | sed -nE 's/.*, ([0-9]+) skipped.*/\1/p')
+    tp=$((tp + p))
+    tf=$((tf + f))
+    ts=$((ts + ${k:-0}))
+    totals="$totals
+  $(printf '%-5s %s' "$t" "$line")"
+done
+echo "== per-target totals$totals"
+[ -n "$summary" ] && echo "== suites left out$summary"
+[ -n "$(echo $hostonly)" ] && echo "== host-only suites (not built for targets): $hostonly"
+if [ "$ts" -gt 0 ]; then
+    echo "$tp passed, $tf failed, $ts skipped"
+else
+    echo "$tp passed, $tf failed"
+fi
+[ "$tf" -eq 0 ]
