@@ -23,7 +23,7 @@ IMUQ_TESTS_FIXED :=
 IMUQ_TESTS_FILTER :=
 IMUQ_TESTS_CAN := test_can
 IMUQ_TESTS_ROBUST := test_robust_lp test_robust_f32
-IMUQ_TESTS_HOST := test_host_transport
+IMUQ_TESTS_HOST := test_host_transport test_host_sim
 
 # Host-only code (host_sim/, POSIX allowed): linked into build/libimuqhost.a for the tools
 # (build/bin/) and for the suites that test host code.
@@ -31,4 +31,4 @@ IMUQ_HOST_SRCS_COMMON := host_sim/filter_registry.c
 IMUQ_HOST_SRCS_REPLAY := host_sim/adapter_madgwick.c
 IMUQ_HOST_SRCS_ROBUST := host_sim/adapter_robust.c
 IMUQ_HOST_SRCS_CAN := host_sim/can_values.c
-IMUQ_HOST_SRCS_SIM := host_sim/transport.c host_sim/transport_candump.c host_sim/transport_pcap.c host_sim/transport_socketcan.c
+IMUQ_HOST_SRCS_SIM := host_sim/transport.c host_sim/transport_candump.c host_sim/transport_pcap.c host_sim/transport_socketcan.c host_sim/svg.c host_sim/scenario.c host_sim/busload.c host_sim/sim.c
