@@ -15,8 +15,6 @@
 /* Below this angle (rad) sin(a)/a is replaced by its Taylor polynomial 1 - a^2/6: the first
  * omitted term, a^4/120, is < 1e-18, far below float resolution. */
 #define IMUQ_Q_SMALL_ANGLE 1e-4f
-/* |from + to|^2 below this (angle within ~1e-12 rad of pi) counts as exactly antiparallel. */
-#define IMUQ_Q_ANTIPARALLEL_H2 1e-24f
 
 static imuq_quat_f32_t quat_make(float w, float x, float y, float z)
 {
@@ -188,10 +186,21 @@ imuq_status_t imuq_quat_inverse_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
 {
     imuq_quat_f32_t u;
     float n;
+    float n2;
     float inv_n;
     imuq_status_t st;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
+    }
+    if (!imuq_quat_is_finite_f32(q)) {
+        *out = imuq_quat_identity_f32();
+        return IMUQ_ERR_NOT_FINITE;
+    }
+    n2 = imuq_quat_norm_sq_f32(q);
+    if (n2 >= IMUQ_Q_N2_LO && n2 <= IMUQ_Q_N2_HI) {
+        /* q* / |q|^2 directly: one rounding per component. */
+        *out = quat_make(q.w / n2, -q.x / n2, -q.y / n2, -q.z / n2);
+        return IMUQ_OK;
     }
     st = quat_unit(q, &u, &n);
     if (st != IMUQ_OK) {
@@ -204,7 +213,7 @@ imuq_status_t imuq_quat_inverse_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
         *out = imuq_quat_identity_f32();
         return IMUQ_ERR_DEGENERATE;
     }
-    /* q^-1 = q* / |q|^2 = conj(u) / |q|; 1/|q| underflows gracefully to 0 for huge q. */
+    /* q^-1 = conj(u) / |q|; 1/|q| underflows gracefully to 0 for huge q. */
     *out = imuq_quat_scale_f32(imuq_quat_conj_f32(u), inv_n);
     return IMUQ_OK;
 }
@@ -386,7 +395,11 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
     imuq_vec3_f32_t h;
     imuq_vec3_f32_t c;
     imuq_vec3_f32_t e;
-    float h2;
+    float cn;
+    float co;
+    float sn;
+    float p;
+    float w;
     imuq_status_t st;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
@@ -399,28 +412,42 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
         *out = imuq_quat_identity_f32();
         return st;
     }
-    /* q ~ (1 + a.b, a x b). Written with h = a + b as (|h|^2 / 2, a x h): near the
-     * antiparallel case a + b is computed exactly (Sterbenz) and a x h has no cancellation,
-     * so both parts keep their relative accuracy where 1 + a.b and a x b would not. */
+    /* q ~ (1 + cos t, sin t n) with cos t = a.b / P, sin t n = a x b / P, P = |a| |b| (a and b
+     * are unit only to rounding; dividing by P keeps their length errors of ~1e-7 out of the
+     * angle, which matters within ~1e-6 rad of antiparallel). The cross product is taken as
+     * a x (a + b): near antiparallel a + b is exact (Sterbenz) and small, so a x b keeps its
+     * relative accuracy instead of cancelling. For cos t < 0, 1 + cos t is computed as
+     * sin^2 t / (1 - cos t), which does not cancel either. */
     h = imuq_vec3_add_f32(a, b);
-    h2 = imuq_vec3_norm_sq_f32(h);
-    if (h2 < IMUQ_Q_ANTIPARALLEL_H2) {
-        /* Half turn about the axis perpendicular to a that is closest to the basis axis in
-         * which a is smallest (deterministic for a given input). */
-        const float ax = IMUQ_FABSF(a.x);
-        const float ay = IMUQ_FABSF(a.y);
-        const float az = IMUQ_FABSF(a.z);
-        if (ax <= ay && ax <= az) {
-            e = vec_make(1.0f, 0.0f, 0.0f);
-        } else if (ay <= az) {
-            e = vec_make(0.0f, 1.0f, 0.0f);
-        } else {
-            e = vec_make(0.0f, 0.0f, 1.0f);
+    c = imuq_vec3_cross_f32(a, h);
+    cn = imuq_vec3_norm_f32(c);
+    co = imuq_vec3_dot_f32(a, b);
+    p = IMUQ_SQRTF(imuq_vec3_norm_sq_f32(a) * imuq_vec3_norm_sq_f32(b));
+    if (!(cn > 0.0f)) {
+        if (co > 0.0f) {
+            *out = imuq_quat_identity_f32(); /* parallel */
+            return IMUQ_OK;
+        }
+        /* Exactly antiparallel: a half turn about the axis perpendicular to a that lies in
+         * the plane of a and the basis axis in which a is smallest (deterministic). */
+        {
+            const float ax = IMUQ_FABSF(a.x);
+            const float ay = IMUQ_FABSF(a.y);
+            const float az = IMUQ_FABSF(a.z);
+            if (ax <= ay && ax <= az) {
+                e = vec_make(1.0f, 0.0f, 0.0f);
+            } else if (ay <= az) {
+                e = vec_make(0.0f, 1.0f, 0.0f);
+            } else {
+                e = vec_make(0.0f, 0.0f, 1.0f);
+            }
         }
         (void)imuq_vec3_normalize_f32(imuq_vec3_cross_f32(a, e), &c);
         *out = quat_make(0.0f, c.x, c.y, c.z);
         return IMUQ_OK;
     }
-    c = imuq_vec3_cross_f32(a, h);
-    return imuq_quat_normalize_f32(quat_make(0.5f * h2, c.x, c.y, c.z), out);
+    co = co / p;
+    sn = cn / p;
+    w = (co >= 0.0f) ? 1.0f + co : sn * sn / (1.0f - co);
+    return imuq_quat_normalize_f32(quat_make(w, c.x / p, c.y / p, c.z / p), out);
 }
