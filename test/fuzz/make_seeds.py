@@ -95,7 +95,29 @@ def filter_f32(cfg_byte=0):
             'identity_start': bytes([cfg_byte | 0x20]) + turn}
 
 
+def candump():
+    lines = ['(1700000000.000000) vcan0 123#E803F0FFD00730F8', '(1.5) can0 7FF#',
+             '(0000000001.000001) vcan0 12345678#00112233', '(1700000000.123456) vcan0 150##1' + '00' * 64,
+             '(1700000000.123456) vcan0 150##0' + 'AB' * 12, '(1.000000) vcan0 123#R',
+             '(1.000000) vcan0 800#00', '(1.000000) vcan0 123#0011223344556677889',
+             '(99999999999999999999.999999) x 000#00\n']
+    return {'line%d' % i: bytes([16, 63]) + l.encode() for i, l in enumerate(lines)}
+
+
+def imu_csv():
+    hdr = 't,gx,gy,gz,ax,ay,az,mx,my,mz,qw,qx,qy,qz,moving\n'
+    rows = ''.join('%g,0.01,-0.02,0.03,0.1,0.2,9.81,20,3,-40,1,0,0,0,%d\n' % (i * 0.01, i % 2)
+                   for i in range(5))
+    return {'full': (hdr + rows).encode(),
+            'minimal': b't,gx,gy,gz,ax,ay,az\n0,0,0,0,0,0,9.8\n0.01,nan,inf,-inf,1e400,0,0\n',
+            'crlf_blank': b'az,ay,ax,gz,gy,gx,t,extra\r\n\r\n1,2,3,4,5,6,7,x\r\n',
+            'bad': b't,gx,gy,gz,ax,ay,az\n0,0,0\n',
+            'dup': b't,t,gx\n', 'missing': b't,gx,ay,mx\n1,2,3,4\n', 'empty': b''}
+
+
 if __name__ == '__main__':
+    write('candump', candump())
+    write('imu_csv', imu_csv())
     write('madgwick_f32', filter_f32())
     write('robust_f32', filter_f32())
     write('quat_f32', quat_f32())
