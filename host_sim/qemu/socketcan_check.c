@@ -319,6 +319,19 @@ static long read_frames(const char *path, char **buf, size_t *len)
             *buf = nb;
         }
         memcpy(*buf + *len, frame, n);
+        {
+            /* CAN FD "ID##F...": since Linux 6.0 the kernel reports CANFD_FDF (0x4) in the
+             * flags nibble of every FD frame; imuq-sim logs 0 (FDF is implied by "##").
+             * Compare the flags without FDF. */
+            char *hh = strstr(*buf + *len, "##");
+            if (hh != NULL && hh < *buf + *len + n && hh[2] != '\0') {
+                static const char hex[] = "0123456789ABCDEF";
+                const char *d = strchr(hex, hh[2]);
+                if (d != NULL && *d != '\0') {
+                    hh[2] = hex[(d - hex) & ~4];
+                }
+            }
+        }
         *len += n;
         (*buf)[(*len)++] = '\n';
         (*buf)[*len] = '\0';
@@ -339,6 +352,33 @@ static int same_frames(const char *what, const char *expected_path, const char *
     int ok = (ne > 0 && na == ne && el == al && memcmp(e, a, el) == 0);
     printf("socketcan-check: %s: %ld frames, imuq-sim logged %ld: %s\n", what, na, ne,
            ok ? "identical" : "MISMATCH");
+    if (strstr(what, "candump") != NULL) {
+        /* the raw first line (FD: shows the kernel's flags nibble) */
+        FILE *f = fopen(actual_path, "r");
+        char line[512];
+        if (f != NULL) {
+            while (fgets(line, sizeof line, f) != NULL) {
+                if (strstr(line, "##") != NULL || strstr(e != NULL ? e : "", "##") == NULL) {
+                    printf("  candump line: %s", line);
+                    break;
+                }
+            }
+            fclose(f);
+        }
+    }
+    if (!ok && e != NULL && a != NULL) {
+        /* show the first differing line of each */
+        size_t i = 0U;
+        size_t line_start = 0U;
+        while (i < el && i < al && e[i] == a[i]) {
+            if (e[i] == '\n') {
+                line_start = i + 1U;
+            }
+            ++i;
+        }
+        printf("  expected: %.*s\n", (int)strcspn(e + line_start, "\n"), e + line_start);
+        printf("  actual:   %.*s\n", (int)strcspn(a + line_start, "\n"), a + line_start);
+    }
     fflush(stdout);
     free(e);
     free(a);

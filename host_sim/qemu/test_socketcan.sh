@@ -138,7 +138,7 @@ timeout 600 "$QEMU" -M microvm,pit=on,pic=on,rtc=on,acpi=off -accel tcg -cpu max
     -append "console=ttyS0 quiet panic=-1 reboot=t" </dev/null >"$DIR/console.log" 2>&1
 rc=$?
 end=$(date +%s)
-grep -E "socketcan-check|canrx\|" "$DIR/console.log"
+grep -v -E "^\[ *[0-9]+\.[0-9]+\]" "$DIR/console.log" | tr -d "\r"
 say "QEMU exit status $rc (1 = pass), guest run $((end - boot_start)) s, total $((end - start)) s; console: $DIR/console.log"
 if [ $rc -eq 1 ] && grep -q "socketcan-check: PASS" "$DIR/console.log"; then
     say "PASS"
