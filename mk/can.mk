@@ -7,6 +7,10 @@
 #                       `tshark -r imuq.pcap -T fields -e can.id -e data.data` shows the same IDs
 #                       and bytes as the log. cantools comes from PyPI into $(BUILD)/venv.
 #   make interop-check  the same checks on the files already in build/run (no rebuild, no run).
+#   make can-bigendian  test_can built for s390x (big-endian) and run under qemu-s390x: the
+#                       byte-layout vectors must hold unchanged on a big-endian host. Needs
+#                       the Debian packages gcc-s390x-linux-gnu and qemu-user; without them
+#                       it says SKIPPED and why.
 #   make can-vectors    regenerate test/ref/can_vectors.h (the DBC byte-layout vectors of
 #                       test_can) with cantools; the output is committed, `make test` never
 #                       needs Python.
@@ -26,7 +30,7 @@ TSHARK ?= tshark
 # test_can also checks the host-side value formatter (host_sim/can_values.c), alone.
 IMUQ_TEST_EXTRA_test_can := $(BUILD)/obj/host_sim/can_values.o
 
-.PHONY: interop interop-check can-vectors
+.PHONY: interop interop-check can-vectors can-bigendian
 
 $(CAN_VENV_STAMP):
 	python3 -m venv $(CAN_VENV)
@@ -47,3 +51,23 @@ can-vectors: $(CAN_VENV_STAMP)
 	$(CAN_PY) test/gen/gen_can_vectors.py > test/ref/can_vectors.h.tmp
 	mv test/ref/can_vectors.h.tmp test/ref/can_vectors.h
 	@echo "can-vectors: test/ref/can_vectors.h regenerated"
+
+# s390x evaluates float arithmetic in double under ISO excess precision (FLT_EVAL_METHOD 1),
+# which -Wdouble-promotion rejects; the imuq targets do not, so use the fast mode here: this
+# build exists only to check byte order.
+CAN_BE_CC ?= s390x-linux-gnu-gcc
+CAN_BE_RUN ?= qemu-s390x
+CAN_BE_SRCS := test/test_can.c test/harness/imuq_test.c host_sim/can_values.c \
+	$(IMUQ_SRCS_CAN) src/status.c
+
+can-bigendian:
+	@if ! command -v $(CAN_BE_CC) >/dev/null || ! command -v $(CAN_BE_RUN) >/dev/null; then \
+	    echo "can-bigendian: SKIPPED: $(CAN_BE_CC) or $(CAN_BE_RUN) missing" \
+	         "(apt-get install gcc-s390x-linux-gnu qemu-user)"; exit 0; fi; \
+	mkdir -p $(BUILD)/bigendian && \
+	$(CAN_BE_CC) -std=$(STD) -O2 -fexcess-precision=fast $(IMUQ_WARN) -Iinclude -Itest/harness \
+	    -Itest -Ihost_sim -static -o $(BUILD)/bigendian/test_can $(CAN_BE_SRCS) -lm && \
+	{ $(CAN_BE_RUN) $(BUILD)/bigendian/test_can >$(BUILD)/bigendian/test_can.log; rc=$$?; \
+	  echo "can-bigendian: test_can on s390x (big-endian) under $(CAN_BE_RUN):" \
+	       "$$(tail -n 1 $(BUILD)/bigendian/test_can.log)"; \
+	  [ $$rc -eq 0 ] || grep FAIL $(BUILD)/bigendian/test_can.log; exit $$rc; }
