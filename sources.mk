@@ -8,7 +8,7 @@ IMUQ_SRCS_DUALQUAT := src/dualquat_f32.c
 IMUQ_SRCS_FIXED := src/fixed.c src/quat_q30.c
 IMUQ_SRCS_FIXED_CONV := src/fixed_conv.c
 IMUQ_SRCS_FILTER := src/madgwick_f32.c
-IMUQ_SRCS_FILTER_FIXED :=
+IMUQ_SRCS_FILTER_FIXED := src/madgwick_q30.c
 IMUQ_SRCS_ROBUST := src/robust_f32.c
 IMUQ_SRCS_ROBUST_FIXED :=
 IMUQ_SRCS_CAN := src/can.c src/can_crc.c
@@ -28,7 +28,7 @@ IMUQ_TESTS_HOST := test_host_transport test_host_sim
 # Host-only code (host_sim/, POSIX allowed): linked into build/libimuqhost.a for the tools
 # (build/bin/) and for the suites that test host code.
 IMUQ_HOST_SRCS_COMMON := host_sim/filter_registry.c
-IMUQ_HOST_SRCS_REPLAY := host_sim/adapter_madgwick.c
+IMUQ_HOST_SRCS_REPLAY := host_sim/adapter_madgwick.c host_sim/imu_csv.c host_sim/broad_metric.c
 IMUQ_HOST_SRCS_ROBUST := host_sim/adapter_robust.c
 IMUQ_HOST_SRCS_CAN := host_sim/can_values.c
 IMUQ_HOST_SRCS_SIM := host_sim/transport.c host_sim/transport_candump.c host_sim/transport_pcap.c host_sim/transport_socketcan.c host_sim/svg.c host_sim/scenario.c host_sim/busload.c host_sim/sim.c

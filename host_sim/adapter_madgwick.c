@@ -1,14 +1,169 @@
-/* host_sim: filter adapters for the madgwick filters (placeholder until the filter lands). */
+/* host_sim: filter adapters for the Madgwick filters, float32 ("madgwick") and fixed point
+ * ("madgwick-fixed"). The fixed adapter converts the physical-unit sample to the fixed
+ * filter's input formats (gyro Q6.25 rad/s, acc and mag Q15.16, dt UQ0.32 s). */
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "filter_adapter.h"
+#include "imuq/fixed_conv.h"
+#include "imuq/madgwick_f32.h"
+#include "imuq/madgwick_q30.h"
 
-static void *create_unavailable(const imuq_filter_options_t *opt, char *err, size_t err_len)
+static int check_options(const imuq_filter_options_t *opt, char *err, size_t err_len)
 {
-    (void)opt;
-    (void)snprintf(err, err_len, "this filter is not built yet");
-    return NULL;
+    if (opt == NULL) {
+        (void)snprintf(err, err_len, "no options");
+        return -1;
+    }
+    if (opt->earth != IMUQ_EARTH_ENU && opt->earth != IMUQ_EARTH_NED &&
+        opt->earth != IMUQ_EARTH_NWU) {
+        (void)snprintf(err, err_len, "unknown earth frame %d", (int)opt->earth);
+        return -1;
+    }
+    return 0;
 }
 
-const imuq_filter_adapter_t imuq_adapter_madgwick = {"madgwick", "(not built yet)", create_unavailable, NULL, NULL, NULL, NULL};
-const imuq_filter_adapter_t imuq_adapter_madgwick_fixed = {"madgwick-fixed", "(not built yet)", create_unavailable, NULL, NULL, NULL, NULL};
+/* ---- float ------------------------------------------------------------------------------- */
+typedef struct {
+    imuq_madgwick_f32_t f;
+    bool six_d;
+} madgwick_f32_adapter_t;
+
+static void *create_f32(const imuq_filter_options_t *opt, char *err, size_t err_len)
+{
+    imuq_madgwick_config_f32_t cfg = imuq_madgwick_default_config_f32;
+    madgwick_f32_adapter_t *a;
+    imuq_status_t st;
+    if (check_options(opt, err, err_len) != 0) {
+        return NULL;
+    }
+    if (opt->beta >= 0.0f) {
+        cfg.beta = opt->beta;
+    }
+    if (opt->zeta >= 0.0f) {
+        cfg.zeta = opt->zeta;
+    }
+    cfg.earth = opt->earth;
+    a = malloc(sizeof *a);
+    if (a == NULL) {
+        (void)snprintf(err, err_len, "out of memory");
+        return NULL;
+    }
+    st = imuq_madgwick_init_f32(&a->f, &cfg);
+    if (st != IMUQ_OK) {
+        (void)snprintf(err, err_len, "madgwick: invalid configuration (%s): beta %g, zeta %g",
+                       imuq_status_str(st), (double)cfg.beta, (double)cfg.zeta);
+        free(a);
+        return NULL;
+    }
+    a->six_d = opt->six_d;
+    return a;
+}
+
+static void destroy(void *state)
+{
+    free(state);
+}
+
+static imuq_vec3_f32_t v3(const float *p)
+{
+    imuq_vec3_f32_t v;
+    v.x = p[0];
+    v.y = p[1];
+    v.z = p[2];
+    return v;
+}
+
+static int update_f32(void *state, const imuq_filter_sample_t *s, float dt_s)
+{
+    madgwick_f32_adapter_t *a = state;
+    if (a->six_d || !s->has_mag) {
+        return (int)imuq_madgwick_update_imu_f32(&a->f, v3(s->gyr), v3(s->acc), dt_s);
+    }
+    return (int)imuq_madgwick_update_marg_f32(&a->f, v3(s->gyr), v3(s->acc), v3(s->mag), dt_s);
+}
+
+static imuq_quat_f32_t quat_f32(const void *state)
+{
+    const madgwick_f32_adapter_t *a = state;
+    return imuq_madgwick_get_quat_f32(&a->f);
+}
+
+static uint32_t flags_f32(const void *state)
+{
+    const madgwick_f32_adapter_t *a = state;
+    return imuq_madgwick_get_flags_f32(&a->f);
+}
+
+const imuq_filter_adapter_t imuq_adapter_madgwick = {
+    "madgwick", "Madgwick gradient-descent filter, float32 (corrected magnetic reference)",
+    create_f32, destroy, update_f32, quat_f32, flags_f32};
+
+/* ---- fixed point --------------------------------------------------------------------------- */
+typedef struct {
+    imuq_madgwick_q30_t f;
+    bool six_d;
+} madgwick_q30_adapter_t;
+
+static void *create_q30(const imuq_filter_options_t *opt, char *err, size_t err_len)
+{
+    imuq_madgwick_config_q30_t cfg = imuq_madgwick_default_config_q30;
+    madgwick_q30_adapter_t *a;
+    imuq_status_t st;
+    if (check_options(opt, err, err_len) != 0) {
+        return NULL;
+    }
+    if (opt->beta >= 0.0f) {
+        cfg.beta = imuq_rate_q25_from_f32(opt->beta);
+    }
+    if (opt->zeta >= 0.0f) {
+        cfg.zeta = imuq_rate_q25_from_f32(opt->zeta);
+    }
+    cfg.earth = opt->earth;
+    a = malloc(sizeof *a);
+    if (a == NULL) {
+        (void)snprintf(err, err_len, "out of memory");
+        return NULL;
+    }
+    st = imuq_madgwick_init_q30(&a->f, &cfg);
+    if (st != IMUQ_OK) {
+        (void)snprintf(err, err_len, "madgwick-fixed: invalid configuration (%s): beta %g, zeta %g",
+                       imuq_status_str(st), (double)opt->beta, (double)opt->zeta);
+        free(a);
+        return NULL;
+    }
+    a->six_d = opt->six_d;
+    return a;
+}
+
+static int update_q30(void *state, const imuq_filter_sample_t *s, float dt_s)
+{
+    madgwick_q30_adapter_t *a = state;
+    const imuq_vec3_q25_t g = imuq_vec3_q25_from_f32(v3(s->gyr));
+    const imuq_vec3_q16_t acc = imuq_vec3_q16_from_f32(v3(s->acc));
+    const imuq_dt_q32_t dt = imuq_dt_q32_from_f32(dt_s);
+    if (a->six_d || !s->has_mag) {
+        return (int)imuq_madgwick_update_imu_q30(&a->f, g, acc, dt);
+    }
+    return (int)imuq_madgwick_update_marg_q30(&a->f, g, acc, imuq_vec3_q16_from_f32(v3(s->mag)),
+                                              dt);
+}
+
+static imuq_quat_f32_t quat_q30(const void *state)
+{
+    const madgwick_q30_adapter_t *a = state;
+    imuq_quat_f32_t q = imuq_quat_q30_to_f32(imuq_madgwick_get_quat_q30(&a->f));
+    imuq_quat_f32_t n;
+    (void)imuq_quat_normalize_f32(q, &n);
+    return n;
+}
+
+static uint32_t flags_q30(const void *state)
+{
+    const madgwick_q30_adapter_t *a = state;
+    return imuq_madgwick_get_flags_q30(&a->f);
+}
+
+const imuq_filter_adapter_t imuq_adapter_madgwick_fixed = {
+    "madgwick-fixed", "Madgwick filter, integer-only fixed point (Q1.30 state)",
+    create_q30, destroy, update_q30, quat_q30, flags_q30};

@@ -1,0 +1,735 @@
+/* Madgwick's filter in integer-only fixed point (see madgwick_q30.h and docs/filter.md).
+ *
+ * Same algorithm as src/madgwick_f32.c (Madgwick's gradient with the corrected magnetic
+ * reference, NWU internally), with these number formats:
+ * - state q: Q1.30, integrated with exact 64-bit products (the only place where the small
+ *   per-step increments must not lose bits);
+ * - the gradient: measured directions, quaternion products, objective f and gradient s in
+ *   "Q14" (value * 2^14, 16-bit precision) with 32-bit products; only the direction of s is
+ *   used, so its absolute scale is free and every sum is bounded well inside int32 (bounds in
+ *   the comments);
+ * - unit directions come from a block shift (to 15 bits) and a 1/sqrt with a 12-entry seed and
+ *   three Newton steps in 32-bit arithmetic (relative error ~2^-15);
+ * - renormalisation of q uses the series 1/sqrt(1 + e) = 1 - e/2 + 3e^2/8 for |e| < 2^-7
+ *   (the filter case), else the general imuq_quat_normalize_q30.
+ * No float, no double, no division. Right shifts of signed values go through asr(), which is
+ * defined for negative values (complement trick) and compiles to one arithmetic shift. */
+#include "imuq/madgwick_q30.h"
+
+#include <stddef.h>
+
+#define READY_MARK 0xA5u
+/* acc/mag components must lie in [-2^30, 2^30] */
+#define IN_LIMIT 0x40000000u
+/* 1e-4 in Q30: |h_xy|^2 below this (unit m): field parallel to the vertical */
+#define MAG_HORIZ_SQ_MIN_Q30 107374
+/* per-step half-angle and gain k = beta dt are limited to 0.25 (Q1.30) so that |n| < 2 */
+#define STEP_LIMIT_Q30 ((int32_t)0x10000000)
+#define SQRT_HALF_Q30 ((int32_t)759250125)
+
+const imuq_madgwick_config_q30_t imuq_madgwick_default_config_q30 = {
+    3355443,       /* beta 0.1 rad/s in Q6.25 */
+    0,             /* zeta off */
+    2147483648u,   /* dt_max 0.5 s in UQ0.32 */
+    146413717,     /* +/-2000 deg/s on 16 bits: 1.0653e-3 rad/s per count * 2^37 */
+    IMUQ_EARTH_ENU, IMUQ_MADGWICK_START_FIRST_SAMPLE};
+
+/* ---- integer helpers --------------------------------------------------------------------- */
+static inline int32_t asr(int32_t x, unsigned n)
+{
+    return (x >= 0) ? (x >> n) : ~(~x >> n);
+}
+
+static inline int64_t asr64(int64_t x, unsigned n)
+{
+    return (x >= 0) ? (x >> n) : ~(~x >> n);
+}
+
+/* round(x / 2^n), n >= 1, for |x| well inside the type (all callers: |x| < 2^62) */
+static inline int64_t rshr64(int64_t x, unsigned n)
+{
+    return asr64(x + ((int64_t)1 << (n - 1u)), n);
+}
+
+static inline int32_t rshr(int32_t x, unsigned n)
+{
+    return asr(x + (int32_t)(1u << (n - 1u)), n);
+}
+
+/* round(a b / 2^14), round(a b / 2^15) for |a b| < 2^31 - 2^14 */
+static inline int32_t mul14(int32_t a, int32_t b)
+{
+    return asr(a * b + 0x2000, 14);
+}
+
+static inline int32_t mul15(int32_t a, int32_t b)
+{
+    return asr(a * b + 0x4000, 15);
+}
+
+static inline int32_t sat32(int64_t x)
+{
+    return (x > INT32_MAX) ? INT32_MAX : (x < INT32_MIN) ? INT32_MIN : (int32_t)x;
+}
+
+static inline bool in_limit(int32_t x)
+{
+    return (uint32_t)x + IN_LIMIT <= 2u * IN_LIMIT;
+}
+
+/* y ~= 2^31 / sqrt(x) for x in [2^30, 2^32), y in (2^15, 2^16); relative error ~2^-15.
+ * Seed: 2^17 / sqrt(i + 1/2) for x in [i 2^28, (i + 1) 2^28); then three Newton steps
+ * y <- y (3 - x y^2 / 2^62) / 2 in 32-bit arithmetic (bounds: y < 2^16, t X < 3 2^30). */
+static uint32_t rsqrt_norm(uint32_t x)
+{
+    static const uint16_t seed[12] = {61788u, 55889u, 51411u, 47861u, 44957u, 42525u,
+                                      40450u, 38651u, 37073u, 35673u, 34421u, 33292u};
+    const uint32_t xs = x >> 16; /* [2^14, 2^16) */
+    uint32_t y = seed[(x >> 28) - 4u];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        const uint32_t t = (y * y) >> 16;  /* y^2 / 2^16 < 2^16 */
+        const uint32_t e = 3u * 0x40000000u - t * xs; /* ~2^31 */
+        y = (y * (e >> 16)) >> 15;
+        if (y > 65535u) {
+            y = 65535u;
+        }
+    }
+    return y;
+}
+
+/* Block shift: w_i = round(v_i / 2^sh) with a common sh chosen so that max |w_i| lies in
+ * [2^14, 2^15) (n <= 6, |v_i| <= 2^30). Keeps the relative precision of the largest
+ * component at 15 bits whatever the scale. Returns false (w zeroed) for a zero vector. */
+static bool block15(const int32_t *v, int32_t *w, int n)
+{
+    uint32_t m = 0u;
+    int i, sh = 0;
+    for (i = 0; i < n; ++i) {
+        const uint32_t a = (v[i] < 0) ? 0u - (uint32_t)v[i] : (uint32_t)v[i];
+        if (a > m) {
+            m = a;
+        }
+        w[i] = 0;
+    }
+    if (m == 0u) {
+        return false;
+    }
+    while (m >= 0x8000u) {
+        m >>= 1;
+        sh++;
+    }
+    while (m < 0x4000u) {
+        m <<= 1;
+        sh--;
+    }
+    for (i = 0; i < n; ++i) {
+        if (sh > 0) {
+            w[i] = rshr(v[i], (unsigned)sh);
+            if (w[i] > 0x7FFF) { /* rounding up to 2^15 */
+                w[i] = 0x7FFF;
+            } else if (w[i] < -0x7FFF) {
+                w[i] = -0x7FFF;
+            }
+        } else {
+            w[i] = v[i] * (int32_t)(1u << (unsigned)(-sh)); /* |w| < 2^15: no overflow */
+        }
+    }
+    return true;
+}
+
+/* Normalises v[0..n-1] (n = 3 or 4, any scale, |v_i| <= 2^30) to a unit vector in Q15
+ * (relative error ~2^-15). Returns false (out zeroed) for a zero vector.
+ * Cost: a few shifts, n + 9 products. */
+static bool unit15(const int32_t *v, int32_t *out, int n)
+{
+    int32_t w[4];
+    uint32_t n2 = 0u, r;
+    int i;
+    if (!block15(v, w, n)) {
+        for (i = 0; i < n; ++i) {
+            out[i] = 0;
+        }
+        return false;
+    }
+    for (i = 0; i < n; ++i) {
+        n2 += (uint32_t)(w[i] * w[i]);
+    }
+    /* n2 in [2^28, 4 2^30): scale into [2^30, 2^32) */
+    if (n2 < 0x40000000u) {
+        r = rsqrt_norm(n2 << 2) << 1; /* 2^31 / sqrt(n2) */
+    } else {
+        r = rsqrt_norm(n2);
+    }
+    /* out = w / sqrt(n2) * 2^15 = w (r / 2) / 2^15; |w (r / 2)| <= 2^30 */
+    for (i = 0; i < n; ++i) {
+        out[i] = rshr(w[i] * (int32_t)(r >> 1), 15);
+    }
+    return true;
+}
+
+/* sqrt(x) for x in [2^14, 2^32): round(sqrt(x)) (Q2n in, Qn out). */
+static int32_t isqrt_fast(uint32_t x)
+{
+    unsigned j = 0u;
+    uint32_t s;
+    while (x < 0x40000000u) {
+        x <<= 2;
+        j++;
+    }
+    s = ((x >> 16) * rsqrt_norm(x)) >> 15; /* sqrt(x) in [2^15, 2^16) */
+    return (int32_t)((s + (1u << j >> 1)) >> j);
+}
+
+/* ---- state helpers ----------------------------------------------------------------------- */
+static imuq_quat_q30_t frame_from_nwu(uint8_t earth)
+{
+    imuq_quat_q30_t c = {IMUQ_Q30_ONE, 0, 0, 0};
+    if (earth == (uint8_t)IMUQ_EARTH_ENU) {
+        c.w = SQRT_HALF_Q30;
+        c.z = SQRT_HALF_Q30;
+    } else if (earth == (uint8_t)IMUQ_EARTH_NED) {
+        c.w = 0;
+        c.x = IMUQ_Q30_ONE;
+    }
+    return c;
+}
+
+static imuq_quat_q30_t nwu_quat(const imuq_madgwick_q30_t *self)
+{
+    imuq_quat_q30_t q;
+    q.w = self->q[0];
+    q.x = self->q[1];
+    q.y = self->q[2];
+    q.z = self->q[3];
+    return q;
+}
+
+static void store_quat(imuq_madgwick_q30_t *self, imuq_quat_q30_t q)
+{
+    self->q[0] = q.w;
+    self->q[1] = q.x;
+    self->q[2] = q.y;
+    self->q[3] = q.z;
+}
+
+static bool is_ready(const imuq_madgwick_q30_t *self)
+{
+    return self->ready == READY_MARK;
+}
+
+static void restart(imuq_madgwick_q30_t *self)
+{
+    self->q[0] = IMUQ_Q30_ONE;
+    self->q[1] = 0;
+    self->q[2] = 0;
+    self->q[3] = 0;
+    self->bias[0] = 0;
+    self->bias[1] = 0;
+    self->bias[2] = 0;
+    self->rejected = 0u;
+    self->flags = (self->start == (uint8_t)IMUQ_MADGWICK_START_IDENTITY)
+                      ? IMUQ_MADGWICK_FLAG_INITIALISED
+                      : 0u;
+}
+
+imuq_status_t imuq_madgwick_init_q30(imuq_madgwick_q30_t *self,
+                                     const imuq_madgwick_config_q30_t *cfg)
+{
+    if (self == NULL || cfg == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    self->ready = 0u;
+    self->reserved = 0u;
+    if (cfg->beta < 0 || cfg->beta > 16 * IMUQ_RATE_Q25_ONE || cfg->zeta < 0 ||
+        cfg->zeta > 16 * IMUQ_RATE_Q25_ONE || cfg->dt_max == 0u || cfg->gyro_lsb_q37 <= 0) {
+        return IMUQ_ERR_CONFIG;
+    }
+    if (cfg->earth != IMUQ_EARTH_ENU && cfg->earth != IMUQ_EARTH_NED &&
+        cfg->earth != IMUQ_EARTH_NWU) {
+        return IMUQ_ERR_CONFIG;
+    }
+    if (cfg->start != IMUQ_MADGWICK_START_FIRST_SAMPLE &&
+        cfg->start != IMUQ_MADGWICK_START_IDENTITY) {
+        return IMUQ_ERR_CONFIG;
+    }
+    self->beta = cfg->beta;
+    self->zeta = cfg->zeta;
+    self->dt_max = cfg->dt_max;
+    self->gyro_lsb_q37 = cfg->gyro_lsb_q37;
+    self->earth = (uint8_t)cfg->earth;
+    self->start = (uint8_t)cfg->start;
+    restart(self);
+    self->ready = READY_MARK;
+    return IMUQ_OK;
+}
+
+imuq_status_t imuq_madgwick_reset_q30(imuq_madgwick_q30_t *self)
+{
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    restart(self);
+    return IMUQ_OK;
+}
+
+imuq_status_t imuq_madgwick_set_quaternion_q30(imuq_madgwick_q30_t *self, imuq_quat_q30_t q)
+{
+    imuq_quat_q30_t n;
+    imuq_status_t st;
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    st = imuq_quat_normalize_q30(q, &n);
+    if (st != IMUQ_OK) {
+        return st;
+    }
+    (void)imuq_quat_normalize_q30(
+        imuq_quat_mul_q30(imuq_quat_conj_q30(frame_from_nwu(self->earth)), n), &n);
+    store_quat(self, n);
+    self->flags |= IMUQ_MADGWICK_FLAG_INITIALISED;
+    return IMUQ_OK;
+}
+
+static imuq_status_t reject(imuq_madgwick_q30_t *self)
+{
+    if (self->rejected != UINT32_MAX) {
+        self->rejected++;
+    }
+    self->flags = (self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) | IMUQ_MADGWICK_FLAG_REJECTED;
+    return IMUQ_ERR_RANGE;
+}
+
+/* First valid sample (as the float filter: imuq_quat_from_gravity_f32 with yaw 0, then the
+ * heading from the magnetometer). a15, m15: Q15 unit vectors; use_mag false for IMU. */
+static void first_sample(imuq_madgwick_q30_t *self, const int32_t *a15, const int32_t *m15,
+                         bool use_mag)
+{
+    imuq_euler_q29_t e;
+    imuq_quat_q30_t qt;
+    uint32_t flags = IMUQ_MADGWICK_FLAG_INITIALISED;
+    const uint32_t yz = (uint32_t)(a15[1] * a15[1]) + (uint32_t)(a15[2] * a15[2]); /* Q30 */
+    e.yaw = 0;
+    e.roll = imuq_atan2_q29(a15[1], a15[2]);
+    e.pitch = imuq_atan2_q29(-a15[0], (int32_t)imuq_isqrt_u32(yz));
+    qt = imuq_quat_from_euler_q30(e);
+    if (use_mag) {
+        imuq_vec3_q30_t m, h;
+        m.x = m15[0] * 32768; /* Q15 -> Q30 (|m15| <= 2^15) */
+        m.y = m15[1] * 32768;
+        m.z = m15[2] * 32768;
+        h = imuq_quat_rotate_q30(qt, m);
+        if (imuq_mul_q30(h.x, h.x) + imuq_mul_q30(h.y, h.y) > MAG_HORIZ_SQ_MIN_Q30) {
+            imuq_quat_q30_t qz;
+            /* rotate about up by -heading: half angle -atan2(h_y, h_x) / 2 */
+            const imuq_angle_q29_t half = -asr(imuq_atan2_q29(h.y, h.x), 1);
+            imuq_sincos_q30(half, &qz.z, &qz.w);
+            qz.x = 0;
+            qz.y = 0;
+            (void)imuq_quat_normalize_q30(imuq_quat_mul_q30(qz, qt), &qt);
+        } else {
+            flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
+        }
+    }
+    store_quat(self, qt);
+    self->flags = flags;
+}
+
+/* Integrates q' = q + q (x) (0, (w - b) dt / 2) - k s_hat (k = beta dt; s_hat Q15 unit or
+ * NULL for gyro only), updates the bias (zeta > 0), renormalises and commits. */
+static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uint32_t dt,
+                               const int32_t *sh, uint32_t flags)
+{
+    const int32_t q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
+    int32_t b[3], th[3], n[4];
+    const int32_t gv[3] = {g.x, g.y, g.z};
+    int64_t d[4], nn, eps;
+    int i;
+    b[0] = self->bias[0];
+    b[1] = self->bias[1];
+    b[2] = self->bias[2];
+    if (sh != NULL && self->zeta > 0) {
+        /* Madgwick eqs. (47)-(48): w_e = 2 q* (x) s_hat (Q15 q and s_hat: Q30, |w_e / 2| <= 1);
+         * b += zeta dt w_e */
+        const int32_t a0 = rshr(q0, 15), a1 = rshr(q1, 15), a2 = rshr(q2, 15), a3 = rshr(q3, 15);
+        int32_t we[3];
+        const int64_t kz = (int64_t)self->zeta * (int64_t)dt; /* zeta dt, Q57 */
+        const int32_t kz25 = (int32_t)rshr64(kz, 32);          /* Q25, <= 16 */
+        we[0] = a0 * sh[1] - a1 * sh[0] - a2 * sh[3] + a3 * sh[2];
+        we[1] = a0 * sh[2] + a1 * sh[3] - a2 * sh[0] - a3 * sh[1];
+        we[2] = a0 * sh[3] - a1 * sh[2] + a2 * sh[1] - a3 * sh[0];
+        for (i = 0; i < 3; ++i) {
+            b[i] = sat32((int64_t)b[i] + rshr64((int64_t)kz25 * we[i], 29));
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        /* half-angle (w - b) dt / 2: Q25 x UQ0.32 = Q57, / 2 -> Q30 is >> 28 */
+        const int32_t w = sat32((int64_t)gv[i] - b[i]);
+        int64_t t = rshr64((int64_t)w * (int64_t)dt, 28);
+        if (t > STEP_LIMIT_Q30) {
+            t = STEP_LIMIT_Q30;
+        } else if (t < -STEP_LIMIT_Q30) {
+            t = -STEP_LIMIT_Q30;
+        }
+        th[i] = (int32_t)t;
+    }
+    /* q (x) (0, th), Q60; each |sum| <= 3 2^58 */
+    d[0] = -(int64_t)q1 * th[0] - (int64_t)q2 * th[1] - (int64_t)q3 * th[2];
+    d[1] = (int64_t)q0 * th[0] + (int64_t)q2 * th[2] - (int64_t)q3 * th[1];
+    d[2] = (int64_t)q0 * th[1] - (int64_t)q1 * th[2] + (int64_t)q3 * th[0];
+    d[3] = (int64_t)q0 * th[2] + (int64_t)q1 * th[1] - (int64_t)q2 * th[0];
+    if (sh != NULL) {
+        /* k = beta dt: Q25 x UQ0.32 = Q57 -> Q30 (>> 27), limited to 0.25; k s_hat in Q60 */
+        int64_t k = rshr64((int64_t)self->beta * (int64_t)dt, 27);
+        if (k > STEP_LIMIT_Q30) {
+            k = STEP_LIMIT_Q30;
+        }
+        for (i = 0; i < 4; ++i) {
+            d[i] -= k * sh[i] * 32768; /* Q30 x Q15 -> Q60, |.| <= 2^58 */
+        }
+    }
+    n[0] = q0 + (int32_t)rshr64(d[0], 30);
+    n[1] = q1 + (int32_t)rshr64(d[1], 30);
+    n[2] = q2 + (int32_t)rshr64(d[2], 30);
+    n[3] = q3 + (int32_t)rshr64(d[3], 30);
+    /* |n| <= 1 + 0.433 + 0.25: components and |n|^2 (Q60) fit */
+    nn = (int64_t)n[0] * n[0] + (int64_t)n[1] * n[1] + (int64_t)n[2] * n[2] +
+         (int64_t)n[3] * n[3];
+    eps = rshr64(nn - ((int64_t)1 << 60), 30); /* Q30 */
+    if (eps > -(1 << 23) && eps < (1 << 23)) {
+        /* 1 / sqrt(1 + e) = 1 - e/2 + 3 e^2 / 8 - ..., |e| < 2^-7: error < 2^-22 e */
+        const int32_t e = (int32_t)eps;
+        const int32_t e2 = (int32_t)rshr64((int64_t)e * e, 30);
+        const int32_t r = IMUQ_Q30_ONE - asr(e, 1) + asr(3 * e2, 3);
+        for (i = 0; i < 4; ++i) {
+            self->q[i] = (int32_t)rshr64((int64_t)n[i] * r, 30);
+        }
+    } else {
+        imuq_quat_q30_t qn;
+        qn.w = n[0];
+        qn.x = n[1];
+        qn.y = n[2];
+        qn.z = n[3];
+        (void)imuq_quat_normalize_q30(qn, &qn);
+        store_quat(self, qn);
+    }
+    self->bias[0] = b[0];
+    self->bias[1] = b[1];
+    self->bias[2] = b[2];
+    self->flags = flags;
+    return IMUQ_OK;
+}
+
+/* Validates dt and acc (and mag when given); returns 1 to go on, 0 when the sample was fully
+ * handled (rejected, gyro-only or start-up), with *st set. a15/m15 receive the directions. */
+static int prologue(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, imuq_vec3_q16_t acc,
+                    const imuq_vec3_q16_t *mag, uint32_t dt, int32_t *a15, int32_t *m15,
+                    bool *mag_ok, imuq_status_t *st)
+{
+    const int32_t av[3] = {acc.x, acc.y, acc.z};
+    *mag_ok = false;
+    if (dt == 0u || dt > self->dt_max || !in_limit(acc.x) || !in_limit(acc.y) ||
+        !in_limit(acc.z)) {
+        *st = reject(self);
+        return 0;
+    }
+    if (mag != NULL) {
+        const int32_t mv[3] = {mag->x, mag->y, mag->z};
+        if (!in_limit(mag->x) || !in_limit(mag->y) || !in_limit(mag->z)) {
+            *st = reject(self);
+            return 0;
+        }
+        *mag_ok = unit15(mv, m15, 3);
+    }
+    *st = IMUQ_OK;
+    if (!unit15(av, a15, 3)) {
+        if (self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) {
+            *st = integrate(self, g, dt, NULL,
+                            IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_GYRO_ONLY);
+        } else {
+            self->flags = IMUQ_MADGWICK_FLAG_GYRO_ONLY;
+        }
+        return 0;
+    }
+    if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
+        first_sample(self, a15, m15, mag != NULL && *mag_ok);
+        if (mag != NULL && !*mag_ok) {
+            self->flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
+        }
+        return 0;
+    }
+    return 1;
+}
+
+/* The gradient J^T f / 2 of madgwick_f32.c from Q15 inputs. f (Q15, |f_i| <= 2) is first
+ * block-shifted to 15 bits (s is linear in f, and only its direction is used), so small
+ * residuals keep their relative precision; the Jacobian entries are Q14 (<= 3 2^14), every
+ * product < 3 2^29 and the sums (after >> 4) stay < 2^28. s == 0 when f == 0. */
+static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, int32_t bz,
+                     int32_t *s)
+{
+    int32_t g[6];
+    const int32_t q0 = rshr(q15[0], 1), q1 = rshr(q15[1], 1), q2 = rshr(q15[2], 1),
+                  q3 = rshr(q15[3], 1);
+    if (!block15(f, g, nf)) {
+        s[0] = s[1] = s[2] = s[3] = 0;
+        return;
+    }
+    s[0] = asr(-q2 * g[0], 4) + asr(q1 * g[1], 4);
+    s[1] = asr(q3 * g[0], 4) + asr(q0 * g[1], 4) - asr(q1 * g[2], 3);
+    s[2] = asr(-q0 * g[0], 4) + asr(q3 * g[1], 4) - asr(q2 * g[2], 3);
+    s[3] = asr(q1 * g[0], 4) + asr(q2 * g[1], 4);
+    if (nf == 6) {
+        const int32_t bx14 = rshr(bx, 1), bz14 = rshr(bz, 1);
+        const int32_t bxq0 = mul14(bx14, q0), bxq1 = mul14(bx14, q1), bxq2 = mul14(bx14, q2),
+                      bxq3 = mul14(bx14, q3);
+        const int32_t bzq0 = mul14(bz14, q0), bzq1 = mul14(bz14, q1), bzq2 = mul14(bz14, q2),
+                      bzq3 = mul14(bz14, q3);
+        s[0] += asr(-bzq2 * g[3], 4) + asr((bzq1 - bxq3) * g[4], 4) + asr(bxq2 * g[5], 4);
+        s[1] += asr(bzq3 * g[3], 4) + asr((bxq2 + bzq0) * g[4], 4) +
+                asr((bxq3 - 2 * bzq1) * g[5], 4);
+        s[2] += asr((-2 * bxq2 - bzq0) * g[3], 4) + asr((bxq1 + bzq3) * g[4], 4) +
+                asr((bxq0 - 2 * bzq2) * g[5], 4);
+        s[3] += asr((-2 * bxq3 + bzq1) * g[3], 4) + asr((bzq2 - bxq0) * g[4], 4) +
+                asr(bxq1 * g[5], 4);
+    }
+}
+
+/* gravity residual f_1..f_3 (Q15) from Q15 q and the Q15 unit acc */
+static void gravity_residual(const int32_t *q, const int32_t *a, int32_t *f)
+{
+    f[0] = 2 * (mul15(q[1], q[3]) - mul15(q[0], q[2])) - a[0];
+    f[1] = 2 * (mul15(q[0], q[1]) + mul15(q[2], q[3])) - a[1];
+    f[2] = 0x8000 - 2 * (mul15(q[1], q[1]) + mul15(q[2], q[2])) - a[2];
+}
+
+static void q15_of(const imuq_madgwick_q30_t *self, int32_t *q)
+{
+    int i;
+    for (i = 0; i < 4; ++i) {
+        q[i] = rshr(self->q[i], 15);
+    }
+}
+
+/* IMU correction: gradient, direction, integration */
+static imuq_status_t imu_correct(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uint32_t dt,
+                                 const int32_t *q, const int32_t *a, uint32_t flags)
+{
+    int32_t f[3], s[4], sh[4];
+    gravity_residual(q, a, f);
+    gradient(q, f, 3, 0, 0, s);
+    (void)unit15(s, sh, 4); /* s == 0 (at the optimum): no correction */
+    return integrate(self, g, dt, sh, flags);
+}
+
+imuq_status_t imuq_madgwick_update_imu_q30(imuq_madgwick_q30_t *self, imuq_vec3_q25_t gyr,
+                                           imuq_vec3_q16_t acc, imuq_dt_q32_t dt)
+{
+    int32_t a[3], m[3], q[4];
+    bool mag_ok;
+    imuq_status_t st;
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    if (!prologue(self, gyr, acc, NULL, dt, a, m, &mag_ok, &st)) {
+        return st;
+    }
+    q15_of(self, q);
+    return imu_correct(self, gyr, dt, q, a, IMUQ_MADGWICK_FLAG_INITIALISED);
+}
+
+imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3_q25_t gyr,
+                                            imuq_vec3_q16_t acc, imuq_vec3_q16_t mag,
+                                            imuq_dt_q32_t dt)
+{
+    int32_t a[3], m[3], q[4], f[6], s[4], sh[4];
+    int32_t q0q0, q0q1, q0q2, q0q3, q1q1, q1q2, q1q3, q2q2, q2q3, q3q3;
+    int32_t hx, hy, hz, bx, bz;
+    uint32_t hxy;
+    bool mag_ok;
+    imuq_status_t st;
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    if (!prologue(self, gyr, acc, &mag, dt, a, m, &mag_ok, &st)) {
+        return st;
+    }
+    q15_of(self, q);
+    if (!mag_ok) {
+        return imu_correct(self, gyr, dt, q, a,
+                           IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
+    }
+    /* products of Q15 unit-bounded values: Q15, each |.| <= 2^15 */
+    q0q0 = mul15(q[0], q[0]);
+    q0q1 = mul15(q[0], q[1]);
+    q0q2 = mul15(q[0], q[2]);
+    q0q3 = mul15(q[0], q[3]);
+    q1q1 = mul15(q[1], q[1]);
+    q1q2 = mul15(q[1], q[2]);
+    q1q3 = mul15(q[1], q[3]);
+    q2q2 = mul15(q[2], q[2]);
+    q2q3 = mul15(q[2], q[3]);
+    q3q3 = mul15(q[3], q[3]);
+    /* h = R(q) m, summed as (R m) / 2 in Q30 (each row of R has unit norm, so every partial
+     * sum stays below 2^29 * sqrt(2)), then Q15 */
+    hx = rshr(asr(m[0] * (q0q0 + q1q1 - q2q2 - q3q3), 1) + m[1] * (q1q2 - q0q3) +
+                  m[2] * (q1q3 + q0q2), 14);
+    hy = rshr(m[0] * (q1q2 + q0q3) + asr(m[1] * (q0q0 - q1q1 + q2q2 - q3q3), 1) +
+                  m[2] * (q2q3 - q0q1), 14);
+    hz = rshr(m[0] * (q1q3 - q0q2) + m[1] * (q2q3 + q0q1) +
+                  asr(m[2] * (q0q0 - q1q1 - q2q2 + q3q3), 1), 14);
+    hxy = (uint32_t)(hx * hx) + (uint32_t)(hy * hy); /* Q30 */
+    if (hxy < (uint32_t)MAG_HORIZ_SQ_MIN_Q30) { /* field vertical: no heading information */
+        return imu_correct(self, gyr, dt, q, a,
+                           IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
+    }
+    /* corrected reference: b_x = sqrt(h_x^2 + h_y^2), b_z = h_z (Q15, |b| <= 1) */
+    bx = isqrt_fast(hxy);
+    bz = hz;
+    /* objective f (Q15, |f_i| <= 2); (b_x, b_z) dotted with a unit-norm pair of entries of R
+     * stays <= 2^30 */
+    gravity_residual(q, a, f);
+    f[3] = rshr(bx * (0x8000 - 2 * (q2q2 + q3q3)) + bz * 2 * (q1q3 - q0q2), 15) - m[0];
+    f[4] = rshr(bx * 2 * (q1q2 - q0q3) + bz * 2 * (q0q1 + q2q3), 15) - m[1];
+    f[5] = rshr(bx * 2 * (q0q2 + q1q3) + bz * (0x8000 - 2 * (q1q1 + q2q2)), 15) - m[2];
+    gradient(q, f, 6, bx, bz, s);
+    (void)unit15(s, sh, 4);
+    return integrate(self, gyr, dt, sh, IMUQ_MADGWICK_FLAG_INITIALISED);
+}
+
+/* raw counts * gyro_lsb_q37 -> Q6.25 rad/s (>> 12), saturating */
+static imuq_vec3_q25_t gyro_from_raw(const imuq_madgwick_q30_t *self, const int16_t *g)
+{
+    imuq_vec3_q25_t r;
+    r.x = sat32(rshr64((int64_t)g[0] * self->gyro_lsb_q37, 12));
+    r.y = sat32(rshr64((int64_t)g[1] * self->gyro_lsb_q37, 12));
+    r.z = sat32(rshr64((int64_t)g[2] * self->gyro_lsb_q37, 12));
+    return r;
+}
+
+static imuq_vec3_q16_t vec_from_raw(const int16_t *v)
+{
+    imuq_vec3_q16_t r;
+    r.x = v[0];
+    r.y = v[1];
+    r.z = v[2];
+    return r;
+}
+
+imuq_status_t imuq_madgwick_update_imu_raw_q30(imuq_madgwick_q30_t *self, const int16_t gyr[3],
+                                               const int16_t acc[3], uint32_t dt_us)
+{
+    if (self == NULL || gyr == NULL || acc == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    return imuq_madgwick_update_imu_q30(self, gyro_from_raw(self, gyr), vec_from_raw(acc),
+                                        imuq_dt_from_us_q32(dt_us));
+}
+
+imuq_status_t imuq_madgwick_update_marg_raw_q30(imuq_madgwick_q30_t *self, const int16_t gyr[3],
+                                                const int16_t acc[3], const int16_t mag[3],
+                                                uint32_t dt_us)
+{
+    if (self == NULL || gyr == NULL || acc == NULL || mag == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    return imuq_madgwick_update_marg_q30(self, gyro_from_raw(self, gyr), vec_from_raw(acc),
+                                         vec_from_raw(mag), imuq_dt_from_us_q32(dt_us));
+}
+
+imuq_quat_q30_t imuq_madgwick_get_quat_q30(const imuq_madgwick_q30_t *self)
+{
+    if (self == NULL || !is_ready(self)) {
+        return imuq_quat_identity_q30();
+    }
+    return imuq_quat_mul_q30(frame_from_nwu(self->earth), nwu_quat(self));
+}
+
+imuq_status_t imuq_madgwick_get_euler_q30(const imuq_madgwick_q30_t *self, imuq_euler_q29_t *out)
+{
+    if (self == NULL || out == NULL) {
+        if (out != NULL) {
+            out->roll = 0;
+            out->pitch = 0;
+            out->yaw = 0;
+        }
+        return IMUQ_ERR_NULL;
+    }
+    return imuq_quat_to_euler_q30(imuq_madgwick_get_quat_q30(self), out);
+}
+
+imuq_vec3_q30_t imuq_madgwick_get_gravity_q30(const imuq_madgwick_q30_t *self)
+{
+    imuq_vec3_q30_t up = {0, 0, IMUQ_Q30_ONE};
+    if (self == NULL || !is_ready(self)) {
+        return up;
+    }
+    return imuq_quat_rotate_inv_q30(nwu_quat(self), up);
+}
+
+imuq_status_t imuq_madgwick_get_linear_accel_q30(const imuq_madgwick_q30_t *self,
+                                                 imuq_vec3_q16_t acc, imuq_q16_t g_norm,
+                                                 imuq_vec3_q16_t *sensor, imuq_vec3_q16_t *earth)
+{
+    imuq_vec3_q16_t lin = {0, 0, 0};
+    imuq_vec3_q30_t up;
+    if (self == NULL) {
+        if (sensor != NULL) {
+            *sensor = lin;
+        }
+        if (earth != NULL) {
+            *earth = lin;
+        }
+        return IMUQ_ERR_NULL;
+    }
+    up = imuq_madgwick_get_gravity_q30(self);
+    lin.x = imuq_sub_sat_i32(acc.x, imuq_mul_q30(g_norm, up.x));
+    lin.y = imuq_sub_sat_i32(acc.y, imuq_mul_q30(g_norm, up.y));
+    lin.z = imuq_sub_sat_i32(acc.z, imuq_mul_q30(g_norm, up.z));
+    if (sensor != NULL) {
+        *sensor = lin;
+    }
+    if (earth != NULL) {
+        *earth = imuq_quat_rotate_q16(imuq_madgwick_get_quat_q30(self), lin);
+    }
+    return IMUQ_OK;
+}
+
+imuq_vec3_q25_t imuq_madgwick_get_bias_q30(const imuq_madgwick_q30_t *self)
+{
+    imuq_vec3_q25_t b = {0, 0, 0};
+    if (self != NULL && is_ready(self)) {
+        b.x = self->bias[0];
+        b.y = self->bias[1];
+        b.z = self->bias[2];
+    }
+    return b;
+}
+
+uint32_t imuq_madgwick_get_flags_q30(const imuq_madgwick_q30_t *self)
+{
+    return (self == NULL) ? 0u : self->flags;
+}
+
+uint32_t imuq_madgwick_get_rejected_q30(const imuq_madgwick_q30_t *self)
+{
+    return (self == NULL) ? 0u : self->rejected;
+}
