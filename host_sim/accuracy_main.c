@@ -213,7 +213,7 @@ int main(int argc, char **argv)
             x->imu_al = (imuq_broad_score(x->q6, tru, mov, d.n, true, &r) == 0) ? r.total_rmse_deg : (double)NAN;
         }
         for (j = 0; j < nf; ++j) {
-            agree9[i][j] = agree6[i][j] = NAN;
+            agree9[i][j] = agree6[i][j] = (double)NAN;
             if (partner[j] >= 0) {
                 agree9[i][j] = max_angle_after_2s(&d, res[i][j].q9, res[i][partner[j]].q9);
                 agree6[i][j] = max_angle_after_2s(&d, res[i][j].q6, res[i][partner[j]].q6);
