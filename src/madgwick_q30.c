@@ -531,7 +531,7 @@ static imuq_status_t imu_correct(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, u
 imuq_status_t imuq_madgwick_update_imu_q30(imuq_madgwick_q30_t *self, imuq_vec3_q25_t gyr,
                                            imuq_vec3_q16_t acc, imuq_dt_q32_t dt)
 {
-    int32_t a[3], m[3], q[4];
+    int32_t a[3], m[3] = {0, 0, 0}, q[4];
     bool mag_ok;
     imuq_status_t st;
     if (self == NULL) {
