@@ -10,7 +10,7 @@ IMUQ_SRCS_FIXED_CONV := src/fixed_conv.c
 IMUQ_SRCS_FILTER := src/madgwick_f32.c
 IMUQ_SRCS_FILTER_FIXED := src/madgwick_q30.c
 IMUQ_SRCS_ROBUST := src/robust_f32.c
-IMUQ_SRCS_ROBUST_FIXED :=
+IMUQ_SRCS_ROBUST_FIXED := src/robust_q30.c
 IMUQ_SRCS_CAN := src/can.c src/can_crc.c
 
 # Public headers (installed).
