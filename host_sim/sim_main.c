@@ -270,7 +270,7 @@ int main(int argc, char **argv)
     if (rc != 0) {
         fprintf(stderr, "imuq-sim: %s\n", err);
     }
-    if (!quiet) {
+    if (!quiet && res.samples > 0U) {
         FILE *out = (log_path != NULL && strcmp(log_path, "-") == 0) ? stderr : stdout;
         imuq_sim_print_summary(out, &res);
         for (s = 0U; s < nsinks; ++s) {
