@@ -1,10 +1,13 @@
 /* host_sim: filter adapters for imuq's robust filter, float32 ("robust") and fixed point
- * ("robust-fixed"). beta/zeta do not apply and are ignored; six_d selects the IMU update. */
+ * ("robust-fixed"). beta/zeta do not apply and are ignored; six_d selects the IMU update. The
+ * fixed adapter returns its Q1.30 estimate converted to float (not renormalised). */
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "filter_adapter.h"
+#include "imuq/fixed_conv.h"
 #include "imuq/robust_f32.h"
+#include "imuq/robust_q30.h"
 
 static int check_options(const imuq_filter_options_t *opt, char *err, size_t err_len)
 {
@@ -89,13 +92,62 @@ const imuq_filter_adapter_t imuq_adapter_robust = {
     "robust", "imuq robust filter, float32 (rest bias, inertial-frame tilt, robust heading)",
     create_f32, destroy, update_f32, quat_f32, flags_f32};
 
-/* ---- fixed point (not built yet) --------------------------------------------------------- */
-static void *create_unavailable(const imuq_filter_options_t *opt, char *err, size_t err_len)
+/* ---- fixed point: physical units converted to the filter's formats (gyro Q6.25 rad/s, acc
+ * and mag Q15.16, dt UQ0.32 s), output converted back to float ---------------------------- */
+typedef struct {
+    imuq_robust_q30_t f;
+    bool six_d;
+} robust_q30_adapter_t;
+
+static void *create_q30(const imuq_filter_options_t *opt, char *err, size_t err_len)
 {
-    (void)opt;
-    (void)snprintf(err, err_len, "robust-fixed: this filter is not built yet");
-    return NULL;
+    imuq_robust_config_q30_t cfg = imuq_robust_default_config_q30;
+    robust_q30_adapter_t *a;
+    imuq_status_t st;
+    if (check_options(opt, err, err_len) != 0) {
+        return NULL;
+    }
+    cfg.earth = opt->earth;
+    a = malloc(sizeof *a);
+    if (a == NULL) {
+        (void)snprintf(err, err_len, "out of memory");
+        return NULL;
+    }
+    st = imuq_robust_init_q30(&a->f, &cfg);
+    if (st != IMUQ_OK) {
+        (void)snprintf(err, err_len, "robust-fixed: invalid configuration (%s)",
+                       imuq_status_str(st));
+        free(a);
+        return NULL;
+    }
+    a->six_d = opt->six_d;
+    return a;
+}
+
+static int update_q30(void *state, const imuq_filter_sample_t *s, float dt_s)
+{
+    robust_q30_adapter_t *a = state;
+    const imuq_vec3_q25_t g = imuq_vec3_q25_from_f32(v3(s->gyr));
+    const imuq_vec3_q16_t acc = imuq_vec3_q16_from_f32(v3(s->acc));
+    const imuq_dt_q32_t dt = imuq_dt_q32_from_f32(dt_s);
+    if (a->six_d || !s->has_mag) {
+        return (int)imuq_robust_update_imu_q30(&a->f, g, acc, dt);
+    }
+    return (int)imuq_robust_update_marg_q30(&a->f, g, acc, imuq_vec3_q16_from_f32(v3(s->mag)), dt);
+}
+
+static imuq_quat_f32_t quat_q30(const void *state)
+{
+    const robust_q30_adapter_t *a = state;
+    return imuq_quat_q30_to_f32(imuq_robust_get_quat_q30(&a->f));
+}
+
+static uint32_t flags_q30(const void *state)
+{
+    const robust_q30_adapter_t *a = state;
+    return imuq_robust_get_flags_q30(&a->f);
 }
 
 const imuq_filter_adapter_t imuq_adapter_robust_fixed = {
-    "robust-fixed", "(not built yet)", create_unavailable, NULL, NULL, NULL, NULL};
+    "robust-fixed", "imuq robust filter, integer-only fixed point (Q1.30 state)", create_q30,
+    destroy, update_q30, quat_q30, flags_q30};
