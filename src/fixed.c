@@ -434,11 +434,12 @@ imuq_angle_q29_t imuq_angle_wrap_q29(imuq_angle_q29_t angle)
 
 imuq_dt_q32_t imuq_dt_from_us_q32(uint32_t us)
 {
-    /* 2^48 / 10^6 = 281474976.71, so dt = us * 2^32 / 10^6 = (us * 281474977) / 2^16. */
+    /* dt = us * 2^32 / 10^6 = us * 4294.967296 exactly: the integer part 4294 plus the
+     * fraction 0.967296 in Q32 (4154504686, error 0.45 / 2^32). */
     if (us >= 1000000u) {
         return UINT32_MAX;
     }
-    return (imuq_dt_q32_t)((fx_umul64(us, 281474977u) + (1u << 15)) >> 16);
+    return us * 4294u + (uint32_t)((fx_umul64(us, 4154504686u) + 0x80000000u) >> 32);
 }
 
 /* ---- fixed 3-vectors ------------------------------------------------------------------ */

@@ -101,4 +101,21 @@ static inline int32_t fx_scale_round(int32_t x, uint32_t m, unsigned n)
     return fx_sat32(x < 0 ? -v : v);
 }
 
+/* (a * b) >> 62 for a, b < 2^62 (128-bit product from 32-bit limbs; result < 2^62). */
+static inline uint64_t fx_umul64_shr62(uint64_t a, uint64_t b)
+{
+    const uint64_t a0 = (uint32_t)a;
+    const uint64_t a1 = a >> 32;
+    const uint64_t b0 = (uint32_t)b;
+    const uint64_t b1 = b >> 32;
+    const uint64_t p00 = a0 * b0;
+    const uint64_t p01 = a0 * b1;
+    const uint64_t p10 = a1 * b0;
+    const uint64_t p11 = a1 * b1;
+    const uint64_t mid = (p00 >> 32) + (uint32_t)p01 + (uint32_t)p10;
+    const uint64_t lo = (mid << 32) | (uint32_t)p00;
+    const uint64_t hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+    return (hi << 2) | (lo >> 62);
+}
+
 #endif /* IMUQ_FIXED_INTERNAL_H */

@@ -593,51 +593,100 @@ imuq_status_t imuq_quat_slerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30
                           fx_mul64(s0, ua.z) + fx_mul64(s1, ub.z), out);
 }
 
+/* Scales v exactly (left shift) so that its largest magnitude lies in [2^30, 2^31]. */
+static void scale_up3(imuq_vec3_q30_t *v)
+{
+    uint32_t m = fx_uabs32(v->x);
+    unsigned sh;
+    if (fx_uabs32(v->y) > m) {
+        m = fx_uabs32(v->y);
+    }
+    if (fx_uabs32(v->z) > m) {
+        m = fx_uabs32(v->z);
+    }
+    sh = fx_clz32(m);
+    sh = sh > 0u ? sh - 1u : 0u;
+    v->x = (int32_t)fx_shl64(v->x, sh);
+    v->y = (int32_t)fx_shl64(v->y, sh);
+    v->z = (int32_t)fx_shl64(v->z, sh);
+}
+
+/* |v| 2^30 as (v . u) / |u| for u = unit(v) as computed (|u| within a few LSB of 1): the
+ * error of v . u is quadratic in u's direction error and linear in its norm error, which
+ * the first-order factor 1 - (|u|^2 - 1) / 2 removes. */
+static uint64_t length_q30(imuq_vec3_q30_t v, imuq_vec3_q30_t u)
+{
+    const int64_t s = fx_mul64(v.x, u.x) + fx_mul64(v.y, u.y) + fx_mul64(v.z, u.z);
+    const uint64_t n2 = (uint64_t)fx_mul64(u.x, u.x) + (uint64_t)fx_mul64(u.y, u.y) +
+                        (uint64_t)fx_mul64(u.z, u.z);
+    int64_t d = (int64_t)(n2 - ((uint64_t)1 << 60)); /* (|u|^2 - 1) 2^60, small */
+    uint64_t l = s > 0 ? (uint64_t)s : 0u;
+    if (d > ((int64_t)1 << 33)) {
+        d = (int64_t)1 << 33;
+    } else if (d < -((int64_t)1 << 33)) {
+        d = -((int64_t)1 << 33);
+    }
+    /* l (1 - d / 2^61), with l / 2^32 < 2^30 so that the product fits. */
+    return (uint64_t)((int64_t)l - fx_asr64((int64_t)(l >> 32) * d, 29u));
+}
+
 imuq_status_t imuq_quat_from_two_vectors_q30(imuq_vec3_q30_t from, imuq_vec3_q30_t to,
                                              imuq_quat_q30_t *out)
 {
     imuq_vec3_q30_t u;
     imuq_vec3_q30_t v;
-    int64_t d;
+    uint64_t lu;
+    uint64_t lv;
+    int64_t w;
     int64_t cx;
     int64_t cy;
     int64_t cz;
+    int64_t tiny;
     if (imuq_vec3_normalize_q30(from, &u) != IMUQ_OK ||
         imuq_vec3_normalize_q30(to, &v) != IMUQ_OK) {
         *out = quat(ONE_Q30, 0, 0, 0);
         return IMUQ_ERR_DEGENERATE;
     }
-    /* Exact Q60: q ~ (1 + u.v, u x v). */
-    d = fx_mul64(u.x, v.x) + fx_mul64(u.y, v.y) + fx_mul64(u.z, v.z);
-    cx = fx_mul64(u.y, v.z) - fx_mul64(u.z, v.y);
-    cy = fx_mul64(u.z, v.x) - fx_mul64(u.x, v.z);
-    cz = fx_mul64(u.x, v.y) - fx_mul64(u.y, v.x);
-    {
-        const int64_t w = ((int64_t)1 << 60) + d;
-        const uint64_t c2 = (uint64_t)(cx < 0 ? -cx : cx) + (uint64_t)(cy < 0 ? -cy : cy) +
-                            (uint64_t)(cz < 0 ? -cz : cz);
-        if (w <= ((int64_t)1 << 32) && c2 <= ((uint64_t)1 << 32)) {
-            /* Antiparallel within rounding: 180 degrees about an axis perpendicular to u,
-             * u x e with e the basis vector on which u is smallest. */
-            const uint32_t ax = fx_uabs32(u.x);
-            const uint32_t ay = fx_uabs32(u.y);
-            const uint32_t az = fx_uabs32(u.z);
-            imuq_vec3_q30_t p;
-            if (ax <= ay && ax <= az) {
-                p.x = 0; /* u x (1,0,0) = (0, u.z, -u.y) */
-                p.y = u.z;
-                p.z = -u.y;
-            } else if (ay <= az) {
-                p.x = -u.z; /* u x (0,1,0) = (-u.z, 0, u.x) */
-                p.y = 0;
-                p.z = u.x;
-            } else {
-                p.x = u.y; /* u x (0,0,1) = (u.y, -u.x, 0) */
-                p.y = -u.x;
-                p.z = 0;
-            }
-            return normalize4(0, p.x, p.y, p.z, out);
-        }
-        return normalize4_i64(w, cx, cy, cz, out);
+    /* q ~ (|f||t| + f.t, f x t) from the exact (scaled) inputs, in units of input^2 / 4, so
+     * that nearly antiparallel vectors keep their precision: rounding the inputs to unit
+     * vectors first would cost ~1 LSB / sin(angle). */
+    scale_up3(&from);
+    scale_up3(&to);
+    lu = length_q30(from, u); /* < 2^62 */
+    lv = length_q30(to, v);
+    /* |f||t| / 4 <= 3 2^62 / 4 and |f . t| / 4 likewise: w < 1.5 2^62. */
+    w = (int64_t)fx_umul64_shr62(lu, lv) + fx_asr64(fx_mul64(from.x, to.x), 2u) +
+        fx_asr64(fx_mul64(from.y, to.y), 2u) + fx_asr64(fx_mul64(from.z, to.z), 2u);
+    cx = fx_asr64(fx_mul64(from.y, to.z) - fx_mul64(from.z, to.y), 2u);
+    cy = fx_asr64(fx_mul64(from.z, to.x) - fx_mul64(from.x, to.z), 2u);
+    cz = fx_asr64(fx_mul64(from.x, to.y) - fx_mul64(from.y, to.x), 2u);
+    if (w < 0) {
+        w = 0;
     }
+    /* |f||t| / 4 >> 40: below it the rotation axis is not determined (antiparallel). */
+    tiny = (int64_t)(fx_umul64_shr62(lu, lv) >> 40);
+    if (w <= tiny && (cx < 0 ? -cx : cx) <= tiny && (cy < 0 ? -cy : cy) <= tiny &&
+        (cz < 0 ? -cz : cz) <= tiny) {
+        /* Antiparallel: 180 degrees about an axis perpendicular to u, u x e with e the basis
+         * vector on which u is smallest. */
+        const uint32_t ax = fx_uabs32(u.x);
+        const uint32_t ay = fx_uabs32(u.y);
+        const uint32_t az = fx_uabs32(u.z);
+        imuq_vec3_q30_t p;
+        if (ax <= ay && ax <= az) {
+            p.x = 0; /* u x (1,0,0) = (0, u.z, -u.y) */
+            p.y = u.z;
+            p.z = -u.y;
+        } else if (ay <= az) {
+            p.x = -u.z; /* u x (0,1,0) = (-u.z, 0, u.x) */
+            p.y = 0;
+            p.z = u.x;
+        } else {
+            p.x = u.y; /* u x (0,0,1) = (u.y, -u.x, 0) */
+            p.y = -u.x;
+            p.z = 0;
+        }
+        return normalize4(0, p.x, p.y, p.z, out);
+    }
+    return normalize4_i64(w, cx, cy, cz, out);
 }

@@ -180,9 +180,9 @@ imuq_angle_q29_t imuq_angle_wrap_q29(imuq_angle_q29_t angle);
 
 // ---- time step ---------------------------------------------------------------------------
 
-/// Converts microseconds to UQ0.32 seconds, rounded (error <= 0.5 LSB + 1e-9 relative).
+/// Converts microseconds to UQ0.32 seconds, rounded (error <= 0.5 LSB + 1e-4 LSB).
 /// Scaling and overflow behaviour: us >= 1,000,000 (1 s) saturates to UINT32_MAX.
-/// One 32x32->64 product, no division.
+/// One 32x32->64 product (us * 4294.967296 as integer part plus a Q32 fraction), no division.
 imuq_dt_q32_t imuq_dt_from_us_q32(uint32_t us);
 
 // ---- fixed 3-vectors ---------------------------------------------------------------------
