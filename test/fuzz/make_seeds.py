@@ -115,7 +115,26 @@ def imu_csv():
             'dup': b't,t,gx\n', 'missing': b't,gx,ay,mx\n1,2,3,4\n', 'empty': b''}
 
 
+def filter_q30():
+    """Raw-count samples: op % 16 >= 5 is a raw update, op & 0x10 MARG, op & 0x20 a u32 dt."""
+    def raw_sample(op, g, a, m, dt_us):
+        b = bytes([op])
+        for i in range(3):
+            b += struct.pack('<hhh', g[i], a[i], m[i])
+        return b + (struct.pack('<I', dt_us) if op & 0x20 else struct.pack('<H', dt_us))
+    rest = b''.join(raw_sample(0x15, (3, -2, 1), (100, 200, 16384), (300, 50, -600), 5000)
+                    for _ in range(60))
+    turn = b''.join(raw_sample(0x05 if i % 3 else 0x15, (500, -900, 1500), (2000, 3000, 15000),
+                               (250, 150, -600), 2500) for i in range(60))
+    edge = b''.join(raw_sample(0x35, (32767, -32768, 0), (0, 0, 0), (-32768, -32768, -32768), d)
+                    for d in (0, 1, 999999, 1000000, 0xFFFFFFFF))
+    return {'rest': bytes([0]) + rest, 'turn': bytes([0]) + turn, 'edge': bytes([0]) + edge,
+            'qformat': bytes([0]) + bytes([3]) + bytes([0]) * 9 + bytes([1]) + struct.pack('<I', 42949673) +
+            bytes([2]) + bytes([0]) * 4}
+
+
 if __name__ == '__main__':
+    write('madgwick_q30', filter_q30())
     write('candump', candump())
     write('imu_csv', imu_csv())
     write('madgwick_f32', filter_f32())
