@@ -10,7 +10,10 @@
  * or A (pitch near -90 deg) defined in imuq_quat_to_euler_f32 falls below this. A, B are
  * sqrt(1 -/+ sin(pitch)), so the locked band is |pitch| > pi/2 - ~1.4e-5 rad (0.0008 deg). */
 #define IMUQ_EULER_LOCK_AB 1e-5f
-#define IMUQ_TWO_PI_F 6.28318530717958647692f
+/* 2 pi = IMUQ_TWO_PI_HI + IMUQ_TWO_PI_LO (Cody-Waite split): subtracting the float 2 pi
+ * alone (6.28318548) would shift the angle by 1.7e-7 rad. */
+#define IMUQ_TWO_PI_HI 6.28318548202514648438f
+#define IMUQ_TWO_PI_LO (-1.74845553146951715e-7f)
 #define IMUQ_SQRT1_2_F 0.70710678118654752440f
 
 static imuq_quat_f32_t quat_make(float w, float x, float y, float z)
@@ -36,9 +39,9 @@ static imuq_vec3_f32_t vec_make(float x, float y, float z)
 static float wrap_pi(float a)
 {
     if (a > IMUQ_PI_F) {
-        a -= IMUQ_TWO_PI_F;
+        a = (a - IMUQ_TWO_PI_HI) - IMUQ_TWO_PI_LO;
     } else if (a <= -IMUQ_PI_F) {
-        a += IMUQ_TWO_PI_F;
+        a = (a + IMUQ_TWO_PI_HI) + IMUQ_TWO_PI_LO;
     }
     if (a <= -IMUQ_PI_F) {
         a = IMUQ_PI_F; /* -pi (within rounding) is reported as +pi */
@@ -61,8 +64,11 @@ imuq_mat3_f32_t imuq_quat_to_mat3_f32(imuq_quat_f32_t q)
 {
     imuq_mat3_f32_t r;
     imuq_quat_f32_t u;
-    float xx, yy, zz, xy, xz, yz, wx, wy, wz;
+    float xx, yy, zz, xy, xz, yz, wx, wy, wz, s;
     (void)imuq_quat_normalize_f32(q, &u); /* identity on error */
+    /* s = 2 / |u|^2 rather than 2: cancels the normalisation's own ~1e-7 length error, so
+     * the matrix is orthonormal to rounding of its elements. */
+    s = 2.0f / imuq_quat_norm_sq_f32(u);
     xx = u.x * u.x;
     yy = u.y * u.y;
     zz = u.z * u.z;
@@ -72,15 +78,15 @@ imuq_mat3_f32_t imuq_quat_to_mat3_f32(imuq_quat_f32_t q)
     wx = u.w * u.x;
     wy = u.w * u.y;
     wz = u.w * u.z;
-    r.m[0] = 1.0f - 2.0f * (yy + zz);
-    r.m[1] = 2.0f * (xy - wz);
-    r.m[2] = 2.0f * (xz + wy);
-    r.m[3] = 2.0f * (xy + wz);
-    r.m[4] = 1.0f - 2.0f * (xx + zz);
-    r.m[5] = 2.0f * (yz - wx);
-    r.m[6] = 2.0f * (xz - wy);
-    r.m[7] = 2.0f * (yz + wx);
-    r.m[8] = 1.0f - 2.0f * (xx + yy);
+    r.m[0] = 1.0f - s * (yy + zz);
+    r.m[1] = s * (xy - wz);
+    r.m[2] = s * (xz + wy);
+    r.m[3] = s * (xy + wz);
+    r.m[4] = 1.0f - s * (xx + zz);
+    r.m[5] = s * (yz - wx);
+    r.m[6] = s * (xz - wy);
+    r.m[7] = s * (yz + wx);
+    r.m[8] = 1.0f - s * (xx + yy);
     return r;
 }
 
