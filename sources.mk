@@ -17,7 +17,7 @@ IMUQ_SRCS_CAN := src/can.c src/can_crc.c
 IMUQ_HDRS := include/imuq/imuq.h include/imuq/config.h include/imuq/status.h include/imuq/conventions.h include/imuq/vec3_f32.h include/imuq/quat_f32.h include/imuq/convert_f32.h include/imuq/interp_f32.h include/imuq/dualquat_f32.h include/imuq/fixed.h include/imuq/quat_q30.h include/imuq/fixed_conv.h include/imuq/can.h
 
 # Host test suites: each NAME is test/NAME.c linked with the harness and libimuq.
-IMUQ_TESTS_CORE := test_harness test_vec3_f32 test_quat_f32
+IMUQ_TESTS_CORE := test_harness test_vec3_f32 test_quat_f32 test_convert_f32 test_interp_f32
 IMUQ_TESTS_DUALQUAT :=
 IMUQ_TESTS_FIXED :=
 IMUQ_TESTS_FILTER :=
