@@ -1,20 +1,25 @@
 /* host_sim: CAN bus time of frames (see busload.h). */
 #include "busload.h"
 
+static uint32_t classic_bits(uint32_t len, bool extended, int stuffing)
+{
+    uint32_t body = (extended ? 54U : 34U) + 8U * len;
+    return body + 13U + (stuffing ? (body - 1U) / 4U : 0U);
+}
+
+static uint32_t fd_bits(uint32_t len, bool extended, int stuffing)
+{
+    uint32_t body = (extended ? 41U : 22U) + 8U * len;
+    uint32_t crc_field = (len <= 16U) ? (4U + 17U + 6U) : (4U + 21U + 7U);
+    return body + (stuffing ? (body - 1U) / 4U : 0U) + crc_field + 13U;
+}
+
 static uint32_t bits(const imuq_can_frame_t *f, int stuffing)
 {
-    uint32_t n = (f->len <= 64U) ? f->len : 64U;
-    if (!f->fd) {
-        uint32_t g = f->extended ? 54U : 34U;
-        uint32_t body = g + 8U * ((n <= 8U) ? n : 8U);
-        return body + 13U + (stuffing ? (body - 1U) / 4U : 0U);
-    } else {
-        uint32_t header = f->extended ? 41U : 22U;
-        uint32_t body = header + 8U * n;
-        uint32_t crc = (n <= 16U) ? 17U : 21U;
-        uint32_t fixed_stuff = (n <= 16U) ? 6U : 7U;
-        return body + (stuffing ? (body - 1U) / 4U : 0U) + 4U + crc + fixed_stuff + 13U;
+    if (f->fd) {
+        return fd_bits((f->len > 64U) ? 64U : (uint32_t)f->len, f->extended, stuffing);
     }
+    return classic_bits((f->len > 8U) ? 8U : (uint32_t)f->len, f->extended, stuffing);
 }
 
 uint32_t imuq_can_frame_bits_worst(const imuq_can_frame_t *f)

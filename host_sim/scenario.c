@@ -38,10 +38,8 @@ int imuq_scenario_init(imuq_scenario_t *s, const imuq_scenario_config_t *cfg)
         return -1;
     }
     s->cfg = *cfg;
-    s->rng = cfg->seed * 0x9E3779B97F4A7C15ULL + 0x2545F4914F6CDD1DULL;
-    if (s->rng == 0U) {
-        s->rng = 1U;
-    }
+    /* xorshift needs a non-zero state: force the low bit */
+    s->rng = (cfg->seed * 0x9E3779B97F4A7C15ULL + 0x2545F4914F6CDD1DULL) | 1U;
     s->index = 0U;
     s->count = (uint64_t)floor(cfg->rate_hz * cfg->duration_s + 0.5);
     return 0;

@@ -355,8 +355,8 @@ static int same_frames(const char *what, const char *expected_path, const char *
     if (strstr(what, "candump") != NULL) {
         /* the raw first line (FD: shows the kernel's flags nibble) */
         FILE *f = fopen(actual_path, "r");
-        char line[512];
         if (f != NULL) {
+            char line[512];
             while (fgets(line, sizeof line, f) != NULL) {
                 if (strstr(line, "##") != NULL || strstr(e != NULL ? e : "", "##") == NULL) {
                     printf("  candump line: %s", line);
@@ -391,7 +391,6 @@ static int round_trip(const check_config_t *c, int fd_mode)
     char sim[512], rx[512], simlog[512], rxlog[512], dumplog[512], rxout[512], ready[512];
     char *sim_argv[16];
     char *rx_argv[16];
-    char *cd_argv[4];
     pid_t rx_pid, cd_pid = -1, sim_pid;
     int rc_sim, rc_rx, i, waited;
     struct stat st;
@@ -428,6 +427,7 @@ static int round_trip(const check_config_t *c, int fd_mode)
     rx_pid = spawn(rx_argv, rxout);
 
     if (c->candump != NULL && access(c->candump, X_OK) == 0) {
+        char *cd_argv[4];
         cd_argv[0] = (char *)c->candump;
         cd_argv[1] = (char *)"-L";
         cd_argv[2] = (char *)c->iface;
@@ -468,8 +468,8 @@ static int round_trip(const check_config_t *c, int fd_mode)
     }
     {
         FILE *f = fopen(rxout, "r");
-        char line[512];
         if (f != NULL) {
+            char line[512];
             while (fgets(line, sizeof line, f) != NULL) {
                 printf("  canrx| %s", line);
             }
