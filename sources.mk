@@ -22,7 +22,7 @@ IMUQ_TESTS_DUALQUAT :=
 IMUQ_TESTS_FIXED :=
 IMUQ_TESTS_FILTER :=
 IMUQ_TESTS_CAN := test_can
-IMUQ_TESTS_ROBUST := test_robust_lp test_robust_f32
+IMUQ_TESTS_ROBUST := test_robust_lp test_robust_f32 test_robust_q30
 IMUQ_TESTS_HOST := test_host_transport test_host_sim
 
 # Host-only code (host_sim/, POSIX allowed): linked into build/libimuqhost.a for the tools

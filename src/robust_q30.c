@@ -389,15 +389,26 @@ static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t 
  * larger steps halved first and the increment squared back. */
 static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t dt)
 {
+    int64_t h64[3];
     int32_t h[3];
     unsigned halvings = 0u;
     for (int i = 0; i < 3; ++i) {
-        h[i] = rsh32((int64_t)w25[i] * (int64_t)dt, 28); /* Q57 -> Q30 of w dt / 2 */
+        h64[i] = imuq_rshr_i64((int64_t)w25[i] * (int64_t)dt, 28); /* Q57 -> Q30 of w dt / 2 */
+    }
+    /* up to 32 rad per step: halve until every component is below 0.5 rad */
+    while ((iabs64(h64[0]) | iabs64(h64[1]) | iabs64(h64[2])) >= ((int64_t)1 << 29) && halvings < 16u) {
+        for (int i = 0; i < 3; ++i) {
+            h64[i] = imuq_rshr_i64(h64[i], 1);
+        }
+        ++halvings;
+    }
+    for (int i = 0; i < 3; ++i) {
+        h[i] = (int32_t)h64[i];
     }
     int64_t p2 = 0;
     for (;;) {
         p2 = imuq_rshr_i64((int64_t)h[0] * h[0] + (int64_t)h[1] * h[1] + (int64_t)h[2] * h[2], 30);
-        if (p2 <= (ONE_Q30 >> 2) || halvings >= 8u) {
+        if (p2 <= (ONE_Q30 >> 2) || halvings >= 16u) {
             break;
         }
         for (int i = 0; i < 3; ++i) {
