@@ -5,7 +5,8 @@
 #                       frame of the log, its values equal `imuq-canrx --values` within one LSB,
 #                       the E2E CRCs recomputed in Python match, and
 #                       `tshark -r imuq.pcap -T fields -e can.id -e data.data` shows the same IDs
-#                       and bytes as the log. cantools comes from PyPI into $(BUILD)/venv.
+#                       and bytes as the log. A second pass does the same on a short run with
+#                       CAN FD on and node 3. cantools comes from PyPI into $(BUILD)/venv.
 #   make interop-check  the same checks on the files already in build/run (no rebuild, no run).
 #   make can-bigendian  test_can built for s390x (big-endian) and run under qemu-s390x: the
 #                       byte-layout vectors must hold unchanged on a big-endian host. Needs
@@ -41,8 +42,16 @@ $(CAN_VENV_STAMP):
 INTEROP_CMD = $(CAN_PY) host_sim/interop_check.py --dbc docs/imuq.dbc --log $(INTEROP_LOG) \
 	--canrx "$(INTEROP_CANRX)" --pcap $(INTEROP_PCAP) --cantools $(CAN_CANTOOLS) --tshark $(TSHARK)
 
+# Second pass: CAN FD on, node 3 (IDs off the DBC's node 0: cantools decodes with a mask).
+INTEROP_FD_DIR := $(BUILD)/interop-fd
+INTEROP_FD_SIM ?= $(BUILD)/bin/imuq-sim --fd --node 3 --duration 5 --quiet
+
 interop: run $(CAN_VENV_STAMP)
 	$(INTEROP_CMD)
+	@mkdir -p $(INTEROP_FD_DIR)
+	@echo "== interop, second pass: $(INTEROP_FD_SIM)"
+	$(INTEROP_FD_SIM) --log $(INTEROP_FD_DIR)/imuq.log --pcap $(INTEROP_FD_DIR)/imuq.pcap
+	$(MAKE) --no-print-directory interop-check INTEROP_DIR=$(INTEROP_FD_DIR)
 
 interop-check: $(CAN_VENV_STAMP)
 	$(INTEROP_CMD)
