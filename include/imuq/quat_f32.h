@@ -1,10 +1,21 @@
 /// @file quat_f32.h
 /// @brief float32 quaternion algebra.
 ///
-/// Conventions (conventions.h): components (w, x, y, z); Hamilton product; q maps sensor to
-/// earth, v_E = q (0, v_S) q*. Arguments are passed by value, so they may alias; outputs
-/// written through a pointer may alias an input too. Functions that return a status write a
-/// documented fallback (usually the identity) on error, so their output is never NaN.
+/// Conventions (conventions.h, docs/conventions.md):
+/// - components stored (w, x, y, z), w the scalar part;
+/// - Hamilton product: i^2 = j^2 = k^2 = ijk = -1, ij = k; `a (x) b` as rotations applies b
+///   first, then a;
+/// - a unit q is the orientation of the sensor frame S in the earth frame E (ENU, NED or NWU,
+///   see imuq_earth_frame_t) and maps sensor vectors to earth vectors: v_E = q (0, v_S) q*;
+/// - angles in radians, angular rates in rad/s in the sensor frame.
+///
+/// Aliasing: arguments are passed by value, so they may alias; an output written through a
+/// pointer may alias an input (imuq_quat_normalize_f32(q, &q) is fine).
+///
+/// Degenerate input: functions that return a status write a documented fallback (usually the
+/// identity) on error, so their output is never NaN. Plain arithmetic without a status (add,
+/// scale, mul, conj, dot, norm_sq, rotate) follows IEEE semantics: never NaN from finite
+/// input, but NaN/Inf in gives NaN/Inf out; check with imuq_quat_is_finite_f32.
 #ifndef IMUQ_QUAT_F32_H
 #define IMUQ_QUAT_F32_H
 
@@ -32,50 +43,80 @@ imuq_quat_f32_t imuq_quat_identity_f32(void);
 imuq_quat_f32_t imuq_quat_add_f32(imuq_quat_f32_t a, imuq_quat_f32_t b);
 /// s * q.
 imuq_quat_f32_t imuq_quat_scale_f32(imuq_quat_f32_t q, float s);
-/// Hamilton product a (x) b: as rotations, b is applied first, then a.
+/// Hamilton product a (x) b: as rotations, b is applied first, then a. Not renormalised: for
+/// unit inputs |a b| = |a| |b| to 2e-7 (relative).
 imuq_quat_f32_t imuq_quat_mul_f32(imuq_quat_f32_t a, imuq_quat_f32_t b);
-/// Conjugate (w, -x, -y, -z).
+/// Conjugate (w, -x, -y, -z): the inverse rotation of a unit q. Exact.
 imuq_quat_f32_t imuq_quat_conj_f32(imuq_quat_f32_t q);
-/// 4-D dot product a . b.
+/// 4-D dot product a . b (for unit a, b: cos of half the angle between them, up to sign).
 float imuq_quat_dot_f32(imuq_quat_f32_t a, imuq_quat_f32_t b);
-/// Norm |q|.
+/// Norm |q|, accurate to 2 ulps for every finite q (rescaled internally: no overflow for
+/// FLT_MAX components, no underflow for subnormal ones).
+/// @return 0 for the zero quaternion; +Inf when |q| > FLT_MAX or a component is Inf; NaN when
+///         a component is NaN.
 float imuq_quat_norm_f32(imuq_quat_f32_t q);
-/// Squared norm |q|^2.
+/// Squared norm |q|^2 (no rescaling: overflows to Inf above ~1.8e19).
 float imuq_quat_norm_sq_f32(imuq_quat_f32_t q);
 /// True when all four components are finite.
 bool imuq_quat_is_finite_f32(imuq_quat_f32_t q);
-/// q / |q|. On NaN/Inf (IMUQ_ERR_NOT_FINITE) or zero norm (IMUQ_ERR_DEGENERATE) writes identity.
+/// q / |q|, with ||out| - 1| <= 2e-7, for any non-zero finite q (subnormal to FLT_MAX).
+/// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE (out = identity) if q holds NaN/Inf;
+///         IMUQ_ERR_DEGENERATE (out = identity) if q is exactly zero; IMUQ_ERR_NULL if out is
+///         NULL.
 imuq_status_t imuq_quat_normalize_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
-/// q* / |q|^2. On NaN/Inf or zero norm writes identity and returns the error.
+/// q^-1 = q* / |q|^2 (for unit q, the conjugate).
+/// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf; IMUQ_ERR_DEGENERATE
+///         (out = identity) for q = 0 or |q| < 1/FLT_MAX (inverse not representable);
+///         IMUQ_ERR_NULL if out is NULL. For huge q the inverse may underflow towards 0.
 imuq_status_t imuq_quat_inverse_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
-/// Rotates v by unit q: q (0, v) q* (sensor -> earth), in an efficient form equal within rounding.
+/// Rotates v by unit q: q (0, v) q* (sensor -> earth), computed as v + w t + u x t with
+/// t = 2 u x v, u = (x, y, z) (15 multiplications; equal to the sandwich product within
+/// 1e-6 |v|). q is NOT normalised here: a non-unit q also scales v by |q|^2.
 imuq_vec3_f32_t imuq_quat_rotate_f32(imuq_quat_f32_t q, imuq_vec3_f32_t v);
-/// Rotates v by the inverse of unit q: q* (0, v) q (earth -> sensor).
+/// Rotates v by the inverse of unit q: q* (0, v) q (earth -> sensor). Same form and caveat as
+/// imuq_quat_rotate_f32.
 imuq_vec3_f32_t imuq_quat_rotate_inv_f32(imuq_quat_f32_t q, imuq_vec3_f32_t v);
-/// Angle in rad, [0, pi], of the rotation from a to b (q and -q are the same orientation).
-/// Accurate for tiny angles. Inputs need not be unit; zero or non-finite input returns 0.
+/// Angle in rad, [0, pi], of the rotation from a to b (q and -q are the same orientation),
+/// computed as 2 atan2(|v|, |w|) of a* b: accurate for tiny angles (1e-6 rad comes out within
+/// 1e-12 rad) and near pi. Inputs need not be unit; zero or non-finite input returns 0.
 float imuq_quat_angle_between_f32(imuq_quat_f32_t a, imuq_quat_f32_t b);
-/// The same rotation with w >= 0 (and, when w == 0, the first non-zero of x, y, z positive).
+/// The same rotation with w >= 0; when w is zero (+0 or -0), the first non-zero of x, y, z is
+/// made positive. Exact (sign changes only); NaN components are passed through.
 imuq_quat_f32_t imuq_quat_canonical_f32(imuq_quat_f32_t q);
-/// Quaternion exponential exp(q) for any finite q. Non-finite input returns identity.
+/// Quaternion exponential exp(q) = e^w (cos|v|, v/|v| sin|v|) for any finite q (stable at
+/// v = 0). The magnitude saturates at FLT_MAX when e^w would overflow (w > ~88.7); NaN/Inf
+/// input (or |v| beyond FLT_MAX) returns the identity.
 imuq_quat_f32_t imuq_quat_exp_f32(imuq_quat_f32_t q);
-/// Quaternion logarithm: (ln|q|, u theta) with q = |q| (cos theta + u sin theta), theta in [0, pi].
-/// Zero or non-finite q writes (0, 0, 0, 0) and returns IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE.
+/// Quaternion logarithm: (ln|q|, u theta) with q = |q| (cos theta + u sin theta), theta in
+/// [0, pi]; exp(log(q)) = q. For a negative real q (theta = pi, axis undefined) the axis is x:
+/// out = (ln|q|, pi, 0, 0).
+/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE (out = 0) for q = 0; IMUQ_ERR_NOT_FINITE (out = 0)
+///         for NaN/Inf; IMUQ_ERR_NULL if out is NULL.
 imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
 /// Unit quaternion of the rotation vector rv (axis * angle, rad): exp((0, rv/2)).
-/// Stable for tiny angles; non-finite input returns identity.
+/// Stable for tiny angles (series below 1e-4 rad); NaN/Inf input, or |rv| beyond FLT_MAX,
+/// returns the identity.
 imuq_quat_f32_t imuq_quat_from_rotvec_f32(imuq_vec3_f32_t rv);
-/// Rotation vector (axis * angle, angle in [0, pi]) of unit q; the inverse of from_rotvec.
+/// Rotation vector (axis * angle, angle in [0, pi]) of q (normalised first, sign made
+/// canonical); the inverse of from_rotvec. Identity, zero and non-finite q give (0, 0, 0).
 imuq_vec3_f32_t imuq_quat_to_rotvec_f32(imuq_quat_f32_t q);
-/// Integrates a body angular rate: out = q (x) exp((0, omega dt / 2)), renormalised.
-/// Exact for a rate that is constant over dt.
-/// @return IMUQ_ERR_NOT_FINITE (out = q normalised, or identity) for NaN/Inf in any input,
-///         IMUQ_ERR_RANGE for dt < 0 (out = q normalised); dt == 0 returns q normalised.
+/// Integrates a body angular rate: out = q (x) exp((0, omega dt / 2)), renormalised. The
+/// increment is applied on the right because omega is measured in the sensor frame. Exact
+/// (to float rounding) for a rate that is constant over dt; no small-angle approximation.
+/// @return IMUQ_OK (dt == 0 gives q normalised);
+///         IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE (out = identity) for zero or non-finite q;
+///         IMUQ_ERR_NOT_FINITE (out = q normalised) for NaN/Inf in omega or dt;
+///         IMUQ_ERR_RANGE (out = q normalised) for dt < 0, or when omega * dt overflows float;
+///         IMUQ_ERR_NULL if out is NULL.
 imuq_status_t imuq_quat_integrate_f32(imuq_quat_f32_t q, imuq_vec3_f32_t omega_rad_s, float dt_s,
                                       imuq_quat_f32_t *out);
-/// Shortest-arc unit quaternion rotating the direction of `from` onto the direction of `to`.
-/// Antiparallel vectors give a 180 degree rotation about an axis perpendicular to `from`.
-/// Zero-length or non-finite input writes identity and returns the error.
+/// Shortest-arc unit quaternion rotating the direction of `from` onto the direction of `to`
+/// (its axis is from x to; inputs need not be unit). Accurate up to the antiparallel case:
+/// exactly antiparallel vectors give a half turn (w = 0) about an axis perpendicular to
+/// `from` (in the plane of `from` and the basis axis in which `from` is smallest); parallel
+/// vectors give the identity.
+/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE (out = identity) if either vector is zero;
+///         IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf; IMUQ_ERR_NULL if out is NULL.
 imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32_t to,
                                              imuq_quat_f32_t *out);
 
