@@ -100,5 +100,8 @@ install(FILES ${PROJECT_BINARY_DIR}/imuqConfig.cmake ${PROJECT_BINARY_DIR}/imuqC
 if(IMUQ_HAVE_LIBM)
   set(IMUQ_PC_LIBS_PRIVATE "-lm")
 endif()
+# imuq.pc finds its prefix relative to itself, so an install with --prefix stays usable.
+file(RELATIVE_PATH IMUQ_PC_UP "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" IMUQ_PC_UP "${IMUQ_PC_UP}")
 configure_file(cmake/imuq.pc.in ${PROJECT_BINARY_DIR}/imuq.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/imuq.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
