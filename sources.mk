@@ -14,12 +14,12 @@ IMUQ_SRCS_ROBUST_FIXED := src/robust_q30.c
 IMUQ_SRCS_CAN := src/can.c src/can_crc.c
 
 # Public headers (installed).
-IMUQ_HDRS := include/imuq/imuq.h include/imuq/config.h include/imuq/status.h include/imuq/conventions.h include/imuq/vec3_f32.h include/imuq/quat_f32.h include/imuq/convert_f32.h include/imuq/interp_f32.h include/imuq/dualquat_f32.h include/imuq/fixed.h include/imuq/quat_q30.h include/imuq/fixed_conv.h include/imuq/can.h
+IMUQ_HDRS := include/imuq/imuq.h include/imuq/config.h include/imuq/status.h include/imuq/conventions.h include/imuq/vec3_f32.h include/imuq/quat_f32.h include/imuq/convert_f32.h include/imuq/interp_f32.h include/imuq/dualquat_f32.h include/imuq/fixed.h include/imuq/quat_q30.h include/imuq/fixed_conv.h include/imuq/can.h include/imuq/madgwick_f32.h include/imuq/madgwick_q30.h include/imuq/robust_f32.h include/imuq/robust_q30.h
 
 # Host test suites: each NAME is test/NAME.c linked with the harness and libimuq.
 IMUQ_TESTS_CORE := test_harness test_vec3_f32 test_quat_f32 test_convert_f32 test_interp_f32
 IMUQ_TESTS_DUALQUAT :=
-IMUQ_TESTS_FIXED :=
+IMUQ_TESTS_FIXED := test_fixed test_quat_q30
 IMUQ_TESTS_FILTER :=
 IMUQ_TESTS_CAN := test_can
 IMUQ_TESTS_ROBUST := test_robust_lp test_robust_f32 test_robust_q30

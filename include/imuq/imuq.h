@@ -16,6 +16,11 @@
 #include "imuq/fixed.h"
 #include "imuq/quat_q30.h"
 
+#include "imuq/madgwick_f32.h"
+#include "imuq/madgwick_q30.h"
+#include "imuq/robust_f32.h"
+#include "imuq/robust_q30.h"
+
 #include "imuq/can.h"
 
 #endif /* IMUQ_IMUQ_H */
