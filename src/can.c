@@ -464,16 +464,23 @@ imuq_status_t imuq_can_rx_init(imuq_can_rx_t *rx, const imuq_can_rx_config_t *cf
     return IMUQ_OK;
 }
 
-/* Unit quaternion from four finite components; zero norm gives identity. */
+/* Unit quaternion from four finite components; all zero gives identity. Scaled by the largest
+ * magnitude first, so neither huge (FD: 1e30) nor tiny (1e-30) components over- or underflow. */
 static imuq_quat_f32_t renormalise(imuq_quat_f32_t q, bool *degenerate)
 {
-    const float n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-    if (!(n2 > 0.0f) || !IMUQ_ISFINITE(n2)) {
+    float m = IMUQ_FABSF(q.w);
+    m = (IMUQ_FABSF(q.x) > m) ? IMUQ_FABSF(q.x) : m;
+    m = (IMUQ_FABSF(q.y) > m) ? IMUQ_FABSF(q.y) : m;
+    m = (IMUQ_FABSF(q.z) > m) ? IMUQ_FABSF(q.z) : m;
+    if (!(m > 0.0f)) {
         *degenerate = true;
         return quat_identity();
     }
+    /* divide (not multiply by 1/m, which overflows for subnormal m): |q_i| / m <= 1 */
+    const imuq_quat_f32_t s = {q.w / m, q.x / m, q.y / m, q.z / m};
+    const float n2 = s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z; /* in [1, 4] */
     const float inv = 1.0f / IMUQ_SQRTF(n2);
-    imuq_quat_f32_t r = {q.w * inv, q.x * inv, q.y * inv, q.z * inv};
+    imuq_quat_f32_t r = {s.w * inv, s.x * inv, s.y * inv, s.z * inv};
     return r;
 }
 

@@ -803,6 +803,28 @@ static void test_decode_ZeroQuaternion_GivesIdentityAndDegenerate(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, out.quat.w);
 }
 
+static void test_decode_FdQuaternionOfExtremeScale_IsRenormalised(void)
+{
+    /* the norm of (1e30, 0, 0, -1e30) overflows float, that of 1e-40 (subnormal) underflows:
+     * both still give the unit quaternion of their direction */
+    const float scales[] = {1e30f, 3.4e38f, 1e-40f, 1.4e-45f, 1.0f};
+    for (size_t i = 0; i < sizeof scales / sizeof scales[0]; i++) {
+        imuq_can_values_t v = imuq_can_values_zero();
+        v.quat.w = scales[i];
+        v.quat.x = 0.0f;
+        v.quat.y = 0.0f;
+        v.quat.z = -scales[i];
+        imuq_can_values_t out;
+        imuq_can_rx_result_t r;
+        imuq_status_t es;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, round_trip(IMUQ_CAN_MSG_FD_STATE, &v, &out, &r, &es));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, es);
+        TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.70710678, out.quat.w);
+        TEST_ASSERT_FLOAT_WITHIN(1e-6, -0.70710678, out.quat.z);
+        TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.x);
+    }
+}
+
 static void test_decode_NonFiniteFdFloat_GivesZeroAndNotFinite(void)
 {
     const imuq_can_addr_t a = addr_node(3U);
@@ -1131,6 +1153,7 @@ int main(void)
     RUN_TEST(test_decode_UnknownId_IsRejected);
     RUN_TEST(test_decode_ExtendedIds_RoundTrip);
     RUN_TEST(test_decode_ZeroQuaternion_GivesIdentityAndDegenerate);
+    RUN_TEST(test_decode_FdQuaternionOfExtremeScale_IsRenormalised);
     RUN_TEST(test_decode_NonFiniteFdFloat_GivesZeroAndNotFinite);
     RUN_TEST(test_decode_BadArguments_AreRejected);
     RUN_TEST(test_scheduler_DefaultDividers_GiveTheDocumentedRates);
