@@ -84,6 +84,20 @@ static int replace_in_file(const char *path, const char *table)
     return 0;
 }
 
+/* Copies text into out (size n) with '|' escaped for a Markdown table cell. */
+static const char *cell(const char *text, char *out, size_t n)
+{
+    size_t k = 0u;
+    for (; *text != '\0' && k + 3u < n; ++text) {
+        if (*text == '|') {
+            out[k++] = '\\';
+        }
+        out[k++] = *text;
+    }
+    out[k] = '\0';
+    return out;
+}
+
 int main(int argc, char **argv)
 {
     unsigned long n = 100000u;
@@ -116,12 +130,17 @@ int main(int argc, char **argv)
     for (i = 0u; i < count; ++i) {
         fxe_stats_t st;
         int ok;
+        char c_name[128];
+        char c_domain[160];
+        char c_unit[64];
         fxe_measure(&ops[i], &st, n);
         ok = st.max_err <= ops[i].bound && st.failures == 0u && st.n > 0u;
         bad |= !ok;
         snprintf(line, sizeof line, "| `%s` | %s | %lu | %.3g | %.3g | %.3g | %s | %s |\n",
-                 ops[i].name, ops[i].domain, st.cases, st.max_err, fxe_rms(&st), ops[i].bound,
-                 ops[i].unit, ok ? "yes" : "**NO**");
+                 cell(ops[i].name, c_name, sizeof c_name),
+                 cell(ops[i].domain, c_domain, sizeof c_domain), st.cases, st.max_err,
+                 fxe_rms(&st), ops[i].bound, cell(ops[i].unit, c_unit, sizeof c_unit),
+                 ok ? "yes" : "**NO**");
         if (append(table, &len, line) != 0) {
             fprintf(stderr, "imuq-fixed-report: table too long\n");
             return 2;
