@@ -133,7 +133,19 @@ def filter_q30():
             bytes([2]) + bytes([0]) * 4}
 
 
+def convert_f32():
+    q = phys(0.5) + phys(-0.5) + phys(0.5) + phys(0.5)
+    rest = phys(0.1) * 9 + phys(0.3) + q + phys(0.7) * 4
+    return {
+        'ops': b''.join(bytes([op]) + q + rest + bytes([1]) for op in range(5)),
+        'specials': b''.join(bytes([op]) + b''.join(spec(k) for k in range(20)) for op in range(5)),
+        'gimbal': bytes([2]) + phys(0.7071) + phys(0) + phys(0.7071) + phys(0) + phys(0.1) + phys(1.5707) + phys(0.2),
+        'antipodal': bytes([4]) + phys(1) + phys(0) * 3 + phys(-1) + phys(0) * 3 + phys(0.5),
+    }
+
+
 if __name__ == '__main__':
+    write('convert_f32', convert_f32())
     write('madgwick_q30', filter_q30())
     write('candump', candump())
     write('imu_csv', imu_csv())
