@@ -1,6 +1,6 @@
 /* imuq-canrx: receives imuq CAN frames (SocketCAN or a candump -L log), validates and decodes
  * them, prints orientation lines and a summary (see docs/host-sim.md). */
-#define _POSIX_C_SOURCE 200809L
+#define _POSIX_C_SOURCE 200809L // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): POSIX feature test macro
 
 #include <math.h>
 #include <stdio.h>
@@ -29,7 +29,7 @@ typedef struct rx_stats {
 
 static void usage(FILE *out)
 {
-    fprintf(out,
+    (void)fprintf(out,
             "usage: imuq-canrx (--can IFACE | --log FILE|-) [options]\n"
             "Decodes imuq CAN frames (docs/can-protocol.md), prints orientation lines and a\n"
             "summary: frames, CRC errors, lost frames, unknown IDs.\n"
@@ -76,7 +76,7 @@ static void print_orientation(const imuq_can_rx_result_t *r, const imuq_can_valu
 {
     imuq_euler_f32_t e;
     (void)imuq_quat_to_euler_f32(v->quat, &e);
-    printf("(%llu.%06llu) node %u %-13s q = [% .4f % .4f % .4f % .4f]  rpy = [% 8.2f % 8.2f "
+    (void)printf("(%llu.%06llu) node %u %-13s q = [% .4f % .4f % .4f % .4f]  rpy = [% 8.2f % 8.2f "
            "% 8.2f] deg\n",
            (unsigned long long)(ts_us / 1000000U), (unsigned long long)(ts_us % 1000000U),
            (unsigned)r->node_id, msg_short(r->msg), (double)v->quat.w, (double)v->quat.x,
@@ -87,239 +87,342 @@ static void print_orientation(const imuq_can_rx_result_t *r, const imuq_can_valu
 static void print_summary(const rx_stats_t *s, const char *source)
 {
     size_t m;
-    printf("imuq-canrx summary (%s)\n", source);
-    printf("  frames            %llu (%llu valid)\n", s->frames, s->ok);
+    (void)printf("imuq-canrx summary (%s)\n", source);
+    (void)printf("  frames            %llu (%llu valid)\n", s->frames, s->ok);
     for (m = 0U; m < IMUQ_CAN_MSG_COUNT; ++m) {
         if (s->per_msg[m] > 0U) {
-            printf("    %-14s  %6llu\n", imuq_can_msg_name((imuq_can_msg_t)m), s->per_msg[m]);
+            (void)printf("    %-14s  %6llu\n", imuq_can_msg_name((imuq_can_msg_t)m), s->per_msg[m]);
         }
     }
-    printf("  CRC errors        %llu\n", s->crc_errors);
-    printf("  lost frames       %llu (%llu counter jumps, %llu repeated)\n", s->lost_frames,
+    (void)printf("  CRC errors        %llu\n", s->crc_errors);
+    (void)printf("  lost frames       %llu (%llu counter jumps, %llu repeated)\n", s->lost_frames,
            s->sequence_errors, s->repeated);
-    printf("  unknown IDs       %llu\n", s->unknown_ids);
-    printf("  length errors     %llu\n", s->length_errors);
+    (void)printf("  unknown IDs       %llu\n", s->unknown_ids);
+    (void)printf("  length errors     %llu\n", s->length_errors);
     if (s->malformed_lines > 0U) {
-        printf("  malformed lines   %llu\n", s->malformed_lines);
+        (void)printf("  malformed lines   %llu\n", s->malformed_lines);
     }
     if (s->degenerate + s->not_finite > 0U) {
-        printf("  bad values        %llu degenerate, %llu non-finite\n", s->degenerate,
+        (void)printf("  bad values        %llu degenerate, %llu non-finite\n", s->degenerate,
                s->not_finite);
     }
 }
 
+typedef struct rx_opts {
+    const char *can_iface;
+    const char *log_path;
+    const char *dump_path;
+    const char *ready_path;
+    bool strict;
+    bool quiet;
+    bool values;
+    unsigned long every;
+    unsigned long count_limit;
+    double timeout_s;
+    imuq_can_rx_config_t rcfg;
+} rx_opts_t;
+
+static bool parse_flag(rx_opts_t *o, const char *a)
+{
+    const struct {
+        const char *name;
+        bool *target;
+    } flags[] = {
+        {"--strict", &o->strict},
+        {"--quiet", &o->quiet},
+        {"--values", &o->values},
+        {"--extended", &o->rcfg.extended},
+    };
+    size_t k;
+    if (strcmp(a, "--fd") == 0) {
+        return true; /* FD frames are always accepted; kept for symmetry with imuq-sim */
+    }
+    for (k = 0U; k < sizeof flags / sizeof flags[0]; ++k) {
+        if (strcmp(a, flags[k].name) == 0) {
+            *flags[k].target = true;
+            return true;
+        }
+    }
+    return false;
+}
+
+static bool parse_string(rx_opts_t *o, const char *a, const char *v)
+{
+    const struct {
+        const char *name;
+        const char **target;
+    } strs[] = {
+        {"--can", &o->can_iface},
+        {"--log", &o->log_path},
+        {"--dump", &o->dump_path},
+        {"--ready-file", &o->ready_path},
+    };
+    size_t k;
+    for (k = 0U; k < sizeof strs / sizeof strs[0]; ++k) {
+        if (strcmp(a, strs[k].name) == 0) {
+            *strs[k].target = v;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* Options with a number: true when a was one with a good value. */
+static bool parse_number(rx_opts_t *o, const char *a, const char *v)
+{
+    unsigned long u = 0U;
+    if (strcmp(a, "--timeout") == 0) {
+        char *end = NULL;
+        o->timeout_s = strtod(v, &end);
+        return end != v && *end == '\0' && o->timeout_s > 0.0 && o->timeout_s <= 86400.0;
+    }
+    if (strcmp(a, "--base-id") == 0 && parse_u(v, IMUQ_CAN_MAX_EXT_ID, &u) == 0) {
+        o->rcfg.base_id = (uint32_t)u;
+        return true;
+    }
+    if (strcmp(a, "--node") == 0 && parse_u(v, IMUQ_CAN_MAX_NODE, &u) == 0) {
+        o->rcfg.node_mask = (uint16_t)(1U << u);
+        return true;
+    }
+    if (strcmp(a, "--every") == 0 && parse_u(v, 1000000U, &u) == 0 && u > 0U) {
+        o->every = u;
+        return true;
+    }
+    if (strcmp(a, "--count") == 0 && parse_u(v, 0xFFFFFFFFUL, &u) == 0) {
+        o->count_limit = u;
+        return true;
+    }
+    return false;
+}
+
+/* Returns 0 (run), 2 (usage error, printed) or 3 (help printed). */
+static int parse_args(int argc, char **argv, rx_opts_t *o)
+{
+    int i;
+    for (i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        const char *v = (i + 1 < argc) ? argv[i + 1] : NULL;
+        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+            usage(stdout);
+            return 3;
+        }
+        if (parse_flag(o, a)) {
+            continue;
+        }
+        if (v == NULL) {
+            (void)fprintf(stderr, "imuq-canrx: %s needs a value (or is unknown; see --help)\n", a);
+            return 2;
+        }
+        ++i;
+        if (!parse_string(o, a, v) && !parse_number(o, a, v)) {
+            (void)fprintf(stderr, "imuq-canrx: bad option or value: %s %s (see --help)\n", a, v);
+            return 2;
+        }
+    }
+    if ((o->can_iface == NULL) == (o->log_path == NULL)) {
+        (void)fprintf(stderr, "imuq-canrx: give exactly one of --can IFACE or --log FILE\n");
+        usage(stderr);
+        return 2;
+    }
+    return 0;
+}
+
+/* Opens the input (and the dump). Returns 0 or 1 (message printed). */
+static int open_io(const rx_opts_t *o, imuq_transport_t *in, imuq_transport_t *dump,
+                   bool *have_dump)
+{
+    *have_dump = false;
+    if (o->can_iface != NULL) {
+        /* FD first; an interface without FD (MTU 16) still carries the classic messages */
+        if (imuq_socketcan_open(in, o->can_iface, true) != IMUQ_TR_OK &&
+            (strstr(in->err, "not CAN FD capable") == NULL ||
+             imuq_socketcan_open(in, o->can_iface, false) != IMUQ_TR_OK)) {
+            (void)fprintf(stderr, "imuq-canrx: %s\n", in->err);
+            return 1;
+        }
+    } else if (imuq_candump_open_read(in, o->log_path) != IMUQ_TR_OK) {
+        (void)fprintf(stderr, "imuq-canrx: %s\n", in->err);
+        return 1;
+    }
+    if (o->dump_path != NULL) {
+        if (imuq_candump_open_write(dump, o->dump_path,
+                                    o->can_iface != NULL ? o->can_iface : "vcan0") != IMUQ_TR_OK) {
+            (void)fprintf(stderr, "imuq-canrx: %s\n", dump->err);
+            imuq_transport_close(in);
+            return 1;
+        }
+        *have_dump = true;
+    }
+    if (o->ready_path != NULL) {
+        FILE *f = fopen(o->ready_path, "w");
+        if (f != NULL) {
+            (void)fclose(f);
+        }
+    }
+    return 0;
+}
+
+static void count_status(rx_stats_t *st, imuq_status_t s, const imuq_can_rx_result_t *r)
+{
+    switch (s) {
+    case IMUQ_OK:
+        ++st->ok;
+        break;
+    case IMUQ_ERR_SEQUENCE:
+        ++st->sequence_errors;
+        st->lost_frames += r->lost;
+        st->repeated += r->repeated ? 1U : 0U;
+        break;
+    case IMUQ_ERR_CRC:
+        ++st->crc_errors;
+        break;
+    case IMUQ_ERR_UNKNOWN_ID:
+        ++st->unknown_ids;
+        break;
+    case IMUQ_ERR_DEGENERATE:
+        ++st->degenerate;
+        break;
+    case IMUQ_ERR_NOT_FINITE:
+        ++st->not_finite;
+        break;
+    default: /* IMUQ_ERR_LENGTH and anything unexpected */
+        ++st->length_errors;
+        break;
+    }
+}
+
+static void report_bad_frame(const rx_stats_t *st, const imuq_can_frame_t *f, imuq_status_t s,
+                             const imuq_can_rx_result_t *r)
+{
+    (void)fprintf(stderr, "imuq-canrx: frame %llu (ID 0x%lX): %s", st->frames,
+                  (unsigned long)f->id, imuq_status_str(s));
+    if (s == IMUQ_ERR_SEQUENCE) {
+        (void)fprintf(stderr, " (%lu lost%s)", (unsigned long)r->lost,
+                      r->repeated ? ", repeated" : "");
+    }
+    (void)fputc('\n', stderr);
+}
+
+/* Decodes, counts and prints one frame. */
+static void handle_frame(const rx_opts_t *o, imuq_can_rx_t *rx, rx_stats_t *st,
+                         unsigned long long *printed, const imuq_can_frame_t *f, uint64_t ts)
+{
+    imuq_can_values_t v = imuq_can_values_zero();
+    imuq_can_rx_result_t r;
+    imuq_status_t s;
+    bool decoded;
+    memset(&r, 0, sizeof r);
+    ++st->frames;
+    s = imuq_can_rx_decode(rx, f, &v, &r);
+    count_status(st, s, &r);
+    if (o->values) {
+        char line[IMUQ_CAN_VALUES_LINE_MAX];
+        if (imuq_can_format_decoded(f, s, &v, &r, line, sizeof line) > 0U) {
+            (void)printf("%s\n", line);
+        }
+    }
+    decoded = (s == IMUQ_OK || s == IMUQ_ERR_SEQUENCE || s == IMUQ_ERR_DEGENERATE ||
+               s == IMUQ_ERR_NOT_FINITE);
+    if (decoded) {
+        ++st->per_msg[r.msg];
+    }
+    if (decoded && !o->quiet && !o->values &&
+        (r.msg == IMUQ_CAN_MSG_QUAT || r.msg == IMUQ_CAN_MSG_FD_STATE)) {
+        if (*printed % o->every == 0U) {
+            print_orientation(&r, &v, ts);
+        }
+        ++*printed;
+    }
+    if (!o->quiet && s != IMUQ_OK) {
+        report_bad_frame(st, f, s, &r);
+    }
+}
+
+/* Receives until the end of the input, a timeout, an error or --count. */
+static void receive_all(const rx_opts_t *o, imuq_can_rx_t *rx, imuq_transport_t *in,
+                        imuq_transport_t *dump, rx_stats_t *st)
+{
+    unsigned long long printed = 0U;
+    int timeout_ms = (o->timeout_s > 0.0) ? (int)(o->timeout_s * 1000.0) : -1;
+    for (;;) {
+        imuq_can_frame_t f;
+        uint64_t ts = 0U;
+        int rc = imuq_transport_recv(in, &f, &ts, timeout_ms);
+        if (rc == IMUQ_TR_MALFORMED) {
+            ++st->malformed_lines;
+            (void)fprintf(stderr, "imuq-canrx: %s\n", in->err);
+            continue;
+        }
+        if (rc != IMUQ_TR_OK) {
+            if (rc == IMUQ_TR_ERROR) {
+                (void)fprintf(stderr, "imuq-canrx: %s\n", in->err);
+            }
+            return; /* end of input, timeout or error */
+        }
+        if (dump != NULL) {
+            (void)imuq_transport_send(dump, &f, ts);
+        }
+        handle_frame(o, rx, st, &printed, &f, ts);
+        if (o->count_limit > 0U && st->frames >= o->count_limit) {
+            return;
+        }
+    }
+}
+
+/* --strict: 1 when any frame failed validation or none arrived. */
+static int strict_verdict(const rx_opts_t *o, const rx_stats_t *st)
+{
+    if (!o->strict) {
+        return 0;
+    }
+    if (st->frames != st->ok || st->malformed_lines > 0U) {
+        (void)printf("imuq-canrx: --strict: %llu of %llu frames failed validation, %llu "
+                     "malformed lines\n",
+                     st->frames - st->ok, st->frames, st->malformed_lines);
+        return 1;
+    }
+    if (st->frames == 0U) {
+        (void)printf("imuq-canrx: --strict: no frames received\n");
+        return 1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    const char *can_iface = NULL;
-    const char *log_path = NULL;
-    const char *dump_path = NULL;
-    const char *ready_path = NULL;
-    bool strict = false;
-    bool quiet = false;
-    bool values = false;
-    unsigned long every = 1U;
-    unsigned long count_limit = 0U;
-    double timeout_s = -1.0;
-    imuq_can_rx_config_t rcfg = imuq_can_rx_default_config();
+    rx_opts_t o;
     imuq_can_rx_t rx;
     imuq_transport_t in;
     imuq_transport_t dump;
     bool have_dump = false;
     rx_stats_t st;
-    unsigned long long printed = 0U;
-    int timeout_ms;
-    int i;
-    bool failed;
+    int rc;
 
     memset(&st, 0, sizeof st);
-    for (i = 1; i < argc; ++i) {
-        const char *a = argv[i];
-        const char *v = (i + 1 < argc) ? argv[i + 1] : NULL;
-        unsigned long u;
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--strict") == 0) {
-            strict = true;
-        } else if (strcmp(a, "--quiet") == 0) {
-            quiet = true;
-        } else if (strcmp(a, "--values") == 0) {
-            values = true;
-        } else if (strcmp(a, "--fd") == 0) {
-            /* FD frames are always accepted; kept for symmetry with imuq-sim */
-        } else if (strcmp(a, "--extended") == 0) {
-            rcfg.extended = true;
-        } else if (v == NULL) {
-            fprintf(stderr, "imuq-canrx: %s needs a value (or is unknown; see --help)\n", a);
-            return 2;
-        } else {
-            ++i;
-            if (strcmp(a, "--can") == 0) {
-                can_iface = v;
-            } else if (strcmp(a, "--log") == 0) {
-                log_path = v;
-            } else if (strcmp(a, "--dump") == 0) {
-                dump_path = v;
-            } else if (strcmp(a, "--ready-file") == 0) {
-                ready_path = v;
-            } else if (strcmp(a, "--base-id") == 0 && parse_u(v, IMUQ_CAN_MAX_EXT_ID, &u) == 0) {
-                rcfg.base_id = (uint32_t)u;
-            } else if (strcmp(a, "--node") == 0 && parse_u(v, IMUQ_CAN_MAX_NODE, &u) == 0) {
-                rcfg.node_mask = (uint16_t)(1U << u);
-            } else if (strcmp(a, "--every") == 0 && parse_u(v, 1000000U, &u) == 0 && u > 0U) {
-                every = u;
-            } else if (strcmp(a, "--count") == 0 && parse_u(v, 0xFFFFFFFFUL, &u) == 0) {
-                count_limit = u;
-            } else if (strcmp(a, "--timeout") == 0) {
-                char *end = NULL;
-                timeout_s = strtod(v, &end);
-                if (end == v || *end != '\0' || !(timeout_s > 0.0) || timeout_s > 86400.0) {
-                    fprintf(stderr, "imuq-canrx: --timeout needs a positive number of seconds\n");
-                    return 2;
-                }
-            } else {
-                fprintf(stderr, "imuq-canrx: bad option or value: %s %s (see --help)\n", a, v);
-                return 2;
-            }
-        }
+    memset(&o, 0, sizeof o);
+    o.every = 1U;
+    o.timeout_s = -1.0;
+    o.rcfg = imuq_can_rx_default_config();
+    rc = parse_args(argc, argv, &o);
+    if (rc != 0) {
+        return (rc == 3) ? 0 : 2;
     }
-    if ((can_iface == NULL) == (log_path == NULL)) {
-        fprintf(stderr, "imuq-canrx: give exactly one of --can IFACE or --log FILE\n");
-        usage(stderr);
+    if (imuq_can_rx_init(&rx, &o.rcfg) != IMUQ_OK) {
+        (void)fprintf(stderr, "imuq-canrx: invalid base ID for the chosen ID format\n");
         return 2;
     }
-    if (imuq_can_rx_init(&rx, &rcfg) != IMUQ_OK) {
-        fprintf(stderr, "imuq-canrx: invalid base ID for the chosen ID format\n");
-        return 2;
-    }
-    if (can_iface != NULL) {
-        if (imuq_socketcan_open(&in, can_iface, true) != IMUQ_TR_OK) {
-            /* an interface without FD (MTU 16) still carries the classic messages */
-            char first[IMUQ_TR_ERR_LEN];
-            (void)snprintf(first, sizeof first, "%s", in.err);
-            if (strstr(first, "not CAN FD capable") == NULL ||
-                imuq_socketcan_open(&in, can_iface, false) != IMUQ_TR_OK) {
-                fprintf(stderr, "imuq-canrx: %s\n", in.err);
-                return 1;
-            }
-        }
-    } else if (imuq_candump_open_read(&in, log_path) != IMUQ_TR_OK) {
-        fprintf(stderr, "imuq-canrx: %s\n", in.err);
+    if (open_io(&o, &in, &dump, &have_dump) != 0) {
         return 1;
     }
-    if (dump_path != NULL) {
-        if (imuq_candump_open_write(&dump, dump_path, can_iface != NULL ? can_iface : "vcan0") !=
-            IMUQ_TR_OK) {
-            fprintf(stderr, "imuq-canrx: %s\n", dump.err);
-            imuq_transport_close(&in);
-            return 1;
-        }
-        have_dump = true;
+    receive_all(&o, &rx, &in, have_dump ? &dump : NULL, &st);
+    if (o.can_iface != NULL) {
+        print_summary(&st, o.can_iface);
+    } else {
+        print_summary(&st, strcmp(o.log_path, "-") == 0 ? "stdin" : o.log_path);
     }
-    if (ready_path != NULL) {
-        FILE *f = fopen(ready_path, "w");
-        if (f != NULL) {
-            (void)fclose(f);
-        }
-    }
-    timeout_ms = (timeout_s > 0.0) ? (int)(timeout_s * 1000.0) : -1;
-
-    for (;;) {
-        imuq_can_frame_t f;
-        imuq_can_values_t v = imuq_can_values_zero();
-        imuq_can_rx_result_t r;
-        uint64_t ts = 0U;
-        imuq_status_t s;
-        int rc = imuq_transport_recv(&in, &f, &ts, timeout_ms);
-        if (rc == IMUQ_TR_END || rc == IMUQ_TR_TIMEOUT) {
-            break;
-        }
-        if (rc == IMUQ_TR_MALFORMED) {
-            ++st.malformed_lines;
-            fprintf(stderr, "imuq-canrx: %s\n", in.err);
-            continue;
-        }
-        if (rc != IMUQ_TR_OK) {
-            fprintf(stderr, "imuq-canrx: %s\n", in.err);
-            break;
-        }
-        ++st.frames;
-        if (have_dump) {
-            (void)imuq_transport_send(&dump, &f, ts);
-        }
-        memset(&r, 0, sizeof r);
-        s = imuq_can_rx_decode(&rx, &f, &v, &r);
-        switch (s) {
-        case IMUQ_OK:
-            ++st.ok;
-            break;
-        case IMUQ_ERR_SEQUENCE:
-            ++st.sequence_errors;
-            st.lost_frames += r.lost;
-            st.repeated += r.repeated ? 1U : 0U;
-            break;
-        case IMUQ_ERR_CRC:
-            ++st.crc_errors;
-            break;
-        case IMUQ_ERR_LENGTH:
-            ++st.length_errors;
-            break;
-        case IMUQ_ERR_UNKNOWN_ID:
-            ++st.unknown_ids;
-            break;
-        case IMUQ_ERR_DEGENERATE:
-            ++st.degenerate;
-            break;
-        case IMUQ_ERR_NOT_FINITE:
-            ++st.not_finite;
-            break;
-        default:
-            ++st.length_errors;
-            break;
-        }
-        if (values) {
-            char line[IMUQ_CAN_VALUES_LINE_MAX];
-            if (imuq_can_format_decoded(&f, s, &v, &r, line, sizeof line) > 0U) {
-                printf("%s\n", line);
-            }
-        }
-        if (s == IMUQ_OK || s == IMUQ_ERR_SEQUENCE || s == IMUQ_ERR_DEGENERATE ||
-            s == IMUQ_ERR_NOT_FINITE) {
-            ++st.per_msg[r.msg];
-            if (!quiet && !values && (r.msg == IMUQ_CAN_MSG_QUAT || r.msg == IMUQ_CAN_MSG_FD_STATE)) {
-                if (printed % every == 0U) {
-                    print_orientation(&r, &v, ts);
-                }
-                ++printed;
-            }
-        }
-        if (!quiet && s != IMUQ_OK) {
-            fprintf(stderr, "imuq-canrx: frame %llu (ID 0x%lX): %s", st.frames,
-                    (unsigned long)f.id, imuq_status_str(s));
-            if (s == IMUQ_ERR_SEQUENCE) {
-                fprintf(stderr, " (%lu lost%s)", (unsigned long)r.lost,
-                        r.repeated ? ", repeated" : "");
-            }
-            fputc('\n', stderr);
-        }
-        if (count_limit > 0U && st.frames >= count_limit) {
-            break;
-        }
-    }
-    print_summary(&st, can_iface != NULL ? can_iface : (strcmp(log_path, "-") == 0 ? "stdin" : log_path));
     imuq_transport_close(&in);
     if (have_dump) {
         imuq_transport_close(&dump);
     }
-    failed = (st.frames != st.ok) || st.malformed_lines > 0U;
-    if (strict && failed) {
-        printf("imuq-canrx: --strict: %llu of %llu frames failed validation\n",
-               st.frames - st.ok + st.malformed_lines, st.frames);
-        return 1;
-    }
-    if (strict && st.frames == 0U) {
-        printf("imuq-canrx: --strict: no frames received\n");
-        return 1;
-    }
-    return 0;
+    return strict_verdict(&o, &st);
 }

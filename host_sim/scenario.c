@@ -74,51 +74,57 @@ static double wrap_pi(double a)
     return a;
 }
 
-void imuq_scenario_truth(const imuq_scenario_config_t *cfg, double t, double q[4],
-                         double eul[3], double gyr[3], double acc_e[3])
+void imuq_scenario_truth(const imuq_scenario_config_t *cfg, double t_s, double q[4],
+                         double euler_rad[3], double gyr_rad_s[3], double acc_lin_e[3])
 {
     const double wr = 2.0 * PI * 0.23;
     const double wp = 2.0 * PI * 0.17;
     const double wy = 2.0 * PI * 0.045;
-    double phi = 35.0 * DEG * sin(wr * t);
-    double theta = 25.0 * DEG * sin(wp * t + 0.6);
-    double psi = 100.0 * DEG * sin(wy * t) + 4.0 * DEG * t;
-    double dphi = 35.0 * DEG * wr * cos(wr * t);
-    double dtheta = 25.0 * DEG * wp * cos(wp * t + 0.6);
-    double dpsi = 100.0 * DEG * wy * cos(wy * t) + 4.0 * DEG;
-    double cr = cos(phi / 2.0), sr = sin(phi / 2.0);
-    double cp = cos(theta / 2.0), sp = sin(theta / 2.0);
-    double cy = cos(psi / 2.0), sy = sin(psi / 2.0);
+    double phi = 35.0 * DEG * sin(wr * t_s);
+    double theta = 25.0 * DEG * sin(wp * t_s + 0.6);
+    double psi = 100.0 * DEG * sin(wy * t_s) + 4.0 * DEG * t_s;
+    double dphi = 35.0 * DEG * wr * cos(wr * t_s);
+    double dtheta = 25.0 * DEG * wp * cos(wp * t_s + 0.6);
+    double dpsi = 100.0 * DEG * wy * cos(wy * t_s) + 4.0 * DEG;
+    double cr = cos(phi / 2.0);
+    double sr = sin(phi / 2.0);
+    double cp = cos(theta / 2.0);
+    double sp = sin(theta / 2.0);
+    double cy = cos(psi / 2.0);
+    double sy = sin(psi / 2.0);
     /* q = qz(yaw) qy(pitch) qx(roll) */
     q[0] = cy * cp * cr + sy * sp * sr;
     q[1] = cy * cp * sr - sy * sp * cr;
     q[2] = cy * sp * cr + sy * cp * sr;
     q[3] = sy * cp * cr - cy * sp * sr;
-    eul[0] = phi;
-    eul[1] = theta;
-    eul[2] = wrap_pi(psi);
+    euler_rad[0] = phi;
+    euler_rad[1] = theta;
+    euler_rad[2] = wrap_pi(psi);
     /* body rates from ZYX Euler rates */
-    gyr[0] = dphi - sin(theta) * dpsi;
-    gyr[1] = cos(phi) * dtheta + sin(phi) * cos(theta) * dpsi;
-    gyr[2] = -sin(phi) * dtheta + cos(phi) * cos(theta) * dpsi;
+    gyr_rad_s[0] = dphi - sin(theta) * dpsi;
+    gyr_rad_s[1] = cos(phi) * dtheta + sin(phi) * cos(theta) * dpsi;
+    gyr_rad_s[2] = -sin(phi) * dtheta + cos(phi) * cos(theta) * dpsi;
     if (cfg->translate) {
         const double f1 = 2.0 * PI * 0.35;
         const double f2 = 2.0 * PI * 0.5;
         const double f3 = 2.0 * PI * 0.8;
-        acc_e[0] = -0.4 * f1 * f1 * sin(f1 * t);
-        acc_e[1] = -0.3 * f2 * f2 * sin(f2 * t + 0.4);
-        acc_e[2] = -0.15 * f3 * f3 * sin(f3 * t + 1.1);
+        acc_lin_e[0] = -0.4 * f1 * f1 * sin(f1 * t_s);
+        acc_lin_e[1] = -0.3 * f2 * f2 * sin(f2 * t_s + 0.4);
+        acc_lin_e[2] = -0.15 * f3 * f3 * sin(f3 * t_s + 1.1);
     } else {
-        acc_e[0] = 0.0;
-        acc_e[1] = 0.0;
-        acc_e[2] = 0.0;
+        acc_lin_e[0] = 0.0;
+        acc_lin_e[1] = 0.0;
+        acc_lin_e[2] = 0.0;
     }
 }
 
 /* v_S = R(q)^T v_E */
 static void rotate_to_sensor(const double q[4], const double ve[3], double vs[3])
 {
-    const double w = q[0], x = q[1], y = q[2], z = q[3];
+    const double w = q[0];
+    const double x = q[1];
+    const double y = q[2];
+    const double z = q[3];
     const double r[3][3] = {
         {1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)},
         {2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)},

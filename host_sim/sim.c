@@ -1,5 +1,5 @@
 /* host_sim: the simulated IMU module (see sim.h). */
-#define _POSIX_C_SOURCE 200809L
+#define _POSIX_C_SOURCE 200809L // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): POSIX feature test macro
 
 #include <errno.h>
 #include <math.h>
@@ -45,7 +45,10 @@ void imuq_sim_result_free(imuq_sim_result_t *res)
 static void quat_to_euler_d(const double q[4], double e[3])
 {
     double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    double w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
+    double w = q[0] / n;
+    double x = q[1] / n;
+    double y = q[2] / n;
+    double z = q[3] / n;
     double s = 2.0 * (w * y - z * x);
     s = (s > 1.0) ? 1.0 : ((s < -1.0) ? -1.0 : s);
     e[0] = atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
@@ -161,208 +164,255 @@ static void sleep_until(const struct timespec *start, double t_s)
     }
 }
 
-int imuq_sim_run(const imuq_sim_config_t *cfg, imuq_transport_t *const *sinks, size_t nsinks,
-                 imuq_sim_result_t *res, char *err, size_t err_len)
-{
+/* The state of one run. */
+typedef struct sim_run {
+    const imuq_sim_config_t *cfg;
+    imuq_transport_t *const *sinks;
+    size_t nsinks;
+    imuq_sim_result_t *res;
     imuq_scenario_t scen;
     imuq_can_tx_t tx;
     const imuq_filter_adapter_t *ad;
-    void *fstate = NULL;
+    void *fstate;
     err_acc_t acc_all;
     err_acc_t acc_warm;
     uint64_t n_total;
-    uint64_t i;
-    double rate_hz;
-    double prev_t = 0.0;
-    struct timespec wall0;
+    double prev_t;
     uint64_t t0_us;
+    struct timespec wall0;
+    char *err;
+    size_t err_len;
+} sim_run_t;
+
+/* Input size, rate and truth availability. Returns 0 or -1 (err). */
+static int sim_open_input(sim_run_t *r)
+{
+    const imuq_sim_config_t *cfg = r->cfg;
+    if (cfg->replay != NULL) {
+        const imuq_imu_data_t *d = cfg->replay;
+        if (d->n < 2U) {
+            (void)snprintf(r->err, r->err_len, "the replay file has fewer than 2 samples");
+            return -1;
+        }
+        r->n_total = d->n;
+        r->res->rate_hz = (double)(d->n - 1U) / (d->rows[d->n - 1U].t - d->rows[0].t);
+        if (!(r->res->rate_hz > 0.0) || !isfinite(r->res->rate_hz)) {
+            (void)snprintf(r->err, r->err_len, "the replay file's time column does not increase");
+            return -1;
+        }
+        r->res->has_truth = d->has_truth;
+        return 0;
+    }
+    if (imuq_scenario_init(&r->scen, &cfg->scenario) != 0) {
+        (void)snprintf(r->err, r->err_len, "invalid scenario (rate and duration must be > 0)");
+        return -1;
+    }
+    r->n_total = r->scen.count;
+    r->res->rate_hz = cfg->scenario.rate_hz;
+    r->res->has_truth = true;
+    return 0;
+}
+
+/* Sample i: filter input, time and truth (NaN when unknown). */
+static void sim_get_sample(sim_run_t *r, uint64_t i, imuq_filter_sample_t *fs, double *t,
+                           double truth_q[4])
+{
+    const imuq_sim_config_t *cfg = r->cfg;
+    memset(fs, 0, sizeof *fs);
+    if (cfg->replay != NULL) {
+        const imuq_imu_row_t *row = &cfg->replay->rows[i];
+        *t = row->t - cfg->replay->rows[0].t;
+        memcpy(fs->gyr, row->gyr, sizeof fs->gyr);
+        memcpy(fs->acc, row->acc, sizeof fs->acc);
+        memcpy(fs->mag, row->mag, sizeof fs->mag);
+        fs->has_mag = cfg->replay->has_mag && !cfg->six_d;
+        if (cfg->replay->has_truth && isfinite(row->truth[0])) {
+            memcpy(truth_q, row->truth, 4U * sizeof truth_q[0]);
+        }
+    } else {
+        imuq_scenario_sample_t smp;
+        (void)imuq_scenario_next(&r->scen, &smp);
+        *t = smp.t_s;
+        memcpy(fs->gyr, smp.gyr, sizeof fs->gyr);
+        memcpy(fs->acc, smp.acc, sizeof fs->acc);
+        memcpy(fs->mag, smp.mag, sizeof fs->mag);
+        fs->has_mag = !cfg->six_d;
+        memcpy(truth_q, smp.q, 4U * sizeof truth_q[0]);
+        r->res->sensor_saturated += smp.saturated;
+    }
+}
+
+/* Error statistics and the per-sample record. */
+static void sim_account(sim_run_t *r, double t, const double truth_q[4], const double est_q[4])
+{
+    double truth_e[3] = {DNAN, DNAN, DNAN};
+    double est_e[3];
+    double e_deg = DNAN;
+    int a;
+    quat_to_euler_d(est_q, est_e);
+    if (isfinite(truth_q[0])) {
+        double de[3];
+        quat_to_euler_d(truth_q, truth_e);
+        e_deg = angle_between_deg(truth_q, est_q);
+        for (a = 0; a < 3; ++a) {
+            de[a] = wrap180((est_e[a] - truth_e[a]) * RAD2DEG);
+        }
+        acc_add(&r->acc_all, e_deg, de);
+        if (t >= r->cfg->warmup_s) {
+            acc_add(&r->acc_warm, e_deg, de);
+        }
+        r->res->final_err_deg = e_deg;
+    }
+    if (r->res->rec != NULL) {
+        imuq_sim_record_t *rec = &r->res->rec[r->res->nrec++];
+        rec->t_s = t;
+        for (a = 0; a < 3; ++a) {
+            rec->truth_deg[a] = truth_e[a] * RAD2DEG;
+            rec->est_deg[a] = est_e[a] * RAD2DEG;
+        }
+        rec->err_deg = e_deg;
+    }
+}
+
+/* The module's CAN output for one sample, to every sink. Returns 0 or -1 (err). */
+static int sim_emit(sim_run_t *r, uint64_t i, double t, imuq_quat_f32_t q,
+                    const imuq_filter_sample_t *fs)
+{
+    imuq_sim_result_t *res = r->res;
+    imuq_can_values_t v = imuq_can_values_zero();
+    imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT];
+    size_t nf = 0U;
+    size_t k;
+    int rc = 0;
+    imuq_status_t st;
+    uint64_t t_us = (uint64_t)floor(t * 1e6 + 0.5);
+    v.quat = q;
+    (void)imuq_quat_to_euler_f32(q, &v.euler);
+    v.gyr_rad_s.x = fs->gyr[0];
+    v.gyr_rad_s.y = fs->gyr[1];
+    v.gyr_rad_s.z = fs->gyr[2];
+    v.acc_m_s2.x = fs->acc[0];
+    v.acc_m_s2.y = fs->acc[1];
+    v.acc_m_s2.z = fs->acc[2];
+    v.flags = r->ad->flags(r->fstate);
+    v.rejected_samples = (uint32_t)res->filter_errors;
+    v.errors = (uint32_t)(res->send_errors + res->send_dropped);
+    v.sample_count = (uint32_t)i;
+    v.timestamp_us = (uint32_t)(t_us & 0xFFFFFFFFU);
+    st = imuq_can_tx_step(&r->tx, &v, frames, IMUQ_CAN_MSG_COUNT, &nf);
+    if (st < 0 && st != IMUQ_ERR_NOT_FINITE) {
+        (void)snprintf(r->err, r->err_len, "CAN encoder: %s", imuq_status_str(st));
+        return -1;
+    }
+    for (k = 0U; k < nf; ++k) {
+        size_t s;
+        ++res->frames_total;
+        res->bits_worst += imuq_can_frame_bits_worst(&frames[k]);
+        res->bits_nostuff += imuq_can_frame_bits_nostuff(&frames[k]);
+        for (s = 0U; s < r->nsinks; ++s) {
+            int sr = imuq_transport_send(r->sinks[s], &frames[k], r->t0_us + t_us);
+            if (sr == IMUQ_TR_DROPPED) {
+                ++res->send_dropped;
+            } else if (sr != IMUQ_TR_OK) {
+                ++res->send_errors;
+                (void)snprintf(r->err, r->err_len, "%s sink: %s", r->sinks[s]->kind,
+                               r->sinks[s]->err);
+                rc = -1;
+            }
+        }
+    }
+    return rc;
+}
+
+/* One sample through the filter and out. Returns 0 or -1 (err). */
+static int sim_step(sim_run_t *r, uint64_t i)
+{
+    imuq_filter_sample_t fs;
+    double t = 0.0;
+    double dt;
+    double truth_q[4] = {DNAN, DNAN, DNAN, DNAN};
+    double est_q[4];
+    imuq_quat_f32_t q;
+    sim_get_sample(r, i, &fs, &t, truth_q);
+    dt = (i == 0U) ? 1.0 / r->res->rate_hz : t - r->prev_t;
+    r->prev_t = t;
+    if (!(dt > 0.0)) {
+        dt = 1.0 / r->res->rate_hz; /* a repeated time stamp: keep the nominal step */
+    }
+    if (r->cfg->realtime) {
+        sleep_until(&r->wall0, t);
+    }
+    if (r->ad->update(r->fstate, &fs, (float)dt) < 0) {
+        ++r->res->filter_errors;
+    }
+    q = r->ad->quat(r->fstate);
+    est_q[0] = (double)q.w;
+    est_q[1] = (double)q.x;
+    est_q[2] = (double)q.y;
+    est_q[3] = (double)q.z;
+    sim_account(r, t, truth_q, est_q);
+    ++r->res->samples;
+    return sim_emit(r, i, t, q, &fs);
+}
+
+int imuq_sim_run(const imuq_sim_config_t *cfg, imuq_transport_t *const *sinks, size_t nsinks,
+                 imuq_sim_result_t *res, char *err, size_t err_len)
+{
+    sim_run_t r;
+    uint64_t i;
+    size_t m;
     int rc = 0;
 
     memset(res, 0, sizeof *res);
-    memset(&acc_all, 0, sizeof acc_all);
-    memset(&acc_warm, 0, sizeof acc_warm);
+    memset(&r, 0, sizeof r);
     if (cfg == NULL || (nsinks > 0U && sinks == NULL)) {
         (void)snprintf(err, err_len, "no configuration");
         return -1;
     }
-    if (cfg->replay != NULL) {
-        const imuq_imu_data_t *d = cfg->replay;
-        if (d->n < 2U) {
-            (void)snprintf(err, err_len, "the replay file has fewer than 2 samples");
-            return -1;
-        }
-        n_total = d->n;
-        rate_hz = (double)(d->n - 1U) / (d->rows[d->n - 1U].t - d->rows[0].t);
-        if (!(rate_hz > 0.0) || !isfinite(rate_hz)) {
-            (void)snprintf(err, err_len, "the replay file's time column does not increase");
-            return -1;
-        }
-        res->has_truth = d->has_truth;
-    } else {
-        if (imuq_scenario_init(&scen, &cfg->scenario) != 0) {
-            (void)snprintf(err, err_len, "invalid scenario (rate and duration must be > 0)");
-            return -1;
-        }
-        n_total = scen.count;
-        rate_hz = cfg->scenario.rate_hz;
-        res->has_truth = true;
+    r.cfg = cfg;
+    r.sinks = sinks;
+    r.nsinks = nsinks;
+    r.res = res;
+    r.err = err;
+    r.err_len = err_len;
+    if (sim_open_input(&r) != 0) {
+        return -1;
     }
-    res->rate_hz = rate_hz;
-    if (imuq_can_tx_init(&tx, &cfg->tx) != IMUQ_OK) {
+    if (imuq_can_tx_init(&r.tx, &cfg->tx) != IMUQ_OK) {
         (void)snprintf(err, err_len, "invalid CAN configuration (node 0..15, IDs in range)");
         return -1;
     }
-    ad = make_filter(cfg, rate_hz, &fstate, res, err, err_len);
-    if (ad == NULL) {
+    r.ad = make_filter(cfg, res->rate_hz, &r.fstate, res, err, err_len);
+    if (r.ad == NULL) {
         return -1;
     }
     if (cfg->record) {
-        res->rec = calloc((size_t)n_total, sizeof *res->rec);
+        res->rec = calloc((size_t)r.n_total, sizeof *res->rec);
         if (res->rec == NULL) {
             (void)snprintf(err, err_len, "out of memory");
-            ad->destroy(fstate);
+            r.ad->destroy(r.fstate);
             return -1;
         }
     }
-    t0_us = cfg->t0_us;
-    (void)clock_gettime(CLOCK_MONOTONIC, &wall0);
+    r.t0_us = cfg->t0_us;
+    (void)clock_gettime(CLOCK_MONOTONIC, &r.wall0);
     if (cfg->realtime) {
         struct timespec now;
         (void)clock_gettime(CLOCK_REALTIME, &now);
-        t0_us = (uint64_t)now.tv_sec * 1000000U + (uint64_t)now.tv_nsec / 1000U;
+        r.t0_us = (uint64_t)now.tv_sec * 1000000U + (uint64_t)now.tv_nsec / 1000U;
     }
-
-    for (i = 0U; i < n_total && rc == 0; ++i) {
-        imuq_filter_sample_t fs;
-        double t;
-        double dt;
-        double truth_q[4] = {DNAN, DNAN, DNAN, DNAN};
-        double est_q[4];
-        double truth_e[3] = {DNAN, DNAN, DNAN};
-        double est_e[3];
-        double e_deg = DNAN;
-        imuq_quat_f32_t q;
-        imuq_can_values_t v;
-        imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT];
-        size_t nf = 0U;
-        size_t k;
-        int ust;
-        imuq_status_t st;
-
-        memset(&fs, 0, sizeof fs);
-        if (cfg->replay != NULL) {
-            const imuq_imu_row_t *r = &cfg->replay->rows[i];
-            t = r->t - cfg->replay->rows[0].t;
-            memcpy(fs.gyr, r->gyr, sizeof fs.gyr);
-            memcpy(fs.acc, r->acc, sizeof fs.acc);
-            memcpy(fs.mag, r->mag, sizeof fs.mag);
-            fs.has_mag = cfg->replay->has_mag && !cfg->six_d;
-            if (cfg->replay->has_truth && isfinite(r->truth[0])) {
-                memcpy(truth_q, r->truth, sizeof truth_q);
-            }
-        } else {
-            imuq_scenario_sample_t s;
-            (void)imuq_scenario_next(&scen, &s);
-            t = s.t_s;
-            memcpy(fs.gyr, s.gyr, sizeof fs.gyr);
-            memcpy(fs.acc, s.acc, sizeof fs.acc);
-            memcpy(fs.mag, s.mag, sizeof fs.mag);
-            fs.has_mag = !cfg->six_d;
-            memcpy(truth_q, s.q, sizeof truth_q);
-            res->sensor_saturated += s.saturated;
-        }
-        dt = (i == 0U) ? 1.0 / rate_hz : t - prev_t;
-        prev_t = t;
-        if (!(dt > 0.0)) {
-            dt = 1.0 / rate_hz; /* a repeated time stamp: keep the nominal step */
-        }
-        if (cfg->realtime) {
-            sleep_until(&wall0, t);
-        }
-        ust = ad->update(fstate, &fs, (float)dt);
-        if (ust < 0) {
-            ++res->filter_errors;
-        }
-        q = ad->quat(fstate);
-        est_q[0] = (double)q.w;
-        est_q[1] = (double)q.x;
-        est_q[2] = (double)q.y;
-        est_q[3] = (double)q.z;
-        quat_to_euler_d(est_q, est_e);
-        if (isfinite(truth_q[0])) {
-            double de[3];
-            int a;
-            quat_to_euler_d(truth_q, truth_e);
-            e_deg = angle_between_deg(truth_q, est_q);
-            for (a = 0; a < 3; ++a) {
-                de[a] = wrap180((est_e[a] - truth_e[a]) * RAD2DEG);
-            }
-            acc_add(&acc_all, e_deg, de);
-            if (t >= cfg->warmup_s) {
-                acc_add(&acc_warm, e_deg, de);
-            }
-            res->final_err_deg = e_deg;
-        }
-        if (res->rec != NULL) {
-            imuq_sim_record_t *r = &res->rec[res->nrec++];
-            int a;
-            r->t_s = t;
-            for (a = 0; a < 3; ++a) {
-                r->truth_deg[a] = truth_e[a] * RAD2DEG;
-                r->est_deg[a] = est_e[a] * RAD2DEG;
-            }
-            r->err_deg = e_deg;
-        }
-
-        /* the module's CAN output for this sample */
-        v = imuq_can_values_zero();
-        v.quat = q;
-        (void)imuq_quat_to_euler_f32(q, &v.euler);
-        v.gyr_rad_s.x = fs.gyr[0];
-        v.gyr_rad_s.y = fs.gyr[1];
-        v.gyr_rad_s.z = fs.gyr[2];
-        v.acc_m_s2.x = fs.acc[0];
-        v.acc_m_s2.y = fs.acc[1];
-        v.acc_m_s2.z = fs.acc[2];
-        v.flags = ad->flags(fstate);
-        v.rejected_samples = (uint32_t)res->filter_errors;
-        v.errors = (uint32_t)(res->send_errors + res->send_dropped);
-        v.sample_count = (uint32_t)i;
-        v.timestamp_us = (uint32_t)((uint64_t)floor(t * 1e6 + 0.5) & 0xFFFFFFFFU);
-        st = imuq_can_tx_step(&tx, &v, frames, IMUQ_CAN_MSG_COUNT, &nf);
-        if (st < 0 && st != IMUQ_ERR_NOT_FINITE) {
-            (void)snprintf(err, err_len, "CAN encoder: %s", imuq_status_str(st));
-            rc = -1;
-            break;
-        }
-        for (k = 0U; k < nf; ++k) {
-            uint64_t ts = t0_us + (uint64_t)floor(t * 1e6 + 0.5);
-            size_t s;
-            ++res->frames_total;
-            res->bits_worst += imuq_can_frame_bits_worst(&frames[k]);
-            res->bits_nostuff += imuq_can_frame_bits_nostuff(&frames[k]);
-            for (s = 0U; s < nsinks; ++s) {
-                int r = imuq_transport_send(sinks[s], &frames[k], ts);
-                if (r == IMUQ_TR_DROPPED) {
-                    ++res->send_dropped;
-                } else if (r != IMUQ_TR_OK) {
-                    ++res->send_errors;
-                    (void)snprintf(err, err_len, "%s sink: %s", sinks[s]->kind, sinks[s]->err);
-                    rc = -1;
-                }
-            }
-        }
-        ++res->samples;
+    for (i = 0U; i < r.n_total && rc == 0; ++i) {
+        rc = sim_step(&r, i);
     }
-    for (i = 0U; i < IMUQ_CAN_MSG_COUNT; ++i) {
-        res->frames[i] = tx.frames_sent[i];
+    for (m = 0U; m < IMUQ_CAN_MSG_COUNT; ++m) {
+        res->frames[m] = r.tx.frames_sent[m];
     }
-    res->encode_saturated = tx.saturated;
-    res->encode_not_finite = tx.not_finite;
-    res->duration_s = (double)res->samples / rate_hz;
-    acc_finish(&acc_all, &res->all);
-    acc_finish(&acc_warm, &res->after_warmup);
-    ad->destroy(fstate);
+    res->encode_saturated = r.tx.saturated;
+    res->encode_not_finite = r.tx.not_finite;
+    res->duration_s = (double)res->samples / res->rate_hz;
+    acc_finish(&r.acc_all, &res->all);
+    acc_finish(&r.acc_warm, &res->after_warmup);
+    r.ad->destroy(r.fstate);
     return rc;
 }
 
@@ -377,41 +427,41 @@ double imuq_sim_bus_load_pct(const imuq_sim_result_t *res, double bitrate_bps)
 void imuq_sim_print_summary(FILE *out, const imuq_sim_result_t *res)
 {
     size_t m;
-    fprintf(out, "imuq-sim summary\n");
-    fprintf(out, "  filter            %s%s%s%s\n", res->filter,
+    (void)fprintf(out, "imuq-sim summary\n");
+    (void)fprintf(out, "  filter            %s%s%s%s\n", res->filter,
             res->filter_note[0] != '\0' ? " (" : "", res->filter_note,
             res->filter_note[0] != '\0' ? ")" : "");
-    fprintf(out, "  samples           %llu at %.1f Hz (%.2f s)\n",
+    (void)fprintf(out, "  samples           %llu at %.1f Hz (%.2f s)\n",
             (unsigned long long)res->samples, res->rate_hz, res->duration_s);
-    fprintf(out, "  frames            %llu\n", (unsigned long long)res->frames_total);
+    (void)fprintf(out, "  frames            %llu\n", (unsigned long long)res->frames_total);
     for (m = 0U; m < IMUQ_CAN_MSG_COUNT; ++m) {
         if (res->frames[m] > 0U) {
-            fprintf(out, "    %-14s  %6u  (%.1f /s)\n", imuq_can_msg_name((imuq_can_msg_t)m),
+            (void)fprintf(out, "    %-14s  %6u  (%.1f /s)\n", imuq_can_msg_name((imuq_can_msg_t)m),
                     (unsigned)res->frames[m],
                     res->duration_s > 0.0 ? (double)res->frames[m] / res->duration_s : 0.0);
         }
     }
-    fprintf(out, "  bus load          %.1f %% at 500 kbit/s, %.1f %% at 1 Mbit/s "
+    (void)fprintf(out, "  bus load          %.1f %% at 500 kbit/s, %.1f %% at 1 Mbit/s "
                  "(worst-case bit stuffing; %.1f kbit/s)\n",
             imuq_sim_bus_load_pct(res, 500000.0), imuq_sim_bus_load_pct(res, 1000000.0),
             res->duration_s > 0.0 ? (double)res->bits_worst / res->duration_s / 1000.0 : 0.0);
-    fprintf(out, "  send              %llu dropped, %llu errors; encoder saturated %u, "
+    (void)fprintf(out, "  send              %llu dropped, %llu errors; encoder saturated %u, "
                  "non-finite %u; filter errors %llu\n",
             (unsigned long long)res->send_dropped, (unsigned long long)res->send_errors,
             (unsigned)res->encode_saturated, (unsigned)res->encode_not_finite,
             (unsigned long long)res->filter_errors);
     if (res->has_truth && res->all.n > 0U) {
-        fprintf(out, "  orientation error (vs truth, %llu samples): rms %.2f deg, max %.2f deg, "
+        (void)fprintf(out, "  orientation error (vs truth, %llu samples): rms %.2f deg, max %.2f deg, "
                      "final %.2f deg\n",
                 (unsigned long long)res->all.n, res->all.rms_deg, res->all.max_deg,
                 res->final_err_deg);
-        fprintf(out, "    after warm-up (%llu samples): rms %.2f deg, max %.2f deg; "
+        (void)fprintf(out, "    after warm-up (%llu samples): rms %.2f deg, max %.2f deg; "
                      "roll %.2f, pitch %.2f, yaw %.2f deg rms\n",
                 (unsigned long long)res->after_warmup.n, res->after_warmup.rms_deg,
                 res->after_warmup.max_deg, res->after_warmup.axis_rms_deg[0],
                 res->after_warmup.axis_rms_deg[1], res->after_warmup.axis_rms_deg[2]);
     } else {
-        fprintf(out, "  orientation error n/a (the input has no truth)\n");
+        (void)fprintf(out, "  orientation error n/a (the input has no truth)\n");
     }
 }
 
@@ -425,11 +475,11 @@ int imuq_sim_write_csv(const char *path, const imuq_sim_result_t *res, char *err
         (void)snprintf(err, err_len, "%s: cannot create: %s", path, strerror(errno));
         return -1;
     }
-    fprintf(f, "t_s,truth_roll_deg,truth_pitch_deg,truth_yaw_deg,est_roll_deg,est_pitch_deg,"
+    (void)fprintf(f, "t_s,truth_roll_deg,truth_pitch_deg,truth_yaw_deg,est_roll_deg,est_pitch_deg,"
                "est_yaw_deg,err_deg\n");
     for (i = 0U; i < res->nrec; ++i) {
         const imuq_sim_record_t *r = &res->rec[i];
-        fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", r->t_s, r->truth_deg[0],
+        (void)fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", r->t_s, r->truth_deg[0],
                 r->truth_deg[1], r->truth_deg[2], r->est_deg[0], r->est_deg[1], r->est_deg[2],
                 r->err_deg);
     }

@@ -1,5 +1,5 @@
 /* imuq-sim: plays an IMU module on CAN (see docs/host-sim.md). */
-#define _POSIX_C_SOURCE 200809L
+#define _POSIX_C_SOURCE 200809L // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): POSIX feature test macro
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,7 +14,7 @@
 
 static void usage(FILE *out)
 {
-    fprintf(out,
+    (void)fprintf(out,
             "usage: imuq-sim [options]\n"
             "Plays an IMU module: samples (built-in scenario or --in FILE.csv) -> filter ->\n"
             "imuq CAN frames (docs/can-protocol.md) -> the sinks; prints a summary.\n"
@@ -95,18 +95,252 @@ static int parse_divider(const char *s, imuq_can_tx_config_t *tx)
     return -1;
 }
 
+/* Everything the command line sets. */
+typedef struct sim_opts {
+    imuq_sim_config_t cfg;
+    const char *can_iface;
+    const char *log_path;
+    const char *log_iface;
+    const char *pcap_path;
+    const char *csv_in;
+    const char *csv_out;
+    const char *svg_out;
+    bool fd;
+    bool quiet;
+} sim_opts_t;
+
+/* Options without a value. Returns true when a was one. */
+static bool parse_flag(sim_opts_t *o, const char *a)
+{
+    const struct {
+        const char *name;
+        bool *target;
+        bool value;
+    } flags[] = {
+        {"--fd", &o->fd, true},
+        {"--quiet", &o->quiet, true},
+        {"--realtime", &o->cfg.realtime, true},
+        {"--six-d", &o->cfg.six_d, true},
+        {"--extended", &o->cfg.tx.addr.extended, true},
+        {"--still", &o->cfg.scenario.translate, false},
+    };
+    size_t k;
+    for (k = 0U; k < sizeof flags / sizeof flags[0]; ++k) {
+        if (strcmp(a, flags[k].name) == 0) {
+            *flags[k].target = flags[k].value;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* Options whose value is a string kept as given. Returns true when a was one. */
+static bool parse_string(sim_opts_t *o, const char *a, const char *v)
+{
+    const struct {
+        const char *name;
+        const char **target;
+    } strs[] = {
+        {"--in", &o->csv_in},         {"--filter", &o->cfg.filter}, {"--can", &o->can_iface},
+        {"--log", &o->log_path},      {"--log-iface", &o->log_iface},
+        {"--pcap", &o->pcap_path},    {"--csv", &o->csv_out},       {"--svg", &o->svg_out},
+    };
+    size_t k;
+    for (k = 0U; k < sizeof strs / sizeof strs[0]; ++k) {
+        if (strcmp(a, strs[k].name) == 0) {
+            *strs[k].target = v;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* Scenario options with a number. Returns 0 (done), -1 (bad value: message printed),
+ * 1 (not one of them). */
+static int parse_scenario_number(sim_opts_t *o, const char *a, const char *v)
+{
+    unsigned long u = 0U;
+    const char *what = NULL;
+    if (strcmp(a, "--duration") == 0) {
+        if (parse_pos_double(v, &o->cfg.scenario.duration_s) != 0) {
+            what = "a positive number of seconds";
+        }
+    } else if (strcmp(a, "--rate") == 0) {
+        if (parse_pos_double(v, &o->cfg.scenario.rate_hz) != 0) {
+            what = "a positive rate in Hz";
+        }
+    } else if (strcmp(a, "--seed") == 0) {
+        if (parse_u(v, 0xFFFFFFFFUL, &u) != 0) {
+            what = "an unsigned number";
+        }
+        o->cfg.scenario.seed = u;
+    } else {
+        return 1;
+    }
+    if (what != NULL) {
+        (void)fprintf(stderr, "imuq-sim: %s needs %s\n", a, what);
+        return -1;
+    }
+    return 0;
+}
+
+/* CAN options with a number. Same results as parse_scenario_number. */
+static int parse_can_number(sim_opts_t *o, const char *a, const char *v)
+{
+    unsigned long u = 0U;
+    const char *what = NULL;
+    if (strcmp(a, "--node") == 0) {
+        if (parse_u(v, IMUQ_CAN_MAX_NODE, &u) != 0) {
+            what = "0..15";
+        }
+        o->cfg.tx.addr.node_id = (uint8_t)u;
+    } else if (strcmp(a, "--base-id") == 0) {
+        if (parse_u(v, IMUQ_CAN_MAX_EXT_ID, &u) != 0) {
+            what = "an identifier";
+        }
+        o->cfg.tx.addr.base_id = (uint32_t)u;
+    } else if (strcmp(a, "--divider") == 0) {
+        if (parse_divider(v, &o->cfg.tx) != 0) {
+            what = "MSG=N with MSG one of quat, euler, gyro, accel, status, fd";
+        }
+    } else {
+        return 1;
+    }
+    if (what != NULL) {
+        (void)fprintf(stderr, "imuq-sim: %s needs %s\n", a, what);
+        return -1;
+    }
+    return 0;
+}
+
+static void list_filters(void)
+{
+    const imuq_filter_adapter_t *const *l = imuq_filter_list();
+    for (; *l != NULL; ++l) {
+        (void)printf("%-16s %s\n", (*l)->name, (*l)->description);
+    }
+}
+
+/* Returns 0 (run), 2 (usage error, printed) or 3 (done: help or list printed). */
+static int parse_args(int argc, char **argv, sim_opts_t *o)
+{
+    int i;
+    for (i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        const char *v = (i + 1 < argc) ? argv[i + 1] : NULL;
+        int n;
+        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+            usage(stdout);
+            return 3;
+        }
+        if (strcmp(a, "--list-filters") == 0) {
+            list_filters();
+            return 3;
+        }
+        if (parse_flag(o, a)) {
+            continue;
+        }
+        if (v == NULL) {
+            (void)fprintf(stderr, "imuq-sim: %s needs a value (or is unknown; see --help)\n", a);
+            return 2;
+        }
+        ++i;
+        if (parse_string(o, a, v)) {
+            continue;
+        }
+        n = parse_scenario_number(o, a, v);
+        if (n > 0) {
+            n = parse_can_number(o, a, v);
+        }
+        if (n != 0) {
+            if (n > 0) {
+                (void)fprintf(stderr, "imuq-sim: unknown option %s (see --help)\n", a);
+            }
+            return 2;
+        }
+    }
+    /* --fd sends IMUQ_FD_STATE every sample; --divider fd=N implies CAN FD */
+    if (o->fd && o->cfg.tx.divider[IMUQ_CAN_MSG_FD_STATE] == 0U) {
+        o->cfg.tx.divider[IMUQ_CAN_MSG_FD_STATE] = 1U;
+    }
+    o->fd = o->fd || o->cfg.tx.divider[IMUQ_CAN_MSG_FD_STATE] != 0U;
+    o->cfg.record = (o->csv_out != NULL || o->svg_out != NULL);
+    return 0;
+}
+
+/* Opens the sinks asked for. Returns 0, or 1 (message printed; the opened ones closed). */
+static int open_sinks(const sim_opts_t *o, imuq_transport_t *store, imuq_transport_t **sinks,
+                      size_t *nsinks)
+{
+    int rc = IMUQ_TR_OK;
+    size_t s;
+    *nsinks = 0U;
+    if (o->can_iface != NULL) {
+        rc = imuq_socketcan_open(&store[*nsinks], o->can_iface, o->fd);
+        sinks[*nsinks] = &store[*nsinks];
+        *nsinks += (rc == IMUQ_TR_OK) ? 1U : 0U;
+    }
+    if (rc == IMUQ_TR_OK && o->log_path != NULL) {
+        const char *name = (o->log_iface != NULL)   ? o->log_iface
+                           : (o->can_iface != NULL) ? o->can_iface
+                                                    : "vcan0";
+        rc = imuq_candump_open_write(&store[*nsinks], o->log_path, name);
+        sinks[*nsinks] = &store[*nsinks];
+        *nsinks += (rc == IMUQ_TR_OK) ? 1U : 0U;
+    }
+    if (rc == IMUQ_TR_OK && o->pcap_path != NULL) {
+        rc = imuq_pcap_open_write(&store[*nsinks], o->pcap_path);
+        sinks[*nsinks] = &store[*nsinks];
+        *nsinks += (rc == IMUQ_TR_OK) ? 1U : 0U;
+    }
+    if (rc == IMUQ_TR_OK) {
+        return 0;
+    }
+    (void)fprintf(stderr, "imuq-sim: %s\n", store[*nsinks].err);
+    for (s = 0U; s < *nsinks; ++s) {
+        imuq_transport_close(sinks[s]);
+    }
+    *nsinks = 0U;
+    return 1;
+}
+
+static void print_report(const sim_opts_t *o, const imuq_sim_result_t *res,
+                         imuq_transport_t *const *sinks, size_t nsinks)
+{
+    FILE *out = (o->log_path != NULL && strcmp(o->log_path, "-") == 0) ? stderr : stdout;
+    size_t s;
+    imuq_sim_print_summary(out, res);
+    for (s = 0U; s < nsinks; ++s) {
+        const imuq_transport_t *t = sinks[s];
+        (void)fprintf(out, "  sink %-10s %s: %llu frames%s\n", t->kind,
+                      t->path[0] != '\0' ? t->path : t->iface, (unsigned long long)t->sent,
+                      t->dropped > 0U ? " (some dropped)" : "");
+    }
+}
+
+/* --csv and --svg. Returns 0 or -1 (message printed). */
+static int write_outputs(const sim_opts_t *o, const imuq_sim_result_t *res)
+{
+    char err[IMUQ_SIM_ERR_LEN];
+    if (o->csv_out != NULL && imuq_sim_write_csv(o->csv_out, res, err, sizeof err) != 0) {
+        (void)fprintf(stderr, "imuq-sim: %s\n", err);
+        return -1;
+    }
+    if (o->svg_out != NULL && imuq_sim_write_svg(o->svg_out, res, err, sizeof err) != 0) {
+        (void)fprintf(stderr, "imuq-sim: %s\n", err);
+        return -1;
+    }
+    if (!o->quiet && (o->csv_out != NULL || o->svg_out != NULL)) {
+        (void)printf("  wrote             %s%s%s\n", o->csv_out != NULL ? o->csv_out : "",
+                     (o->csv_out != NULL && o->svg_out != NULL) ? ", " : "",
+                     o->svg_out != NULL ? o->svg_out : "");
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    imuq_sim_config_t cfg = imuq_sim_default_config();
-    const char *can_iface = NULL;
-    const char *log_path = NULL;
-    const char *log_iface = NULL;
-    const char *pcap_path = NULL;
-    const char *csv_in = NULL;
-    const char *csv_out = NULL;
-    const char *svg_out = NULL;
-    bool fd = false;
-    bool quiet = false;
+    sim_opts_t o;
     imuq_transport_t sink_store[MAX_SINKS];
     imuq_transport_t *sinks[MAX_SINKS];
     size_t nsinks = 0U;
@@ -114,184 +348,38 @@ int main(int argc, char **argv)
     imuq_sim_result_t res;
     char err[IMUQ_SIM_ERR_LEN];
     int rc;
-    int i;
     size_t s;
 
+    memset(&o, 0, sizeof o);
     memset(&replay, 0, sizeof replay);
-    for (i = 1; i < argc; ++i) {
-        const char *a = argv[i];
-        const char *v = (i + 1 < argc) ? argv[i + 1] : NULL;
-        unsigned long u;
-        int used = 1; /* options with a value */
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--list-filters") == 0) {
-            const imuq_filter_adapter_t *const *l = imuq_filter_list();
-            for (; *l != NULL; ++l) {
-                printf("%-16s %s\n", (*l)->name, (*l)->description);
-            }
-            return 0;
-        } else if (strcmp(a, "--fd") == 0) {
-            fd = true;
-            used = 0;
-        } else if (strcmp(a, "--realtime") == 0) {
-            cfg.realtime = true;
-            used = 0;
-        } else if (strcmp(a, "--extended") == 0) {
-            cfg.tx.addr.extended = true;
-            used = 0;
-        } else if (strcmp(a, "--six-d") == 0) {
-            cfg.six_d = true;
-            used = 0;
-        } else if (strcmp(a, "--still") == 0) {
-            cfg.scenario.translate = false;
-            used = 0;
-        } else if (strcmp(a, "--quiet") == 0) {
-            quiet = true;
-            used = 0;
-        } else if (v == NULL) {
-            fprintf(stderr, "imuq-sim: %s needs a value (or is unknown; see --help)\n", a);
-            return 2;
-        } else if (strcmp(a, "--duration") == 0) {
-            if (parse_pos_double(v, &cfg.scenario.duration_s) != 0) {
-                fprintf(stderr, "imuq-sim: --duration needs a positive number of seconds\n");
-                return 2;
-            }
-        } else if (strcmp(a, "--rate") == 0) {
-            if (parse_pos_double(v, &cfg.scenario.rate_hz) != 0) {
-                fprintf(stderr, "imuq-sim: --rate needs a positive rate in Hz\n");
-                return 2;
-            }
-        } else if (strcmp(a, "--seed") == 0) {
-            if (parse_u(v, 0xFFFFFFFFUL, &u) != 0) {
-                fprintf(stderr, "imuq-sim: --seed needs an unsigned number\n");
-                return 2;
-            }
-            cfg.scenario.seed = u;
-        } else if (strcmp(a, "--node") == 0) {
-            if (parse_u(v, IMUQ_CAN_MAX_NODE, &u) != 0) {
-                fprintf(stderr, "imuq-sim: --node needs 0..15\n");
-                return 2;
-            }
-            cfg.tx.addr.node_id = (uint8_t)u;
-        } else if (strcmp(a, "--base-id") == 0) {
-            if (parse_u(v, IMUQ_CAN_MAX_EXT_ID, &u) != 0) {
-                fprintf(stderr, "imuq-sim: --base-id needs an identifier\n");
-                return 2;
-            }
-            cfg.tx.addr.base_id = (uint32_t)u;
-        } else if (strcmp(a, "--divider") == 0) {
-            if (parse_divider(v, &cfg.tx) != 0) {
-                fprintf(stderr, "imuq-sim: --divider needs MSG=N with MSG one of quat, euler, "
-                                "gyro, accel, status, fd\n");
-                return 2;
-            }
-        } else if (strcmp(a, "--in") == 0) {
-            csv_in = v;
-        } else if (strcmp(a, "--filter") == 0) {
-            cfg.filter = v;
-        } else if (strcmp(a, "--can") == 0) {
-            can_iface = v;
-        } else if (strcmp(a, "--log") == 0) {
-            log_path = v;
-        } else if (strcmp(a, "--log-iface") == 0) {
-            log_iface = v;
-        } else if (strcmp(a, "--pcap") == 0) {
-            pcap_path = v;
-        } else if (strcmp(a, "--csv") == 0) {
-            csv_out = v;
-        } else if (strcmp(a, "--svg") == 0) {
-            svg_out = v;
-        } else {
-            fprintf(stderr, "imuq-sim: unknown option %s (see --help)\n", a);
-            return 2;
-        }
-        i += used;
+    o.cfg = imuq_sim_default_config();
+    rc = parse_args(argc, argv, &o);
+    if (rc != 0) {
+        return (rc == 3) ? 0 : 2;
     }
-    if (fd && cfg.tx.divider[IMUQ_CAN_MSG_FD_STATE] == 0U) {
-        cfg.tx.divider[IMUQ_CAN_MSG_FD_STATE] = 1U;
-    }
-    if (!fd && cfg.tx.divider[IMUQ_CAN_MSG_FD_STATE] != 0U) {
-        fd = true; /* --divider fd=N implies CAN FD */
-    }
-    cfg.record = (csv_out != NULL || svg_out != NULL);
-
-    if (csv_in != NULL) {
-        if (imuq_imu_csv_load(csv_in, &replay, err, sizeof err) != 0) {
-            fprintf(stderr, "imuq-sim: %s\n", err);
+    if (o.csv_in != NULL) {
+        if (imuq_imu_csv_load(o.csv_in, &replay, err, sizeof err) != 0) {
+            (void)fprintf(stderr, "imuq-sim: %s\n", err);
             return 1;
         }
-        cfg.replay = &replay;
+        o.cfg.replay = &replay;
     }
-
-    /* sinks */
-    rc = 0;
-    if (can_iface != NULL) {
-        if (imuq_socketcan_open(&sink_store[nsinks], can_iface, fd) != IMUQ_TR_OK) {
-            fprintf(stderr, "imuq-sim: %s\n", sink_store[nsinks].err);
-            rc = 1;
-        } else {
-            sinks[nsinks] = &sink_store[nsinks];
-            ++nsinks;
-        }
-    }
-    if (rc == 0 && log_path != NULL) {
-        const char *name = (log_iface != NULL) ? log_iface : (can_iface != NULL ? can_iface : "vcan0");
-        if (imuq_candump_open_write(&sink_store[nsinks], log_path, name) != IMUQ_TR_OK) {
-            fprintf(stderr, "imuq-sim: %s\n", sink_store[nsinks].err);
-            rc = 1;
-        } else {
-            sinks[nsinks] = &sink_store[nsinks];
-            ++nsinks;
-        }
-    }
-    if (rc == 0 && pcap_path != NULL) {
-        if (imuq_pcap_open_write(&sink_store[nsinks], pcap_path) != IMUQ_TR_OK) {
-            fprintf(stderr, "imuq-sim: %s\n", sink_store[nsinks].err);
-            rc = 1;
-        } else {
-            sinks[nsinks] = &sink_store[nsinks];
-            ++nsinks;
-        }
-    }
-    if (rc != 0) {
-        for (s = 0U; s < nsinks; ++s) {
-            imuq_transport_close(sinks[s]);
-        }
+    if (open_sinks(&o, sink_store, sinks, &nsinks) != 0) {
         imuq_imu_data_free(&replay);
-        return rc;
+        return 1;
     }
-
-    rc = imuq_sim_run(&cfg, sinks, nsinks, &res, err, sizeof err);
+    rc = imuq_sim_run(&o.cfg, sinks, nsinks, &res, err, sizeof err);
     for (s = 0U; s < nsinks; ++s) {
         imuq_transport_close(sinks[s]);
     }
     if (rc != 0) {
-        fprintf(stderr, "imuq-sim: %s\n", err);
+        (void)fprintf(stderr, "imuq-sim: %s\n", err);
     }
-    if (!quiet && res.samples > 0U) {
-        FILE *out = (log_path != NULL && strcmp(log_path, "-") == 0) ? stderr : stdout;
-        imuq_sim_print_summary(out, &res);
-        for (s = 0U; s < nsinks; ++s) {
-            fprintf(out, "  sink %-10s %s%s%llu frames%s\n", sinks[s]->kind,
-                    sinks[s]->path[0] != '\0' ? sinks[s]->path : sinks[s]->iface,
-                    (sinks[s]->path[0] != '\0' || sinks[s]->iface[0] != '\0') ? ": " : "",
-                    (unsigned long long)sinks[s]->sent,
-                    sinks[s]->dropped > 0U ? " (some dropped)" : "");
-        }
+    if (!o.quiet && res.samples > 0U) {
+        print_report(&o, &res, sinks, nsinks);
     }
-    if (rc == 0 && csv_out != NULL && imuq_sim_write_csv(csv_out, &res, err, sizeof err) != 0) {
-        fprintf(stderr, "imuq-sim: %s\n", err);
-        rc = -1;
-    }
-    if (rc == 0 && svg_out != NULL && imuq_sim_write_svg(svg_out, &res, err, sizeof err) != 0) {
-        fprintf(stderr, "imuq-sim: %s\n", err);
-        rc = -1;
-    }
-    if (rc == 0 && !quiet && (csv_out != NULL || svg_out != NULL)) {
-        printf("  wrote             %s%s%s\n", csv_out != NULL ? csv_out : "",
-               (csv_out != NULL && svg_out != NULL) ? ", " : "", svg_out != NULL ? svg_out : "");
+    if (rc == 0) {
+        rc = write_outputs(&o, &res);
     }
     imuq_sim_result_free(&res);
     imuq_imu_data_free(&replay);

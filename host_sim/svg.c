@@ -1,5 +1,5 @@
 /* host_sim: a small SVG line-plot writer. */
-#define _POSIX_C_SOURCE 200809L
+#define _POSIX_C_SOURCE 200809L // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): POSIX feature test macro
 
 #include <errno.h>
 #include <math.h>
@@ -41,19 +41,19 @@ static void put_escaped(FILE *out, const char *s)
     for (; s != NULL && *s != '\0'; ++s) {
         switch (*s) {
         case '&':
-            fputs("&amp;", out);
+            (void)fputs("&amp;", out);
             break;
         case '<':
-            fputs("&lt;", out);
+            (void)fputs("&lt;", out);
             break;
         case '>':
-            fputs("&gt;", out);
+            (void)fputs("&gt;", out);
             break;
         case '"':
-            fputs("&quot;", out);
+            (void)fputs("&quot;", out);
             break;
         default:
-            fputc(*s, out);
+            (void)fputc(*s, out);
             break;
         }
     }
@@ -69,7 +69,7 @@ static void put_tick_label(FILE *out, double v, double step)
     while (decimals < 6 && fabs(step * pow(10.0, decimals) - floor(step * pow(10.0, decimals) + 0.5)) > 1e-6) {
         ++decimals;
     }
-    fprintf(out, "%.*f", decimals, v);
+    (void)fprintf(out, "%.*f", decimals, v);
 }
 
 typedef struct frame_box {
@@ -122,9 +122,9 @@ static void data_range(const imuq_svg_panel_t *p, bool want_x, double *lo, doubl
 
 static void begin_line(FILE *out, const imuq_svg_series_t *s)
 {
-    fprintf(out, "<polyline fill=\"none\" stroke=\"");
+    (void)fprintf(out, "<polyline fill=\"none\" stroke=\"");
     put_escaped(out, (s->color != NULL) ? s->color : "#000");
-    fprintf(out, "\" stroke-width=\"1.4\"%s points=\"",
+    (void)fprintf(out, "\" stroke-width=\"1.4\"%s points=\"",
             s->dashed ? " stroke-dasharray=\"5,3\"" : "");
 }
 
@@ -158,7 +158,7 @@ static void draw_series(FILE *out, const frame_box_t *b, const imuq_svg_series_t
             continue;
         }
         if (broken && open) {
-            fputs("\"/>\n", out);
+            (void)fputs("\"/>\n", out);
             open = false;
         }
         broken = false;
@@ -166,13 +166,102 @@ static void draw_series(FILE *out, const frame_box_t *b, const imuq_svg_series_t
             begin_line(out, s);
             open = true;
         } else {
-            fputc(' ', out);
+            (void)fputc(' ', out);
         }
-        fprintf(out, "%.1f,%.1f", px_x(b, s->x[i]), px_y(b, s->y[i]));
+        (void)fprintf(out, "%.1f,%.1f", px_x(b, s->x[i]), px_y(b, s->y[i]));
     }
     if (open) {
-        fputs("\"/>\n", out);
+        (void)fputs("\"/>\n", out);
     }
+}
+
+/* Grid lines and tick labels of one panel; x labels only on the last panel. */
+static void draw_grid(FILE *out, const frame_box_t *b, double xstep, double ystep,
+                      bool x_labels)
+{
+    long k;
+    long k0 = (long)ceil(b->ymin / ystep - 1e-9);
+    long k1 = (long)floor(b->ymax / ystep + 1e-9);
+    for (k = k0; k <= k1; ++k) {
+        double v = (double)k * ystep;
+        double y = px_y(b, v);
+        (void)fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n",
+                      b->x0, y, b->x1, y);
+        (void)fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", b->x0 - 6.0, y + 4.0);
+        put_tick_label(out, v, ystep);
+        (void)fputs("</text>\n", out);
+    }
+    k0 = (long)ceil(b->xmin / xstep - 1e-9);
+    k1 = (long)floor(b->xmax / xstep + 1e-9);
+    for (k = k0; k <= k1; ++k) {
+        double v = (double)k * xstep;
+        double x = px_x(b, v);
+        (void)fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n",
+                      x, b->y0, x, b->y1);
+        if (x_labels) {
+            (void)fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", x,
+                          b->y1 + 16.0);
+            put_tick_label(out, v, xstep);
+            (void)fputs("</text>\n", out);
+        }
+    }
+}
+
+/* Legend, top right inside the panel. */
+static void draw_legend(FILE *out, const frame_box_t *b, const imuq_svg_panel_t *pan)
+{
+    size_t s;
+    for (s = 0U; s < pan->nseries; ++s) {
+        const imuq_svg_series_t *se = &pan->series[s];
+        double lx = b->x1 - 150.0;
+        double ly = b->y0 + 14.0 + 15.0 * (double)s;
+        (void)fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"", lx,
+                      ly - 4.0, lx + 24.0, ly - 4.0);
+        put_escaped(out, (se->color != NULL) ? se->color : "#000");
+        (void)fprintf(out, "\" stroke-width=\"2\"%s/>\n",
+                      se->dashed ? " stroke-dasharray=\"5,3\"" : "");
+        (void)fprintf(out, "<text x=\"%.1f\" y=\"%.1f\">", lx + 30.0, ly);
+        put_escaped(out, se->label);
+        (void)fputs("</text>\n", out);
+    }
+}
+
+static void draw_panel(FILE *out, const imuq_svg_plot_t *plot, size_t p, double xmin,
+                       double xmax, double xstep)
+{
+    const imuq_svg_panel_t *pan = &plot->panels[p];
+    frame_box_t b;
+    size_t s;
+    b.x0 = MARGIN_LEFT;
+    b.x1 = (double)plot->width - MARGIN_RIGHT;
+    b.y0 = MARGIN_TOP + (double)p * ((double)plot->panel_height + PANEL_GAP);
+    b.y1 = b.y0 + (double)plot->panel_height;
+    b.xmin = xmin;
+    b.xmax = xmax;
+    if (pan->y_min < pan->y_max) {
+        b.ymin = pan->y_min;
+        b.ymax = pan->y_max;
+    } else {
+        double step;
+        data_range(pan, false, &b.ymin, &b.ymax);
+        step = imuq_svg_nice_step(b.ymax - b.ymin, 4);
+        b.ymin = floor(b.ymin / step) * step;
+        b.ymax = ceil(b.ymax / step) * step;
+    }
+    (void)fprintf(out, "<g>\n<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
+                       "fill=\"#fafafa\" stroke=\"#888\"/>\n",
+                  b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
+    draw_grid(out, &b, xstep, imuq_svg_nice_step(b.ymax - b.ymin, 4), p + 1U == plot->npanels);
+    (void)fprintf(out, "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" "
+                       "text-anchor=\"middle\">",
+                  16.0, (b.y0 + b.y1) / 2.0);
+    put_escaped(out, pan->y_label);
+    (void)fputs("</text>\n", out);
+    for (s = 0U; s < pan->nseries; ++s) {
+        draw_series(out, &b, &pan->series[s]);
+    }
+    draw_legend(out, &b, pan);
+    (void)fputs("</g>\n", out);
 }
 
 int imuq_svg_write(FILE *out, const imuq_svg_plot_t *plot)
@@ -180,8 +269,6 @@ int imuq_svg_write(FILE *out, const imuq_svg_plot_t *plot)
     double xmin = HUGE_VAL;
     double xmax = -HUGE_VAL;
     double height;
-    double xstep;
-    double v;
     size_t p;
     if (out == NULL || plot == NULL || plot->panels == NULL || plot->npanels == 0U ||
         plot->width < 200 || plot->panel_height < 80) {
@@ -196,91 +283,24 @@ int imuq_svg_write(FILE *out, const imuq_svg_plot_t *plot)
     }
     height = MARGIN_TOP + MARGIN_BOTTOM + (double)plot->npanels * (double)plot->panel_height +
              (double)(plot->npanels - 1U) * PANEL_GAP;
-    fprintf(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    fprintf(out,
-            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%.0f\" "
-            "viewBox=\"0 0 %d %.0f\" font-family=\"sans-serif\" font-size=\"12\">\n",
-            plot->width, height, plot->width, height);
-    fprintf(out, "<rect x=\"0\" y=\"0\" width=\"%d\" height=\"%.0f\" fill=\"#ffffff\"/>\n",
-            plot->width, height);
-    fprintf(out, "<text x=\"%.1f\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">",
-            (double)plot->width / 2.0);
+    (void)fprintf(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    (void)fprintf(out,
+                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%.0f\" "
+                  "viewBox=\"0 0 %d %.0f\" font-family=\"sans-serif\" font-size=\"12\">\n",
+                  plot->width, height, plot->width, height);
+    (void)fprintf(out, "<rect x=\"0\" y=\"0\" width=\"%d\" height=\"%.0f\" fill=\"#ffffff\"/>\n",
+                  plot->width, height);
+    (void)fprintf(out, "<text x=\"%.1f\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">",
+                  (double)plot->width / 2.0);
     put_escaped(out, plot->title);
-    fputs("</text>\n", out);
-    xstep = imuq_svg_nice_step(xmax - xmin, 10);
-
+    (void)fputs("</text>\n", out);
     for (p = 0U; p < plot->npanels; ++p) {
-        const imuq_svg_panel_t *pan = &plot->panels[p];
-        frame_box_t b;
-        double ystep;
-        size_t s;
-        b.x0 = MARGIN_LEFT;
-        b.x1 = (double)plot->width - MARGIN_RIGHT;
-        b.y0 = MARGIN_TOP + (double)p * ((double)plot->panel_height + PANEL_GAP);
-        b.y1 = b.y0 + (double)plot->panel_height;
-        b.xmin = xmin;
-        b.xmax = xmax;
-        if (pan->y_min < pan->y_max) {
-            b.ymin = pan->y_min;
-            b.ymax = pan->y_max;
-        } else {
-            data_range(pan, false, &b.ymin, &b.ymax);
-            ystep = imuq_svg_nice_step(b.ymax - b.ymin, 4);
-            b.ymin = floor(b.ymin / ystep) * ystep;
-            b.ymax = ceil(b.ymax / ystep) * ystep;
-        }
-        ystep = imuq_svg_nice_step(b.ymax - b.ymin, 4);
-        fprintf(out, "<g>\n<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
-                     "fill=\"#fafafa\" stroke=\"#888\"/>\n",
-                b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
-        /* horizontal grid and y tick labels */
-        for (v = ceil(b.ymin / ystep - 1e-9) * ystep; v <= b.ymax + ystep * 1e-9; v += ystep) {
-            double y = px_y(&b, v);
-            fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n",
-                    b.x0, y, b.x1, y);
-            fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", b.x0 - 6.0, y + 4.0);
-            put_tick_label(out, v, ystep);
-            fputs("</text>\n", out);
-        }
-        /* vertical grid (x tick labels on the last panel only) */
-        for (v = ceil(xmin / xstep - 1e-9) * xstep; v <= xmax + xstep * 1e-9; v += xstep) {
-            double x = px_x(&b, v);
-            fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n",
-                    x, b.y0, x, b.y1);
-            if (p + 1U == plot->npanels) {
-                fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", x,
-                        b.y1 + 16.0);
-                put_tick_label(out, v, xstep);
-                fputs("</text>\n", out);
-            }
-        }
-        fprintf(out, "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" "
-                     "text-anchor=\"middle\">",
-                16.0, (b.y0 + b.y1) / 2.0);
-        put_escaped(out, pan->y_label);
-        fputs("</text>\n", out);
-        for (s = 0U; s < pan->nseries; ++s) {
-            draw_series(out, &b, &pan->series[s]);
-        }
-        /* legend, top right inside the panel */
-        for (s = 0U; s < pan->nseries; ++s) {
-            double lx = b.x1 - 150.0;
-            double ly = b.y0 + 14.0 + 15.0 * (double)s;
-            fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"", lx,
-                    ly - 4.0, lx + 24.0, ly - 4.0);
-            put_escaped(out, (pan->series[s].color != NULL) ? pan->series[s].color : "#000");
-            fprintf(out, "\" stroke-width=\"2\"%s/>\n",
-                    pan->series[s].dashed ? " stroke-dasharray=\"5,3\"" : "");
-            fprintf(out, "<text x=\"%.1f\" y=\"%.1f\">", lx + 30.0, ly);
-            put_escaped(out, pan->series[s].label);
-            fputs("</text>\n", out);
-        }
-        fputs("</g>\n", out);
+        draw_panel(out, plot, p, xmin, xmax, imuq_svg_nice_step(xmax - xmin, 10));
     }
-    fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">",
-            (MARGIN_LEFT + (double)plot->width - MARGIN_RIGHT) / 2.0, height - 8.0);
+    (void)fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">",
+                  (MARGIN_LEFT + (double)plot->width - MARGIN_RIGHT) / 2.0, height - 8.0);
     put_escaped(out, plot->x_label);
-    fputs("</text>\n</svg>\n", out);
+    (void)fputs("</text>\n</svg>\n", out);
     return ferror(out) ? -1 : 0;
 }
 

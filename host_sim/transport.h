@@ -59,20 +59,20 @@ typedef struct imuq_mem_bus {
 typedef struct imuq_transport {
     const char *kind;                /* "mem", "candump", "pcap", "socketcan" */
     const imuq_transport_ops_t *ops; /* NULL: closed or never opened */
-    char err[IMUQ_TR_ERR_LEN];
     uint64_t sent;     /* frames sent */
     uint64_t dropped;  /* frames dropped (bus full, ENOBUFS after retries) */
     uint64_t received; /* frames received */
-    uint64_t retries;  /* SocketCAN: ENOBUFS retries that later succeeded or not */
+    uint64_t retries;  /* SocketCAN: ENOBUFS retries (successful or not) */
     /* implementation state */
     FILE *file;
-    bool own_file; /* close file on close (false for stdin/stdout) */
+    imuq_mem_bus_t *bus;
+    unsigned long line_no; /* candump reader: lines read */
     int fd;
+    bool own_file;  /* close file on close (false for stdin/stdout) */
     bool fd_frames; /* SocketCAN: CAN FD enabled */
     char iface[32];
     char path[192];
-    unsigned long line_no; /* candump reader: lines read */
-    imuq_mem_bus_t *bus;
+    char err[IMUQ_TR_ERR_LEN]; /* the last error, one line */
 } imuq_transport_t;
 
 /* Generic calls: dispatch to the transport; IMUQ_TR_ERROR on a closed transport. */

@@ -4,7 +4,7 @@
  *   (1700000000.005000) vcan0 18FF0102#0102              classic, extended ID (8 hex digits)
  *   (1700000000.010000) vcan0 124##0<64 bytes in hex>    CAN FD, flags nibble 0
  */
-#define _POSIX_C_SOURCE 200809L
+#define _POSIX_C_SOURCE 200809L // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): POSIX feature test macro
 
 #include <errno.h>
 #include <stdio.h>
@@ -64,116 +64,118 @@ static int fail(char *err, size_t err_len, const char *msg, const char *detail)
     return IMUQ_TR_MALFORMED;
 }
 
-int imuq_candump_parse_line(const char *line, imuq_can_frame_t *f, uint64_t *ts_us,
-                            char *iface, size_t iface_len, char *err, size_t err_len)
+/* "(sec.frac)": returns NULL and advances *pp, or the reason. */
+static const char *parse_timestamp(const char **pp, uint64_t *ts_us)
 {
-    const char *p = line;
+    const char *p = *pp;
     unsigned long long sec = 0U;
     unsigned long long frac = 0U;
-    int frac_digits = 0;
     int digits = 0;
-    const char *name;
-    size_t name_len;
-    uint32_t id = 0U;
-    int id_digits = 0;
-    imuq_can_frame_t fr;
-
-    if (line == NULL || f == NULL || ts_us == NULL) {
-        return fail(err, err_len, "no line", "");
-    }
-    memset(&fr, 0, sizeof fr);
+    int frac_digits = 0;
     if (*p != '(') {
-        return fail(err, err_len, "expected '(' and a timestamp at the start of the line", "");
+        return "expected '(' and a timestamp at the start of the line";
     }
     ++p;
-    while (*p >= '0' && *p <= '9') {
+    for (; *p >= '0' && *p <= '9'; ++p, ++digits) {
         if (digits >= 12) {
-            return fail(err, err_len, "timestamp seconds too large", "");
+            return "timestamp seconds too large";
         }
         sec = sec * 10U + (unsigned long long)(*p - '0');
-        ++digits;
-        ++p;
     }
     if (digits == 0 || *p != '.') {
-        return fail(err, err_len, "bad timestamp: expected (seconds.microseconds)", "");
+        return "bad timestamp: expected (seconds.microseconds)";
     }
-    ++p;
-    while (*p >= '0' && *p <= '9') {
+    for (++p; *p >= '0' && *p <= '9'; ++p, ++frac_digits) {
         if (frac_digits < 6) {
             frac = frac * 10U + (unsigned long long)(*p - '0');
         }
-        ++frac_digits;
-        ++p;
     }
     if (frac_digits == 0 || frac_digits > 9 || *p != ')') {
-        return fail(err, err_len, "bad timestamp: expected (seconds.microseconds)", "");
+        return "bad timestamp: expected (seconds.microseconds)";
     }
     for (digits = frac_digits; digits < 6; ++digits) {
         frac *= 10U;
     }
-    ++p;
+    *ts_us = sec * 1000000U + frac;
+    *pp = p + 1;
+    return NULL;
+}
+
+/* " iface ": returns NULL, the name and its length, and advances *pp; or the reason. */
+static const char *parse_iface(const char **pp, const char **name, size_t *name_len)
+{
+    const char *p = *pp;
     if (*p != ' ') {
-        return fail(err, err_len, "expected a space and an interface name after the timestamp",
-                    "");
+        return "expected a space and an interface name after the timestamp";
     }
     while (*p == ' ') {
         ++p;
     }
-    name = p;
+    *name = p;
     while (*p != '\0' && *p != ' ' && *p != '\t' && *p != '\n' && *p != '\r') {
         ++p;
     }
-    name_len = (size_t)(p - name);
-    if (name_len == 0U || *p != ' ') {
-        return fail(err, err_len, "missing interface name or frame", "");
+    *name_len = (size_t)(p - *name);
+    if (*name_len == 0U || *p != ' ') {
+        return "missing interface name or frame";
     }
     while (*p == ' ') {
         ++p;
     }
-    /* CAN ID */
-    while (hex_value(*p) >= 0) {
+    *pp = p;
+    return NULL;
+}
+
+/* "ID#": 3 hex digits standard, 8 extended. */
+static const char *parse_id(const char **pp, imuq_can_frame_t *fr)
+{
+    const char *p = *pp;
+    uint32_t id = 0U;
+    int id_digits = 0;
+    for (; hex_value(*p) >= 0; ++p, ++id_digits) {
         if (id_digits >= 8) {
-            return fail(err, err_len,
-                        "CAN ID must have 3 (standard) or 8 (extended) hex digits", "");
+            return "CAN ID must have 3 (standard) or 8 (extended) hex digits";
         }
         id = (id << 4) | (uint32_t)hex_value(*p);
-        ++id_digits;
-        ++p;
     }
     if (id_digits == 0) {
-        return fail(err, err_len, "missing CAN ID", "");
+        return "missing CAN ID";
     }
     if (*p != '#') {
-        return fail(err, err_len, "expected '#' after the CAN ID", "");
+        return "expected '#' after the CAN ID";
     }
-    if (id_digits == 3) {
-        if (id > 0x7FFU) {
-            return fail(err, err_len, "standard CAN ID above 0x7FF", "");
-        }
-        fr.extended = false;
-    } else if (id_digits == 8) {
-        if (id > 0x1FFFFFFFU) {
-            return fail(err, err_len, "extended CAN ID above 0x1FFFFFFF", "");
-        }
-        fr.extended = true;
-    } else {
-        return fail(err, err_len, "CAN ID must have 3 (standard) or 8 (extended) hex digits", "");
+    if (id_digits != 3 && id_digits != 8) {
+        return "CAN ID must have 3 (standard) or 8 (extended) hex digits";
     }
-    fr.id = id;
-    ++p;
+    fr->extended = (id_digits == 8);
+    if (!fr->extended && id > 0x7FFU) {
+        return "standard CAN ID above 0x7FF";
+    }
+    if (fr->extended && id > 0x1FFFFFFFU) {
+        return "extended CAN ID above 0x1FFFFFFF";
+    }
+    fr->id = id;
+    *pp = p + 1;
+    return NULL;
+}
+
+/* After "ID#": "DATA" classic, "#F" + DATA for FD; bytes may be separated by '.'. */
+static const char *parse_data(const char **pp, imuq_can_frame_t *fr)
+{
+    const char *p = *pp;
     if (*p == '#') {
         if (hex_value(p[1]) < 0) {
-            return fail(err, err_len, "CAN FD frame: expected a flags nibble after '##'", "");
+            return "CAN FD frame: expected a flags nibble after '##'";
         }
-        fr.fd = true;
+        fr->fd = true;
         p += 2;
     } else if (*p == 'R' || *p == 'r') {
-        return fail(err, err_len, "remote (RTR) frames are not supported", "");
+        return "remote (RTR) frames are not supported";
     }
     for (;;) {
         int hi;
         int lo;
-        if (*p == '.') { /* can-utils allows '.' between bytes */
+        if (*p == '.') {
             ++p;
             continue;
         }
@@ -183,18 +185,48 @@ int imuq_candump_parse_line(const char *line, imuq_can_frame_t *f, uint64_t *ts_
         }
         lo = hex_value(p[1]);
         if (lo < 0) {
-            return fail(err, err_len, "odd number of hex digits in the data", "");
+            return "odd number of hex digits in the data";
         }
-        if (fr.len >= (fr.fd ? 64U : 8U)) {
-            return fail(err, err_len,
-                        fr.fd ? "CAN FD data longer than 64 bytes"
-                              : "classic CAN data longer than 8 bytes", "");
+        if (fr->len >= (fr->fd ? 64U : 8U)) {
+            return fr->fd ? "CAN FD data longer than 64 bytes"
+                          : "classic CAN data longer than 8 bytes";
         }
-        fr.data[fr.len++] = (uint8_t)((hi << 4) | lo);
+        fr->data[fr->len++] = (uint8_t)((hi << 4) | lo);
         p += 2;
     }
     if (*p == '_') {
-        return fail(err, err_len, "DLC suffix (_N) not supported", "");
+        return "DLC suffix (_N) not supported";
+    }
+    *pp = p;
+    return NULL;
+}
+
+int imuq_candump_parse_line(const char *line, imuq_can_frame_t *f, uint64_t *ts_us,
+                            char *iface, size_t iface_len, char *err, size_t err_len)
+{
+    const char *p = line;
+    const char *name = NULL;
+    size_t name_len = 0U;
+    uint64_t ts = 0U;
+    imuq_can_frame_t fr;
+    const char *why;
+
+    if (line == NULL || f == NULL || ts_us == NULL) {
+        return fail(err, err_len, "no line", "");
+    }
+    memset(&fr, 0, sizeof fr);
+    why = parse_timestamp(&p, &ts);
+    if (why == NULL) {
+        why = parse_iface(&p, &name, &name_len);
+    }
+    if (why == NULL) {
+        why = parse_id(&p, &fr);
+    }
+    if (why == NULL) {
+        why = parse_data(&p, &fr);
+    }
+    if (why != NULL) {
+        return fail(err, err_len, why, "");
     }
     while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n') {
         ++p;
@@ -215,7 +247,7 @@ int imuq_candump_parse_line(const char *line, imuq_can_frame_t *f, uint64_t *ts_
         iface[n] = '\0';
     }
     *f = fr;
-    *ts_us = sec * 1000000U + frac;
+    *ts_us = ts;
     return IMUQ_TR_OK;
 }
 

@@ -2,7 +2,7 @@
  * Layout of each packet: the SocketCAN can_frame / canfd_frame with the CAN ID in network
  * (big-endian) byte order, as libpcap defines the link type (a little-endian ID would read as
  * error frames). */
-#define _POSIX_C_SOURCE 200809L
+#define _POSIX_C_SOURCE 200809L // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): POSIX feature test macro
 
 #include <errno.h>
 #include <stdio.h>

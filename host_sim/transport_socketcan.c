@@ -1,5 +1,5 @@
 /* host_sim: Linux SocketCAN transport (PF_CAN, SOCK_RAW, CAN_RAW). */
-#define _DEFAULT_SOURCE
+#define _DEFAULT_SOURCE // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): POSIX feature test macro
 
 #include <errno.h>
 #include <net/if.h>
@@ -93,32 +93,51 @@ static int sc_send(imuq_transport_t *t, const imuq_can_frame_t *f, uint64_t ts_u
     return IMUQ_TR_DROPPED;
 }
 
-static int sc_recv(imuq_transport_t *t, imuq_can_frame_t *f, uint64_t *ts_us, int timeout_ms)
+/* Waits until the socket is readable: 1 readable, 0 timeout, -1 error (message in t->err). */
+static int wait_readable(imuq_transport_t *t, int timeout_ms)
 {
     for (;;) {
-        struct canfd_frame fr;
         struct pollfd p;
-        ssize_t n;
         int pr;
         p.fd = t->fd;
         p.events = POLLIN;
         p.revents = 0;
         pr = poll(&p, 1U, timeout_ms);
-        if (pr < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
-            (void)snprintf(t->err, sizeof t->err, "%s: poll: %s", t->iface, strerror(errno));
-            return IMUQ_TR_ERROR;
+        if (pr >= 0) {
+            return (pr > 0) ? 1 : 0;
         }
-        if (pr == 0) {
-            return IMUQ_TR_TIMEOUT;
+        if (errno != EINTR) {
+            (void)snprintf(t->err, sizeof t->err, "%s: poll: %s", t->iface, strerror(errno));
+            return -1;
+        }
+    }
+}
+
+static void from_kernel_frame(const struct canfd_frame *fr, bool fd, imuq_can_frame_t *f)
+{
+    uint8_t max = fd ? 64U : 8U;
+    memset(f, 0, sizeof *f);
+    f->extended = (fr->can_id & CAN_EFF_FLAG) != 0U;
+    f->id = fr->can_id & (f->extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+    f->fd = fd;
+    f->len = (fr->len <= max) ? fr->len : max;
+    memcpy(f->data, fr->data, f->len);
+}
+
+static int sc_recv(imuq_transport_t *t, imuq_can_frame_t *f, uint64_t *ts_us, int timeout_ms)
+{
+    for (;;) {
+        struct canfd_frame fr;
+        ssize_t n;
+        int w = wait_readable(t, timeout_ms);
+        if (w <= 0) {
+            return (w == 0) ? IMUQ_TR_TIMEOUT : IMUQ_TR_ERROR;
         }
         n = read(t->fd, &fr, sizeof fr);
+        if (n < 0 && (errno == EINTR || errno == EAGAIN)) {
+            continue;
+        }
         if (n < 0) {
-            if (errno == EINTR || errno == EAGAIN) {
-                continue;
-            }
             (void)snprintf(t->err, sizeof t->err, "%s: read: %s", t->iface, strerror(errno));
             return IMUQ_TR_ERROR;
         }
@@ -130,12 +149,7 @@ static int sc_recv(imuq_transport_t *t, imuq_can_frame_t *f, uint64_t *ts_us, in
         if ((fr.can_id & (CAN_ERR_FLAG | CAN_RTR_FLAG)) != 0U) {
             continue; /* error and remote frames carry no imuq message */
         }
-        memset(f, 0, sizeof *f);
-        f->extended = (fr.can_id & CAN_EFF_FLAG) != 0U;
-        f->id = fr.can_id & (f->extended ? CAN_EFF_MASK : CAN_SFF_MASK);
-        f->fd = (n == (ssize_t)CANFD_MTU);
-        f->len = (fr.len <= (f->fd ? 64U : 8U)) ? fr.len : (uint8_t)(f->fd ? 64U : 8U);
-        memcpy(f->data, fr.data, f->len);
+        from_kernel_frame(&fr, n == (ssize_t)CANFD_MTU, f);
         *ts_us = now_us();
         ++t->received;
         return IMUQ_TR_OK;
