@@ -62,7 +62,7 @@ static void body_int(void) { TEST_ASSERT_EQUAL_INT(1, 2); }
 static void body_uint(void) { TEST_ASSERT_EQUAL_UINT(1U, 2U); }
 static void body_hex(void) { TEST_ASSERT_EQUAL_HEX(0x10U, 0x11U); }
 static void body_within(void) { TEST_ASSERT_FLOAT_WITHIN(1e-3, 1.0, 1.01); }
-static void body_within_nan(void) { TEST_ASSERT_FLOAT_WITHIN(1e30, 0.0, NAN); }
+static void body_within_nan(void) { TEST_ASSERT_FLOAT_WITHIN(1e30, 0.0, (double)NAN); }
 static void body_memory(void)
 {
     const uint8_t a[3] = {1, 2, 3};
@@ -78,7 +78,7 @@ static void body_quat(void)
 static void body_quat_nan(void)
 {
     const quat_d e = {1.0, 0.0, 0.0, 0.0};
-    const quat_d a = {NAN, 0.0, 0.0, 0.0};
+    const quat_d a = {(double)NAN, 0.0, 0.0, 0.0};
     TEST_ASSERT_QUAT_WITHIN(10.0, e, a);
 }
 static void body_fail(void) { TEST_FAIL_MESSAGE("explicit failure"); }

@@ -182,7 +182,7 @@ double imuq_test_quat_angle(const double e[4], const double a[4])
     ne = sqrt(ne);
     na = sqrt(na);
     if (!(ne > 0.0) || !(na > 0.0)) {
-        return NAN;
+        return (double)NAN;
     }
     for (i = 0; i < 4; ++i) {
         dot += (e[i] / ne) * (a[i] / na);
