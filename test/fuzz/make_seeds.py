@@ -144,7 +144,21 @@ def convert_f32():
     }
 
 
+def quat_q30():
+    def i32(v):
+        return bytes([64]) + struct.pack('<i', v)
+    one = 1 << 30
+    q = i32(one // 2) * 4
+    v = i32(1 << 20) + i32(-(1 << 21)) + i32(1 << 19)
+    rest = q + v + struct.pack('<I', 21474836) + i32(1 << 24) * 3 + i32(1 << 28) * 4 + v + v
+    edges = b''.join(bytes([k * 4]) for k in range(12)) * 4
+    return {'ops': b''.join(bytes([op]) + rest for op in range(4)),
+            'edges': b''.join(bytes([op]) + edges for op in range(4)),
+            'antiparallel': bytes([3]) + q + q + i32(one // 2) + i32(one) + i32(0) * 2 + i32(-one) + i32(0) * 2}
+
+
 if __name__ == '__main__':
+    write('quat_q30', quat_q30())
     write('convert_f32', convert_f32())
     write('madgwick_q30', filter_q30())
     write('candump', candump())
