@@ -180,6 +180,14 @@ static int set_link(const char *iface, int mtu)
         close(fd);
         return -1;
     }
+    {
+        /* already up with this MTU (e.g. a host's vcan0 and we are not root): nothing to do */
+        struct ifreq m = ifr;
+        if ((ifr.ifr_flags & IFF_UP) != 0 && ioctl(fd, SIOCGIFMTU, &m) == 0 && m.ifr_mtu == mtu) {
+            close(fd);
+            return 0;
+        }
+    }
     ifr.ifr_flags = (short)(ifr.ifr_flags & ~IFF_UP);
     if (ioctl(fd, SIOCSIFFLAGS, &ifr) != 0) {
         rc = -1;
