@@ -19,3 +19,31 @@ $(BUILD)/bin/imuq-fixed-report: test/fixed_report.c $(IMUQ_FIXED_ERR_OBJ) $(IMUQ
 fixed-report: $(BUILD)/bin/imuq-fixed-report
 	$(BUILD)/bin/imuq-fixed-report --doc docs/fixed-point.md
 -include $(IMUQ_FIXED_ERR_OBJ:.o=.d)
+
+# The Cortex-M0 multiply-by-parts path of src/fixed_internal.h, tested on the host: both
+# suites rebuilt with IMUQ_FIXED_TEST_MUL_BY_PARTS (and UBSan) into build/fixed-parts.
+.PHONY: fixed-parts-test
+fixed-parts-test:
+	$(MAKE) BUILD=$(BUILD)/fixed-parts EXTRA_CFLAGS="-DIMUQ_FIXED_TEST_MUL_BY_PARTS -fsanitize=undefined -fno-sanitize-recover=all" \
+	    EXTRA_LDFLAGS=-fsanitize=undefined $(BUILD)/fixed-parts/test/test_fixed $(BUILD)/fixed-parts/test/test_quat_q30
+	$(BUILD)/fixed-parts/test/test_fixed
+	$(BUILD)/fixed-parts/test/test_quat_q30
+
+# Cortex-M0 instruction counts of the fixed-point operations under QEMU (micro:bit), built
+# with the on-target support objects of mk/target.mk (issue 7). Prints a Markdown table.
+IMUQ_FIXED_COST_DIR := $(BUILD)/target/m0/fixed-cost
+.PHONY: fixed-cost
+fixed-cost:
+	$(MAKE) $(BUILD)/target/m0/libimuq.a $(BUILD)/target/m0/obj/test/target/startup_cm.o \
+	    $(BUILD)/target/m0/obj/test/target/target_io.o
+	@mkdir -p $(IMUQ_FIXED_COST_DIR)
+	$(ARM_CC) -std=$(STD) -O2 -fno-math-errno -ffunction-sections -fdata-sections $(IMUQ_WARN) \
+	    -Iinclude -Itest/target $(CROSS_FLAGS_m0) -c test/fixed_cost.c -o $(IMUQ_FIXED_COST_DIR)/fixed_cost.o
+	$(ARM_CC) $(CROSS_FLAGS_m0) --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections \
+	    -Ltest/target -Wl,--undefined=imuq_target_vectors -Wl,--no-warn-rwx-segments -T microbit.ld \
+	    -o $(IMUQ_FIXED_COST_DIR)/fixed_cost.elf $(IMUQ_FIXED_COST_DIR)/fixed_cost.o \
+	    $(BUILD)/target/m0/obj/test/target/startup_cm.o $(BUILD)/target/m0/obj/test/target/target_io.o \
+	    $(BUILD)/target/m0/libimuq.a -lm
+	@echo "| operation (Cortex-M0, -O2, one call) | instructions |"
+	@echo "|---|---:|"
+	@sh test/fixed_cost.sh $(IMUQ_FIXED_COST_DIR)/fixed_cost.elf

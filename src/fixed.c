@@ -193,7 +193,7 @@ uint32_t imuq_rsqrt_u64(uint64_t x, int *exp)
     } else if (d40 < -INT32_MAX) {
         d40 = -INT32_MAX;
     }
-    yn = (int64_t)y + fx_rshr64((int64_t)y * d40, 41u);
+    yn = (int64_t)y + fx_rshr64(fx_mul64_su((int32_t)d40, y), 41u);
     if (exp != 0) {
         *exp = 32 - (int)(s / 2u);
     }
@@ -222,12 +222,13 @@ imuq_q30_t imuq_rsqrt_q30(imuq_q30_t x)
 /* pi in Q31 and Q29. */
 #define PI_Q31 INT64_C(6746518852)
 
-/* sin(pi/2 f) = f * sum S_k f^(2k), S_k = (-1)^k (pi/2)^(2k+1) / (2k+1)!, Q31. */
-static const int64_t k_sin_coef[6] = {3373259426, -1387197337, 171138612, -10053990, 344545,
-                                      -7728};
-/* cos(pi/2 f) = sum C_k f^(2k), C_k = (-1)^k (pi/2)^(2k) / (2k)!, Q31 (C_0 = 1 implicit). */
-static const int64_t k_cos_coef[7] = {2147483648, -2649351758, 544751120, -44803984, 1974096,
-                                      -54121,     1012};
+/* sin(pi/2 f) = f * sum S_k f^(2k), S_k = (-1)^k (pi/2)^(2k+1) / (2k+1)!: S_0 in Q30, the
+ * others in Q31 (all fit int32, so every Horner step is one 32x32 product). */
+#define SIN_S0_Q30 1686629713
+static const int32_t k_sin_coef[6] = {0, -1387197337, 171138612, -10053990, 344545, -7728};
+/* cos(pi/2 f) = sum C_k f^(2k), C_k = (-1)^k (pi/2)^(2k) / (2k)!: C_1 in Q30, C_2.. in Q31. */
+#define COS_C1_Q30 (-1324675879)
+static const int32_t k_cos_coef[7] = {0, 0, 544751120, -44803984, 1974096, -54121, 1012};
 
 /* angle * 2/pi in Q60 from an angle in Q(29 + extra) (extra = 0: Q2.29, 1: half angle). */
 static int64_t angle_to_t60(int32_t a, unsigned extra)
@@ -241,21 +242,24 @@ static void sincos_t60(int64_t t60, int32_t *s_out, int32_t *c_out)
 {
     const int64_t k = fx_rshr64(t60, 60u);
     const int64_t f60 = t60 - fx_shl64(k, 60u);
-    const int32_t f = (int32_t)fx_rshr64(f60, 29u);     /* Q31, [-2^30, 2^30] */
-    const int64_t u = fx_rshr64(fx_mul64(f, f), 31u); /* f^2 in Q31 */
-    int64_t p = k_sin_coef[5];
-    int64_t c = k_cos_coef[6];
+    const int32_t f = (int32_t)fx_rshr64(f60, 29u);               /* Q31, [-2^30, 2^30] */
+    const int32_t u = (int32_t)fx_rshr64(fx_mul64(f, f), 31u);   /* f^2 in Q31, <= 2^29 */
+    int32_t p = k_sin_coef[5];
+    int32_t c = k_cos_coef[6];
     int32_t sn;
     int32_t cs;
     int i;
-    for (i = 4; i >= 0; --i) {
-        p = k_sin_coef[i] + fx_rshr64(p * u, 31u);
+    for (i = 4; i >= 1; --i) {
+        p = k_sin_coef[i] + (int32_t)fx_rshr64(fx_mul64(p, u), 31u);
     }
-    for (i = 5; i >= 1; --i) {
-        c = k_cos_coef[i] + fx_rshr64(c * u, 31u);
+    for (i = 5; i >= 2; --i) {
+        c = k_cos_coef[i] + (int32_t)fx_rshr64(fx_mul64(c, u), 31u);
     }
-    sn = (int32_t)fx_rshr64(p * f, 32u);
-    cs = (int32_t)((1 << 30) + fx_rshr64(c * u, 32u));
+    /* last steps in Q30 (S_0 and C_1 exceed 1) */
+    p = SIN_S0_Q30 + (int32_t)fx_rshr64(fx_mul64(p, u), 32u);
+    c = COS_C1_Q30 + (int32_t)fx_rshr64(fx_mul64(c, u), 32u);
+    sn = (int32_t)fx_rshr64(fx_mul64(p, f), 31u);
+    cs = (int32_t)((1 << 30) + fx_rshr64(fx_mul64(c, u), 31u));
     if (sn > (1 << 30)) {
         sn = 1 << 30;
     } else if (sn < -(1 << 30)) {

@@ -7,16 +7,69 @@
 
 #include <stdint.h>
 
-/* Exact 32x32 -> 64 signed product. */
-static inline int64_t fx_mul64(int32_t a, int32_t b)
-{
-    return (int64_t)a * (int64_t)b;
-}
+/* ARMv6-M (Cortex-M0/M0+, and ARMv8-M baseline) has only a 32x32->32 multiply, and gcc turns
+ * a 64-bit product into a call to __aeabi_lmul (a full 64x64 product, ~45 instructions with
+ * the call). There the 32x32->64 products below are built from four 16x16->32 MULS (~20
+ * instructions, inline). Elsewhere (ARMv7-M SMULL/UMULL, RV32M MULH) the plain C product is
+ * already one or two instructions. IMUQ_FIXED_TEST_MUL_BY_PARTS forces the by-parts path on any
+ * target, so that host builds test it (`make fixed-parts-test`). */
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__) || \
+    defined(IMUQ_FIXED_TEST_MUL_BY_PARTS)
+#define FX_MUL_BY_PARTS 1
+#else
+#define FX_MUL_BY_PARTS 0
+#endif
 
 /* Exact 32x32 -> 64 unsigned product. */
 static inline uint64_t fx_umul64(uint32_t a, uint32_t b)
 {
+#if FX_MUL_BY_PARTS
+    const uint32_t al = a & 0xFFFFu;
+    const uint32_t ah = a >> 16;
+    const uint32_t bl = b & 0xFFFFu;
+    const uint32_t bh = b >> 16;
+    const uint32_t ll = al * bl;
+    const uint32_t lh = al * bh;
+    const uint32_t mid = lh + ah * bl;
+    uint32_t hh = ah * bh;
+    uint32_t lo;
+    if (mid < lh) {
+        hh += 0x10000u; /* carry out of the middle sum */
+    }
+    lo = ll + (mid << 16);
+    if (lo < ll) {
+        hh += 1u;
+    }
+    hh += mid >> 16;
+    return ((uint64_t)hh << 32) | lo;
+#else
     return (uint64_t)a * (uint64_t)b;
+#endif
+}
+
+/* |x| as uint32 (|INT32_MIN| = 2^31 is representable). */
+static inline uint32_t fx_uabs32(int32_t x)
+{
+    return x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
+}
+
+/* Exact 32x32 -> 64 signed product. */
+static inline int64_t fx_mul64(int32_t a, int32_t b)
+{
+#if FX_MUL_BY_PARTS
+    /* |a| |b| <= 2^62 fits int64, so the sign is applied without any conversion issue. */
+    const int64_t m = (int64_t)fx_umul64(fx_uabs32(a), fx_uabs32(b));
+    return ((a < 0) != (b < 0)) ? -m : m;
+#else
+    return (int64_t)a * (int64_t)b;
+#endif
+}
+
+/* Exact signed x unsigned 32x32 product (|a| b < 2^63). */
+static inline int64_t fx_mul64_su(int32_t a, uint32_t b)
+{
+    const int64_t m = (int64_t)fx_umul64(fx_uabs32(a), b);
+    return a < 0 ? -m : m;
 }
 
 /* floor(x / 2^n), 0 <= n <= 63, defined for every x. */
@@ -46,12 +99,6 @@ static inline int32_t fx_rshr32(int32_t x, unsigned n)
 static inline int32_t fx_sat32(int64_t x)
 {
     return x > INT32_MAX ? INT32_MAX : (x < INT32_MIN ? INT32_MIN : (int32_t)x);
-}
-
-/* |x| as uint32 (|INT32_MIN| = 2^31 is representable). */
-static inline uint32_t fx_uabs32(int32_t x)
-{
-    return x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
 }
 
 /* x * 2^n for |x * 2^n| < 2^63 (signed left shift without UB). */
@@ -96,7 +143,7 @@ static inline unsigned fx_clz64(uint64_t x)
  * int32 x, uint32 m and 1 <= n <= 63 (|x| m < 2^63). */
 static inline int32_t fx_scale_round(int32_t x, uint32_t m, unsigned n)
 {
-    const uint64_t p = ((uint64_t)fx_uabs32(x) * (uint64_t)m + ((uint64_t)1 << (n - 1u))) >> n;
+    const uint64_t p = (fx_umul64(fx_uabs32(x), m) + ((uint64_t)1 << (n - 1u))) >> n;
     const int64_t v = p > (uint64_t)INT32_MAX + 1u ? (int64_t)INT32_MAX + 1 : (int64_t)p;
     return fx_sat32(x < 0 ? -v : v);
 }
@@ -104,14 +151,14 @@ static inline int32_t fx_scale_round(int32_t x, uint32_t m, unsigned n)
 /* (a * b) >> 62 for a, b < 2^62 (128-bit product from 32-bit limbs; result < 2^62). */
 static inline uint64_t fx_umul64_shr62(uint64_t a, uint64_t b)
 {
-    const uint64_t a0 = (uint32_t)a;
-    const uint64_t a1 = a >> 32;
-    const uint64_t b0 = (uint32_t)b;
-    const uint64_t b1 = b >> 32;
-    const uint64_t p00 = a0 * b0;
-    const uint64_t p01 = a0 * b1;
-    const uint64_t p10 = a1 * b0;
-    const uint64_t p11 = a1 * b1;
+    const uint32_t a0 = (uint32_t)a;
+    const uint32_t a1 = (uint32_t)(a >> 32);
+    const uint32_t b0 = (uint32_t)b;
+    const uint32_t b1 = (uint32_t)(b >> 32);
+    const uint64_t p00 = fx_umul64(a0, b0);
+    const uint64_t p01 = fx_umul64(a0, b1);
+    const uint64_t p10 = fx_umul64(a1, b0);
+    const uint64_t p11 = fx_umul64(a1, b1);
     const uint64_t mid = (p00 >> 32) + (uint32_t)p01 + (uint32_t)p10;
     const uint64_t lo = (mid << 32) | (uint32_t)p00;
     const uint64_t hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);

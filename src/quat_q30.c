@@ -197,7 +197,7 @@ static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int t
     mat58_t m = mat58_of(q);
     static const unsigned char k_transposed[9] = {0, 3, 6, 1, 4, 7, 2, 5, 8};
     int32_t r[9];
-    int64_t k31;
+    int32_t delta;
     unsigned i;
     if (m.n2 - ((int64_t)1 << 58) > NEAR_UNIT_Q58 || ((int64_t)1 << 58) - m.n2 > NEAR_UNIT_Q58) {
         imuq_quat_q30_t u;
@@ -209,7 +209,8 @@ static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int t
         }
         m = mat58_of(u);
     }
-    k31 = fx_rshr64(((int64_t)1 << 59) - m.n2, 27u); /* (2 - |q|^2) in Q31, ~2^31 */
+    /* 1/|q|^2 ~ 1 + delta, delta = 1 - |q|^2 in Q31 (|delta| <= 2^17 here) */
+    delta = (int32_t)fx_rshr64(((int64_t)1 << 58) - m.n2, 27u);
     for (i = 0u; i < 9u; ++i) {
         const unsigned k = transpose ? k_transposed[i] : i;
         r[i] = fx_sat32(fx_rshr64(m.m[k], 27u));
@@ -218,13 +219,10 @@ static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int t
         const int64_t acc = fx_asr64(fx_mul64(r[3u * i], vx), 1u) +
                             fx_asr64(fx_mul64(r[3u * i + 1u], vy), 1u) +
                             fx_asr64(fx_mul64(r[3u * i + 2u], vz), 1u);
-        int64_t o = fx_rshr64(acc, 30u); /* |o| <= sqrt(3) 2^31 < 2^32 */
-        if (o > ((int64_t)1 << 32)) {
-            o = (int64_t)1 << 32;
-        } else if (o < -((int64_t)1 << 32)) {
-            o = -((int64_t)1 << 32);
-        }
-        out[i] = fx_sat32(fx_rshr64(o * k31, 31u));
+        const int64_t o = fx_rshr64(acc, 30u); /* |o| <= sqrt(3) 2^31 */
+        /* o (1 + delta): o / 2 fits int32 */
+        const int32_t oh = fx_sat32(fx_rshr64(o, 1u));
+        out[i] = fx_sat32(o + fx_rshr64(fx_mul64(oh, delta), 30u));
     }
 }
 
@@ -272,31 +270,32 @@ imuq_vec3_q16_t imuq_quat_rotate_inv_q16(imuq_quat_q30_t q, imuq_vec3_q16_t v)
     return r;
 }
 
-/* 1/(2k)! and 1/(2k+1)! in Q31 (cos and sinc series in a^2). */
-static const int64_t k_cos_series[7] = {2147483648, 1073741824, 89478485, 2982616, 53261, 592,
-                                        4};
-static const int64_t k_sinc_series[6] = {2147483648, 357913941, 17895697, 426088, 5918, 54};
+/* 1/(2k)! and 1/(2k+1)! in Q31 (cos and sinc series in a^2); the leading 1 is implicit. */
+static const int32_t k_cos_series[7] = {0, 1073741824, 89478485, 2982616, 53261, 592, 4};
+static const int32_t k_sinc_series[6] = {0, 357913941, 17895697, 426088, 5918, 54};
 
-/* exp((0, h)) for |h_i| <= 2^29 (0.5 rad) in Q30: (cos a, sinc(a) h), a = |h|. Returns the
- * scalar part in Q30 and the vector part in Q30. */
+/* exp((0, h)) for |h_i| <= 2^29 (0.5 rad) in Q30: (cos a, sinc(a) h), a = |h|. */
 static void exp_small(const int32_t h[3], int32_t e[4])
 {
     /* a^2 in Q31 (<= 0.75) */
-    const int64_t a2 =
-        fx_rshr64(fx_mul64(h[0], h[0]) + fx_mul64(h[1], h[1]) + fx_mul64(h[2], h[2]), 29u);
-    int64_t c = k_cos_series[6];
-    int64_t s = k_sinc_series[5];
+    const int32_t a2 = (int32_t)fx_rshr64(
+        fx_mul64(h[0], h[0]) + fx_mul64(h[1], h[1]) + fx_mul64(h[2], h[2]), 29u);
+    int32_t c = k_cos_series[6];
+    int32_t s = k_sinc_series[5];
+    uint32_t sinc;
     int i;
     for (i = 5; i >= 1; --i) {
-        c = k_cos_series[i] - fx_rshr64(c * a2, 31u);
+        c = k_cos_series[i] - (int32_t)fx_rshr64(fx_mul64(c, a2), 31u);
     }
-    for (i = 4; i >= 0; --i) {
-        s = k_sinc_series[i] - fx_rshr64(s * a2, 31u);
+    for (i = 4; i >= 1; --i) {
+        s = k_sinc_series[i] - (int32_t)fx_rshr64(fx_mul64(s, a2), 31u);
     }
-    /* c now holds 1/2 - a^2/24 + ...; cos = 1 - a^2 c. s = sinc(a) in Q31. */
-    e[0] = (int32_t)(ONE_Q30 - fx_rshr64(c * a2, 32u));
+    /* c = 1/2 - a^2/24 + ..., cos = 1 - a^2 c; s = 1/6 - ..., sinc = 1 - a^2 s (in (0.87, 1],
+     * kept unsigned in Q31 so that 1.0 is representable). */
+    e[0] = (int32_t)(ONE_Q30 - fx_rshr64(fx_mul64(c, a2), 32u));
+    sinc = (uint32_t)(((int64_t)1 << 31) - fx_rshr64(fx_mul64(s, a2), 31u));
     for (i = 0; i < 3; ++i) {
-        e[i + 1] = (int32_t)fx_rshr64(s * h[i], 31u);
+        e[i + 1] = (int32_t)fx_rshr64(fx_mul64_su(h[i], sinc), 31u);
     }
 }
 
@@ -315,9 +314,9 @@ imuq_status_t imuq_quat_integrate_q30(imuq_quat_q30_t q, imuq_vec3_q25_t omega_r
         *out = quat(ONE_Q30, 0, 0, 0);
         return IMUQ_ERR_DEGENERATE;
     }
-    h64[0] = fx_rshr64((int64_t)omega_rad_s.x * (int64_t)dt_s, 28u);
-    h64[1] = fx_rshr64((int64_t)omega_rad_s.y * (int64_t)dt_s, 28u);
-    h64[2] = fx_rshr64((int64_t)omega_rad_s.z * (int64_t)dt_s, 28u);
+    h64[0] = fx_rshr64(fx_mul64_su(omega_rad_s.x, dt_s), 28u);
+    h64[1] = fx_rshr64(fx_mul64_su(omega_rad_s.y, dt_s), 28u);
+    h64[2] = fx_rshr64(fx_mul64_su(omega_rad_s.z, dt_s), 28u);
     for (i = 0u; i < 3u; ++i) {
         const uint64_t a = h64[i] < 0 ? 0u - (uint64_t)h64[i] : (uint64_t)h64[i];
         if (a > m) {
@@ -626,8 +625,9 @@ static uint64_t length_q30(imuq_vec3_q30_t v, imuq_vec3_q30_t u)
     } else if (d < -((int64_t)1 << 33)) {
         d = -((int64_t)1 << 33);
     }
-    /* l (1 - d / 2^61), with l / 2^32 < 2^30 so that the product fits. */
-    return (uint64_t)((int64_t)l - fx_asr64((int64_t)(l >> 32) * d, 29u));
+    /* l (1 - d / 2^61) = l - (l / 2^32) (d / 4) / 2^27, both factors 32-bit */
+    return (uint64_t)((int64_t)l -
+                      fx_asr64(fx_mul64((int32_t)(l >> 32), (int32_t)fx_asr64(d, 2u)), 27u));
 }
 
 imuq_status_t imuq_quat_from_two_vectors_q30(imuq_vec3_q30_t from, imuq_vec3_q30_t to,
