@@ -157,7 +157,17 @@ def quat_q30():
             'antiparallel': bytes([3]) + q + q + i32(one // 2) + i32(one) + i32(0) * 2 + i32(-one) + i32(0) * 2}
 
 
+def dualquat_f32():
+    dq = phys(0.7071) + phys(0) + phys(0.7071) + phys(0) + phys(0) + phys(0.5) + phys(-0.25) + phys(1.0)
+    vec = phys(1) + phys(2) + phys(3)
+    return {'ops': b''.join(bytes([op]) + dq + vec + dq + phys(0.3) + dq + phys(0.5) for op in range(4)),
+            'specials': b''.join(bytes([op]) + b''.join(spec(k) for k in range(20)) * 2 for op in range(4)),
+            'dlb': bytes([3, 3]) + phys(0.5) + (dq + phys(0.3)) * 4,
+            'pure_translation': bytes([2]) + phys(1) + phys(0) * 3 + phys(0) + phys(1) + phys(2) + phys(3)}
+
+
 if __name__ == '__main__':
+    write('dualquat_f32', dualquat_f32())
     write('quat_q30', quat_q30())
     write('convert_f32', convert_f32())
     write('madgwick_q30', filter_q30())
