@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "busload.h"
+#include "imu_csv.h"
 #include "imuq_test.h"
 #include "scenario.h"
 #include "sim.h"
@@ -468,6 +469,67 @@ static void test_sim_SummaryAndCsv_HoldTheFigures(void)
     imuq_sim_result_free(&res);
 }
 
+static void test_sim_ReplayCsv_GivesTheSameEstimateAsTheBuiltInRun(void)
+{
+    imuq_sim_config_t cfg = imuq_sim_default_config();
+    imuq_sim_result_t built_in;
+    imuq_sim_result_t replayed;
+    imuq_scenario_t sc;
+    imuq_scenario_sample_t smp;
+    imuq_imu_data_t data;
+    char err[IMUQ_SIM_ERR_LEN] = "";
+    char path[] = "/tmp/imuq_sim_replay_XXXXXX";
+    FILE *f;
+    int fd;
+    size_t i;
+    double worst = 0.0;
+    cfg.scenario.duration_s = 5.0;
+    cfg.scenario.translate = false;
+    cfg.record = true;
+    TEST_ASSERT_EQUAL_INT(0, imuq_sim_run(&cfg, NULL, 0U, &built_in, err, sizeof err));
+
+    /* the same samples as a replay CSV (floats printed so that they read back exactly) */
+    fd = mkstemp(path);
+    TEST_ASSERT_TRUE(fd >= 0);
+    f = fdopen(fd, "w");
+    TEST_ASSERT_NOT_NULL(f);
+    (void)fprintf(f, "t,gx,gy,gz,ax,ay,az,mx,my,mz,qw,qx,qy,qz,moving\n");
+    TEST_ASSERT_EQUAL_INT(0, imuq_scenario_init(&sc, &cfg.scenario));
+    while (imuq_scenario_next(&sc, &smp) == 1) {
+        (void)fprintf(f, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.17g,%.17g,%.17g,%.17g,1\n",
+                      smp.t_s, (double)smp.gyr[0], (double)smp.gyr[1], (double)smp.gyr[2],
+                      (double)smp.acc[0], (double)smp.acc[1], (double)smp.acc[2],
+                      (double)smp.mag[0], (double)smp.mag[1], (double)smp.mag[2], smp.q[0],
+                      smp.q[1], smp.q[2], smp.q[3]);
+    }
+    TEST_ASSERT_EQUAL_INT(0, fclose(f));
+    TEST_ASSERT_EQUAL_INT(0, imuq_imu_csv_load(path, &data, err, sizeof err));
+    (void)remove(path);
+    TEST_ASSERT_EQUAL_UINT(1000U, data.n);
+    TEST_ASSERT_TRUE(data.has_mag && data.has_truth);
+
+    cfg.replay = &data;
+    TEST_ASSERT_EQUAL_INT(0, imuq_sim_run(&cfg, NULL, 0U, &replayed, err, sizeof err));
+    TEST_ASSERT_EQUAL_UINT(built_in.samples, replayed.samples);
+    TEST_ASSERT_EQUAL_UINT(built_in.frames_total, replayed.frames_total);
+    TEST_ASSERT_FLOAT_WITHIN(1e-6, 200.0, replayed.rate_hz);
+    TEST_ASSERT_TRUE(replayed.has_truth);
+    TEST_ASSERT_EQUAL_UINT(built_in.after_warmup.n, replayed.after_warmup.n);
+    for (i = 0U; i < replayed.nrec; ++i) {
+        int a;
+        for (a = 0; a < 3; ++a) {
+            double d = fabs(replayed.rec[i].est_deg[a] - built_in.rec[i].est_deg[a]);
+            worst = (d > worst) ? d : worst;
+        }
+    }
+    imuq_test_printf("replay vs built-in: largest estimate difference %.2e deg\n", worst);
+    TEST_ASSERT_TRUE(worst < 1e-3);
+    TEST_ASSERT_FLOAT_WITHIN(1e-3, built_in.after_warmup.rms_deg, replayed.after_warmup.rms_deg);
+    imuq_sim_result_free(&built_in);
+    imuq_sim_result_free(&replayed);
+    imuq_imu_data_free(&data);
+}
+
 static void test_sim_UnknownFilterOrBadConfig_IsAClearError(void)
 {
     imuq_sim_config_t cfg = imuq_sim_default_config();
@@ -500,6 +562,7 @@ int main(void)
     RUN_TEST(test_sim_EndToEndThroughMemoryBus_AllFramesValidNoneLost);
     RUN_TEST(test_sim_EndToEndWithFdAndTranslation_AllFramesValidNoneLost);
     RUN_TEST(test_sim_SummaryAndCsv_HoldTheFigures);
+    RUN_TEST(test_sim_ReplayCsv_GivesTheSameEstimateAsTheBuiltInRun);
     RUN_TEST(test_sim_UnknownFilterOrBadConfig_IsAClearError);
     return imuq_test_end();
 }
