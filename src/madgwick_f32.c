@@ -195,84 +195,61 @@ static void first_sample(imuq_madgwick_f32_t *self, imuq_vec3_f32_t a, imuq_vec3
     self->flags = flags;
 }
 
-/* Gyro-only step (acc unusable), with the classic Euler integration and normalisation. */
-static imuq_status_t gyro_only(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, imuq_vec3_f32_t m,
-                               float dt)
+/* Start-up sample (acc usable, finite): sets the orientation directly. */
+static imuq_status_t start(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, imuq_vec3_f32_t a,
+                           imuq_vec3_f32_t m, bool use_mag)
 {
-    const float q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
-    float gx, gy, gz, n0, n1, n2, n3, nn, r;
-    const float hdt = 0.5f * dt;
-    if (!finite3(g) || !finite3(m)) {
+    if (!finite3(g)) {
         return reject(self, IMUQ_ERR_NOT_FINITE);
     }
-    if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
-        /* nothing to integrate from: wait for a usable accelerometer */
-        self->flags = IMUQ_MADGWICK_FLAG_GYRO_ONLY;
-        return IMUQ_OK;
-    }
-    gx = (g.x - self->bias[0]) * hdt;
-    gy = (g.y - self->bias[1]) * hdt;
-    gz = (g.z - self->bias[2]) * hdt;
-    n0 = q0 - q1 * gx - q2 * gy - q3 * gz;
-    n1 = q1 + q0 * gx + q2 * gz - q3 * gy;
-    n2 = q2 + q0 * gy - q1 * gz + q3 * gx;
-    n3 = q3 + q0 * gz + q1 * gy - q2 * gx;
-    nn = n0 * n0 + n1 * n1 + n2 * n2 + n3 * n3;
-    if (!(nn > QNORM_SQ_MIN && nn < QNORM_SQ_MAX)) {
-        return reject(self, IMUQ_ERR_RANGE);
-    }
-    r = 1.0f / IMUQ_SQRTF(nn);
-    self->q[0] = n0 * r;
-    self->q[1] = n1 * r;
-    self->q[2] = n2 * r;
-    self->q[3] = n3 * r;
-    self->flags = IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_GYRO_ONLY;
+    first_sample(self, a, m, use_mag);
     return IMUQ_OK;
 }
 
-/* The corrective step shared by IMU and MARG: s (un-normalised gradient, any scale) is given;
- * integrates q' = q + dt (q (x) (0, w - b) / 2 - beta s / |s|), optionally updates the bias, and
- * commits the state when the result is usable. */
-static imuq_status_t finish(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, imuq_vec3_f32_t a,
-                            imuq_vec3_f32_t m, float dt, float s0, float s1, float s2, float s3,
-                            uint32_t flags)
+/* The step shared by every update. Madgwick's update q' = q + dt (q (x) (0, w - b) / 2 -
+ * beta s / |s|) with his gradient s = J^T f written in closed form: for unit q,
+ * J^T f = 2 q (x) (r, u) with u = sum_d (v_d x s_d) (v_d = R(q)^T d the predicted and s_d the
+ * measured direction of reference d) and r the radial part J q . f / 2 that his polynomial
+ * objective adds (the identity is checked numerically in test_madgwick_f32.c). So
+ * q' = q (x) p with p = (1 - k r, (w - b) dt / 2 - k u), k = beta dt / |(r, u)|, and the bias
+ * rate of his eq. (47) is w_e = 2 q* (x) s_hat = 2 u / |(r, u)|. Commits q and the bias when
+ * the result is usable. Otherwise the sample is rejected with the state untouched: acc, mag and
+ * dt were validated by the caller, so the culprit is a non-finite gyro (IMUQ_ERR_NOT_FINITE)
+ * or one so large that the step overflowed (IMUQ_ERR_RANGE). r = u = 0: gyro only. */
+static imuq_status_t step(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, float dt, float r,
+                          float ux, float uy, float uz, uint32_t flags)
 {
     const float q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
-    float ss = s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3;
-    float bx = self->bias[0], by = self->bias[1], bz = self->bias[2];
-    float gx, gy, gz, k, n0, n1, n2, n3, nn, r;
+    const float gg = r * r + ux * ux + uy * uy + uz * uz;
+    const float rg = (gg > 0.0f) ? 1.0f / IMUQ_SQRTF(gg) : 0.0f; /* gg == 0: no correction */
+    const float k = self->beta * dt * rg;
     const float hdt = 0.5f * dt;
-    /* s == 0 exactly at the optimum: no correction (and no division by zero) */
-    const float rs = (ss > 0.0f) ? 1.0f / IMUQ_SQRTF(ss) : 0.0f;
-    s0 *= rs;
-    s1 *= rs;
-    s2 *= rs;
-    s3 *= rs;
+    float bx = self->bias[0], by = self->bias[1], bz = self->bias[2];
+    float p0, p1, p2, p3, n0, n1, n2, n3, nn, rn;
     if (self->zeta > 0.0f) {
-        /* Madgwick eqs. (47)-(48): w_e = 2 q* (x) s_hat, b += zeta w_e dt */
-        const float kz = 2.0f * self->zeta * dt;
-        bx += kz * (q0 * s1 - q1 * s0 - q2 * s3 + q3 * s2);
-        by += kz * (q0 * s2 + q1 * s3 - q2 * s0 - q3 * s1);
-        bz += kz * (q0 * s3 - q1 * s2 + q2 * s1 - q3 * s0);
+        const float kz = 2.0f * self->zeta * dt * rg;
+        bx += kz * ux;
+        by += kz * uy;
+        bz += kz * uz;
     }
-    gx = (g.x - bx) * hdt;
-    gy = (g.y - by) * hdt;
-    gz = (g.z - bz) * hdt;
-    k = self->beta * dt;
-    n0 = q0 - q1 * gx - q2 * gy - q3 * gz - k * s0;
-    n1 = q1 + q0 * gx + q2 * gz - q3 * gy - k * s1;
-    n2 = q2 + q0 * gy - q1 * gz + q3 * gx - k * s2;
-    n3 = q3 + q0 * gz + q1 * gy - q2 * gx - k * s3;
+    p0 = 1.0f - k * r;
+    p1 = (g.x - bx) * hdt - k * ux;
+    p2 = (g.y - by) * hdt - k * uy;
+    p3 = (g.z - bz) * hdt - k * uz;
+    n0 = q0 * p0 - q1 * p1 - q2 * p2 - q3 * p3;
+    n1 = q0 * p1 + q1 * p0 + q2 * p3 - q3 * p2;
+    n2 = q0 * p2 - q1 * p3 + q2 * p0 + q3 * p1;
+    n3 = q0 * p3 + q1 * p2 - q2 * p1 + q3 * p0;
     nn = n0 * n0 + n1 * n1 + n2 * n2 + n3 * n3;
-    /* catches every NaN/Inf input (they propagate here) and overflow of huge finite ones */
+    /* catches every NaN/Inf that reached the arithmetic, and overflow of huge finite input */
     if (!(nn > QNORM_SQ_MIN && nn < QNORM_SQ_MAX)) {
-        return reject(self, bad_sample_status(g, a, m, dt));
+        return reject(self, finite3(g) ? IMUQ_ERR_RANGE : IMUQ_ERR_NOT_FINITE);
     }
-    r = 1.0f / IMUQ_SQRTF(nn);
-    self->q[0] = n0 * r;
-    self->q[1] = n1 * r;
-    self->q[2] = n2 * r;
-    self->q[3] = n3 * r;
+    rn = 1.0f / IMUQ_SQRTF(nn);
+    self->q[0] = n0 * rn;
+    self->q[1] = n1 * rn;
+    self->q[2] = n2 * rn;
+    self->q[3] = n3 * rn;
     self->bias[0] = bx;
     self->bias[1] = by;
     self->bias[2] = bz;
@@ -280,28 +257,37 @@ static imuq_status_t finish(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, imuq_v
     return IMUQ_OK;
 }
 
-/* The IMU gradient of Madgwick's eq. (25)-(26) with f_g written as in his code
- * (f_z = 2 (1/2 - q1^2 - q2^2) - a_z), halved (only its direction is used). */
-static imuq_status_t imu_step(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, imuq_vec3_f32_t a,
-                              imuq_vec3_f32_t m, float dt, float ra, uint32_t flags)
+/* Gyro-only sample (acc unusable). Before start-up there is nothing to integrate. */
+static imuq_status_t gyro_only(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, float dt)
+{
+    if (!finite3(g)) {
+        return reject(self, IMUQ_ERR_NOT_FINITE);
+    }
+    if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
+        self->flags = IMUQ_MADGWICK_FLAG_GYRO_ONLY;
+        return IMUQ_OK;
+    }
+    return step(self, g, dt, 0.0f, 0.0f, 0.0f, 0.0f,
+                IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_GYRO_ONLY);
+}
+
+/* IMU correction with unit acc a: v = R^T (0, 0, 1) = (R20, R21, R22) (Madgwick's f_g
+ * prediction), u = v x a, r = |v|^2 - v . a - (v_z - a_z) with |v|^2 = 1. */
+static imuq_status_t imu_step(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, float ax, float ay,
+                              float az, float dt, uint32_t flags)
 {
     const float q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
-    const float ax = a.x * ra, ay = a.y * ra, az = a.z * ra;
-    const float f1 = 2.0f * (q1 * q3 - q0 * q2) - ax;
-    const float f2 = 2.0f * (q0 * q1 + q2 * q3) - ay;
-    const float f3 = 1.0f - 2.0f * (q1 * q1 + q2 * q2) - az;
-    const float s0 = -q2 * f1 + q1 * f2;
-    const float s1 = q3 * f1 + q0 * f2 - 2.0f * q1 * f3;
-    const float s2 = -q0 * f1 + q3 * f2 - 2.0f * q2 * f3;
-    const float s3 = q1 * f1 + q2 * f2;
-    return finish(self, g, a, m, dt, s0, s1, s2, s3, flags);
+    const float vx = 2.0f * (q1 * q3 - q0 * q2);
+    const float vy = 2.0f * (q2 * q3 + q0 * q1);
+    const float vz = 1.0f - 2.0f * (q1 * q1 + q2 * q2);
+    const float r = 1.0f - (vx * ax + vy * ay + vz * az) - vz + az;
+    return step(self, g, dt, r, vy * az - vz * ay, vz * ax - vx * az, vx * ay - vy * ax, flags);
 }
 
 imuq_status_t imuq_madgwick_update_imu_f32(imuq_madgwick_f32_t *self, imuq_vec3_f32_t gyr_rad_s,
                                            imuq_vec3_f32_t acc, float dt_s)
 {
-    const imuq_vec3_f32_t zero = {0.0f, 0.0f, 0.0f};
-    float an;
+    float an, ra;
     if (self == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -314,27 +300,24 @@ imuq_status_t imuq_madgwick_update_imu_f32(imuq_madgwick_f32_t *self, imuq_vec3_
     an = acc.x * acc.x + acc.y * acc.y + acc.z * acc.z;
     if (!(an > NORM_SQ_MIN && an < NORM_SQ_MAX)) {
         if (an <= NORM_SQ_MIN) {
-            return gyro_only(self, gyr_rad_s, zero, dt_s);
+            return gyro_only(self, gyr_rad_s, dt_s);
         }
-        return reject(self, bad_sample_status(gyr_rad_s, acc, zero, dt_s));
+        return reject(self, finite3(acc) ? IMUQ_ERR_RANGE : IMUQ_ERR_NOT_FINITE);
     }
     if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
-        if (!finite3(gyr_rad_s)) {
-            return reject(self, IMUQ_ERR_NOT_FINITE);
-        }
-        first_sample(self, acc, zero, false);
-        return IMUQ_OK;
+        return start(self, gyr_rad_s, acc, acc, false);
     }
-    return imu_step(self, gyr_rad_s, acc, zero, dt_s, 1.0f / IMUQ_SQRTF(an),
+    ra = 1.0f / IMUQ_SQRTF(an);
+    return imu_step(self, gyr_rad_s, acc.x * ra, acc.y * ra, acc.z * ra, dt_s,
                     IMUQ_MADGWICK_FLAG_INITIALISED);
 }
 
 imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3_f32_t gyr_rad_s,
                                             imuq_vec3_f32_t acc, imuq_vec3_f32_t mag, float dt_s)
 {
-    float an, mn, ra, rm, ax, ay, az, mx, my, mz;
-    float q0, q1, q2, q3, hx, hy, hz, hxy, bx2, bz2, bx4, bz4;
-    float f1, f2, f3, f4, f5, f6, s0, s1, s2, s3;
+    float an, mn, ra, rm, ax, ay, az, mx, my, mz, hx, hy, hz, hxy, bx, bz;
+    float q0, q1, q2, q3, x2, y2, z2, wx, wy, wz, xx, xy, xz, yy, yz, zz;
+    float r00, r01, r02, r10, r11, r12, r20, r21, r22, v0, v1, v2, r;
     if (self == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -346,73 +329,80 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
     }
     an = acc.x * acc.x + acc.y * acc.y + acc.z * acc.z;
     if (!(an > NORM_SQ_MIN && an < NORM_SQ_MAX)) {
-        if (an <= NORM_SQ_MIN) {
-            return gyro_only(self, gyr_rad_s, mag, dt_s);
+        if (an <= NORM_SQ_MIN && finite3(mag)) {
+            return gyro_only(self, gyr_rad_s, dt_s);
         }
         return reject(self, bad_sample_status(gyr_rad_s, acc, mag, dt_s));
     }
     mn = mag.x * mag.x + mag.y * mag.y + mag.z * mag.z;
     if (!(mn < NORM_SQ_MAX)) { /* Inf, NaN or huge */
-        return reject(self, bad_sample_status(gyr_rad_s, acc, mag, dt_s));
+        return reject(self, finite3(mag) ? IMUQ_ERR_RANGE : IMUQ_ERR_NOT_FINITE);
     }
     if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
-        if (!finite3(gyr_rad_s)) {
-            return reject(self, IMUQ_ERR_NOT_FINITE);
-        }
-        first_sample(self, acc, mag, true);
-        return IMUQ_OK;
+        return start(self, gyr_rad_s, acc, mag, true);
     }
     ra = 1.0f / IMUQ_SQRTF(an);
+    ax = acc.x * ra;
+    ay = acc.y * ra;
+    az = acc.z * ra;
     if (!(mn > NORM_SQ_MIN)) {
-        return imu_step(self, gyr_rad_s, acc, mag, dt_s, ra,
-                        IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
+        goto imu_only;
     }
     rm = 1.0f / IMUQ_SQRTF(mn);
+    mx = mag.x * rm;
+    my = mag.y * rm;
+    mz = mag.z * rm;
+    /* R(q) with Madgwick's polynomial diagonal (1 - 2 (..)) */
     q0 = self->q[0];
     q1 = self->q[1];
     q2 = self->q[2];
     q3 = self->q[3];
-    mx = mag.x * rm;
-    my = mag.y * rm;
-    mz = mag.z * rm;
-    /* h = q (0, m) q*: the measured field in the earth frame */
-    {
-        const float q0q0 = q0 * q0, q1q1 = q1 * q1, q2q2 = q2 * q2, q3q3 = q3 * q3;
-        const float q0q1 = q0 * q1, q0q2 = q0 * q2, q0q3 = q0 * q3;
-        const float q1q2 = q1 * q2, q1q3 = q1 * q3, q2q3 = q2 * q3;
-        hx = mx * (q0q0 + q1q1 - q2q2 - q3q3) + 2.0f * (my * (q1q2 - q0q3) + mz * (q1q3 + q0q2));
-        hy = 2.0f * (mx * (q1q2 + q0q3) + mz * (q2q3 - q0q1)) + my * (q0q0 - q1q1 + q2q2 - q3q3);
-        hz = 2.0f * (mx * (q1q3 - q0q2) + my * (q2q3 + q0q1)) + mz * (q0q0 - q1q1 - q2q2 + q3q3);
-        hxy = hx * hx + hy * hy;
-        if (hxy < MAG_HORIZ_SQ_MIN) { /* field (nearly) vertical: no heading information */
-            return imu_step(self, gyr_rad_s, acc, mag, dt_s, ra,
-                            IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
-        }
-        /* The reference b = (b_x, 0, b_z), b_x = sqrt(h_x^2 + h_y^2), b_z = h_z (the classic C
-         * code takes sqrt(h_x^2 + h_y^2) for 2 b_x: the bug this fixes). */
-        bx2 = 2.0f * IMUQ_SQRTF(hxy);
-        bz2 = 2.0f * hz;
-        bx4 = 2.0f * bx2;
-        bz4 = 2.0f * bz2;
-        ax = acc.x * ra;
-        ay = acc.y * ra;
-        az = acc.z * ra;
-        f1 = 2.0f * (q1q3 - q0q2) - ax;
-        f2 = 2.0f * (q0q1 + q2q3) - ay;
-        f3 = 1.0f - 2.0f * (q1q1 + q2q2) - az;
-        f4 = bx2 * (0.5f - q2q2 - q3q3) + bz2 * (q1q3 - q0q2) - mx;
-        f5 = bx2 * (q1q2 - q0q3) + bz2 * (q0q1 + q2q3) - my;
-        f6 = bx2 * (q0q2 + q1q3) + bz2 * (0.5f - q1q1 - q2q2) - mz;
+    x2 = q1 + q1;
+    y2 = q2 + q2;
+    z2 = q3 + q3;
+    wx = q0 * x2;
+    wy = q0 * y2;
+    wz = q0 * z2;
+    xx = q1 * x2;
+    xy = q1 * y2;
+    xz = q1 * z2;
+    yy = q2 * y2;
+    yz = q2 * z2;
+    zz = q3 * z2;
+    r00 = 1.0f - (yy + zz);
+    r01 = xy - wz;
+    r02 = xz + wy;
+    r10 = xy + wz;
+    r11 = 1.0f - (xx + zz);
+    r12 = yz - wx;
+    r20 = xz - wy;
+    r21 = yz + wx;
+    r22 = 1.0f - (xx + yy);
+    /* h = R m: the measured field in the earth frame */
+    hx = r00 * mx + r01 * my + r02 * mz;
+    hy = r10 * mx + r11 * my + r12 * mz;
+    hz = r20 * mx + r21 * my + r22 * mz;
+    hxy = hx * hx + hy * hy;
+    if (hxy < MAG_HORIZ_SQ_MIN) { /* field (nearly) vertical: no heading information */
+        goto imu_only;
     }
-    /* J^T f of Madgwick's eqs. (31)-(34), halved */
-    s0 = -q2 * f1 + q1 * f2 + 0.5f * (-bz2 * q2 * f4 + (bz2 * q1 - bx2 * q3) * f5 + bx2 * q2 * f6);
-    s1 = q3 * f1 + q0 * f2 - 2.0f * q1 * f3 +
-         0.5f * (bz2 * q3 * f4 + (bx2 * q2 + bz2 * q0) * f5 + (bx2 * q3 - bz4 * q1) * f6);
-    s2 = -q0 * f1 + q3 * f2 - 2.0f * q2 * f3 +
-         0.5f * ((-bx4 * q2 - bz2 * q0) * f4 + (bx2 * q1 + bz2 * q3) * f5 + (bx2 * q0 - bz4 * q2) * f6);
-    s3 = q1 * f1 + q2 * f2 +
-         0.5f * ((-bx4 * q3 + bz2 * q1) * f4 + (bz2 * q2 - bx2 * q0) * f5 + bx2 * q1 * f6);
-    return finish(self, gyr_rad_s, acc, mag, dt_s, s0, s1, s2, s3, IMUQ_MADGWICK_FLAG_INITIALISED);
+    /* The reference b = (b_x, 0, b_z), b_x = sqrt(h_x^2 + h_y^2), b_z = h_z (the classic C
+     * code takes sqrt(h_x^2 + h_y^2) for 2 b_x: the bug this fixes). v = R^T b. */
+    bx = IMUQ_SQRTF(hxy);
+    bz = hz;
+    v0 = bx * r00 + bz * r20;
+    v1 = bx * r01 + bz * r21;
+    v2 = bx * r02 + bz * r22;
+    /* r = (1 - g.a - (g_z - a_z)) + (|b|^2 - v.m - b_x (v_x - m_x) - b_z (v_z - m_z)),
+     * g = (r20, r21, r22) the predicted gravity; u = g x a + v x m */
+    r = 1.0f - (r20 * ax + r21 * ay + r22 * az) - r22 + az + (hxy + hz * hz) -
+        (v0 * mx + v1 * my + v2 * mz) - bx * (v0 - mx) - bz * (v2 - mz);
+    return step(self, gyr_rad_s, dt_s, r, r21 * az - r22 * ay + v1 * mz - v2 * my,
+                r22 * ax - r20 * az + v2 * mx - v0 * mz, r20 * ay - r21 * ax + v0 * my - v1 * mx,
+                IMUQ_MADGWICK_FLAG_INITIALISED);
+imu_only:
+    return imu_step(self, gyr_rad_s, ax, ay, az, dt_s,
+                    IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
 }
 
 imuq_quat_f32_t imuq_madgwick_get_quat_f32(const imuq_madgwick_f32_t *self)
