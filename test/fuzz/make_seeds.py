@@ -166,7 +166,21 @@ def dualquat_f32():
             'pure_translation': bytes([2]) + phys(1) + phys(0) * 3 + phys(0) + phys(1) + phys(2) + phys(3)}
 
 
+def robust_q30():
+    def i32(v):
+        return bytes([64]) + struct.pack('<i', int(v))
+    def sample(op, g, a, m):
+        return bytes([op]) + b''.join(i32(x * 2 ** 25) for x in g) + \
+            b''.join(i32(x * 65536) for x in a) + b''.join(i32(x * 65536) for x in m) + \
+            bytes([1]) + struct.pack('<I', 21474836)
+    rest = b''.join(sample(0x12, (0.01, -0.02, 0), (0.1, 0.2, 9.81), (20, 3, -40)) for _ in range(40))
+    turn = b''.join(sample(0x13 if i % 2 else 0x12, (0.5, -1, 2), (1, 2, 9.5), (15, 10, -40)) for i in range(40))
+    return {'rest': bytes([0]) + rest, 'turn': bytes([0]) + turn,
+            'misc': bytes([0]) + bytes([1, 0]) + rest[:300]}
+
+
 if __name__ == '__main__':
+    write('robust_q30', robust_q30())
     write('dualquat_f32', dualquat_f32())
     write('quat_q30', quat_q30())
     write('convert_f32', convert_f32())
