@@ -20,8 +20,13 @@
 #define FX_MUL_BY_PARTS 0
 #endif
 
-/* Exact 32x32 -> 64 unsigned product. */
-static inline uint64_t fx_umul64(uint32_t a, uint32_t b)
+/* Exact 32x32 -> 64 unsigned product. On the by-parts path it is kept out of line (one copy
+ * per object) so that the 16 products of a quaternion product do not each expand to ~25
+ * instructions of code: it costs a call (~6 instructions) and saves ~10 KB of Cortex-M0 text. */
+#if FX_MUL_BY_PARTS && defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static uint64_t fx_umul64(uint32_t a, uint32_t b)
 {
 #if FX_MUL_BY_PARTS
     const uint32_t al = a & 0xFFFFu;

@@ -68,7 +68,7 @@ imuq_quat_q30_t imuq_quat_scale_q30(imuq_quat_q30_t q, imuq_q30_t s);
 /// Hamilton product a (x) b (b applied first, then a). Scaling and overflow behaviour: each
 /// component is the exact sum of four 64-bit products, rounded once to Q1.30 (error <= 0.5
 /// LSB + 2^-28 LSB); a component outside [-2, 2) (only for non-unit inputs) saturates.
-/// 16 products of 32x32->64.
+/// 16 products of 32x32->64 (~880 Cortex-M0 instructions).
 imuq_quat_q30_t imuq_quat_mul_q30(imuq_quat_q30_t a, imuq_quat_q30_t b);
 /// Conjugate (w, -x, -y, -z); -INT32_MIN saturates to INT32_MAX.
 imuq_quat_q30_t imuq_quat_conj_q30(imuq_quat_q30_t q);
@@ -79,8 +79,9 @@ imuq_q30_t imuq_quat_dot_q30(imuq_quat_q30_t a, imuq_quat_q30_t b);
 imuq_q30_t imuq_quat_norm_sq_q30(imuq_quat_q30_t q);
 /// q / |q| for any non-zero q (any scale: every int32 component is accepted). Error <= 4 LSB
 /// per component and | |out| - 1 | <= 4 LSB (measured <= 2). The zero quaternion writes the
-/// identity and returns IMUQ_ERR_DEGENERATE. 4 + 3 + 4 products, no division; a nearly unit
-/// q (|q|^2 within 2^-7 of 1, the filter case) skips the seed computation.
+/// identity and returns IMUQ_ERR_DEGENERATE. 4 + 5 + 4 products when |q|^2 is within 2^-10
+/// of a power of 4 (the filter case: ~1,050 Cortex-M0 instructions), 4 + 12 + 4 otherwise; no
+/// division.
 imuq_status_t imuq_quat_normalize_q30(imuq_quat_q30_t q, imuq_quat_q30_t *out);
 /// Rotates v by q / |q|: q (0, v) q* (sensor -> earth), as R v with the homogeneous matrix in
 /// Q31 and a first-order 1/|q|^2 correction (a q with | |q|^2 - 1 | > 2^-14 is normalised
