@@ -6,7 +6,8 @@
 #                                 update and the error against truth (bounds in test/soak/soak.c).
 SOAK_N ?= 10000000
 SOAK_BIN := $(BUILD)/bin/imuq-soak
-SOAK_DEFS := $(if $(strip $(IMUQ_SRCS_ROBUST)),-DSOAK_ROBUST_F32)
+SOAK_DEFS := $(if $(strip $(IMUQ_SRCS_ROBUST)),-DSOAK_ROBUST_F32) \
+	     $(if $(strip $(IMUQ_SRCS_ROBUST_FIXED)),-DSOAK_ROBUST_Q30)
 
 .PHONY: soak
 

@@ -2,6 +2,10 @@
  * motion with sensor noise, checking the norm after every update and the error against the
  * known truth over the whole run.
  *
+ * Filters: madgwick_f32 and madgwick_q30 always; robust_f32 / robust_q30 when built with
+ * SOAK_ROBUST_F32 / SOAK_ROBUST_Q30 (mk/soak.mk sets them when their sources are listed).
+ * The robust fixed filter reads Q-format inputs (gyro Q6.25, acc/mag Q15.16, dt UQ0.32).
+ *
  * Motion: body rate = a sum of three sinusoids per axis (0.02..0.5 Hz, up to ~2.5 rad/s in
  * total), integrated exactly in double (exp map) from a random start; linear acceleration
  * 0.3 m/s^2 sinusoids. Sensors (200 Hz, ENU, sensor -> earth): gyro = rate + 0.001 rad/s bias
@@ -26,6 +30,9 @@
 #include "imuq/madgwick_q30.h"
 #if defined(SOAK_ROBUST_F32)
 #include "imuq/robust_f32.h"
+#endif
+#if defined(SOAK_ROBUST_Q30)
+#include "imuq/robust_q30.h"
 #endif
 
 #define SOAK_RATE_HZ 200.0
@@ -205,6 +212,10 @@ int main(int argc, char **argv)
     imuq_robust_f32_t rf;
     stats_t s_rf = {"robust_f32", 0, SOAK_FLOAT_NORM_TOL, 0, 0, 0, 0, 0, 0, 0, 0};
 #endif
+#if defined(SOAK_ROBUST_Q30)
+    imuq_robust_q30_t rq;
+    stats_t s_rq = {"robust_q30", 0, SOAK_FIXED_NORM_LSB, 0, 0, 0, 0, 0, 0, 0, 0};
+#endif
     int ok = 1;
     long i;
     int a;
@@ -238,6 +249,12 @@ int main(int argc, char **argv)
 #if defined(SOAK_ROBUST_F32)
     if (imuq_robust_init_f32(&rf, &imuq_robust_default_config_f32) != IMUQ_OK) {
         fprintf(stderr, "soak: robust init failed\n");
+        return 2;
+    }
+#endif
+#if defined(SOAK_ROBUST_Q30)
+    if (imuq_robust_init_q30(&rq, &imuq_robust_default_config_q30) != IMUQ_OK) {
+        fprintf(stderr, "soak: robust_q30 init failed\n");
         return 2;
     }
 #endif
@@ -325,6 +342,35 @@ int main(int argc, char **argv)
                 dq_t e = {(double)q.w, (double)q.x, (double)q.y, (double)q.z};
                 stats_err(&s_mq, angle_deg(e, truth), i, n_total, t);
             }
+#if defined(SOAK_ROBUST_Q30)
+            {
+                /* Q formats: gyro Q6.25 rad/s, acc and mag Q15.16, dt UQ0.32 s. */
+                imuq_vec3_q25_t g25 = {(int32_t)lrint(w[0] * 33554432.0),
+                                       (int32_t)lrint(w[1] * 33554432.0),
+                                       (int32_t)lrint(w[2] * 33554432.0)};
+                imuq_vec3_q16_t a16 = {(int32_t)lrint(acc[0] * 65536.0),
+                                       (int32_t)lrint(acc[1] * 65536.0),
+                                       (int32_t)lrint(acc[2] * 65536.0)};
+                imuq_vec3_q16_t m16 = {(int32_t)lrint(mag[0] * 65536.0),
+                                       (int32_t)lrint(mag[1] * 65536.0),
+                                       (int32_t)lrint(mag[2] * 65536.0)};
+                if (imuq_robust_update_marg_q30(&rq, g25, a16, m16, imuq_dt_from_us_q32(5000U)) !=
+                    IMUQ_OK) {
+                    s_rq.rejected++;
+                }
+                q = imuq_robust_get_quat_q30(&rq);
+                nerr = fabs(sqrt((double)q.w * (double)q.w + (double)q.x * (double)q.x +
+                                 (double)q.y * (double)q.y + (double)q.z * (double)q.z) -
+                            1073741824.0);
+                if (nerr > s_rq.max_norm_err) {
+                    s_rq.max_norm_err = nerr;
+                }
+                if (judge) {
+                    dq_t e = {(double)q.w, (double)q.x, (double)q.y, (double)q.z};
+                    stats_err(&s_rq, angle_deg(e, truth), i, n_total, t);
+                }
+            }
+#endif
         }
     }
     printf("soak: %ld updates per filter (%.0f s of motion at %.0f Hz) in %.1f s CPU\n", n_total,
@@ -340,7 +386,11 @@ int main(int argc, char **argv)
     printf("robust_f32     not built yet (no robust sources in sources.mk)\n");
 #endif
     ok &= stats_report(&s_mq, 1);
-    printf("robust_q30     not in the soak yet (no fixed robust filter API)\n");
+#if defined(SOAK_ROBUST_Q30)
+    ok &= stats_report(&s_rq, 1);
+#else
+    printf("robust_q30     not built yet (no fixed robust sources in sources.mk)\n");
+#endif
     printf("soak: %s\n", ok ? "PASS" : "FAIL");
     return ok ? 0 : 1;
 }
