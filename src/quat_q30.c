@@ -97,6 +97,26 @@ static imuq_status_t normalize4(int32_t w, int32_t x, int32_t y, int32_t z, imuq
         *out = quat(ONE_Q30, 0, 0, 0);
         return IMUQ_ERR_DEGENERATE;
     }
+    if (m >= (1u << 29) && m <= (1u << 30) + (1u << 24)) {
+        /* Nearly unit q (the filter case): with e = 1 - |q|^2 and |e| <= 2^-8,
+         * 1/|q| = 1 + e/2 + 3e^2/8 + 5e^3/16 (+ 35e^4/128 < 7e-11). 4 + 2 + 4 products, no
+         * scaling, no seed. */
+        const uint64_t n4 = ((uint64_t)fx_mul64(w, w) >> 2) + ((uint64_t)fx_mul64(x, x) >> 2) +
+                            ((uint64_t)fx_mul64(y, y) >> 2) + ((uint64_t)fx_mul64(z, z) >> 2);
+        const int64_t d = (int64_t)((uint64_t)1 << 58) - (int64_t)n4; /* e in Q58 */
+        if (d <= ((int64_t)1 << 50) && d >= -((int64_t)1 << 50)) {
+            const int32_t e1 = (int32_t)fx_rshr64(d, 25u); /* e in Q33, |e1| <= 2^25 */
+            const int32_t e2 = (int32_t)fx_rshr64(fx_mul64(e1, e1), 33u);
+            const int32_t e3 = (int32_t)fx_rshr64(fx_mul64(e2, e1), 33u);
+            /* 1/|q| - 1 in Q36: e/2 = 4 e1, 3e^2/8 = 3 e2, 5e^3/16 = 5 e3 / 2 (|c| < 2^28) */
+            const int32_t c = 4 * e1 + 3 * e2 + fx_rshr32(5 * e3, 1u);
+            out->w = fx_sat32((int64_t)w + fx_rshr64(fx_mul64(w, c), 36u));
+            out->x = fx_sat32((int64_t)x + fx_rshr64(fx_mul64(x, c), 36u));
+            out->y = fx_sat32((int64_t)y + fx_rshr64(fx_mul64(y, c), 36u));
+            out->z = fx_sat32((int64_t)z + fx_rshr64(fx_mul64(z, c), 36u));
+            return IMUQ_OK;
+        }
+    }
     /* Exact scaling so that the largest magnitude lies in [2^30, 2^31]. */
     sh = fx_clz32(m);
     sh = sh > 0u ? sh - 1u : 0u;

@@ -680,6 +680,14 @@ static imuq_quat_q30_t rand_quat_any_scale(rng_t *r, unsigned long i)
         q.x = rng_i32(r);
         q.y = rng_i32(r);
         q.z = rng_i32(r);
+    } else if ((i & 3u) == 1u) {
+        /* nearly unit, around the fast path's limit | |q|^2 - 1 | <= 2^-8 */
+        const qd_t u = qd_of(rand_unit_quat(r));
+        const double s = (1.0 + rng_range(r, -1.0 / 400.0, 1.0 / 400.0)) * Q30;
+        q.w = to_i32(u.w * s);
+        q.x = to_i32(u.x * s);
+        q.y = to_i32(u.y * s);
+        q.z = to_i32(u.z * s);
     } else {
         const qd_t u = qd_of(rand_unit_quat(r));
         const double s = ldexp(rng_range(r, 0.5, 1.9), -(int)(rng_u32(r) % 28u)) * Q30;
@@ -1285,7 +1293,7 @@ static const fxe_op_t k_ops[] = {
      0.5000001, run_vec3_dot_cross},
     {"imuq_quat_mul_q30", "unit (3/4) and any int32 (1/4) + 225x225 boundary quaternions",
      "LSB Q1.30", 4.0, run_quat_mul},
-    {"imuq_quat_normalize_q30", "scales 2^-28..2, raw int32 + boundary quaternions",
+    {"imuq_quat_normalize_q30", "1/4 within 0.25 % of unit, scales 2^-28..2, raw int32 + boundaries",
      "LSB Q1.30", 4.0, run_quat_normalize},
     {"imuq_quat_normalize_q30: | |q|-1 |", "same inputs", "LSB Q1.30", 4.0,
      run_quat_normalize_norm},
