@@ -15,3 +15,6 @@ core-ref: $(BUILD)/bin/gen_core_ref
 $(BUILD)/bin/gen_core_ref: test/gen/gen_core_ref.c
 	@mkdir -p $(@D)
 	$(HOST_CC) -std=c99 -O2 $(IMUQ_WARN) -Wno-double-promotion -Wno-float-equal -o $@ $< -lm
+
+# plain `make` builds the generator too, so it cannot rot unnoticed
+tools: $(BUILD)/bin/gen_core_ref

@@ -71,7 +71,8 @@ imuq_status_t imuq_quat_normalize_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
 imuq_status_t imuq_quat_inverse_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
 /// Rotates v by unit q: q (0, v) q* (sensor -> earth), computed as v + w t + u x t with
 /// t = 2 u x v, u = (x, y, z) (15 multiplications; equal to the sandwich product within
-/// 1e-6 |v|). q is NOT normalised here: a non-unit q also scales v by |q|^2.
+/// 1e-6 |v|). q must be unit and is NOT normalised here (hot path): for q = s u with u unit
+/// the result is v + s^2 (R(u) v - v), so normalise first if |q| may have drifted.
 imuq_vec3_f32_t imuq_quat_rotate_f32(imuq_quat_f32_t q, imuq_vec3_f32_t v);
 /// Rotates v by the inverse of unit q: q* (0, v) q (earth -> sensor). Same form and caveat as
 /// imuq_quat_rotate_f32.
