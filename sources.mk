@@ -18,7 +18,7 @@ IMUQ_HDRS := include/imuq/imuq.h include/imuq/config.h include/imuq/status.h inc
 
 # Host test suites: each NAME is test/NAME.c linked with the harness and libimuq.
 IMUQ_TESTS_CORE := test_harness test_vec3_f32 test_quat_f32 test_convert_f32 test_interp_f32
-IMUQ_TESTS_DUALQUAT :=
+IMUQ_TESTS_DUALQUAT := test_dualquat_f32
 IMUQ_TESTS_FIXED := test_fixed test_quat_q30
 IMUQ_TESTS_FILTER :=
 IMUQ_TESTS_CAN := test_can
