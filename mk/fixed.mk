@@ -29,21 +29,21 @@ fixed-parts-test:
 	$(BUILD)/fixed-parts/test/test_fixed
 	$(BUILD)/fixed-parts/test/test_quat_q30
 
-# Cortex-M0 instruction counts of the fixed-point operations under QEMU (micro:bit), built
-# with the on-target support objects of mk/target.mk (issue 7). Prints a Markdown table.
+# Cortex-M0 instruction counts of the fixed-point operations under QEMU (micro:bit), linked
+# with the on-target support objects of mk/target.mk (issue 7) and the fixed-path sources
+# (compiled here exactly as `make cross` does). Prints a Markdown table.
 IMUQ_FIXED_COST_DIR := $(BUILD)/target/m0/fixed-cost
 .PHONY: fixed-cost
 fixed-cost:
-	$(MAKE) $(BUILD)/target/m0/libimuq.a $(BUILD)/target/m0/obj/test/target/startup_cm.o \
-	    $(BUILD)/target/m0/obj/test/target/target_io.o
+	$(MAKE) $(BUILD)/target/m0/obj/test/target/startup_cm.o $(BUILD)/target/m0/obj/test/target/target_io.o
 	@mkdir -p $(IMUQ_FIXED_COST_DIR)
-	$(ARM_CC) -std=$(STD) -O2 -fno-math-errno -ffunction-sections -fdata-sections $(IMUQ_WARN) \
-	    -Iinclude -Itest/target $(CROSS_FLAGS_m0) -c test/fixed_cost.c -o $(IMUQ_FIXED_COST_DIR)/fixed_cost.o
+	for f in $(IMUQ_SRCS_FIXED) test/fixed_cost.c; do \
+	    $(ARM_CC) $(CROSS_CFLAGS) $(CROSS_FLAGS_m0) -Itest/target -c $$f \
+	        -o $(IMUQ_FIXED_COST_DIR)/$$(basename $$f .c).o || exit 1; done
 	$(ARM_CC) $(CROSS_FLAGS_m0) --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections \
 	    -Ltest/target -Wl,--undefined=imuq_target_vectors -Wl,--no-warn-rwx-segments -T microbit.ld \
-	    -o $(IMUQ_FIXED_COST_DIR)/fixed_cost.elf $(IMUQ_FIXED_COST_DIR)/fixed_cost.o \
-	    $(BUILD)/target/m0/obj/test/target/startup_cm.o $(BUILD)/target/m0/obj/test/target/target_io.o \
-	    $(BUILD)/target/m0/libimuq.a -lm
+	    -o $(IMUQ_FIXED_COST_DIR)/fixed_cost.elf $(IMUQ_FIXED_COST_DIR)/*.o \
+	    $(BUILD)/target/m0/obj/test/target/startup_cm.o $(BUILD)/target/m0/obj/test/target/target_io.o
 	@echo "| operation (Cortex-M0, -O2, one call) | instructions |"
 	@echo "|---|---:|"
 	@sh test/fixed_cost.sh $(IMUQ_FIXED_COST_DIR)/fixed_cost.elf

@@ -35,8 +35,8 @@ static void sink_v(imuq_vec3_q30_t v) { g_sink = v.x ^ v.y ^ v.z; }
 int main(void)
 {
     const int32_t s = g_src & 0xFF;
-    imuq_quat_q30_t a = {759250125 + s, 379625062, -303700050, 379625062}; /* ~unit */
-    imuq_quat_q30_t b = {1071045237, -47453132 + s, 23726566, 0};
+    imuq_quat_q30_t a = {750718954 + s, 428982259, -343185808, 536227824}; /* unit + s LSB */
+    imuq_quat_q30_t b = {1066476104, -53862429 + s, 32317458, 107724859};
     imuq_quat_q30_t o;
     imuq_vec3_q30_t v = {0, 0, IMUQ_Q30_ONE - s};
     imuq_vec3_q16_t acc = {12345 + s, -23456, 642688};
@@ -51,8 +51,9 @@ int main(void)
     CASE("imuq_add_sat_i32", g_sink = imuq_add_sat_i32(a.w, b.w));
     CASE("imuq_quat_mul_q30", sink_q(imuq_quat_mul_q30(a, b)));
     CASE("imuq_quat_normalize_q30 (nearly unit)", (void)imuq_quat_normalize_q30(a, &o); sink_q(o));
-    b.w /= 2;
+    b.w /= 2; /* |b| ~ 0.87: the general path */
     CASE("imuq_quat_normalize_q30 (general)", (void)imuq_quat_normalize_q30(b, &o); sink_q(o));
+    b.w *= 2;
     CASE("imuq_vec3_direction_q16", (void)imuq_vec3_direction_q16(acc, &v); sink_v(v));
     CASE("imuq_quat_rotate_q30", sink_v(imuq_quat_rotate_q30(a, v)));
     CASE("imuq_quat_integrate_q30 (1 kHz)", (void)imuq_quat_integrate_q30(a, w, dt, &o); sink_q(o));

@@ -79,9 +79,9 @@ imuq_q30_t imuq_quat_dot_q30(imuq_quat_q30_t a, imuq_quat_q30_t b);
 imuq_q30_t imuq_quat_norm_sq_q30(imuq_quat_q30_t q);
 /// q / |q| for any non-zero q (any scale: every int32 component is accepted). Error <= 4 LSB
 /// per component and | |out| - 1 | <= 4 LSB (measured <= 2). The zero quaternion writes the
-/// identity and returns IMUQ_ERR_DEGENERATE. 4 + 5 + 4 products when |q|^2 is within 2^-10
-/// of a power of 4 (the filter case: ~1,050 Cortex-M0 instructions), 4 + 12 + 4 otherwise; no
-/// division.
+/// identity and returns IMUQ_ERR_DEGENERATE. A nearly unit q (| |q|^2 - 1 | <= 2^-8, the
+/// filter case) takes 4 + 2 + 4 products (1/|q| as a cubic in 1 - |q|^2; ~610 Cortex-M0
+/// instructions), any other q 4 + 5..12 + 4 (imuq_rsqrt_u64; ~1,040); no division.
 imuq_status_t imuq_quat_normalize_q30(imuq_quat_q30_t q, imuq_quat_q30_t *out);
 /// Rotates v by q / |q|: q (0, v) q* (sensor -> earth), as R v with the homogeneous matrix in
 /// Q31 and a first-order 1/|q|^2 correction (a q with | |q|^2 - 1 | > 2^-14 is normalised
