@@ -179,7 +179,17 @@ def robust_q30():
             'misc': bytes([0]) + bytes([1, 0]) + rest[:300]}
 
 
+def fixed_conv():
+    specials = b''.join(spec(k) + bytes([k * 3]) + struct.pack('<I', (k * 0x10000001) & 0xFFFFFFFF) + spec(k) * 3
+                        for k in range(20))
+    values = b''.join(raw(v) + bytes([f]) + struct.pack('<i', -v_i) + phys(0.5) * 3
+                      for v, f, v_i in ((1.9999999, 30, 1), (-2.0, 30, 2), (32767.99, 16, 3),
+                                        (0.999999, 32, 4), (4.0, 29, 5), (1e-10, 62, 6)))
+    return {'specials': specials, 'values': values}
+
+
 if __name__ == '__main__':
+    write('fixed_conv', fixed_conv())
     write('robust_q30', robust_q30())
     write('dualquat_f32', dualquat_f32())
     write('quat_q30', quat_q30())
