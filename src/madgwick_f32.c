@@ -70,10 +70,8 @@ static bool finite3(imuq_vec3_f32_t v)
 
 static void restart(imuq_madgwick_f32_t *self)
 {
-    self->q[0] = 1.0f;
-    self->q[1] = 0.0f;
-    self->q[2] = 0.0f;
-    self->q[3] = 0.0f;
+    /* the identity in the configured frame: q_NWU = c* */
+    store_quat(self, imuq_quat_conj_f32(frame_from_nwu(self->earth)));
     self->bias[0] = 0.0f;
     self->bias[1] = 0.0f;
     self->bias[2] = 0.0f;
@@ -463,6 +461,47 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
     if (earth != NULL) {
         *earth = imuq_quat_rotate_f32(imuq_madgwick_get_quat_f32(self), lin);
     }
+    return IMUQ_OK;
+}
+
+imuq_status_t imuq_madgwick_residual_f32(const imuq_madgwick_f32_t *self, imuq_vec3_f32_t acc,
+                                         imuq_vec3_f32_t mag, float *out)
+{
+    imuq_vec3_f32_t a, m, h, b, up, v;
+    imuq_quat_f32_t q;
+    imuq_status_t st;
+    float fx, fy, fz, gx, gy, gz;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    *out = 0.0f;
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    st = imuq_vec3_normalize_f32(acc, &a);
+    if (st == IMUQ_OK) {
+        st = imuq_vec3_normalize_f32(mag, &m);
+    }
+    if (st != IMUQ_OK) {
+        return st;
+    }
+    q = nwu_quat(self);
+    h = imuq_quat_rotate_f32(q, m);
+    b.x = IMUQ_SQRTF(h.x * h.x + h.y * h.y);
+    b.y = 0.0f;
+    b.z = h.z;
+    up.x = 0.0f;
+    up.y = 0.0f;
+    up.z = 1.0f;
+    v = imuq_quat_rotate_inv_f32(q, up);
+    fx = v.x - a.x;
+    fy = v.y - a.y;
+    fz = v.z - a.z;
+    v = imuq_quat_rotate_inv_f32(q, b);
+    gx = v.x - m.x;
+    gy = v.y - m.y;
+    gz = v.z - m.z;
+    *out = IMUQ_SQRTF(fx * fx + fy * fy + fz * fz + gx * gx + gy * gy + gz * gz);
     return IMUQ_OK;
 }
 

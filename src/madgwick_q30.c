@@ -220,10 +220,8 @@ static bool is_ready(const imuq_madgwick_q30_t *self)
 
 static void restart(imuq_madgwick_q30_t *self)
 {
-    self->q[0] = IMUQ_Q30_ONE;
-    self->q[1] = 0;
-    self->q[2] = 0;
-    self->q[3] = 0;
+    /* the identity in the configured frame: q_NWU = c* */
+    store_quat(self, imuq_quat_conj_q30(frame_from_nwu(self->earth)));
     self->bias[0] = 0;
     self->bias[1] = 0;
     self->bias[2] = 0;

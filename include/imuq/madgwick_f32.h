@@ -140,6 +140,16 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
                                                  imuq_vec3_f32_t acc, float g_norm,
                                                  imuq_vec3_f32_t *sensor, imuq_vec3_f32_t *earth);
 
+/// Residual of Madgwick's MARG objective at the current estimate: |f| with
+/// f = (R^T (0,0,1) - acc/|acc|, R^T b - mag/|mag|), b = (sqrt(h_x^2 + h_y^2), 0, h_z) the
+/// reference computed from h = R mag/|mag| (the filter's own formulas). Zero (to rounding) when
+/// the estimate is the exact orientation of noise-free data; with the halved reference of the
+/// classic C code it would be ~0.5. A diagnostic: how well the measurements fit the estimate.
+/// @return IMUQ_OK; IMUQ_ERR_NULL (self or out NULL); IMUQ_ERR_NOT_FINITE; IMUQ_ERR_DEGENERATE
+///         for a zero acc or mag (*out = 0 on error).
+imuq_status_t imuq_madgwick_residual_f32(const imuq_madgwick_f32_t *self, imuq_vec3_f32_t acc,
+                                         imuq_vec3_f32_t mag, float *out);
+
 /// Gyro bias estimate, rad/s, sensor frame (zero while zeta == 0). Zero for NULL.
 imuq_vec3_f32_t imuq_madgwick_get_bias_f32(const imuq_madgwick_f32_t *self);
 
