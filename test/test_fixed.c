@@ -3,8 +3,11 @@
  * per operation (fixed seed; divided by IMUQ_TEST_SCALE on targets) plus boundary lists. */
 #include <stdint.h>
 
+#include <math.h>
+
 #include "fixed_err.h"
 #include "imuq/fixed.h"
+#include "imuq/fixed_conv.h"
 #include "imuq_test.h"
 
 void setUp(void) {}
@@ -215,6 +218,66 @@ static void test_errorTable_DtFromUs(void) { check_op("imuq_dt_from_us_q32"); }
 static void test_errorTable_Vec3Normalize(void) { check_op("imuq_vec3_normalize_q30"); }
 static void test_errorTable_Vec3DotCross(void) { check_op("imuq_vec3_dot_q30 / cross_q30"); }
 
+
+/* ---- float <-> fixed conversions (fixed_conv.h) ---------------------------------------- */
+
+static void test_conv_RoundsSaturatesAndMapsNanToZero(void)
+{
+    TEST_ASSERT_EQUAL_INT(IMUQ_Q30_ONE, imuq_q30_from_f32(1.0f));
+    TEST_ASSERT_EQUAL_INT(-IMUQ_Q30_ONE / 2, imuq_q30_from_f32(-0.5f));
+    TEST_ASSERT_EQUAL_INT(INT32_MAX, imuq_q30_from_f32(2.0f));
+    TEST_ASSERT_EQUAL_INT(INT32_MIN, imuq_q30_from_f32(-2.0f));
+    TEST_ASSERT_EQUAL_INT(INT32_MAX, imuq_q30_from_f32(INFINITY));
+    TEST_ASSERT_EQUAL_INT(INT32_MIN, imuq_q30_from_f32(-INFINITY));
+    TEST_ASSERT_EQUAL_INT(0, imuq_q30_from_f32(NAN));
+    TEST_ASSERT_EQUAL_INT(1, imuq_q30_from_f32(9.3132257e-10f));  /* 1 LSB */
+    TEST_ASSERT_EQUAL_INT(-1, imuq_q30_from_f32(-9.3132257e-10f));
+    TEST_ASSERT_EQUAL_INT(3 * IMUQ_Q16_ONE / 2, imuq_q16_from_f32(1.5f));
+    TEST_ASSERT_EQUAL_INT(1, imuq_q16_from_f32(1.0f / 65536.0f * 0.75f)); /* 0.75 LSB -> 1 */
+    /* (float)pi = 3.14159274, exactly 1686629760 in Q2.29 */
+    TEST_ASSERT_EQUAL_INT(1686629760, imuq_angle_q29_from_f32(3.14159265f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_RATE_Q25_ONE, imuq_rate_q25_from_f32(1.0f));
+    TEST_ASSERT_EQUAL_INT(INT32_MAX, imuq_rate_q25_from_f32(100.0f));
+    TEST_ASSERT_FLOAT_WITHIN(1e-9, 0.25, imuq_q30_to_f32(IMUQ_Q30_ONE / 4));
+    TEST_ASSERT_FLOAT_WITHIN(1e-6, -2.5, imuq_q16_to_f32(-5 * IMUQ_Q16_ONE / 2));
+    TEST_ASSERT_FLOAT_WITHIN(1e-7, 1.0, imuq_rate_q25_to_f32(IMUQ_RATE_Q25_ONE));
+    TEST_ASSERT_FLOAT_WITHIN(1e-7, 1.5707963, imuq_angle_q29_to_f32(IMUQ_ANGLE_Q29_HALF_PI));
+}
+
+static void test_convDt_ClampsToItsRange(void)
+{
+    TEST_ASSERT_EQUAL_UINT(0u, imuq_dt_q32_from_f32(0.0f));
+    TEST_ASSERT_EQUAL_UINT(0u, imuq_dt_q32_from_f32(-1.0f));
+    TEST_ASSERT_EQUAL_UINT(0u, imuq_dt_q32_from_f32(NAN));
+    TEST_ASSERT_EQUAL_UINT(UINT32_MAX, imuq_dt_q32_from_f32(1.0f));
+    TEST_ASSERT_EQUAL_UINT(UINT32_MAX, imuq_dt_q32_from_f32(INFINITY));
+    TEST_ASSERT_EQUAL_UINT(2147483648u, imuq_dt_q32_from_f32(0.5f));
+    /* 0.01f = 0.0099999998, within float resolution (4 LSB at 4.3e7) of the exact 10 ms */
+    TEST_ASSERT_DOUBLE_WITHIN(4.0, (double)imuq_dt_from_us_q32(10000u), (double)imuq_dt_q32_from_f32(0.01f));
+    TEST_ASSERT_FLOAT_WITHIN(1e-9, 0.001, imuq_dt_q32_to_f32(imuq_dt_from_us_q32(1000u)));
+}
+
+static void test_convStructs_RoundTripComponentWise(void)
+{
+    const imuq_quat_f32_t q = {0.5f, -0.5f, 0.25f, -0.75f};
+    const imuq_vec3_f32_t v = {1.0f, -2.0f, 0.125f};
+    const imuq_euler_f32_t e = {0.1f, -0.2f, 3.0f};
+    const imuq_quat_f32_t q2 = imuq_quat_q30_to_f32(imuq_quat_q30_from_f32(q));
+    const imuq_vec3_f32_t v16 = imuq_vec3_q16_to_f32(imuq_vec3_q16_from_f32(v));
+    const imuq_vec3_f32_t v25 = imuq_vec3_q25_to_f32(imuq_vec3_q25_from_f32(v));
+    const imuq_vec3_f32_t v30 = imuq_vec3_q30_to_f32(imuq_vec3_q30_from_f32(v));
+    const imuq_euler_f32_t e2 = imuq_euler_q29_to_f32(imuq_euler_q29_from_f32(e));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, q.w, q2.w);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, q.z, q2.z);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, v.y, v16.y);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, v.z, v25.z);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, v.x, v30.x); /* 1.0 fits Q1.30 */
+    TEST_ASSERT_EQUAL_INT(INT32_MIN, imuq_vec3_q30_from_f32(v).y); /* -2.0 saturates */
+    TEST_ASSERT_FLOAT_WITHIN(2e-7, e.yaw, e2.yaw);
+    TEST_ASSERT_EQUAL_INT(3, imuq_fixed_from_f32(0.75f, 2u));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.75, imuq_fixed_to_f32(3, 2u));
+}
+
 int main(void)
 {
     imuq_test_begin("test_fixed");
@@ -244,5 +307,8 @@ int main(void)
     RUN_TEST(test_errorTable_DtFromUs);
     RUN_TEST(test_errorTable_Vec3Normalize);
     RUN_TEST(test_errorTable_Vec3DotCross);
+    RUN_TEST(test_conv_RoundsSaturatesAndMapsNanToZero);
+    RUN_TEST(test_convDt_ClampsToItsRange);
+    RUN_TEST(test_convStructs_RoundTripComponentWise);
     return imuq_test_end();
 }
