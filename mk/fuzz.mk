@@ -1,6 +1,7 @@
 # mk/fuzz.mk -- libFuzzer targets (issue 8).
 #
-#   make fuzz [FUZZ_SECONDS=30] [FUZZ_TARGETS="can quat_f32"]
+#   make fuzz [FUZZ_SECONDS=30] [FUZZ_TARGETS="can quat_f32"]   (FUZZ_SECONDS=0: replay the
+#       committed seeds and the local work corpus once, a quick regression check)
 #       builds libimuq (and the host library) with clang, ASan, UBSan and fuzzer coverage in
 #       $(FUZZ_BUILD), then builds and runs each target of test/fuzz/fuzz_<name>.c for
 #       FUZZ_SECONDS seconds, starting from its committed seed corpus test/fuzz/corpus/<name>/.

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Builds and runs the libFuzzer targets of test/fuzz/ (called by mk/fuzz.mk).
-#   run.sh build|run FUZZ_BUILD SECONDS TARGET...
+#   run.sh build|run FUZZ_BUILD SECONDS TARGET...   (SECONDS 0: replay the corpora only)
 # Environment: FUZZ_CC, FUZZ_SAN, FUZZ_WARN, STD (set by mk/fuzz.mk).
 # A target test/fuzz/fuzz_NAME.c declares in comment lines
 #   fuzz-needs: SYMBOL...   every symbol must be defined in libimuq/libimuqhost, else skipped
@@ -64,11 +64,18 @@ for t in "$@"; do
     log=$out/logs/$t.log
     ran=$((ran + 1))
     # New inputs go to the work corpus only; the committed seeds are read, never written.
+    # SECONDS = 0 replays the seeds and the work corpus once (a regression check), since
+    # libFuzzer reads -max_total_time=0 as "no limit".
+    if [ "$secs" -eq 0 ]; then
+        limit=-runs=0
+    else
+        limit=-max_total_time=$secs
+    fi
     # shellcheck disable=SC2086
-    "$bin" -max_total_time="$secs" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
+    "$bin" $limit -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
         -artifact_prefix="$out/artifacts/$t-" $args "$work" $seeds >"$log" 2>&1
     rc=$?
-    runs=$(sed -n 's/^Done \([0-9]*\) runs in \([0-9]*\) second.*/\1/p' "$log" | tail -n 1)
+    runs=$(sed -n 's/^stat::number_of_executed_units: *\([0-9]*\).*/\1/p' "$log" | tail -n 1)
     cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2)
     if [ $rc -ne 0 ]; then
         printf '%-14s FAILED (exit %s) after %s s; log %s\n' "$t" "$rc" "$secs" "$log"
