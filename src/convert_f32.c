@@ -64,7 +64,16 @@ imuq_mat3_f32_t imuq_quat_to_mat3_f32(imuq_quat_f32_t q)
 {
     imuq_mat3_f32_t r;
     imuq_quat_f32_t u;
-    float xx, yy, zz, xy, xz, yz, wx, wy, wz, s;
+    float xx;
+    float yy;
+    float zz;
+    float xy;
+    float xz;
+    float yz;
+    float wx;
+    float wy;
+    float wz;
+    float s;
     (void)imuq_quat_normalize_f32(q, &u); /* identity on error */
     /* s = 2 / |u|^2 rather than 2: cancels the normalisation's own ~1e-7 length error, so
      * the matrix is orthonormal to rounding of its elements. */
@@ -102,7 +111,12 @@ imuq_vec3_f32_t imuq_mat3_mul_vec3_f32(const imuq_mat3_f32_t *m, imuq_vec3_f32_t
 
 imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t *out)
 {
-    float m00, m11, m22, tr, r, k;
+    float m00;
+    float m11;
+    float m22;
+    float tr;
+    float r;
+    float k;
     imuq_quat_f32_t q;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
@@ -209,7 +223,12 @@ imuq_status_t imuq_quat_to_axis_angle_f32(imuq_quat_f32_t q, imuq_vec3_f32_t *ax
 
 imuq_quat_f32_t imuq_quat_from_euler_f32(imuq_euler_f32_t e)
 {
-    float cr, sr, cp, sp, cy, sy;
+    float cr;
+    float sr;
+    float cp;
+    float sp;
+    float cy;
+    float sy;
     imuq_quat_f32_t q;
     if (!IMUQ_ISFINITE(e.roll) || !IMUQ_ISFINITE(e.pitch) || !IMUQ_ISFINITE(e.yaw)) {
         return imuq_quat_identity_f32();

@@ -179,7 +179,7 @@ imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualq
     imuq_mat3_f32_t r;
     imuq_quat_f32_t q;
     imuq_status_t st;
-    unsigned row;
+    size_t row;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -311,7 +311,7 @@ imuq_status_t imuq_dualquat_to_mat34_f32(imuq_dualquat_f32_t dq, imuq_mat34_f32_
     imuq_vec3_f32_t t;
     imuq_mat3_f32_t m;
     imuq_status_t st;
-    unsigned row;
+    size_t row;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -358,7 +358,6 @@ imuq_status_t imuq_dualquat_to_screw_f32(imuq_dualquat_f32_t dq, imuq_screw_f32_
     float s;
     float angle;
     float d;
-    float n;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -375,7 +374,7 @@ imuq_status_t imuq_dualquat_to_screw_f32(imuq_dualquat_f32_t dq, imuq_screw_f32_
     angle = 2.0f * IMUQ_ATAN2F(s, u.real.w);
     if (angle < IMUQ_DQ_SCREW_MIN_ANGLE) {
         /* pure translation */
-        n = imuq_vec3_norm_f32(t);
+        const float n = imuq_vec3_norm_f32(t);
         if (n > 0.0f) {
             out->axis = vec_make(t.x / n, t.y / n, t.z / n);
             out->disp = n;
@@ -635,7 +634,6 @@ imuq_status_t imuq_dualquat_dlb_f32(const imuq_dualquat_f32_t *poses, const floa
     size_t i;
     size_t ip = 0U;
     float wmax = -1.0f;
-    float w;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -666,7 +664,7 @@ imuq_status_t imuq_dualquat_dlb_f32(const imuq_dualquat_f32_t *poses, const floa
             return st;
         }
         /* antipodality: blend every pose on the pivot's side of the 4-sphere */
-        w = (imuq_quat_dot_f32(u.real, pivot.real) < 0.0f) ? -weights[i] : weights[i];
+        const float w = (imuq_quat_dot_f32(u.real, pivot.real) < 0.0f) ? -weights[i] : weights[i];
         sum.real = imuq_quat_add_f32(sum.real, imuq_quat_scale_f32(u.real, w));
         sum.dual = imuq_quat_add_f32(sum.dual, imuq_quat_scale_f32(u.dual, w));
     }

@@ -50,7 +50,6 @@ imuq_status_t imuq_quat_slerp_f32(imuq_quat_f32_t a, imuq_quat_f32_t b, float t,
     imuq_quat_f32_t s;
     imuq_status_t st;
     float omega;
-    float sin_omega;
     float sa;
     float sb;
     if (out == NULL) {
@@ -70,7 +69,7 @@ imuq_status_t imuq_quat_slerp_f32(imuq_quat_f32_t a, imuq_quat_f32_t b, float t,
         sa = 1.0f - t;
         sb = t;
     } else {
-        sin_omega = IMUQ_SINF(omega);
+        const float sin_omega = IMUQ_SINF(omega);
         sa = IMUQ_SINF((1.0f - t) * omega) / sin_omega;
         sb = IMUQ_SINF(t * omega) / sin_omega;
     }

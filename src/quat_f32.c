@@ -292,7 +292,6 @@ imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
     imuq_quat_f32_t u;
     float n;
     float s;
-    float k;
     imuq_status_t st;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
@@ -305,7 +304,7 @@ imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
     s = imuq_vec3_norm_f32(quat_vec(u));
     if (s > 0.0f) {
         /* theta = atan2(s, w) in [0, pi]; theta / s is accurate for tiny s too. */
-        k = IMUQ_ATAN2F(s, u.w) / s;
+        const float k = IMUQ_ATAN2F(s, u.w) / s;
         *out = quat_make(IMUQ_LOGF(n), u.x * k, u.y * k, u.z * k);
     } else if (u.w < 0.0f) {
         /* q = -|q|: a half turn whose axis is undefined; the x axis is chosen. */
@@ -394,7 +393,6 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
     imuq_vec3_f32_t b;
     imuq_vec3_f32_t h;
     imuq_vec3_f32_t c;
-    imuq_vec3_f32_t e;
     float cn;
     float co;
     float sn;
@@ -434,6 +432,7 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
             const float ax = IMUQ_FABSF(a.x);
             const float ay = IMUQ_FABSF(a.y);
             const float az = IMUQ_FABSF(a.z);
+            imuq_vec3_f32_t e;
             if (ax <= ay && ax <= az) {
                 e = vec_make(1.0f, 0.0f, 0.0f);
             } else if (ay <= az) {
@@ -441,8 +440,8 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
             } else {
                 e = vec_make(0.0f, 0.0f, 1.0f);
             }
+            (void)imuq_vec3_normalize_f32(imuq_vec3_cross_f32(a, e), &c);
         }
-        (void)imuq_vec3_normalize_f32(imuq_vec3_cross_f32(a, e), &c);
         *out = quat_make(0.0f, c.x, c.y, c.z);
         return IMUQ_OK;
     }

@@ -106,7 +106,6 @@ imuq_status_t imuq_vec3_normalize_f32(imuq_vec3_f32_t v, imuq_vec3_f32_t *out)
 {
     static const imuq_vec3_f32_t zero = {0.0f, 0.0f, 0.0f};
     float n2;
-    float m;
     float n;
     imuq_vec3_f32_t s;
     if (out == NULL) {
@@ -120,7 +119,7 @@ imuq_status_t imuq_vec3_normalize_f32(imuq_vec3_f32_t v, imuq_vec3_f32_t *out)
     if (n2 >= IMUQ_V3_N2_LO && n2 <= IMUQ_V3_N2_HI) {
         s = v;
     } else {
-        m = max3(IMUQ_FABSF(v.x), IMUQ_FABSF(v.y), IMUQ_FABSF(v.z));
+        const float m = max3(IMUQ_FABSF(v.x), IMUQ_FABSF(v.y), IMUQ_FABSF(v.z));
         if (!(m > 0.0f)) {
             *out = zero;
             return IMUQ_ERR_DEGENERATE;
