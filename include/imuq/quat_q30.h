@@ -18,12 +18,13 @@
 /// Arguments are passed by value, so they may alias; an output pointer may point at an input
 /// value's storage. Functions returning a status write a documented fallback (the identity)
 /// on error. No function has undefined behaviour for any int32 input; results that do not
-/// fit saturate ("scaling and overflow behaviour" per function). Nothing divides except the
-/// rare large-angle paths named below.
+/// fit saturate ("scaling and overflow behaviour" per function). Nothing divides (a Cortex-M0
+/// has no divide instruction): slerp normalises instead of dividing by sin(omega).
 ///
 /// Accuracy (measured by test/test_quat_q30.c and `make fixed-report`; see
 /// docs/fixed-point.md): mul, rotate and normalize <= 4 LSB per component, | |q| - 1 | <= 4
-/// LSB after normalize, Euler / angle_between <= 1.7e-5 rad (typically < 3e-8).
+/// LSB after normalize, Euler / angle_between <= 1.7e-5 rad (measured <= 6e-7 within 0.02 rad
+/// of gimbal lock, RMS 2e-8).
 #ifndef IMUQ_QUAT_Q30_H
 #define IMUQ_QUAT_Q30_H
 
@@ -110,8 +111,8 @@ imuq_status_t imuq_quat_integrate_q30(imuq_quat_q30_t q, imuq_vec3_q25_t omega_r
 /// Zero q writes the identity matrix and returns IMUQ_ERR_DEGENERATE.
 imuq_status_t imuq_quat_to_mat3_q30(imuq_quat_q30_t q, imuq_mat3_q30_t *out);
 /// ZYX Euler angles of q (normalised first), each Q2.29 rad, error <= 1.7e-5 rad (measured
-/// < 1e-7 away from gimbal lock). pitch = atan2(-m20, sqrt(m00^2 + m10^2)) stays accurate
-/// near +/-90 degrees. When cos(pitch) < 2^-12 returns IMUQ_INFO_GIMBAL_LOCK with roll = 0
+/// <= 6e-7 within 0.02 rad of gimbal lock, RMS 2e-8). pitch = atan2(-m20, sqrt(m00^2 +
+/// m10^2)) stays accurate near +/-90 degrees. When cos(pitch) < 2^-12 returns IMUQ_INFO_GIMBAL_LOCK with roll = 0
 /// and the whole rotation about the vertical in yaw. Zero q writes zeros and returns
 /// IMUQ_ERR_DEGENERATE.
 imuq_status_t imuq_quat_to_euler_q30(imuq_quat_q30_t q, imuq_euler_q29_t *out);
