@@ -43,3 +43,6 @@ accuracy: $(BUILD)/bin/imuq-accuracy
 
 bench: $(BUILD)/bin/imuq-bench
 	$(BUILD)/bin/imuq-bench
+
+# The BROAD-excerpt suite replays through the host adapters and reads test/data/.
+IMUQ_TEST_HOST_test_madgwick_broad := 1

@@ -582,7 +582,7 @@ static void test_property_RandomInputSequences_NeverNaNAlwaysUnit(void)
     c.zeta = 0.05f;
     c.beta = 2.0f;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_f32(&f, &c));
-    for (k = 0; k < 200000; ++k) {
+    for (k = 0; k < IMUQ_TEST_ITERS(200000); ++k) {
         float in[10];
         imuq_quat_f32_t q;
         imuq_status_t st;

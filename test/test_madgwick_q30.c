@@ -297,7 +297,7 @@ static void test_property_RandomIntegerInputs_KeepTheQuaternionUnit(void)
     c.beta = 4 * IMUQ_RATE_Q25_ONE;
     c.dt_max = 0xFFFFFFFFu;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&x, &c));
-    for (k = 0; k < 200000; ++k) {
+    for (k = 0; k < IMUQ_TEST_ITERS(200000); ++k) {
         int32_t in[9];
         imuq_quat_q30_t q;
         double n2;
