@@ -47,3 +47,11 @@ fixed-cost:
 	@echo "| operation (Cortex-M0, -O2, one call) | instructions |"
 	@echo "|---|---:|"
 	@sh test/fixed_cost.sh $(IMUQ_FIXED_COST_DIR)/fixed_cost.elf
+
+# Regenerate the committed high-precision reference vectors (needs python3 + mpmath; `make
+# test` never runs this).
+.PHONY: fixed-ref
+fixed-ref:
+	python3 test/gen/gen_fixed_ref.py > test/ref/fixed_ref.h.tmp
+	mv test/ref/fixed_ref.h.tmp test/ref/fixed_ref.h
+	@echo "fixed-ref: test/ref/fixed_ref.h regenerated"

@@ -8,6 +8,7 @@
 #include "fixed_err.h"
 #include "imuq/quat_q30.h"
 #include "imuq_test.h"
+#include "ref/fixed_ref.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -423,6 +424,95 @@ static void test_errorTable_Nlerp(void) { check_op("imuq_quat_nlerp_q30"); }
 static void test_errorTable_Slerp(void) { check_op("imuq_quat_slerp_q30"); }
 static void test_errorTable_FromTwoVectors(void) { check_op("imuq_quat_from_two_vectors_q30"); }
 
+
+/* ---- committed reference vectors (test/gen/gen_fixed_ref.py, mpmath 50 digits) --------- */
+
+#define N_OF(a) (sizeof(a) / sizeof((a)[0]))
+
+static double wrap_pi(double d)
+{
+    while (d > 3.14159265358979323846) {
+        d -= 6.28318530717958647692;
+    }
+    while (d < -3.14159265358979323846) {
+        d += 6.28318530717958647692;
+    }
+    return d;
+}
+
+static void test_referenceVectors_TrigWithinDocumentedErrors(void)
+{
+    size_t i;
+    for (i = 0u; i < N_OF(k_ref_sincos); ++i) {
+        int32_t s;
+        int32_t c;
+        imuq_sincos_q30(k_ref_sincos[i].a, &s, &c);
+        TEST_ASSERT_DOUBLE_WITHIN(2.0, k_ref_sincos[i].s, s); /* <= 2 LSB */
+        TEST_ASSERT_DOUBLE_WITHIN(2.0, k_ref_sincos[i].c, c);
+    }
+    for (i = 0u; i < N_OF(k_ref_atan2); ++i) {
+        const double got = imuq_atan2_q29(k_ref_atan2[i].y, k_ref_atan2[i].x) / Q29D;
+        TEST_ASSERT_DOUBLE_WITHIN(2e-8, 0.0, wrap_pi(got - k_ref_atan2[i].rad));
+    }
+    for (i = 0u; i < N_OF(k_ref_asin); ++i) {
+        TEST_ASSERT_DOUBLE_WITHIN(2e-8, k_ref_asin[i].rad, imuq_asin_q29(k_ref_asin[i].x) / Q29D);
+    }
+    for (i = 0u; i < N_OF(k_ref_rsqrt); ++i) {
+        const double r = k_ref_rsqrt[i].r > 2147483647.0 ? 2147483647.0 : k_ref_rsqrt[i].r;
+        TEST_ASSERT_DOUBLE_WITHIN(1.0, r, imuq_rsqrt_q30(k_ref_rsqrt[i].x));
+    }
+}
+
+static void test_referenceVectors_QuaternionOpsWithinDocumentedErrors(void)
+{
+    size_t i;
+    unsigned k;
+    for (i = 0u; i < N_OF(k_ref_qmul); ++i) {
+        const fxr_qmul_t *v = &k_ref_qmul[i];
+        const imuq_quat_q30_t r = imuq_quat_mul_q30(qq(v->a[0], v->a[1], v->a[2], v->a[3]),
+                                                   qq(v->b[0], v->b[1], v->b[2], v->b[3]));
+        const int32_t got[4] = {r.w, r.x, r.y, r.z};
+        for (k = 0u; k < 4u; ++k) {
+            double e = v->r[k];
+            e = e > 2147483647.0 ? 2147483647.0 : (e < -2147483648.0 ? -2147483648.0 : e);
+            TEST_ASSERT_DOUBLE_WITHIN(0.5 + 1e-6, e, got[k]);
+        }
+    }
+    for (i = 0u; i < N_OF(k_ref_qnorm); ++i) {
+        const fxr_qnorm_t *v = &k_ref_qnorm[i];
+        imuq_quat_q30_t r;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_normalize_q30(qq(v->q[0], v->q[1], v->q[2], v->q[3]), &r));
+        TEST_ASSERT_DOUBLE_WITHIN(1.0, v->r[0], r.w);
+        TEST_ASSERT_DOUBLE_WITHIN(1.0, v->r[1], r.x);
+        TEST_ASSERT_DOUBLE_WITHIN(1.0, v->r[2], r.y);
+        TEST_ASSERT_DOUBLE_WITHIN(1.0, v->r[3], r.z);
+    }
+    for (i = 0u; i < N_OF(k_ref_integ); ++i) {
+        const fxr_integ_t *v = &k_ref_integ[i];
+        imuq_vec3_q25_t w;
+        imuq_quat_q30_t r;
+        /* the small-step series path: 4 LSB; large steps (halving and squaring): 128 LSB */
+        const double h = fabs((double)v->w[0]) + fabs((double)v->w[1]) + fabs((double)v->w[2]);
+        const double tol = h / 33554432.0 * v->dt / 4294967296.0 / 2.0 > 0.5 ? 128.0 : 4.0;
+        w.x = v->w[0];
+        w.y = v->w[1];
+        w.z = v->w[2];
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_q30(qq(v->q[0], v->q[1], v->q[2], v->q[3]), w, v->dt, &r));
+        TEST_ASSERT_DOUBLE_WITHIN(tol, v->r[0], r.w);
+        TEST_ASSERT_DOUBLE_WITHIN(tol, v->r[1], r.x);
+        TEST_ASSERT_DOUBLE_WITHIN(tol, v->r[2], r.y);
+        TEST_ASSERT_DOUBLE_WITHIN(tol, v->r[3], r.z);
+    }
+    for (i = 0u; i < N_OF(k_ref_euler); ++i) {
+        const fxr_euler_t *v = &k_ref_euler[i];
+        imuq_euler_q29_t e;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_to_euler_q30(qq(v->q[0], v->q[1], v->q[2], v->q[3]), &e));
+        TEST_ASSERT_DOUBLE_WITHIN(1e-7, 0.0, wrap_pi(e.roll / Q29D - v->roll));
+        TEST_ASSERT_DOUBLE_WITHIN(1e-7, 0.0, wrap_pi(e.pitch / Q29D - v->pitch));
+        TEST_ASSERT_DOUBLE_WITHIN(1e-7, 0.0, wrap_pi(e.yaw / Q29D - v->yaw));
+    }
+}
+
 int main(void)
 {
     imuq_test_begin("test_quat_q30");
@@ -467,5 +557,7 @@ int main(void)
     RUN_TEST(test_errorTable_Nlerp);
     RUN_TEST(test_errorTable_Slerp);
     RUN_TEST(test_errorTable_FromTwoVectors);
+    RUN_TEST(test_referenceVectors_TrigWithinDocumentedErrors);
+    RUN_TEST(test_referenceVectors_QuaternionOpsWithinDocumentedErrors);
     return imuq_test_end();
 }
