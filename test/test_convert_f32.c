@@ -211,8 +211,11 @@ static void test_toMat3_RandomQuaternions_IsOrthonormalWithDetOne(void)
               m[2] * (m[3] * m[7] - m[4] * m[6]);
         worst = maxd(worst, fabs(det - 1.0));
     }
-    report_max("|M M^T - I|, |det M - 1|", worst, 8.0 * F32_EPS);
-    TEST_ASSERT_FLOAT_WITHIN(8.0 * F32_EPS, 0.0, worst);
+    /* 6 eps: each entry carries ~2-3 roundings and a row product adds two entries' errors.
+     * Scaling by 2 / |u|^2 instead of 2 (removing the normalisation's own length error) is
+     * what keeps the maximum at ~5.2 eps; with a plain 2 it reaches ~7.9 eps. */
+    report_max("|M M^T - I|, |det M - 1|", worst, 6.0 * F32_EPS);
+    TEST_ASSERT_FLOAT_WITHIN(6.0 * F32_EPS, 0.0, worst);
 }
 
 /* q -> matrix -> q returns the rotation to 1e-6 rad (issue 2), and w >= 0. */
