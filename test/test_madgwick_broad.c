@@ -122,7 +122,7 @@ static void test_broadMetric_KnownErrors_GiveTheirAngles(void)
     }
     /* rows not moving or with NaN truth are not scored; q and -q are the same */
     mov[0] = 0;
-    tru[4] = NAN;
+    tru[4] = (double)NAN;
     est[8] = -est[8];
     est[9] = -est[9];
     est[10] = -est[10];
@@ -132,7 +132,7 @@ static void test_broadMetric_KnownErrors_GiveTheirAngles(void)
     TEST_ASSERT_FLOAT_WITHIN(1e-9, 5.0, r.total_rmse_deg);
     TEST_ASSERT_FLOAT_WITHIN(1e-9, 5.0, r.inclination_rmse_deg);
     TEST_ASSERT_FLOAT_WITHIN(1e-9, 0.0, r.heading_rmse_deg);
-    est[12] = NAN; /* a scored row with a bad estimate is an error */
+    est[12] = (double)NAN; /* a scored row with a bad estimate is an error */
     TEST_ASSERT_EQUAL_INT(-1, imuq_broad_score(est, tru, mov, N, false, &r));
     for (i = 0; i < N; ++i) {
         mov[i] = 0;
