@@ -4,6 +4,15 @@
 
 #include <stddef.h>
 
+/* The filter is written for fused multiply-add: on cores with an FPU FMA (Cortex-M4F/M7) it
+ * saves about 100 of the ~970 instructions of a MARG update. ISO C mode (-std=c99) turns
+ * GCC's contraction off for the whole library, so it is re-enabled for this file only; the
+ * results differ from an FMA-less host only at rounding level (the tests hold on both).
+ * Clang contracts within expressions by default. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("fp-contract=fast")
+#endif
+
 #include "imuq_math.h"
 
 #define DEG_F (IMUQ_PI_F / 180.0f)
@@ -40,26 +49,36 @@ const imuq_robust_config_f32_t imuq_robust_default_config_f32 = {
 /* ---- small private helpers (float[4] quaternions w, x, y, z) ----------------------------- */
 static void qmul(const float a[4], const float b[4], float out[4])
 {
-    const float w = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
-    const float x = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
-    const float y = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
-    const float z = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
-    out[0] = w;
-    out[1] = x;
-    out[2] = y;
-    out[3] = z;
+    const float a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
+    const float b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    out[0] = a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3;
+    out[1] = a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2;
+    out[2] = a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1;
+    out[3] = a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0;
+}
+
+/* a (x) b for a with a[3] == 0 (the tilt correction has no vertical part) */
+static void qmul_z0(const float a[4], const float b[4], float out[4])
+{
+    const float a0 = a[0], a1 = a[1], a2 = a[2];
+    const float b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    out[0] = a0 * b0 - a1 * b1 - a2 * b2;
+    out[1] = a0 * b1 + a1 * b0 + a2 * b3;
+    out[2] = a0 * b2 - a1 * b3 + a2 * b0;
+    out[3] = a0 * b3 + a1 * b2 - a2 * b1;
 }
 
 /* q normalised in place; a degenerate q (cannot happen from unit inputs) becomes identity. */
 static void qnormalize(float q[4])
 {
-    const float n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    const float w = q[0], x = q[1], y = q[2], z = q[3];
+    const float n2 = w * w + x * x + y * y + z * z;
     if (n2 > 1e-12f && n2 < 1e12f) {
         const float inv = 1.0f / IMUQ_SQRTF(n2);
-        q[0] *= inv;
-        q[1] *= inv;
-        q[2] *= inv;
-        q[3] *= inv;
+        q[0] = w * inv;
+        q[1] = x * inv;
+        q[2] = y * inv;
+        q[3] = z * inv;
     } else {
         q[0] = 1.0f;
         q[1] = 0.0f;
@@ -68,15 +87,18 @@ static void qnormalize(float q[4])
     }
 }
 
-/* out = R(q) v for unit q: v + 2w (u x v) + 2 u x (u x v). */
+/* out = R(q) v for unit q: v + 2w (u x v) + 2 u x (u x v). Inputs are read into locals
+ * first (out may alias v, and the compiler need not reload after each store). */
 static void qrotate(const float q[4], const float v[3], float out[3])
 {
-    const float tx = 2.0f * (q[2] * v[2] - q[3] * v[1]);
-    const float ty = 2.0f * (q[3] * v[0] - q[1] * v[2]);
-    const float tz = 2.0f * (q[1] * v[1] - q[2] * v[0]);
-    out[0] = v[0] + q[0] * tx + (q[2] * tz - q[3] * ty);
-    out[1] = v[1] + q[0] * ty + (q[3] * tx - q[1] * tz);
-    out[2] = v[2] + q[0] * tz + (q[1] * ty - q[2] * tx);
+    const float w = q[0], x = q[1], y = q[2], z = q[3];
+    const float vx = v[0], vy = v[1], vz = v[2];
+    const float tx = 2.0f * (y * vz - z * vy);
+    const float ty = 2.0f * (z * vx - x * vz);
+    const float tz = 2.0f * (x * vy - y * vx);
+    out[0] = vx + w * tx + (y * tz - z * ty);
+    out[1] = vy + w * ty + (z * tx - x * tz);
+    out[2] = vz + w * tz + (x * ty - y * tx);
 }
 
 /* atan2 with |error| < 1.2e-5 rad, odd in y and exact at 0, so a feedback loop driving it to
@@ -112,9 +134,11 @@ static float wrap_pi(float a)
     return a;
 }
 
-static bool finite3(imuq_vec3_f32_t v)
+/* x - x is 0 for finite x and NaN for NaN or +-Inf (IEEE 754; imuq is never built with
+ * -ffinite-math-only): summing the probes checks many values with one comparison. */
+static float probe3(imuq_vec3_f32_t v)
 {
-    return IMUQ_ISFINITE(v.x) && IMUQ_ISFINITE(v.y) && IMUQ_ISFINITE(v.z);
+    return (v.x - v.x) + (v.y - v.y) + (v.z - v.z);
 }
 
 /* 2nd-order Butterworth low-pass, bilinear transform with prewarping: w_c = sqrt(2) / tau,
@@ -123,7 +147,7 @@ static bool finite3(imuq_vec3_f32_t v)
  * with p = (dt / 2) v): dp = k_e (e0 + e1) - k_p p, y += 2 p + dp, p += dp, where e0 = x_prev - y
  * and e1 = x - y. Every product is of a small gain with a small difference, and no coefficient
  * near 1 ever multiplies the large output y (docs/robust-filter.md, "Numerics"). */
-static void lp2_gains(float half_wc, float dt, float *k_e, float *k_p)
+static inline void lp2_gains(float half_wc, float dt, float *k_e, float *k_p)
 {
     const float x = half_wc * dt;
     /* C = tan(x): x < 0.1 rad at any sane rate (tau >= 20 dt); the series' next term is
@@ -136,16 +160,16 @@ static void lp2_gains(float half_wc, float dt, float *k_e, float *k_p)
 
 static inline void lp2_step(float k_e, float k_p, float *y, float *lo, float *p, float *u, float x)
 {
-    const float e0 = *u - *y;
-    const float e1 = x - *y;
-    const float dp = k_e * (e0 + e1) - k_p * *p;
+    const float y0 = *y;
+    const float p0 = *p;
+    const float dp = k_e * ((*u - y0) + (x - y0)) - k_p * p0;
     /* y += increment with error feedback (Fast2Sum, |y| >= |inc|): the increment is ~1e-5 of
      * y and varies slowly, so plain rounding errs the same way for thousands of samples */
-    const float inc = 2.0f * *p + dp + *lo;
-    const float yn = *y + inc;
-    *lo = inc - (yn - *y);
+    const float inc = 2.0f * p0 + dp + *lo;
+    const float yn = y0 + inc;
+    *lo = inc - (yn - y0);
     *y = yn;
-    *p += dp;
+    *p = p0 + dp;
     *u = x;
 }
 
@@ -183,27 +207,12 @@ float imuq_robust_lp2_step_f32(imuq_robust_lp2_f32_t *lp, float x)
     return lp->y;
 }
 
-/* Gains of one sample: computed per call from dt (no cache), so a varying dt is exact. */
-typedef struct {
-    float k_e, k_p;                      /* acc low-pass (lp2_gains) */
-    float k_rest, k_bias, k_ref, k_head; /* first-order: dt / tau, at most 1 */
-} gains_t;
-
+/* First-order gain dt / tau (at most 1), computed per call from dt (no cache), so a varying
+ * dt is exact to first order: the effective time constant is tau + dt/2. */
 static float gain1(float dt, float inv_tau)
 {
     const float k = dt * inv_tau;
     return k < 1.0f ? k : 1.0f;
-}
-
-static gains_t make_gains(const imuq_robust_params_f32_t *c, float dt)
-{
-    gains_t g;
-    lp2_gains(c->half_wc, dt, &g.k_e, &g.k_p);
-    g.k_rest = gain1(dt, c->inv_tau_rest);
-    g.k_bias = gain1(dt, c->inv_tau_bias);
-    g.k_ref = gain1(dt, c->inv_tau_ref);
-    g.k_head = gain1(dt, c->inv_tau_head);
-    return g;
 }
 
 static bool in_range(float v, float lo, float hi)
@@ -308,22 +317,25 @@ imuq_status_t imuq_robust_reset_f32(imuq_robust_f32_t *self)
 }
 
 /* Rest detection and bias learning; returns the flags it sets. */
-static uint32_t rest_step(imuq_robust_f32_t *s, const gains_t *k, const float g[3],
-                          const float a[3], bool acc_ok, float dt)
+static uint32_t rest_step(imuq_robust_f32_t *s, float dt, const float g[3],
+                          const float a[3], bool acc_ok)
 {
     const imuq_robust_params_f32_t *c = &s->par;
+    const float k_rest = gain1(dt, c->inv_tau_rest);
     float dg2 = 0.0f;
     float da2 = 0.0f;
     float dr2 = 0.0f;
     for (int i = 0; i < 3; ++i) {
-        s->gyr_lp[i] += k->k_rest * (g[i] - s->gyr_lp[i]);
-        const float dg = g[i] - s->gyr_lp[i];
-        const float dr = s->gyr_lp[i] - s->bias[i];
+        const float gl = s->gyr_lp[i] + k_rest * (g[i] - s->gyr_lp[i]);
+        const float dg = g[i] - gl;
+        const float dr = gl - s->bias[i];
+        s->gyr_lp[i] = gl;
         dg2 += dg * dg;
         dr2 += dr * dr;
         if (acc_ok) {
-            s->acc_lp[i] += k->k_rest * (a[i] - s->acc_lp[i]);
-            const float da = a[i] - s->acc_lp[i];
+            const float al = s->acc_lp[i] + k_rest * (a[i] - s->acc_lp[i]);
+            const float da = a[i] - al;
+            s->acc_lp[i] = al;
             da2 += da * da;
         }
     }
@@ -337,9 +349,10 @@ static uint32_t rest_step(imuq_robust_f32_t *s, const gains_t *k, const float g[
     if (!(s->rest_t >= c->rest_min_s)) {
         return 0u;
     }
+    const float k_bias = gain1(dt, c->inv_tau_bias);
     float b2 = 0.0f;
     for (int i = 0; i < 3; ++i) {
-        s->bias[i] += k->k_bias * (s->gyr_lp[i] - s->bias[i]);
+        s->bias[i] += k_bias * (s->gyr_lp[i] - s->bias[i]);
         b2 += s->bias[i] * s->bias[i];
     }
     if (b2 > c->bias_max * c->bias_max) {
@@ -375,7 +388,7 @@ static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
 }
 
 /* Accelerometer: jerk gate, low-pass in the quasi-inertial frame, tilt correction of q_a. */
-static uint32_t acc_step(imuq_robust_f32_t *s, const gains_t *k, const float a[3], float dt)
+static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
 {
     const imuq_robust_params_f32_t *c = &s->par;
     uint32_t fl = 0u;
@@ -408,8 +421,11 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const gains_t *k, const float a[3
         }
     } else {
         /* Butterworth in increment form (lp2_step): float32 holds its accuracy */
+        float k_e;
+        float k_p;
+        lp2_gains(c->half_wc, dt, &k_e, &k_p);
         for (int i = 0; i < 3; ++i) {
-            lp2_step(k->k_e, k->k_p, &s->lp_y[i], &s->lp_lo[i], &s->lp_p[i], &s->lp_u[i], ai[i]);
+            lp2_step(k_e, k_p, &s->lp_y[i], &s->lp_lo[i], &s->lp_p[i], &s->lp_u[i], ai[i]);
         }
     }
     /* tilt: rotate q_a so that R(q_a) y points up */
@@ -433,14 +449,14 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const gains_t *k, const float a[3
             corr[2] = 0.0f;
             corr[3] = 0.0f;
         }
-        qmul(corr, s->qa, s->qa);
+        qmul_z0(corr, s->qa, s->qa);
         qnormalize(s->qa);
     }
     return fl;
 }
 
 /* Magnetometer: disturbance weighting, reference learning, heading. Returns flags. */
-static uint32_t mag_step(imuq_robust_f32_t *s, const gains_t *k, const float m_in[3],
+static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
                          const float w[3], float dt)
 {
     const imuq_robust_params_f32_t *c = &s->par;
@@ -451,10 +467,10 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const gains_t *k, const float m_i
         m[1] += td * (m_in[2] * w[0] - m_in[0] * w[2]);
         m[2] += td * (m_in[0] * w[1] - m_in[1] * w[0]);
     }
-    float mi[3];
+    float q6[4];
     float me[3];
-    qrotate(s->qg, m, mi);
-    qrotate(s->qa, mi, me);
+    qmul(s->qa, s->qg, q6);
+    qrotate(q6, m, me);
     const float h2 = me[0] * me[0] + me[1] * me[1];
     const float n2 = h2 + me[2] * me[2];
     if (!(n2 > 1e-20f) || !(h2 > MAG_HORIZ_MIN_SQ * n2)) {
@@ -478,6 +494,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const gains_t *k, const float m_i
         s->delta = wrap_pi(s->delta + kn * err);
         return 0u;
     }
+    const float k_ref = gain1(dt, c->inv_tau_ref);
     const float dn = (norm - s->mag_norm) * c->inv_norm_rel / s->mag_norm;
     const float dd = (dip - s->mag_dip) * c->inv_dip;
     const float wn = 1.0f - dn * dn;
@@ -485,7 +502,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const gains_t *k, const float m_i
     float wt = 0.0f;
     if (wn > 0.0f && wd > 0.0f) {
         wt = wn * wd;
-        const float kr = k->k_ref * wt;
+        const float kr = k_ref * wt;
         s->mag_norm += kr * (norm - s->mag_norm);
         s->mag_dip += kr * (dip - s->mag_dip);
         s->cand_norm = norm;
@@ -497,8 +514,8 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const gains_t *k, const float m_i
         const float cn = (norm - s->cand_norm) * c->inv_norm_rel / s->cand_norm;
         const float cd = (dip - s->cand_dip) * c->inv_dip;
         if (cn * cn < 1.0f && cd * cd < 1.0f) {
-            s->cand_norm += k->k_ref * (norm - s->cand_norm);
-            s->cand_dip += k->k_ref * (dip - s->cand_dip);
+            s->cand_norm += k_ref * (norm - s->cand_norm);
+            s->cand_dip += k_ref * (dip - s->cand_dip);
             s->reject_t += dt;
             if (s->reject_t >= c->new_field_s) {
                 s->mag_norm = s->cand_norm;
@@ -512,7 +529,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const gains_t *k, const float m_i
             s->reject_t = 0.0f;
         }
     }
-    s->delta = wrap_pi(s->delta + k->k_head * wt * err);
+    s->delta = wrap_pi(s->delta + gain1(dt, c->inv_tau_head) * wt * err);
     return fl;
 }
 
@@ -527,7 +544,11 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
     }
     const uint32_t keep = self->flags & IMUQ_ROBUST_FLAG_INITIALISED;
     imuq_status_t st = IMUQ_OK;
-    if (!finite3(gyr) || !finite3(acc) || (mag != NULL && !finite3(*mag)) || !IMUQ_ISFINITE(dt)) {
+    float probe = probe3(gyr) + probe3(acc) + (dt - dt);
+    if (mag != NULL) {
+        probe += probe3(*mag);
+    }
+    if (!(probe >= 0.0f)) {
         st = IMUQ_ERR_NOT_FINITE;
     } else if (!(dt > 0.0f) || dt > self->par.dt_max_s) {
         st = IMUQ_ERR_RANGE;
@@ -539,7 +560,6 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
         self->flags = keep | IMUQ_ROBUST_FLAG_REJECTED;
         return st;
     }
-    const gains_t k = make_gains(&self->par, dt);
     const float g[3] = {gyr.x, gyr.y, gyr.z};
     const float a[3] = {acc.x, acc.y, acc.z};
     const bool acc_ok = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > ACC_MIN_SQ;
@@ -551,11 +571,11 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
             self->acc_lp[i] = a[i];
         }
     }
-    fl |= rest_step(self, &k, g, a, acc_ok, dt);
+    fl |= rest_step(self, dt, g, a, acc_ok);
     const float w[3] = {g[0] - self->bias[0], g[1] - self->bias[1], g[2] - self->bias[2]};
     strapdown(self, w, dt);
     if (acc_ok) {
-        fl |= acc_step(self, &k, a, dt);
+        fl |= acc_step(self, a, dt);
         fl |= IMUQ_ROBUST_FLAG_INITIALISED;
     } else {
         fl |= IMUQ_ROBUST_FLAG_GYRO_ONLY;
@@ -563,7 +583,7 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
     if (mag != NULL) {
         const float m[3] = {mag->x, mag->y, mag->z};
         if (self->acc_n > 0u) {
-            fl |= mag_step(self, &k, m, w, dt);
+            fl |= mag_step(self, m, w, dt);
         } else {
             fl |= IMUQ_ROBUST_FLAG_IMU_ONLY;
         }

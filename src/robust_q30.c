@@ -9,12 +9,11 @@
 #define ONE_Q30 ((int32_t)0x40000000)
 #define TWO_PI_Q29 ((int64_t)3373259426) /* round(2 pi 2^29) */
 #define SQRT2_Q30 ((int64_t)1518500250)
-#define TWO_SQRT2_Q30 ((int64_t)3037000500)
 #define SQRT_HALF_Q30 ((int32_t)759250125)
 /* acc below 1/256 m/s^2 (Q20 squared, Q40) is treated as absent */
 #define ACC_MIN_SQ_Q40 ((uint64_t)1 << 24)
-/* sin^2(0.6 deg) in Q30: a field closer than this to vertical carries no heading */
-#define MAG_HORIZ_MIN_Q30 ((uint64_t)117745)
+/* sin(0.6 deg) in Q30: a field closer than this to vertical carries no heading */
+#define MAG_SIN_MIN_Q30 11243993
 /* vz (Q30) at or below -0.999999: upside down, turn about x */
 #define VZ_FLIP_Q30 (-1073740750)
 
@@ -42,21 +41,121 @@ const imuq_robust_config_q30_t imuq_robust_default_config_q30 = {
     .earth = IMUQ_EARTH_ENU,
 };
 
-/* ---- integer helpers --------------------------------------------------------------------- */
+/* ---- integer helpers --------------------------------------------------------------------
+ * The hot path avoids library calls: on ARMv6-M (Cortex-M0) a 64-bit product is a call to
+ * __aeabi_lmul (64 x 64 bits, ~40 instructions) and imuq_rshr_i64 a call as well; the inline
+ * forms below cost a third of that. */
 static int32_t sat32(int64_t x)
 {
     return x > INT32_MAX ? INT32_MAX : (x < INT32_MIN ? INT32_MIN : (int32_t)x);
 }
 
-/* round(x / 2^n), saturated to int32 */
-static int32_t rsh32(int64_t x, unsigned n)
+/* |a| as uint32 (INT32_MIN gives 2^31) */
+static inline uint32_t uabs32(int32_t a)
 {
-    return sat32(imuq_rshr_i64(x, n));
+    return a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+}
+
+/* exact a * b for uint32 operands */
+static inline uint64_t umul64(uint32_t a, uint32_t b)
+{
+#if defined(__ARM_ARCH_6M__)
+    /* four 16 x 16 -> 32 MULS (ARMv6-M has no long multiply) */
+    const uint32_t al = a & 0xFFFFu;
+    const uint32_t ah = a >> 16;
+    const uint32_t bl = b & 0xFFFFu;
+    const uint32_t bh = b >> 16;
+    const uint32_t ll = al * bl;
+    const uint32_t m1 = al * bh;
+    const uint32_t m2 = ah * bl;
+    uint32_t hi = ah * bh;
+    const uint32_t lo1 = ll + (m1 << 16);
+    hi += (m1 >> 16) + (lo1 < ll ? 1u : 0u);
+    const uint32_t lo2 = lo1 + (m2 << 16);
+    hi += (m2 >> 16) + (lo2 < lo1 ? 1u : 0u);
+    return ((uint64_t)hi << 32) | lo2;
+#else
+    return (uint64_t)a * b;
+#endif
+}
+
+/* exact a * b for int32 operands (|result| <= 2^62) */
+static inline int64_t mul64(int32_t a, int32_t b)
+{
+    const int64_t r = (int64_t)umul64(uabs32(a), uabs32(b));
+    return (a < 0) != (b < 0) ? -r : r;
+}
+
+/* exact a * b for an int32 and a uint32 (|result| < 2^63) */
+static inline int64_t mul64su(int32_t a, uint32_t b)
+{
+    const int64_t r = (int64_t)umul64(uabs32(a), b);
+    return a < 0 ? -r : r;
+}
+
+/* floor(x / 2^n) without shifting a negative value (C99 leaves that implementation-defined):
+ * ~x >= 0 when x < 0. gcc and clang compile this to one arithmetic shift. */
+static inline int64_t asr64(int64_t x, unsigned n)
+{
+    return x >= 0 ? x >> n : ~(~x >> n);
+}
+
+static inline int32_t asr32(int32_t x, unsigned n)
+{
+    return x >= 0 ? x >> n : ~(~x >> n);
+}
+
+/* round(x / 2^n) (ties up) for |x| < 2^62, 1 <= n <= 62 */
+static inline int64_t rsh64(int64_t x, unsigned n)
+{
+    return asr64(x + ((int64_t)1 << (n - 1u)), n);
+}
+
+/* round(a * b / 2^n), saturated to int32. Exact where the core has a 32 x 32 -> 64 multiply.
+ * On ARMv6-M (no long multiply: a 64-bit product is a call to __aeabi_lmul) it is built from
+ * four 16 x 16 -> 32 MULS in 32-bit arithmetic, |error| <= 1 LSB, for 18 <= n <= 31 (other n
+ * take the exact path). */
+static inline int32_t mulq(int32_t a, int32_t b, unsigned n)
+{
+#if defined(__ARM_ARCH_6M__)
+    if (n >= 18u && n <= 31u) {
+        const int32_t ah = asr32(a, 16);
+        const int32_t bh = asr32(b, 16);
+        const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu);
+        const int32_t bl = (int32_t)((uint32_t)b & 0xFFFFu);
+        /* a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl. The middle terms in units of 2^17:
+         * each half is below 2^30 and (al bl) / 2^17 below 2^15, so the sum fits int32. */
+        const int32_t mid = asr32(ah * bl, 1) + asr32(al * bh, 1) +
+                            (int32_t)(((uint32_t)al * (uint32_t)bl) >> 17);
+        const unsigned k = n - 17u;
+        const int32_t lo = asr32(mid, k) + (int32_t)(((uint32_t)mid >> (k - 1u)) & 1u);
+        const int32_t hh = ah * bh; /* |hh| <= 2^30 */
+        const int32_t lim = (int32_t)(0x3FFFFFFFu >> (31u - n)); /* hh 2^(32-n) within int32 */
+        if (hh > lim || hh < -lim) {
+            return hh > 0 ? INT32_MAX : INT32_MIN;
+        }
+        const int32_t hi = hh * (int32_t)(1u << (32u - n));
+        if (lo > 0 && hi > INT32_MAX - lo) {
+            return INT32_MAX;
+        }
+        if (lo < 0 && hi < INT32_MIN - lo) {
+            return INT32_MIN;
+        }
+        return hi + lo;
+    }
+#endif
+    return sat32(rsh64(mul64(a, b), n));
+}
+
+/* round(x / 2^n), saturated to int32 */
+static inline int32_t rsh32(int64_t x, unsigned n)
+{
+    return sat32(rsh64(x, n));
 }
 
 static int32_t shl_sat(int32_t x, unsigned n)
 {
-    return sat32((int64_t)x * ((int64_t)1 << n));
+    return sat32(mul64(x, (int32_t)1 << n));
 }
 
 static int64_t iabs64(int64_t x)
@@ -67,18 +166,12 @@ static int64_t iabs64(int64_t x)
 /* Q1.30 Hamilton product, each component one rounding of an exact int64 sum. */
 static void qmul(const int32_t a[4], const int32_t b[4], int32_t out[4])
 {
-    const int64_t w = (int64_t)a[0] * b[0] - (int64_t)a[1] * b[1] - (int64_t)a[2] * b[2] -
-                      (int64_t)a[3] * b[3];
-    const int64_t x = (int64_t)a[0] * b[1] + (int64_t)a[1] * b[0] + (int64_t)a[2] * b[3] -
-                      (int64_t)a[3] * b[2];
-    const int64_t y = (int64_t)a[0] * b[2] - (int64_t)a[1] * b[3] + (int64_t)a[2] * b[0] +
-                      (int64_t)a[3] * b[1];
-    const int64_t z = (int64_t)a[0] * b[3] + (int64_t)a[1] * b[2] - (int64_t)a[2] * b[1] +
-                      (int64_t)a[3] * b[0];
-    out[0] = rsh32(w, 30);
-    out[1] = rsh32(x, 30);
-    out[2] = rsh32(y, 30);
-    out[3] = rsh32(z, 30);
+    const int32_t a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
+    const int32_t b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    out[0] = sat32((int64_t)mulq(a0, b0, 30) - mulq(a1, b1, 30) - mulq(a2, b2, 30) - mulq(a3, b3, 30));
+    out[1] = sat32((int64_t)mulq(a0, b1, 30) + mulq(a1, b0, 30) + mulq(a2, b3, 30) - mulq(a3, b2, 30));
+    out[2] = sat32((int64_t)mulq(a0, b2, 30) - mulq(a1, b3, 30) + mulq(a2, b0, 30) + mulq(a3, b1, 30));
+    out[3] = sat32((int64_t)mulq(a0, b3, 30) + mulq(a1, b2, 30) - mulq(a2, b1, 30) + mulq(a3, b0, 30));
 }
 
 /* v / |v| in Q1.30 for an int32 vector of any format (n components); false if zero. */
@@ -87,21 +180,34 @@ static bool unitize(int32_t *v, int n)
     uint64_t n2 = 0u;
     int e;
     for (int i = 0; i < n; ++i) {
-        n2 += (uint64_t)((int64_t)v[i] * v[i]);
+        n2 += umul64(uabs32(v[i]), uabs32(v[i]));
     }
     if (n2 == 0u) {
         return false;
     }
-    const uint32_t m = imuq_rsqrt_u64(n2, &e); /* 1/sqrt(n2) = m 2^-30 2^-e */
+    const uint32_t m = imuq_rsqrt_u64(n2, &e); /* 1/sqrt(n2) = m 2^-30 2^-e, m <= 2^31 */
     for (int i = 0; i < n; ++i) {
-        v[i] = rsh32((int64_t)v[i] * (int64_t)m, (unsigned)e);
+        const int64_t p = (int64_t)umul64(uabs32(v[i]), m);
+        const int32_t r = rsh32(p, (unsigned)e);
+        v[i] = v[i] < 0 ? -r : r;
     }
     return true;
 }
 
+/* Normalises a Q1.30 quaternion. Nearly unit (| |q|^2 - 1 | < 2^-10, every step of the filter)
+ * by one Newton step, 1/sqrt(1 + d) ~ 1 - d/2 (residual 3d^2/8, removed by the next step);
+ * otherwise exactly; zero becomes the identity. */
 static void qnormalize(int32_t q[4])
 {
-    if (!unitize(q, 4)) {
+    const int64_t n2 = (int64_t)mulq(q[0], q[0], 30) + mulq(q[1], q[1], 30) +
+                       mulq(q[2], q[2], 30) + mulq(q[3], q[3], 30);
+    const int64_t d = n2 - ONE_Q30;
+    if (iabs64(d) < ((int64_t)1 << 20)) {
+        const int32_t f = (int32_t)(ONE_Q30 - asr64(d, 1));
+        for (int i = 0; i < 4; ++i) {
+            q[i] = mulq(q[i], f, 30);
+        }
+    } else if (!unitize(q, 4)) {
         q[0] = ONE_Q30;
         q[1] = 0;
         q[2] = 0;
@@ -109,38 +215,134 @@ static void qnormalize(int32_t q[4])
     }
 }
 
-/* out = R(q) v for unit Q1.30 q and v in any format (same format out). */
-static void qrotate(const int32_t q[4], const int32_t v[3], int32_t out[3])
+/* round(q v / 2^15) for |q| <= 2^15 (Q1.15) and |v| < 2^30: two 16 x 16 MULS, all in int32
+ * (|q vh 2| <= 2^30, |q vl| < 2^31), |error| <= 1 LSB. */
+static inline int32_t mul15(int32_t q15, int32_t v)
 {
-    const int32_t tx = rsh32((int64_t)q[2] * v[2] - (int64_t)q[3] * v[1], 29);
-    const int32_t ty = rsh32((int64_t)q[3] * v[0] - (int64_t)q[1] * v[2], 29);
-    const int32_t tz = rsh32((int64_t)q[1] * v[1] - (int64_t)q[2] * v[0], 29);
-    out[0] = sat32((int64_t)v[0] +
-                   imuq_rshr_i64((int64_t)q[0] * tx + (int64_t)q[2] * tz - (int64_t)q[3] * ty, 30));
-    out[1] = sat32((int64_t)v[1] +
-                   imuq_rshr_i64((int64_t)q[0] * ty + (int64_t)q[3] * tx - (int64_t)q[1] * tz, 30));
-    out[2] = sat32((int64_t)v[2] +
-                   imuq_rshr_i64((int64_t)q[0] * tz + (int64_t)q[1] * ty - (int64_t)q[2] * tx, 30));
+    const int32_t vh = asr32(v, 16); /* |vh| < 2^14 */
+    const int32_t vl = (int32_t)((uint32_t)v & 0xFFFFu);
+    return q15 * vh * 2 + asr32(q15 * vl + 16384, 15);
 }
 
-/* round(sqrt(x)) for x < 2^64 (result saturates at INT32_MAX as int32). */
-static int32_t isqrt64(uint64_t x)
+static inline int32_t clamp27(int32_t v)
 {
-    int e;
-    unsigned k = 0u;
-    if (x == 0u) {
+    const int32_t lim = (int32_t)1 << 27;
+    return v > lim ? lim : (v < -lim ? -lim : v);
+}
+
+/* out = R(q) v for unit Q1.30 q, for measurement vectors v in any format with components
+ * clamped to +-2^27 (acc Q11.20: +-128 m/s^2; mag Q15.16: +-2048). q is rounded to Q1.15, so
+ * the rotation is exact to 2^-15 (3e-5 rad, averaged by the filter's low-passes) and every
+ * product is two 16 x 16 multiplies in 32-bit arithmetic (a Cortex-M0 has no long multiply):
+ * |t_i| <= 2 sqrt(3) 2^27 < 2^30 and every sum below stays under 2^27 + 3 2^29 < 2^31. */
+static void qrotate(const int32_t q[4], const int32_t v[3], int32_t out[3])
+{
+    const int32_t w = rsh32(q[0], 15), x = rsh32(q[1], 15), y = rsh32(q[2], 15),
+                  z = rsh32(q[3], 15);
+    const int32_t vx = clamp27(v[0]), vy = clamp27(v[1]), vz = clamp27(v[2]);
+    /* t = 2 (u x v), then v + w t + u x t */
+    const int32_t tx = 2 * (mul15(y, vz) - mul15(z, vy));
+    const int32_t ty = 2 * (mul15(z, vx) - mul15(x, vz));
+    const int32_t tz = 2 * (mul15(x, vy) - mul15(y, vx));
+    out[0] = vx + mul15(w, tx) + mul15(y, tz) - mul15(z, ty);
+    out[1] = vy + mul15(w, ty) + mul15(z, tx) - mul15(x, tz);
+    out[2] = vz + mul15(w, tz) + mul15(x, ty) - mul15(y, tx);
+}
+
+/* a (x) b to Q1.15 precision, result in Q1.30: for q6 = q_a (x) q_g, which only rotates the
+ * magnetometer (qrotate rounds it to Q1.15 anyway). Sixteen 16 x 16 MULS. */
+static void qmul_coarse(const int32_t a[4], const int32_t b[4], int32_t out[4])
+{
+    const int32_t a0 = rsh32(a[0], 15), a1 = rsh32(a[1], 15), a2 = rsh32(a[2], 15),
+                  a3 = rsh32(a[3], 15);
+    const int32_t b0 = rsh32(b[0], 15), b1 = rsh32(b[1], 15), b2 = rsh32(b[2], 15),
+                  b3 = rsh32(b[3], 15);
+    out[0] = sat32((int64_t)a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3);
+    out[1] = sat32((int64_t)a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2);
+    out[2] = sat32((int64_t)a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1);
+    out[3] = sat32((int64_t)a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0);
+}
+
+/* corr (x) a for a tilt correction corr = (1 + d0, c1, c2, 0) (unit, Q1.30) as
+ * a + (d0, c1, c2, 0)-terms: each product has a small factor, so a in Q1.15 suffices (relative
+ * error 2^-15 of the correction itself). */
+static void qcorrect(const int32_t corr[4], const int32_t a[4], int32_t out[4])
+{
+    const int32_t d0 = corr[0] - ONE_Q30, c1 = corr[1], c2 = corr[2];
+    const int32_t a0 = rsh32(a[0], 15), a1 = rsh32(a[1], 15), a2 = rsh32(a[2], 15),
+                  a3 = rsh32(a[3], 15);
+    const int32_t o0 = sat32((int64_t)a[0] + mul15(a0, d0) - mul15(a1, c1) - mul15(a2, c2));
+    const int32_t o1 = sat32((int64_t)a[1] + mul15(a1, d0) + mul15(a0, c1) + mul15(a3, c2));
+    const int32_t o2 = sat32((int64_t)a[2] + mul15(a2, d0) - mul15(a3, c1) + mul15(a0, c2));
+    const int32_t o3 = sat32((int64_t)a[3] + mul15(a3, d0) + mul15(a2, c1) - mul15(a1, c2));
+    out[0] = o0;
+    out[1] = o1;
+    out[2] = o2;
+    out[3] = o3;
+}
+
+/* atan(2^-i) in Q2.29, i = 0..23 */
+static const int32_t k_atan_q29[24] = {
+    421657428, 248918915, 131521918, 66762579, 33510843, 16771758, 8387925, 4194219,
+    2097141,   1048575,   524288,    262144,   131072,   65536,    32768,    16384,
+    8192,      4096,      2048,      1024,     512,      256,      128,      64};
+#define CORDIC_ITER 20u               /* residual angle < atan(2^-19) = 1.9e-6 rad */
+#define CORDIC_INV_GAIN_Q30 652032874 /* round(2^30 / prod sqrt(1 + 2^-2i)) (to 1e-12 for 20) */
+
+/* atan2(y, x) in Q2.29 rad, (-pi, pi], by CORDIC vectoring (20 iterations: error < 2e-6 rad),
+ * and *mag = sqrt(x^2 + y^2) in the unit of x and y (relative error ~1e-7). (0, 0) gives 0. */
+static int32_t cordic_atan2(int32_t y, int32_t x, int32_t *mag)
+{
+    int64_t X = x;
+    int64_t Y = y;
+    int32_t z = 0;
+    int32_t off = 0;
+    if (X < 0) {
+        X = -X;
+        Y = -Y;
+        off = y >= 0 ? IMUQ_ANGLE_Q29_PI : -IMUQ_ANGLE_Q29_PI;
+    }
+    /* |X|, |Y| <= 2^31: the larger magnitude fits uint32 */
+    uint32_t mm = (uint32_t)(X > iabs64(Y) ? X : iabs64(Y));
+    if (mm == 0u) {
+        *mag = 0;
         return 0;
     }
-    const uint32_t m = imuq_rsqrt_u64(x, &e);
-    uint64_t xh = x;
-    while (xh >> 32) {
-        xh >>= 1;
-        ++k;
+    /* bit length of mm, then bring it to [2^27, 2^28]: with the gain 1.65 and sqrt 2 < 2^30 */
+    int len = 1;
+    for (unsigned step = 16u; step > 0u; step >>= 1) {
+        if (mm >= ((uint32_t)1 << step)) {
+            mm >>= step;
+            len += (int)step;
+        }
     }
-    /* sqrt(x) = x / sqrt(x) = xh 2^k m 2^-30 2^-e */
-    const unsigned sh = (unsigned)(30 + e) - k;
-    const uint64_t r = ((uint64_t)xh * m + ((uint64_t)1 << (sh - 1u))) >> sh;
-    return r > (uint64_t)INT32_MAX ? INT32_MAX : (int32_t)r;
+    const int sh = len - 28;
+    int32_t xi;
+    int32_t yi;
+    if (sh > 0) {
+        xi = (int32_t)rsh64(X, (unsigned)sh);
+        yi = (int32_t)rsh64(Y, (unsigned)sh);
+    } else {
+        xi = (int32_t)(X * ((int64_t)1 << (unsigned)(-sh)));
+        yi = (int32_t)(Y * ((int64_t)1 << (unsigned)(-sh)));
+    }
+    for (unsigned i = 0u; i < CORDIC_ITER; ++i) {
+        const int32_t dx = asr32(yi, i);
+        const int32_t dy = asr32(xi, i);
+        if (yi > 0) {
+            xi += dx;
+            yi -= dy;
+            z += k_atan_q29[i];
+        } else {
+            xi -= dx;
+            yi += dy;
+            z -= k_atan_q29[i];
+        }
+    }
+    const int64_t r = mulq(xi, CORDIC_INV_GAIN_Q30, 30);
+    *mag = sh >= 0 ? sat32(r * ((int64_t)1 << (unsigned)sh)) : rsh32(r, (unsigned)(-sh));
+    const int64_t a = (int64_t)z + off;
+    return a > IMUQ_ANGLE_Q29_PI ? (int32_t)(a - TWO_PI_Q29) : (int32_t)a;
 }
 
 static int32_t wrap_q29(int64_t a)
@@ -163,43 +365,46 @@ typedef struct {
 } gains_t;
 
 /* Butterworth gains as in robust_f32.c: x = w_c dt / 2, C = tan x ~ x (1 + x^2 / 3),
- * D = 1 + sqrt(2) C + C^2, k_e = C^2 / D, k_p = (2 sqrt(2) C + 2 C^2) / D. 1/D by Newton. */
+ * D = 1 + sqrt(2) C + C^2, k_e = C^2 / D, k_p = (2 sqrt(2) C + 2 C^2) / D, 1/D by Newton.
+ * Config validation keeps x <= 0.25. */
 static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, gains_t *g)
 {
-    const uint64_t x40 = ((uint64_t)half_wc_q24 * dt) >> 16; /* Q56 -> Q40, x <= 0.25 */
-    const int64_t x30 = (int64_t)(x40 >> 10);
-    const int64_t x3_30 = imuq_rshr_i64(imuq_rshr_i64(x30 * x30, 30) * x30, 30);
-    const int64_t c40 = (int64_t)x40 + imuq_rshr_i64(x3_30 * 1431655765, 32) * 1024; /* + x^3/3 */
-    unsigned s = 0u;
+    const uint64_t x40 = umul64(half_wc_q24, dt) >> 16; /* Q56 -> Q40, < 2^38 */
+    const int32_t x30 = (int32_t)(x40 >> 10);
+    const int32_t x2_30 = mulq(x30, x30, 30);
+    const int32_t x3_30 = mulq(x2_30, x30, 30);
+    const int64_t c40 = (int64_t)x40 + rsh64(mul64(x3_30, 1431655765), 32) * 1024; /* + x^3/3 */
+    unsigned sh = 0u;
     int64_t cm = c40;
     while (cm >= ((int64_t)1 << 31)) {
-        cm >>= 1;
-        ++s;
+        cm = asr64(cm, 1);
+        ++sh;
     }
-    const int64_t c30 = imuq_rshr_i64(c40, 10);
-    const int64_t c2_30 = imuq_rshr_i64(c30 * c30, 30);
-    const int64_t d = imuq_rshr_i64(SQRT2_Q30 * c30, 30) + c2_30; /* D - 1, Q30 */
-    int64_t r = ONE_Q30 - d + imuq_rshr_i64(d * d, 30);          /* 1/(1+d) to O(d^3) */
-    for (int i = 0; i < 3; ++i) {
-        const int64_t dr = imuq_rshr_i64((ONE_Q30 + d) * r, 30); /* D r, Q30 */
-        r = imuq_rshr_i64(r * (2 * (int64_t)ONE_Q30 - dr), 30);
+    const int32_t c30 = (int32_t)rsh64(c40, 10);
+    const int32_t c2_30 = mulq(c30, c30, 30);
+    const int32_t d = mulq((int32_t)SQRT2_Q30, c30, 30) + c2_30; /* D - 1, Q30 */
+    int32_t r = ONE_Q30 - d + mulq(d, d, 30);                    /* 1/D to O(d^3) */
+    const int iters = d < (1 << 24) ? 1 : 3; /* d < 2^-6: d^3 is already < 4 LSB */
+    for (int i = 0; i < iters; ++i) {
+        const int32_t dr = mulq(ONE_Q30 + d, r, 30); /* D r, Q30 */
+        r = mulq(r, sat32(2 * (int64_t)ONE_Q30 - dr), 30); /* 2 - D r ~ 1 */
     }
-    /* k_e = cm^2 2^(2s) 2^-80 r 2^-30: keep a 31-bit mantissa */
-    const int64_t c2m = imuq_rshr_i64(cm * cm, 31);             /* 2^(2s - 80 + 31) units */
-    g->ke_m = rsh32(c2m * r, 30);                              /* k_e = ke_m 2^-(49 - 2s) */
-    g->ke_sh = 49u - 2u * s;
-    g->kp = rsh32(imuq_rshr_i64(TWO_SQRT2_Q30 * c30, 30) + 2 * c2_30, 0);
-    g->kp = rsh32((int64_t)g->kp * r, 30);
+    /* k_e = cm^2 2^(2 sh - 80) r 2^-30, kept as a 31-bit mantissa: k_e = ke_m 2^-(49 - 2 sh) */
+    const int32_t c2m = (int32_t)rsh64(mul64((int32_t)cm, (int32_t)cm), 31);
+    g->ke_m = mulq(c2m, r, 30);
+    g->ke_sh = 49u - 2u * sh;
+    const int32_t kp0 = mulq((int32_t)SQRT2_Q30, c30, 29) + 2 * c2_30; /* Q30 */
+    g->kp = mulq(kp0, r, 30);
 }
 
 static void make_gains(const imuq_robust_q30_t *s, imuq_dt_q32_t dt, gains_t *g)
 {
     lp_gains(s->half_wc_q24, dt, g);
     for (int i = 0; i < 4; ++i) {
-        const uint64_t k = ((uint64_t)dt * s->inv_tau_q16[i]) >> 18; /* Q48 -> Q30 */
+        const uint64_t k = umul64(dt, s->inv_tau_q16[i]) >> 18; /* Q48 -> Q30 */
         g->k1[i] = k > (uint64_t)ONE_Q30 ? ONE_Q30 : (int32_t)k;
     }
-    g->dt_us = (uint32_t)(((uint64_t)dt * US_PER_S + 0x80000000u) >> 32);
+    g->dt_us = (uint32_t)((umul64(dt, US_PER_S) + 0x80000000u) >> 32);
 }
 
 /* ---- config -------------------------------------------------------------------------------- */
@@ -298,7 +503,7 @@ imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_co
     self->inv_tau_q16[3] = inv_q16(cfg->tau_heading_s_q16);
     self->rest_gyr_sq = rsh32((int64_t)cfg->rest_gyr_q25 * cfg->rest_gyr_q25, 20);
     self->rest_rate_sq = rsh32((int64_t)cfg->rest_rate_q25 * cfg->rest_rate_q25, 20);
-    self->rest_acc_sq = rsh32((int64_t)cfg->rest_acc_q16 * cfg->rest_acc_q16, 8);
+    self->rest_acc_sq = rsh32((int64_t)cfg->rest_acc_q16 * cfg->rest_acc_q16, 12); /* Q20 */
     self->bias_max = shl_sat(cfg->bias_max_q25, 5);
     self->jerk_sq = rsh32((int64_t)cfg->jerk_q16 * cfg->jerk_q16, 22);
     self->jerk_hold_us = s_q16_to_us(cfg->jerk_hold_s_q16);
@@ -329,36 +534,46 @@ imuq_status_t imuq_robust_reset_q30(imuq_robust_q30_t *self)
 }
 
 /* ---- steps --------------------------------------------------------------------------------- */
-/* d^2 in Q(2f - sh) when |d| < 2^31, else "huge" */
-static int64_t sq_shift(int64_t d, unsigned sh, bool *huge)
+/* (d / 2^sh)^2 in 32 bits for |d| < lim (lim <= 2^(sh + 15)); at or above lim sets *huge (the
+ * caller's threshold is below lim^2). The rest thresholds need ~1e-3 relative precision only. */
+static uint32_t sq_small(int64_t d, unsigned sh, int64_t lim, bool *huge)
 {
-    if (iabs64(d) >= ((int64_t)1 << 31)) {
+    if (iabs64(d) >= lim) {
         *huge = true;
-        return 0;
+        return 0u;
     }
-    return (d * d) >> sh;
+    const int32_t r = (int32_t)rsh64(d, sh);
+    return (uint32_t)(r * r);
+}
+
+/* x + k (target - x), k in Q1.30; the difference saturates at the int32 range */
+static int32_t follow(int32_t x, int32_t k, int32_t target)
+{
+    return sat32((int64_t)x + mulq(k, sat32((int64_t)target - x), 30));
 }
 
 static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t g30[3],
                           const int32_t a20[3], bool acc_ok)
 {
-    int64_t dg2 = 0;
-    int64_t da2 = 0;
-    int64_t dr2 = 0;
+    /* gyro differences in Q1.15 (|d| < 1 rad/s, the largest threshold), squares Q2.30; acc
+     * differences in Q10 (|d| < 16 m/s^2, above the largest threshold 10), squares Q20 */
+    uint32_t dg2 = 0u;
+    uint32_t da2 = 0u;
+    uint32_t dr2 = 0u;
     bool huge = false;
     for (int i = 0; i < 3; ++i) {
-        s->gyr_lp[i] = rsh32((int64_t)s->gyr_lp[i] +
-                                 imuq_rshr_i64((int64_t)k->k1[0] * ((int64_t)g30[i] - s->gyr_lp[i]), 30),
-                             0);
-        dg2 += sq_shift((int64_t)g30[i] - s->gyr_lp[i], 30, &huge);
-        dr2 += sq_shift((int64_t)s->gyr_lp[i] - s->bias[i], 30, &huge);
+        const int32_t gl = follow(s->gyr_lp[i], k->k1[0], g30[i]);
+        s->gyr_lp[i] = gl;
+        dg2 += sq_small((int64_t)g30[i] - gl, 15, (int64_t)1 << 30, &huge);
+        dr2 += sq_small((int64_t)gl - s->bias[i], 15, (int64_t)1 << 30, &huge);
         if (acc_ok) {
-            s->acc_lp[i] = sat32((int64_t)s->acc_lp[i] +
-                                 imuq_rshr_i64((int64_t)k->k1[0] * ((int64_t)a20[i] - s->acc_lp[i]), 30));
-            da2 += sq_shift((int64_t)a20[i] - s->acc_lp[i], 16, &huge);
+            const int32_t al = follow(s->acc_lp[i], k->k1[0], a20[i]);
+            s->acc_lp[i] = al;
+            da2 += sq_small((int64_t)a20[i] - al, 10, (int64_t)1 << 24, &huge);
         }
     }
-    if (acc_ok && !huge && dg2 < s->rest_gyr_sq && da2 < s->rest_acc_sq && dr2 < s->rest_rate_sq) {
+    if (acc_ok && !huge && dg2 < (uint32_t)s->rest_gyr_sq && da2 < (uint32_t)s->rest_acc_sq &&
+        dr2 < (uint32_t)s->rest_rate_sq) {
         if (s->rest_us < s->rest_min_us) {
             s->rest_us += k->dt_us;
         }
@@ -370,60 +585,62 @@ static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t 
     }
     int64_t b2 = 0;
     for (int i = 0; i < 3; ++i) {
-        s->bias[i] = sat32((int64_t)s->bias[i] +
-                           imuq_rshr_i64((int64_t)k->k1[1] * ((int64_t)s->gyr_lp[i] - s->bias[i]), 30));
-        b2 += ((int64_t)s->bias[i] * s->bias[i]) >> 30;
+        s->bias[i] = follow(s->bias[i], k->k1[1], s->gyr_lp[i]);
+        b2 += mulq(s->bias[i], s->bias[i], 30);
     }
-    if (b2 > (((int64_t)s->bias_max * s->bias_max) >> 30)) {
+    if (b2 > mulq(s->bias_max, s->bias_max, 30)) {
         int32_t u[3] = {s->bias[0], s->bias[1], s->bias[2]};
         if (unitize(u, 3)) {
             for (int i = 0; i < 3; ++i) {
-                s->bias[i] = rsh32((int64_t)u[i] * s->bias_max, 30);
+                s->bias[i] = mulq(u[i], s->bias_max, 30);
             }
         }
     }
     return IMUQ_ROBUST_FLAG_AT_REST | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
 }
 
-/* q_g <- q_g (x) exp((0, w dt / 2)); w in Q6.25. Series to p^6 for a half-angle <= 0.5 rad,
- * larger steps halved first and the increment squared back. */
+/* q_g <- q_g (x) exp((0, w dt / 2)); w in Q6.25. Series to p^6 for a half-angle <= 0.5 rad
+ * (truncation < 1e-7; at 286 Hz and 2000 deg/s the half-angle is 0.06 rad: < 1e-14); larger
+ * steps are halved first and the increment squared back. */
 static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t dt)
 {
     int64_t h64[3];
     int32_t h[3];
     unsigned halvings = 0u;
     for (int i = 0; i < 3; ++i) {
-        h64[i] = imuq_rshr_i64((int64_t)w25[i] * (int64_t)dt, 28); /* Q57 -> Q30 of w dt / 2 */
+        h64[i] = rsh64(mul64su(w25[i], dt), 28); /* Q57 -> Q30 of w dt / 2 */
     }
     /* up to 32 rad per step: halve until every component is below 0.5 rad */
-    while ((iabs64(h64[0]) | iabs64(h64[1]) | iabs64(h64[2])) >= ((int64_t)1 << 29) && halvings < 16u) {
+    while ((iabs64(h64[0]) | iabs64(h64[1]) | iabs64(h64[2])) >= ((int64_t)1 << 29) &&
+           halvings < 16u) {
         for (int i = 0; i < 3; ++i) {
-            h64[i] = imuq_rshr_i64(h64[i], 1);
+            h64[i] = rsh64(h64[i], 1);
         }
         ++halvings;
     }
     for (int i = 0; i < 3; ++i) {
         h[i] = (int32_t)h64[i];
     }
-    int64_t p2 = 0;
+    int32_t p2;
     for (;;) {
-        p2 = imuq_rshr_i64((int64_t)h[0] * h[0] + (int64_t)h[1] * h[1] + (int64_t)h[2] * h[2], 30);
+        p2 = sat32((int64_t)mulq(h[0], h[0], 30) + mulq(h[1], h[1], 30) + mulq(h[2], h[2], 30));
         if (p2 <= (ONE_Q30 >> 2) || halvings >= 16u) {
             break;
         }
         for (int i = 0; i < 3; ++i) {
-            h[i] = rsh32(h[i], 1);
+            h[i] = (int32_t)rsh64(h[i], 1);
         }
         ++halvings;
     }
-    const int64_t p4 = imuq_rshr_i64(p2 * p2, 30);
-    const int64_t p6 = imuq_rshr_i64(p4 * p2, 30);
-    /* divisions by constants as multiplications by round(2^32 / n) (no 64-bit divide call) */
-    const int64_t cs = ONE_Q30 - imuq_rshr_i64(p2, 1) + imuq_rshr_i64(p4 * 178956971, 32) -
-                       imuq_rshr_i64(p6 * 5965232, 32);
-    const int64_t sc = ONE_Q30 - imuq_rshr_i64(p2 * 715827883, 32) +
-                       imuq_rshr_i64(p4 * 35791394, 32) - imuq_rshr_i64(p6 * 852176, 32);
-    int32_t dq[4] = {sat32(cs), rsh32(sc * h[0], 30), rsh32(sc * h[1], 30), rsh32(sc * h[2], 30)};
+    const int32_t p4 = mulq(p2, p2, 30);
+    const int32_t p6 = mulq(p4, p2, 30);
+    /* divisions by constants as multiplications by round(2^31 / n) */
+    const int64_t cs = (int64_t)ONE_Q30 - asr32(p2, 1) + mulq(p4, 89478485, 31) -
+                       mulq(p6, 2982616, 31);
+    const int32_t sc = sat32((int64_t)ONE_Q30 - mulq(p2, 357913941, 31) + mulq(p4, 17895697, 31) -
+                             mulq(p6, 426088, 31));
+    int32_t dq[4] = {sat32(cs), mulq(sc, h[0], 30), mulq(sc, h[1], 30),
+                     mulq(sc, h[2], 30)};
     for (unsigned i = 0u; i < halvings; ++i) {
         qmul(dq, dq, dq);
     }
@@ -438,14 +655,19 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a
     int32_t ai[3];
     qrotate(s->qg, a20, ai);
     const int32_t a5[3] = {rsh32(acc.x, 11), rsh32(acc.y, 11), rsh32(acc.z, 11)};
-    int64_t j2 = 0;
+    int32_t j2 = 0;
+    bool jerk_big = false;
     for (int i = 0; i < 3; ++i) {
         const int32_t c = a5[i] > INT16_MAX ? INT16_MAX : (a5[i] < INT16_MIN ? INT16_MIN : a5[i]);
-        const int64_t d = (int64_t)c - s->acc_prev[i];
-        j2 += d * d;
+        const int32_t d = c - s->acc_prev[i];
+        if (d > 32767 || d < -32767) {
+            jerk_big = true; /* > 1024 m/s^2 between samples */
+        } else {
+            j2 += (d * d) >> 2; /* Q10 / 4: sum of three < 2^31 */
+        }
         s->acc_prev[i] = (int16_t)c;
     }
-    if (s->acc_n > 0u && j2 > s->jerk_sq) {
+    if (s->acc_n > 0u && (jerk_big || j2 > (s->jerk_sq >> 2))) {
         s->gate_us = s->jerk_hold_us;
     }
     if (s->gate_us > 0u) {
@@ -463,14 +685,14 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a
         }
     } else {
         /* the increment form of robust_f32.c, in Q40 with exact int64 accumulation */
+        const unsigned ke_shift = k->ke_sh + 22u - 40u;
         for (int i = 0; i < 3; ++i) {
             const int64_t y = s->lp_y[i];
             const int64_t e0 = (int64_t)s->lp_u[i] * ((int64_t)1 << 20) - y;
             const int64_t e1 = (int64_t)ai[i] * ((int64_t)1 << 20) - y;
             const int32_t sum22 = rsh32(e0 + e1, 18);
             const int32_t p36 = rsh32(s->lp_p[i], 4);
-            const int64_t dp = imuq_rshr_i64((int64_t)k->ke_m * sum22, k->ke_sh + 22u - 40u) -
-                               imuq_rshr_i64((int64_t)k->kp * p36, 26);
+            const int64_t dp = (int64_t)mulq(k->ke_m, sum22, ke_shift) - mulq(k->kp, p36, 26);
             s->lp_y[i] = y + 2 * s->lp_p[i] + dp;
             s->lp_p[i] += dp;
             s->lp_u[i] = ai[i];
@@ -480,26 +702,51 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a
     const int32_t y20[3] = {rsh32(s->lp_y[0], 20), rsh32(s->lp_y[1], 20), rsh32(s->lp_y[2], 20)};
     int32_t v[3];
     qrotate(s->qa, y20, v);
-    uint64_t n2 = 0u;
-    for (int i = 0; i < 3; ++i) {
-        n2 += (uint64_t)((int64_t)v[i] * v[i]);
-    }
-    if (n2 > ACC_MIN_SQ_Q40 && unitize(v, 3)) {
-        int32_t corr[4];
-        if (v[2] > VZ_FLIP_Q30) {
-            /* shortest arc from v to up: (1 + vz, vy, -vx, 0) normalised (Q29 before) */
-            corr[0] = (int32_t)(((int64_t)ONE_Q30 + v[2]) / 2);
-            corr[1] = v[1] / 2;
-            corr[2] = -(v[0] / 2);
-            corr[3] = 0;
-            qnormalize(corr);
-        } else {
-            corr[0] = 0;
-            corr[1] = ONE_Q30;
-            corr[2] = 0;
-            corr[3] = 0;
+    int32_t corr[4] = {ONE_Q30, 0, 0, 0};
+    bool have = false;
+    /* Every step the correction is tiny (v within ~14 deg of up: vz^2 > 16 (vx^2 + vy^2)).
+     * Then the shortest arc (|v| + vz, vy, -vx, 0) is (1, vy / 2vz, -vx / 2vz, 0) to second
+     * order in the angle (|v| = vz (1 + O(theta^2))), and 1/vz to 2^-14 is plenty: one 32-bit
+     * division instead of a square root. Larger corrections take the exact path. */
+    if (v[2] > (1 << 14)) {
+        const int32_t h15 = asr32(v[2], 15);
+        const int32_t xs = asr32(v[0], 15);
+        const int32_t ys = asr32(v[1], 15);
+        if (h15 <= 32767 && xs * xs + ys * ys < (h15 * h15) / 16) {
+            const int32_t vz8 = asr32(v[2], 8) > 0 ? asr32(v[2], 8) : 1;
+            const int32_t r = (int32_t)((1u << 30) / (uint32_t)vz8); /* 2^38 / vz, Q(38 - f) */
+            /* vy / (2 vz) in Q30: (vy r / 2^8) / 2 */
+            corr[1] = mulq(v[1], r, 9);
+            corr[2] = -mulq(v[0], r, 9);
+            have = true;
         }
-        qmul(corr, s->qa, s->qa);
+    }
+    if (!have) {
+        uint64_t n2 = 0u;
+        for (int i = 0; i < 3; ++i) {
+            n2 += umul64(uabs32(v[i]), uabs32(v[i]));
+        }
+        if (n2 > ACC_MIN_SQ_Q40 && unitize(v, 3)) {
+            if (v[2] > VZ_FLIP_Q30) {
+                /* (1 + vz, vy, -vx, 0) / 2, normalised */
+                corr[0] = (int32_t)(((int64_t)ONE_Q30 + v[2]) / 2);
+                corr[1] = v[1] / 2;
+                corr[2] = -(v[0] / 2);
+                qnormalize(corr);
+            } else {
+                corr[0] = 0;
+                corr[1] = ONE_Q30;
+            }
+            have = true;
+        }
+    }
+    if (have) {
+        if (corr[0] > (ONE_Q30 >> 1) && corr[1] < (1 << 26) && corr[1] > -(1 << 26) &&
+            corr[2] < (1 << 26) && corr[2] > -(1 << 26)) {
+            qcorrect(corr, s->qa, s->qa); /* every step: a small correction */
+        } else {
+            qmul(corr, s->qa, s->qa); /* start-up or upside down */
+        }
         qnormalize(s->qa);
     }
     return fl;
@@ -510,27 +757,25 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
 {
     int32_t m[3] = {mag.x, mag.y, mag.z};
     if (s->latency_q16 != 0) {
-        const int32_t c[3] = {
-            rsh32((int64_t)mag.y * w25[2] - (int64_t)mag.z * w25[1], 25),
-            rsh32((int64_t)mag.z * w25[0] - (int64_t)mag.x * w25[2], 25),
-            rsh32((int64_t)mag.x * w25[1] - (int64_t)mag.y * w25[0], 25)};
+        const int32_t c[3] = {rsh32(mul64(mag.y, w25[2]) - mul64(mag.z, w25[1]), 25),
+                              rsh32(mul64(mag.z, w25[0]) - mul64(mag.x, w25[2]), 25),
+                              rsh32(mul64(mag.x, w25[1]) - mul64(mag.y, w25[0]), 25)};
         for (int i = 0; i < 3; ++i) {
-            m[i] = sat32((int64_t)m[i] + imuq_rshr_i64((int64_t)s->latency_q16 * c[i], 16));
+            m[i] = sat32((int64_t)m[i] + rsh64(mul64(s->latency_q16, c[i]), 16));
         }
     }
-    int32_t mi[3];
+    int32_t q6[4];
     int32_t me[3];
-    qrotate(s->qg, m, mi);
-    qrotate(s->qa, mi, me);
-    const uint64_t h2 = (uint64_t)((int64_t)me[0] * me[0]) + (uint64_t)((int64_t)me[1] * me[1]);
-    const uint64_t n2 = h2 + (uint64_t)((int64_t)me[2] * me[2]);
-    if (n2 == 0u || h2 <= (n2 >> 30) * MAG_HORIZ_MIN_Q30) {
+    qmul_coarse(s->qa, s->qg, q6);
+    qrotate(q6, m, me);
+    int32_t hn;
+    int32_t norm;
+    const int32_t heading = cordic_atan2(me[0], me[1], &hn);
+    const int32_t dip = cordic_atan2(me[2], hn, &norm);
+    if (norm == 0 || mul64(hn, ONE_Q30) <= mul64(norm, MAG_SIN_MIN_Q30)) {
         return IMUQ_ROBUST_FLAG_IMU_ONLY;
     }
-    const int32_t hn = isqrt64(h2);
-    const int32_t norm = isqrt64(n2);
-    const int32_t dip = imuq_atan2_q29(me[2], hn);
-    const int32_t err = wrap_q29((int64_t)imuq_atan2_q29(me[0], me[1]) - s->delta);
+    const int32_t err = wrap_q29((int64_t)heading - s->delta);
     uint32_t fl = 0u;
     if (s->mag_n == 0u || s->t_us < s->init_us) {
         if (s->mag_n < UINT16_MAX) {
@@ -545,32 +790,39 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
         return 0u;
     }
     /* weights 1 - dn^2, 1 - dd^2 (Q30), dn = (norm - ref) / (rel ref), dd = (dip - ref) / th */
-    const int64_t den = imuq_rshr_i64((int64_t)s->norm_rel * s->mag_norm, 30); /* Q16 */
-    const int64_t num = (int64_t)norm - s->mag_norm;
-    int64_t wt = 0;
-    const int64_t dd = imuq_rshr_i64(((int64_t)dip - s->mag_dip) * s->inv_dip_q16, 15); /* Q30 */
+    const int32_t den = mulq(s->norm_rel, s->mag_norm, 30); /* Q16 */
+    const int32_t num = sat32((int64_t)norm - s->mag_norm);
+    const int64_t dd = rsh64(mul64(sat32((int64_t)dip - s->mag_dip), s->inv_dip_q16), 15); /* Q30 */
+    int32_t wt = 0;
     if (den > 0 && iabs64(num) < den && iabs64(dd) < ONE_Q30) {
-        const int64_t dn = (num * ((int64_t)1 << 30)) / den;
-        const int64_t wn = ONE_Q30 - imuq_rshr_i64(dn * dn, 30);
-        const int64_t wd = ONE_Q30 - imuq_rshr_i64(dd * dd, 30);
-        wt = imuq_rshr_i64(wn * wd, 30);
+        /* |num| < den: the quotient is below 1. One 32-bit division to Q15 (both scaled so
+         * that den < 2^16; relative precision 2^-15, ample for a soft weight), then Q30. */
+        int32_t nn = num;
+        int32_t dd16 = den;
+        while (dd16 >= (1 << 16)) {
+            dd16 = asr32(dd16, 1);
+            nn = asr32(nn, 1);
+        }
+        const int32_t dn = nn * 32768 / dd16 * 32768;
+        const int32_t wn = ONE_Q30 - mulq(dn, dn, 30);
+        const int32_t wd = ONE_Q30 - mulq((int32_t)dd, (int32_t)dd, 30);
+        wt = mulq(wn, wd, 30);
     }
     if (wt > 0) {
-        const int64_t kr = imuq_rshr_i64((int64_t)k->k1[2] * wt, 30);
-        s->mag_norm = sat32((int64_t)s->mag_norm + imuq_rshr_i64(kr * num, 30));
-        s->mag_dip = sat32((int64_t)s->mag_dip + imuq_rshr_i64(kr * ((int64_t)dip - s->mag_dip), 30));
+        const int32_t kr = mulq(k->k1[2], wt, 30);
+        s->mag_norm = follow(s->mag_norm, kr, norm);
+        s->mag_dip = follow(s->mag_dip, kr, dip);
         s->cand_norm = norm;
         s->cand_dip = dip;
         s->reject_us = 0u;
     } else {
         fl |= IMUQ_ROBUST_FLAG_MAG_REJECTED;
-        const int64_t cden = imuq_rshr_i64((int64_t)s->norm_rel * s->cand_norm, 30);
+        const int32_t cden = mulq(s->norm_rel, s->cand_norm, 30);
         const int64_t cnum = (int64_t)norm - s->cand_norm;
-        const int64_t cdd = ((int64_t)dip - s->cand_dip) * s->inv_dip_q16; /* Q45 */
+        const int64_t cdd = mul64(sat32((int64_t)dip - s->cand_dip), s->inv_dip_q16); /* Q45 */
         if (iabs64(cnum) < cden && iabs64(cdd) < ((int64_t)1 << 45)) {
-            s->cand_norm = sat32((int64_t)s->cand_norm + imuq_rshr_i64((int64_t)k->k1[2] * cnum, 30));
-            s->cand_dip = sat32((int64_t)s->cand_dip +
-                                imuq_rshr_i64((int64_t)k->k1[2] * ((int64_t)dip - s->cand_dip), 30));
+            s->cand_norm = follow(s->cand_norm, k->k1[2], norm);
+            s->cand_dip = follow(s->cand_dip, k->k1[2], dip);
             s->reject_us += k->dt_us;
             if (s->reject_us >= s->new_field_us) {
                 s->mag_norm = s->cand_norm;
@@ -584,8 +836,8 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
             s->reject_us = 0u;
         }
     }
-    const int64_t kh = imuq_rshr_i64((int64_t)k->k1[3] * wt, 30);
-    s->delta = wrap_q29((int64_t)s->delta + imuq_rshr_i64(kh * err, 30));
+    const int32_t kh = mulq(k->k1[3], wt, 30);
+    s->delta = wrap_q29((int64_t)s->delta + mulq(kh, err, 30));
     return fl;
 }
 
@@ -612,7 +864,7 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
     const int32_t a20[3] = {shl_sat(acc.x, 4), shl_sat(acc.y, 4), shl_sat(acc.z, 4)};
     uint64_t an2 = 0u;
     for (int i = 0; i < 3; ++i) {
-        an2 += (uint64_t)((int64_t)a20[i] * a20[i]);
+        an2 += umul64(uabs32(a20[i]), uabs32(a20[i]));
     }
     const bool acc_ok = an2 > ACC_MIN_SQ_Q40;
     uint32_t fl = keep;
@@ -623,9 +875,9 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
         }
     }
     fl |= rest_step(self, &k, g30, a20, acc_ok);
-    const int32_t w25[3] = {sat32((int64_t)gyr.x - imuq_rshr_i64(self->bias[0], 5)),
-                            sat32((int64_t)gyr.y - imuq_rshr_i64(self->bias[1], 5)),
-                            sat32((int64_t)gyr.z - imuq_rshr_i64(self->bias[2], 5))};
+    const int32_t w25[3] = {sat32((int64_t)gyr.x - rsh64(self->bias[0], 5)),
+                            sat32((int64_t)gyr.y - rsh64(self->bias[1], 5)),
+                            sat32((int64_t)gyr.z - rsh64(self->bias[2], 5))};
     strapdown(self, w25, dt);
     if (acc_ok) {
         fl |= acc_step(self, &k, a20, acc);

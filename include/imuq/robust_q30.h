@@ -100,7 +100,7 @@ typedef struct imuq_robust_q30 {
     uint32_t inv_tau_q16[4]; ///< Q16.16 1/s: rest, bias, mag reference, heading.
     int32_t rest_gyr_sq;  ///< Q1.30 (rad/s)^2.
     int32_t rest_rate_sq; ///< Q1.30 (rad/s)^2.
-    int32_t rest_acc_sq;  ///< Q7.24 (m/s^2)^2.
+    int32_t rest_acc_sq;  ///< Q11.20 (m/s^2)^2.
     int32_t bias_max;     ///< Q1.30 rad/s.
     int32_t jerk_sq;      ///< Q21.10 (m/s^2)^2 (compared with Q5 differences).
     uint32_t jerk_hold_us;
