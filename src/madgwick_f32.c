@@ -23,6 +23,17 @@
 #define QNORM_SQ_MAX 1e6f
 #define SQRT_HALF_F 0.70710678118654752f
 
+/* FMA(a, b, c) = a * b + c, fused where the target has a single-precision fused multiply-add
+ * instruction (Cortex-M4F/M7 vfma; x86 with -mfma), plain elsewhere. ISO C mode turns off
+ * contraction, so the fusion is spelled out: it saves ~30 instructions per update on M4F.
+ * Results differ between the two forms only by float rounding. */
+#if defined(__GNUC__) && (defined(__FP_FAST_FMAF) || defined(__ARM_FEATURE_FMA)) && \
+    !defined(__SOFTFP__)
+#define FMA(a, b, c) __builtin_fmaf((a), (b), (c))
+#else
+#define FMA(a, b, c) ((a) * (b) + (c))
+#endif
+
 const imuq_madgwick_config_f32_t imuq_madgwick_default_config_f32 = {
     0.1f, 0.0f, 0.5f, IMUQ_EARTH_ENU, IMUQ_MADGWICK_START_FIRST_SAMPLE};
 
@@ -218,7 +229,7 @@ static imuq_status_t step(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, float dt
                           float ux, float uy, float uz, uint32_t flags)
 {
     const float q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
-    const float gg = r * r + ux * ux + uy * uy + uz * uz;
+    const float gg = FMA(uz, uz, FMA(uy, uy, FMA(ux, ux, r * r)));
     const float rg = (gg > 0.0f) ? 1.0f / IMUQ_SQRTF(gg) : 0.0f; /* gg == 0: no correction */
     const float k = self->beta * dt * rg;
     const float hdt = 0.5f * dt;
@@ -226,19 +237,19 @@ static imuq_status_t step(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, float dt
     float p0, p1, p2, p3, n0, n1, n2, n3, nn, rn;
     if (self->zeta > 0.0f) {
         const float kz = 2.0f * self->zeta * dt * rg;
-        bx += kz * ux;
-        by += kz * uy;
-        bz += kz * uz;
+        bx = FMA(kz, ux, bx);
+        by = FMA(kz, uy, by);
+        bz = FMA(kz, uz, bz);
     }
-    p0 = 1.0f - k * r;
-    p1 = (g.x - bx) * hdt - k * ux;
-    p2 = (g.y - by) * hdt - k * uy;
-    p3 = (g.z - bz) * hdt - k * uz;
-    n0 = q0 * p0 - q1 * p1 - q2 * p2 - q3 * p3;
-    n1 = q0 * p1 + q1 * p0 + q2 * p3 - q3 * p2;
-    n2 = q0 * p2 - q1 * p3 + q2 * p0 + q3 * p1;
-    n3 = q0 * p3 + q1 * p2 - q2 * p1 + q3 * p0;
-    nn = n0 * n0 + n1 * n1 + n2 * n2 + n3 * n3;
+    p0 = FMA(-k, r, 1.0f);
+    p1 = FMA(-k, ux, (g.x - bx) * hdt);
+    p2 = FMA(-k, uy, (g.y - by) * hdt);
+    p3 = FMA(-k, uz, (g.z - bz) * hdt);
+    n0 = FMA(-q3, p3, FMA(-q2, p2, FMA(-q1, p1, q0 * p0)));
+    n1 = FMA(-q3, p2, FMA(q2, p3, FMA(q1, p0, q0 * p1)));
+    n2 = FMA(q3, p1, FMA(q2, p0, FMA(-q1, p3, q0 * p2)));
+    n3 = FMA(q3, p0, FMA(-q2, p1, FMA(q1, p2, q0 * p3)));
+    nn = FMA(n3, n3, FMA(n2, n2, FMA(n1, n1, n0 * n0)));
     /* catches every NaN/Inf that reached the arithmetic, and overflow of huge finite input */
     if (!(nn > QNORM_SQ_MIN && nn < QNORM_SQ_MAX)) {
         return reject(self, finite3(g) ? IMUQ_ERR_RANGE : IMUQ_ERR_NOT_FINITE);
@@ -275,11 +286,12 @@ static imuq_status_t imu_step(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, floa
                               float az, float dt, uint32_t flags)
 {
     const float q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
-    const float vx = 2.0f * (q1 * q3 - q0 * q2);
-    const float vy = 2.0f * (q2 * q3 + q0 * q1);
-    const float vz = 1.0f - 2.0f * (q1 * q1 + q2 * q2);
-    const float r = 1.0f - (vx * ax + vy * ay + vz * az) - vz + az;
-    return step(self, g, dt, r, vy * az - vz * ay, vz * ax - vx * az, vx * ay - vy * ax, flags);
+    const float vx = 2.0f * FMA(q1, q3, -q0 * q2);
+    const float vy = 2.0f * FMA(q2, q3, q0 * q1);
+    const float vz = FMA(-2.0f, FMA(q2, q2, q1 * q1), 1.0f);
+    const float r = 1.0f - FMA(vz, az, FMA(vy, ay, vx * ax)) - vz + az;
+    return step(self, g, dt, r, FMA(vy, az, -vz * ay), FMA(vz, ax, -vx * az), FMA(vx, ay, -vy * ax),
+                flags);
 }
 
 imuq_status_t imuq_madgwick_update_imu_f32(imuq_madgwick_f32_t *self, imuq_vec3_f32_t gyr_rad_s,
@@ -377,10 +389,10 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
     r21 = yz + wx;
     r22 = 1.0f - (xx + yy);
     /* h = R m: the measured field in the earth frame */
-    hx = r00 * mx + r01 * my + r02 * mz;
-    hy = r10 * mx + r11 * my + r12 * mz;
-    hz = r20 * mx + r21 * my + r22 * mz;
-    hxy = hx * hx + hy * hy;
+    hx = FMA(r02, mz, FMA(r01, my, r00 * mx));
+    hy = FMA(r12, mz, FMA(r11, my, r10 * mx));
+    hz = FMA(r22, mz, FMA(r21, my, r20 * mx));
+    hxy = FMA(hy, hy, hx * hx);
     if (hxy < MAG_HORIZ_SQ_MIN) { /* field (nearly) vertical: no heading information */
         goto imu_only;
     }
@@ -388,16 +400,16 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
      * code takes sqrt(h_x^2 + h_y^2) for 2 b_x: the bug this fixes). v = R^T b. */
     bx = IMUQ_SQRTF(hxy);
     bz = hz;
-    v0 = bx * r00 + bz * r20;
-    v1 = bx * r01 + bz * r21;
-    v2 = bx * r02 + bz * r22;
+    v0 = FMA(bz, r20, bx * r00);
+    v1 = FMA(bz, r21, bx * r01);
+    v2 = FMA(bz, r22, bx * r02);
     /* r = (1 - g.a - (g_z - a_z)) + (|b|^2 - v.m - b_x (v_x - m_x) - b_z (v_z - m_z)),
      * g = (r20, r21, r22) the predicted gravity; u = g x a + v x m */
-    r = 1.0f - (r20 * ax + r21 * ay + r22 * az) - r22 + az + (hxy + hz * hz) -
-        (v0 * mx + v1 * my + v2 * mz) - bx * (v0 - mx) - bz * (v2 - mz);
-    return step(self, gyr_rad_s, dt_s, r, r21 * az - r22 * ay + v1 * mz - v2 * my,
-                r22 * ax - r20 * az + v2 * mx - v0 * mz, r20 * ay - r21 * ax + v0 * my - v1 * mx,
-                IMUQ_MADGWICK_FLAG_INITIALISED);
+    r = 1.0f - FMA(r22, az, FMA(r21, ay, r20 * ax)) - r22 + az + FMA(hz, hz, hxy) -
+        FMA(v2, mz, FMA(v1, my, v0 * mx)) - FMA(bz, v2 - mz, bx * (v0 - mx));
+    return step(self, gyr_rad_s, dt_s, r, FMA(-v2, my, FMA(v1, mz, FMA(-r22, ay, r21 * az))),
+                FMA(-v0, mz, FMA(v2, mx, FMA(-r20, az, r22 * ax))),
+                FMA(-v1, mx, FMA(v0, my, FMA(-r21, ax, r20 * ay))), IMUQ_MADGWICK_FLAG_INITIALISED);
 imu_only:
     return imu_step(self, gyr_rad_s, ax, ay, az, dt_s,
                     IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
