@@ -6,8 +6,10 @@
 #                       between the FIXED-REPORT markers.
 
 IMUQ_FIXED_ERR_OBJ := $(BUILD)/obj/test/fixed_err.o
-IMUQ_TEST_EXTRA_test_fixed := $(IMUQ_FIXED_ERR_OBJ)
-IMUQ_TEST_EXTRA_test_quat_q30 := $(IMUQ_FIXED_ERR_OBJ)
+# The suites #include test/fixed_err.c (one source per suite, as CMake builds them); these
+# lines only make them relink when the measurement code or the reference vectors change.
+$(BUILD)/test/test_fixed: test/fixed_err.c test/fixed_err.h
+$(BUILD)/test/test_quat_q30: test/fixed_err.c test/fixed_err.h test/ref/fixed_ref.h
 
 tools: $(BUILD)/bin/imuq-fixed-report
 

@@ -6,6 +6,9 @@
 #include <math.h>
 
 #include "fixed_err.h"
+/* The measurement code is compiled into each suite (not linked as an extra object) so that
+ * every build (Makefile, CMake, the on-target images) builds the suite from its one source. */
+#include "fixed_err.c"
 #include "imuq/fixed.h"
 #include "imuq/fixed_conv.h"
 #include "imuq_test.h"

@@ -6,6 +6,9 @@
 #include <stdint.h>
 
 #include "fixed_err.h"
+/* The measurement code is compiled into each suite (not linked as an extra object) so that
+ * every build (Makefile, CMake, the on-target images) builds the suite from its one source. */
+#include "fixed_err.c"
 #include "imuq/quat_q30.h"
 #include "imuq_test.h"
 #include "ref/fixed_ref.h"
@@ -45,11 +48,11 @@ static imuq_quat_q30_t qq(int32_t w, int32_t x, int32_t y, int32_t z)
 /* Q1.30 -> double quaternion for TEST_ASSERT_QUAT_WITHIN. */
 typedef struct {
     double w, x, y, z;
-} qd_t;
+} tq_t;
 
-static qd_t qd(imuq_quat_q30_t q)
+static tq_t tq(imuq_quat_q30_t q)
 {
-    qd_t r;
+    tq_t r;
     r.w = q.w / Q30D;
     r.x = q.x / Q30D;
     r.y = q.y / Q30D;
@@ -222,8 +225,8 @@ static void test_integrate_ConstantRateReachesExactAngle(void)
          * constant rate the rounding of h = w dt / 2 to Q1.30 repeats (here 0.125 LSB of h,
          * 2.3e-7 rad after 1000 steps), so the bound is 1e-6 rad, not sqrt(1000) steps. */
         const double half = 1000.0 * dt_s / 2.0;
-        const qd_t e = {cos(half), 0.0, 0.0, sin(half)};
-        TEST_ASSERT_QUAT_WITHIN(1e-6, e, qd(q));
+        const tq_t e = {cos(half), 0.0, 0.0, sin(half)};
+        TEST_ASSERT_QUAT_WITHIN(1e-6, e, tq(q));
     }
 }
 
@@ -250,9 +253,9 @@ static void test_integrate_FullScaleRateOverOneSecondIsAccurate(void)
     const imuq_vec3_q25_t w = {INT32_MAX, 0, 0};
     imuq_quat_q30_t o;
     const double ang = (INT32_MAX / 33554432.0) * (UINT32_MAX / 4294967296.0);
-    const qd_t e = {cos(ang / 2.0), sin(ang / 2.0), 0.0, 0.0};
+    const tq_t e = {cos(ang / 2.0), sin(ang / 2.0), 0.0, 0.0};
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_q30(imuq_quat_identity_q30(), w, UINT32_MAX, &o));
-    TEST_ASSERT_QUAT_WITHIN(3e-7, e, qd(o));
+    TEST_ASSERT_QUAT_WITHIN(3e-7, e, tq(o));
 }
 
 static void test_errorTable_Integrate(void) { check_op("imuq_quat_integrate_q30"); }
@@ -370,10 +373,10 @@ static void test_nlerp_EndpointsAndShortestPath(void)
     const imuq_quat_q30_t nb = qq(-b.w, -b.x, -b.y, -b.z);
     imuq_quat_q30_t o;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_nlerp_q30(a, nb, 0, &o));
-    TEST_ASSERT_QUAT_WITHIN(1e-8, qd(a), qd(o));
+    TEST_ASSERT_QUAT_WITHIN(1e-8, tq(a), tq(o));
     TEST_ASSERT_TRUE(o.w > 0); /* stays on a's side */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_nlerp_q30(a, nb, ONE, &o));
-    TEST_ASSERT_QUAT_WITHIN(1e-8, qd(b), qd(o));
+    TEST_ASSERT_QUAT_WITHIN(1e-8, tq(b), tq(o));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_quat_nlerp_q30(a, qq(0, 0, 0, 0), 5, &o));
     TEST_ASSERT_EQUAL_INT(ONE, o.w);
 }
@@ -384,9 +387,9 @@ static void test_slerp_HalfwayHasHalfTheAngleAndClampsT(void)
     const imuq_quat_q30_t b = axis_rot(2.0, 2);
     imuq_quat_q30_t o;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_slerp_q30(a, b, ONE / 4, &o));
-    TEST_ASSERT_QUAT_WITHIN(2e-8, qd(axis_rot(0.5, 2)), qd(o));
+    TEST_ASSERT_QUAT_WITHIN(2e-8, tq(axis_rot(0.5, 2)), tq(o));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_slerp_q30(a, b, INT32_MAX, &o)); /* t > 1 -> 1 */
-    TEST_ASSERT_QUAT_WITHIN(2e-8, qd(b), qd(o));
+    TEST_ASSERT_QUAT_WITHIN(2e-8, tq(b), tq(o));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_quat_slerp_q30(qq(0, 0, 0, 0), b, 0, &o));
 }
 
