@@ -362,7 +362,7 @@ static void test_magnet_Approaching_HeadingHeldAndRecovers(void)
     const double w_e[3] = {0.0, 0.0, 5.0 * DEG};
     const magnet_t mg = {30.0, 50.0, 1.0, 1.5, 20.0, 30.0};
     imuq_vec3_f32_t g, a, m;
-    double h_before = 0.0, worst = 0.0;
+    double h_before = 0.0, worst = 0.0, h_final = 1.0;
     uint32_t rejected_seen = 0u;
     sim_init(&s, 0.0, 20.0, 10.0);
     init_default();
@@ -377,15 +377,14 @@ static void test_magnet_Approaching_HeadingHeldAndRecovers(void)
         rejected_seen |= imuq_robust_get_flags_f32(&filt) & IMUQ_ROBUST_FLAG_MAG_REJECTED;
         if (t < 29.0) {
             h_before = h;
-        } else if (fabs(h - h_before) > worst) {
-            worst = fabs(h - h_before);
+        } else if (t < 51.0 && fabs(h - h_before) > worst) {
+            worst = fabs(h - h_before); /* while the magnet is there (and its ramps) */
         }
-        if (t > 80.0 - DT) {
-            imuq_test_printf("    magnet: heading moved %.3f deg, final error %.4f deg\n",
-                             worst / DEG, h / DEG);
-            TEST_ASSERT_TRUE(fabs(h) < 0.1 * DEG);
-        }
+        h_final = h;
     }
+    imuq_test_printf("    magnet: heading moved %.4f deg, error 30 s after it left %.4f deg\n",
+                     worst / DEG, h_final / DEG);
+    TEST_ASSERT_TRUE(fabs(h_final) < 0.1 * DEG);
     TEST_ASSERT_TRUE(rejected_seen != 0u);
     TEST_ASSERT_TRUE(worst < 0.5 * DEG);
 }
