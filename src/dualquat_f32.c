@@ -134,7 +134,7 @@ imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f
     d = quat_make(q.dual.w / n, q.dual.x / n, q.dual.y / n, q.dual.z / n);
     if (!imuq_quat_is_finite_f32(d)) {
         *out = imuq_dualquat_identity_f32(); /* dual part beyond float range after scaling */
-        return IMUQ_ERR_NOT_FINITE;
+        return IMUQ_ERR_RANGE;
     }
     d = imuq_quat_add_f32(d, imuq_quat_scale_f32(r, -imuq_quat_dot_f32(r, d)));
     /* a second pass removes what rounding of the first left along r (about 5 ulps of |d|
@@ -148,6 +148,7 @@ imuq_status_t imuq_dualquat_from_rot_trans_f32(imuq_quat_f32_t rot, imuq_vec3_f3
                                                imuq_dualquat_f32_t *out)
 {
     imuq_quat_f32_t r;
+    imuq_quat_f32_t d;
     imuq_status_t st;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
@@ -160,7 +161,11 @@ imuq_status_t imuq_dualquat_from_rot_trans_f32(imuq_quat_f32_t rot, imuq_vec3_f3
     if (st != IMUQ_OK) {
         return st;
     }
-    *out = dq_make(r, dual_of(r, t));
+    d = dual_of(r, t);
+    if (!imuq_quat_is_finite_f32(d)) {
+        return IMUQ_ERR_RANGE; /* |t| near FLT_MAX: the dual part overflows */
+    }
+    *out = dq_make(r, d);
     return IMUQ_OK;
 }
 
@@ -283,6 +288,10 @@ imuq_status_t imuq_dualquat_from_screw_f32(const imuq_screw_f32_t *s, imuq_dualq
     out->real = quat_make(c, sn * l.x, sn * l.y, sn * l.z);
     out->dual = quat_make(-hd * sn, hd * c * l.x + sn * m.x, hd * c * l.y + sn * m.y,
                           hd * c * l.z + sn * m.z);
+    if (!imuq_dualquat_is_finite_f32(*out)) {
+        *out = imuq_dualquat_identity_f32(); /* moment or disp near FLT_MAX overflowed */
+        return IMUQ_ERR_RANGE;
+    }
     return IMUQ_OK;
 }
 
@@ -290,12 +299,21 @@ imuq_status_t imuq_dualquat_to_rot_trans_f32(imuq_dualquat_f32_t dq, imuq_quat_f
                                              imuq_vec3_f32_t *t)
 {
     imuq_dualquat_f32_t u;
-    const imuq_status_t st = imuq_dualquat_normalize_f32(dq, &u); /* identity on error */
+    imuq_status_t st = imuq_dualquat_normalize_f32(dq, &u); /* identity on error */
+    imuq_vec3_f32_t tr = vec_zero();
+    if (st == IMUQ_OK) {
+        tr = dq_trans(u);
+        if (!imuq_vec3_is_finite_f32(tr)) {
+            u = imuq_dualquat_identity_f32(); /* |t| beyond FLT_MAX */
+            tr = vec_zero();
+            st = IMUQ_ERR_RANGE;
+        }
+    }
     if (rot != NULL) {
         *rot = u.real;
     }
     if (t != NULL) {
-        *t = (st == IMUQ_OK) ? dq_trans(u) : vec_zero();
+        *t = tr;
     }
     return st;
 }
@@ -370,6 +388,9 @@ imuq_status_t imuq_dualquat_to_screw_f32(imuq_dualquat_f32_t dq, imuq_screw_f32_
         u = dq_scale(u, -1.0f); /* angle in [0, pi] */
     }
     t = dq_trans(u);
+    if (!imuq_vec3_is_finite_f32(t)) {
+        return IMUQ_ERR_RANGE; /* |t| beyond FLT_MAX */
+    }
     s = imuq_vec3_norm_f32(quat_vec(u.real));
     angle = 2.0f * IMUQ_ATAN2F(s, u.real.w);
     if (angle < IMUQ_DQ_SCREW_MIN_ANGLE) {
@@ -392,6 +413,10 @@ imuq_status_t imuq_dualquat_to_screw_f32(imuq_dualquat_f32_t dq, imuq_screw_f32_
     out->moment = imuq_vec3_cross_f32(p, l);
     out->angle_rad = angle;
     out->disp = d;
+    if (!imuq_vec3_is_finite_f32(out->moment) || !IMUQ_ISFINITE(d)) {
+        *out = screw_identity(); /* translation or axis distance beyond float range */
+        return IMUQ_ERR_RANGE;
+    }
     return IMUQ_OK;
 }
 
@@ -439,7 +464,7 @@ imuq_status_t imuq_dualquat_inverse_f32(imuq_dualquat_f32_t q, imuq_dualquat_f32
     /* (r + eps d)^-1 = r^-1 - eps r^-1 d r^-1 */
     d = imuq_quat_scale_f32(imuq_quat_mul_f32(imuq_quat_mul_f32(ri, q.dual), ri), -1.0f);
     if (!imuq_quat_is_finite_f32(d)) {
-        return IMUQ_ERR_NOT_FINITE;
+        return IMUQ_ERR_RANGE; /* the inverse's dual part overflows float */
     }
     *out = dq_make(ri, d);
     return IMUQ_OK;
@@ -460,9 +485,13 @@ imuq_status_t imuq_dualquat_norm_f32(imuq_dualquat_f32_t q, imuq_dualnum_f32_t *
     if (!(n > IMUQ_DQ_MIN_REAL)) {
         return IMUQ_ERR_DEGENERATE;
     }
-    out->real = n;
     /* (r . d) / n, written as (r / n) . d so that huge r cannot overflow the dot product */
-    out->dual = imuq_quat_dot_f32(imuq_quat_scale_f32(q.real, 1.0f / n), q.dual);
+    const float dual = imuq_quat_dot_f32(imuq_quat_scale_f32(q.real, 1.0f / n), q.dual);
+    if (!IMUQ_ISFINITE(n) || !IMUQ_ISFINITE(dual)) {
+        return IMUQ_ERR_RANGE; /* |q_r| or the dual part of the norm beyond FLT_MAX */
+    }
+    out->real = n;
+    out->dual = dual;
     return IMUQ_OK;
 }
 
@@ -526,6 +555,10 @@ imuq_status_t imuq_dualquat_transform_point_f32(imuq_dualquat_f32_t dq, imuq_vec
         return st;
     }
     *out = imuq_vec3_add_f32(rotate_scaled(r, k, p), t);
+    if (!imuq_vec3_is_finite_f32(*out) || !imuq_vec3_is_finite_f32(t)) {
+        *out = p; /* the transformed point (or t itself) lies beyond float range */
+        return IMUQ_ERR_RANGE;
+    }
     return IMUQ_OK;
 }
 
@@ -549,6 +582,10 @@ imuq_status_t imuq_dualquat_transform_dir_f32(imuq_dualquat_f32_t dq, imuq_vec3_
         return st;
     }
     *out = rotate_scaled(r, k, d);
+    if (!imuq_vec3_is_finite_f32(*out)) {
+        *out = d; /* |d| near FLT_MAX overflowed inside the rotation */
+        return IMUQ_ERR_RANGE;
+    }
     return IMUQ_OK;
 }
 
@@ -617,8 +654,8 @@ imuq_status_t imuq_dualquat_sclerp_f32(imuq_dualquat_f32_t a, imuq_dualquat_f32_
                                                ratio));
     step.real = quat_make(IMUQ_COSF(th), IMUQ_SINF(th) * l.x, IMUQ_SINF(th) * l.y,
                           IMUQ_SINF(th) * l.z);
-    if (!imuq_vec3_is_finite_f32(tt)) {
-        return IMUQ_ERR_NOT_FINITE; /* huge |t| extrapolation overflowed */
+    if (!imuq_vec3_is_finite_f32(tt) || !imuq_vec3_is_finite_f32(tr)) {
+        return IMUQ_ERR_RANGE; /* huge translations or |t| extrapolation overflowed */
     }
     step.dual = dual_of(step.real, tt);
     return imuq_dualquat_normalize_f32(imuq_dualquat_mul_f32(ua, step), out);
@@ -667,6 +704,9 @@ imuq_status_t imuq_dualquat_dlb_f32(const imuq_dualquat_f32_t *poses, const floa
         const float w = (imuq_quat_dot_f32(u.real, pivot.real) < 0.0f) ? -weights[i] : weights[i];
         sum.real = imuq_quat_add_f32(sum.real, imuq_quat_scale_f32(u.real, w));
         sum.dual = imuq_quat_add_f32(sum.dual, imuq_quat_scale_f32(u.dual, w));
+    }
+    if (!imuq_dualquat_is_finite_f32(sum)) {
+        return IMUQ_ERR_RANGE; /* huge weights or translations overflowed the sum */
     }
     st = imuq_dualquat_normalize_f32(sum, out);
     return st;

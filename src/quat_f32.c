@@ -133,17 +133,19 @@ float imuq_quat_norm_f32(imuq_quat_f32_t q)
                    quat_make(q.w / m, q.x / m, q.y / m, q.z / m)));
 }
 
-/* Unit quaternion along q and |q|; returns the status normalize documents. On error *u is the
- * identity and *n is 0. */
-static imuq_status_t quat_unit(imuq_quat_f32_t q, imuq_quat_f32_t *u, float *n)
+/* Unit quaternion along q, and |q| = (*scale) * (*rest) as two factors (their product
+ * overflows for |q| > FLT_MAX although both are finite); returns the status normalize
+ * documents. On error *u is the identity and both factors are 0. */
+static imuq_status_t quat_unit2(imuq_quat_f32_t q, imuq_quat_f32_t *u, float *scale, float *rest)
 {
     float n2;
     float m;
     float k;
     imuq_quat_f32_t s;
+    *scale = 0.0f;
+    *rest = 0.0f;
     if (!imuq_quat_is_finite_f32(q)) {
         *u = imuq_quat_identity_f32();
-        *n = 0.0f;
         return IMUQ_ERR_NOT_FINITE;
     }
     n2 = imuq_quat_norm_sq_f32(q);
@@ -155,7 +157,6 @@ static imuq_status_t quat_unit(imuq_quat_f32_t q, imuq_quat_f32_t *u, float *n)
         m = max4(IMUQ_FABSF(q.w), IMUQ_FABSF(q.x), IMUQ_FABSF(q.y), IMUQ_FABSF(q.z));
         if (!(m > 0.0f)) {
             *u = imuq_quat_identity_f32();
-            *n = 0.0f;
             return IMUQ_ERR_DEGENERATE;
         }
         /* Division (not multiplication by 1/m): 1/m overflows for subnormal m. */
@@ -165,8 +166,19 @@ static imuq_status_t quat_unit(imuq_quat_f32_t q, imuq_quat_f32_t *u, float *n)
     /* Four divisions rather than one reciprocal and four products: one rounding less, which
      * keeps ||q| - 1| within about 2 float ulps. */
     *u = quat_make(s.w / k, s.x / k, s.y / k, s.z / k);
-    *n = m * k;
+    *scale = m;
+    *rest = k;
     return IMUQ_OK;
+}
+
+/* quat_unit2 with |q| as one number (+Inf beyond FLT_MAX, 0 on error). */
+static imuq_status_t quat_unit(imuq_quat_f32_t q, imuq_quat_f32_t *u, float *n)
+{
+    float m;
+    float k;
+    const imuq_status_t st = quat_unit2(q, u, &m, &k);
+    *n = m * k;
+    return st;
 }
 
 imuq_status_t imuq_quat_normalize_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
@@ -290,27 +302,31 @@ imuq_quat_f32_t imuq_quat_exp_f32(imuq_quat_f32_t q)
 imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
 {
     imuq_quat_f32_t u;
-    float n;
+    float m;
+    float k0;
+    float ln;
     float s;
     imuq_status_t st;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
-    st = quat_unit(q, &u, &n);
+    st = quat_unit2(q, &u, &m, &k0);
     if (st != IMUQ_OK) {
         *out = quat_make(0.0f, 0.0f, 0.0f, 0.0f);
         return st;
     }
+    /* ln|q| = ln(m) + ln(k): finite even where |q| = m k itself exceeds FLT_MAX */
+    ln = IMUQ_LOGF(m) + IMUQ_LOGF(k0);
     s = imuq_vec3_norm_f32(quat_vec(u));
     if (s > 0.0f) {
         /* theta = atan2(s, w) in [0, pi]; theta / s is accurate for tiny s too. */
         const float k = IMUQ_ATAN2F(s, u.w) / s;
-        *out = quat_make(IMUQ_LOGF(n), u.x * k, u.y * k, u.z * k);
+        *out = quat_make(ln, u.x * k, u.y * k, u.z * k);
     } else if (u.w < 0.0f) {
         /* q = -|q|: a half turn whose axis is undefined; the x axis is chosen. */
-        *out = quat_make(IMUQ_LOGF(n), IMUQ_PI_F, 0.0f, 0.0f);
+        *out = quat_make(ln, IMUQ_PI_F, 0.0f, 0.0f);
     } else {
-        *out = quat_make(IMUQ_LOGF(n), 0.0f, 0.0f, 0.0f);
+        *out = quat_make(ln, 0.0f, 0.0f, 0.0f);
     }
     return IMUQ_OK;
 }

@@ -841,10 +841,9 @@ static void test_normalize_ZeroRealNaNOrNull_ReturnsStatusAndIdentity(void)
     assert_dq_identity(out);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_dualquat_normalize_f32(q, NULL));
     /* tiny real part with a large dual part: dual / |q_r| overflows -> reported, not Inf */
-    q.real = quat4(1e-30f, 0.0f, 0.0f, 0.0f);
-    q.real.w = 2e-30f;
+    q.real = quat4(2e-30f, 0.0f, 0.0f, 0.0f);
     q.dual = quat4(0.0f, 1e20f, 0.0f, 0.0f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_dualquat_normalize_f32(q, &out));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_dualquat_normalize_f32(q, &out));
     assert_dq_identity(out);
 }
 
@@ -1009,6 +1008,100 @@ static void test_sclerpAndDlb_BadInput_ReturnStatusAndIdentity(void)
     assert_dq_identity(out);
 }
 
+/* Finite inputs whose results overflow float (found by the dualquat_f32 fuzz target: Inf - Inf
+ * gave NaN with IMUQ_OK): IMUQ_ERR_RANGE with the fallback. */
+static void test_overflowingResults_ReturnRangeNotNaN(void)
+{
+    const float c = 0.70710678f;
+    imuq_dualquat_f32_t q = imuq_dualquat_identity_f32();
+    imuq_dualquat_f32_t out;
+    imuq_screw_f32_t s;
+    imuq_vec3_f32_t v;
+    q.dual = quat4(FLT_MAX, -FLT_MAX, FLT_MAX, 0.0f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_dualquat_transform_point_f32(q, vec3(1.0f, 2.0f, 3.0f), &v));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 2.0, (double)v.y);
+    q.real = quat4(0.8f, 0.6f, 0.0f, 0.0f);
+    q.dual = quat4(0.0f, FLT_MAX, -FLT_MAX, FLT_MAX);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_dualquat_to_screw_f32(q, &s));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, (double)s.axis.x);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, (double)s.disp + vnorm_d(s.moment));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_dualquat_to_rot_trans_f32(q, NULL, &v));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, vnorm_d(v));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE,
+                          imuq_dualquat_from_rot_trans_f32(quat4(c, 0.0f, 0.0f, c), vec3(FLT_MAX, -FLT_MAX, 0.0f), &out));
+    assert_dq_identity(out);
+    /* moment . axis overflows while projecting the moment onto the Pluecker condition */
+    s.axis = vec3(1.0f, 1.0f, 1.0f);
+    s.moment = vec3(FLT_MAX, FLT_MAX, FLT_MAX);
+    s.angle_rad = 1.0f;
+    s.disp = FLT_MAX;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_dualquat_from_screw_f32(&s, &out));
+    assert_dq_identity(out);
+    /* |R d| = |d| > FLT_MAX after a 45 deg turn of (FLT_MAX, FLT_MAX, 0) onto an axis */
+    q.real = quat4(0.92387953f, 0.0f, 0.0f, 0.38268343f);
+    q.dual = quat4(0.0f, 0.0f, 0.0f, 0.0f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_dualquat_transform_dir_f32(q, vec3(FLT_MAX, FLT_MAX, 0.0f), &v));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, (double)FLT_MAX, (double)v.x);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, (double)v.z);
+}
+
+/* Never NaN: 10,000 random dual quaternions whose components span 1e-38 .. 1e38 through every
+ * function with a status. Each returns a valid status and, whatever it is, finite output. */
+static void test_extremeFiniteInputs_NeverProduceNaN(void)
+{
+    rng_t g = rng_seed(0xD0A1000EULL);
+    int i;
+    int k;
+    for (i = 0; i < PROP_N; ++i) {
+        imuq_dualquat_f32_t q[2];
+        float comp[16];
+        imuq_dualquat_f32_t out;
+        imuq_vec3_f32_t v;
+        imuq_quat_f32_t r;
+        imuq_screw_f32_t s;
+        imuq_dualnum_f32_t n;
+        imuq_mat34_f32_t m;
+        const float w[2] = {rng_range(&g, -2.0, 2.0), to_f32(pow(10.0, 38.0 * rng_u(&g)))};
+        for (k = 0; k < 16; ++k) {
+            comp[k] = to_f32(rng_u(&g) * pow(10.0, 38.0 * rng_u(&g)));
+        }
+        q[0].real = quat_at(comp);
+        q[0].dual = quat_at(comp + 4);
+        q[1].real = quat_at(comp + 8);
+        q[1].dual = quat_at(comp + 12);
+        v = vec_at(comp + 5);
+        TEST_ASSERT_TRUE(imuq_dualquat_normalize_f32(q[0], &out) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(out));
+        TEST_ASSERT_TRUE(imuq_dualquat_inverse_f32(q[0], &out) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(out));
+        TEST_ASSERT_TRUE(imuq_dualquat_sclerp_f32(q[0], q[1], w[0], &out) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(out));
+        TEST_ASSERT_TRUE(imuq_dualquat_dlb_f32(q, w, 2U, &out) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(out));
+        TEST_ASSERT_TRUE(imuq_dualquat_from_rot_trans_f32(q[0].real, v, &out) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(out));
+        TEST_ASSERT_TRUE(imuq_dualquat_to_rot_trans_f32(q[0], &r, &v) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_quat_is_finite_f32(r) && imuq_vec3_is_finite_f32(v));
+        TEST_ASSERT_TRUE(imuq_dualquat_to_mat34_f32(q[1], &m) <= IMUQ_OK);
+        for (k = 0; k < 12; ++k) {
+            TEST_ASSERT_TRUE(isfinite(m.m[k]));
+        }
+        TEST_ASSERT_TRUE(imuq_dualquat_to_screw_f32(q[0], &s) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_vec3_is_finite_f32(s.axis) && imuq_vec3_is_finite_f32(s.moment) &&
+                         isfinite(s.angle_rad) && isfinite(s.disp));
+        s.moment = vec_at(comp + 9);
+        s.disp = comp[15];
+        TEST_ASSERT_TRUE(imuq_dualquat_from_screw_f32(&s, &out) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(out));
+        TEST_ASSERT_TRUE(imuq_dualquat_norm_f32(q[1], &n) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(isfinite(n.real) && isfinite(n.dual));
+        TEST_ASSERT_TRUE(imuq_dualquat_transform_point_f32(q[1], vec_at(comp + 1), &v) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_vec3_is_finite_f32(v));
+        TEST_ASSERT_TRUE(imuq_dualquat_transform_dir_f32(q[1], vec_at(comp + 1), &v) <= IMUQ_OK);
+        TEST_ASSERT_TRUE(imuq_vec3_is_finite_f32(v));
+    }
+}
+
 int main(void)
 {
     imuq_test_begin("test_dualquat_f32");
@@ -1044,5 +1137,7 @@ int main(void)
     RUN_TEST(test_constructors_BadInput_ReturnStatusAndIdentity);
     RUN_TEST(test_extraction_BadInput_ReturnsStatusAndFallbacks);
     RUN_TEST(test_sclerpAndDlb_BadInput_ReturnStatusAndIdentity);
+    RUN_TEST(test_overflowingResults_ReturnRangeNotNaN);
+    RUN_TEST(test_extremeFiniteInputs_NeverProduceNaN);
     return imuq_test_end();
 }

@@ -675,6 +675,20 @@ static void test_log_SpecialValuesAndErrors(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_quat_log_f32(e2, NULL));
 }
 
+/* |q| beyond FLT_MAX with finite components: ln|q| (about 89) is still representable and
+ * must come back finite (found by the quat_f32 fuzz target). */
+static void test_log_QuaternionLongerThanFltMax_HasFiniteLogNorm(void)
+{
+    const imuq_quat_f32_t q = {-FLT_MAX, -FLT_MAX, 1e-19f, 1e25f};
+    const double expected = log((double)FLT_MAX) + 0.5 * log(2.0);
+    imuq_quat_f32_t l;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_log_f32(q, &l));
+    TEST_ASSERT_TRUE(imuq_quat_is_finite_f32(l));
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS * expected, expected, (double)l.w);
+    /* the rotation part: angle of (-1, -1, 0, ~0) / sqrt2 is 3 pi / 4 about -x */
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS * PI_D, -0.75 * PI_D, (double)l.x);
+}
+
 /* ==== rotation vectors ======================================================================== */
 
 /* q -> rotation vector -> q, and the angle lies in [0, pi]. */
@@ -968,6 +982,23 @@ static void test_fromTwoVectors_AntiparallelUpToRounding_IsAHalfTurn(void)
     }
 }
 
+/* Exactly antiparallel along a diagonal, with lengths 1e8 apart: the two normalised vectors
+ * differ by one ulp in length only, so a + b is parallel to a and a x (a + b) is exactly zero.
+ * Must be a half turn, not the identity (found by the quat_f32 fuzz target). */
+static void test_fromTwoVectors_DiagonalAntiparallelOfVeryDifferentLengths_IsHalfTurn(void)
+{
+    const imuq_vec3_f32_t a = {-20.6f, -20.6f, -20.6f};
+    const imuq_vec3_f32_t b = {1.2e-7f, 1.2e-7f, 1.2e-7f};
+    imuq_quat_f32_t q;
+    imuq_vec3_f32_t r;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_two_vectors_f32(a, b, &q));
+    TEST_ASSERT_FLOAT_WITHIN(2.0 * F32_EPS, PI_D, qangle_d(imuq_quat_identity_f32(), q));
+    r = imuq_quat_rotate_f32(q, vec3(-1.0f, -1.0f, -1.0f));
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS, 1.0, (double)r.x);
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS, 1.0, (double)r.y);
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS, 1.0, (double)r.z);
+}
+
 /* 1e-6 rad short of antiparallel: still maps from onto to, angle pi - 1e-6. */
 static void test_fromTwoVectors_NearlyAntiparallel_StaysAccurate(void)
 {
@@ -1048,6 +1079,7 @@ int main(void)
     RUN_TEST(test_logOfExp_PrincipalBranch_ReturnsP);
     RUN_TEST(test_exp_SpecialValues);
     RUN_TEST(test_log_SpecialValuesAndErrors);
+    RUN_TEST(test_log_QuaternionLongerThanFltMax_HasFiniteLogNorm);
     RUN_TEST(test_rotvec_RandomQuaternions_RoundTrip);
     RUN_TEST(test_fromRotvec_TinyAngles_AreExactToFirstOrder);
     RUN_TEST(test_fromRotvec_NonFiniteOrOverflowingInput_ReturnsIdentity);
@@ -1065,6 +1097,7 @@ int main(void)
     RUN_TEST(test_fromTwoVectors_Parallel_IsIdentity);
     RUN_TEST(test_fromTwoVectors_Antiparallel_IsHalfTurnAboutPerpendicularAxis);
     RUN_TEST(test_fromTwoVectors_AntiparallelUpToRounding_IsAHalfTurn);
+    RUN_TEST(test_fromTwoVectors_DiagonalAntiparallelOfVeryDifferentLengths_IsHalfTurn);
     RUN_TEST(test_fromTwoVectors_NearlyAntiparallel_StaysAccurate);
     RUN_TEST(test_fromTwoVectors_ZeroNonFiniteOrNull_ReturnsErrorAndIdentity);
     return imuq_test_end();

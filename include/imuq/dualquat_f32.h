@@ -21,8 +21,9 @@
 /// by value or const pointer; outputs may alias inputs.
 ///
 /// Degenerate input, everywhere: a (near-)zero real part gives IMUQ_ERR_DEGENERATE, NaN/Inf
-/// gives IMUQ_ERR_NOT_FINITE, a NULL pointer IMUQ_ERR_NULL; the output then holds the
-/// documented fallback (the identity transform unless stated).
+/// gives IMUQ_ERR_NOT_FINITE, a NULL pointer IMUQ_ERR_NULL, and a finite input whose result
+/// does not fit in float (translations or moments near FLT_MAX) IMUQ_ERR_RANGE; the output
+/// then holds the documented fallback (the identity transform unless stated).
 #ifndef IMUQ_DUALQUAT_F32_H
 #define IMUQ_DUALQUAT_F32_H
 
@@ -75,10 +76,12 @@ typedef struct imuq_screw_f32 {
 imuq_dualquat_f32_t imuq_dualquat_identity_f32(void);
 /// Transform "rotate by rot, then translate by t": q_r = rot / |rot|, q_d = 1/2 (0, t) q_r.
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE for rot = 0; IMUQ_ERR_NOT_FINITE for NaN/Inf in rot or
-///         t; IMUQ_ERR_NULL if out is NULL. On error out = identity.
+///         t; IMUQ_ERR_RANGE when t/2 (x) rot overflows (|t| near FLT_MAX); IMUQ_ERR_NULL if
+///         out is NULL. On error out = identity.
 imuq_status_t imuq_dualquat_from_rot_trans_f32(imuq_quat_f32_t rot, imuq_vec3_f32_t t,
                                                imuq_dualquat_f32_t *out);
-/// Pure translation by t: 1 + eps (0, t/2). IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf.
+/// Pure translation by t: 1 + eps (0, t/2). IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf;
+/// otherwise as imuq_dualquat_from_rot_trans_f32.
 imuq_status_t imuq_dualquat_from_translation_f32(imuq_vec3_f32_t t, imuq_dualquat_f32_t *out);
 /// Pure rotation: rot / |rot| + eps 0. Errors as imuq_dualquat_from_rot_trans_f32.
 imuq_status_t imuq_dualquat_from_rotation_f32(imuq_quat_f32_t rot, imuq_dualquat_f32_t *out);
@@ -93,6 +96,7 @@ imuq_status_t imuq_dualquat_from_mat4_f32(const imuq_mat4_f32_t *m, imuq_dualqua
 /// and dual axis L = axis + eps moment. The axis is normalised and the moment's component
 /// along it removed (a Pluecker line needs l . m = 0).
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE for a zero axis; IMUQ_ERR_NOT_FINITE for NaN/Inf;
+///         IMUQ_ERR_RANGE when the dual part overflows (moment or disp near FLT_MAX);
 ///         IMUQ_ERR_NULL. Fallback identity.
 imuq_status_t imuq_dualquat_from_screw_f32(const imuq_screw_f32_t *s, imuq_dualquat_f32_t *out);
 /// Screw parameters from an axis direction, a point on the axis, an angle and a pitch
@@ -107,8 +111,8 @@ imuq_status_t imuq_screw_from_point_pitch_f32(imuq_vec3_f32_t axis, imuq_vec3_f3
 
 /// Rotation quaternion (unit) and translation t = 2 q_d q_r* of dq (projected to a unit dual
 /// quaternion first). Either output pointer may be NULL if not wanted.
-/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE for a zero / non-finite dq
-///         (rot = identity, t = 0).
+/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE for a zero / non-finite dq;
+///         IMUQ_ERR_RANGE when |t| exceeds FLT_MAX; each with rot = identity, t = 0.
 imuq_status_t imuq_dualquat_to_rot_trans_f32(imuq_dualquat_f32_t dq, imuq_quat_f32_t *rot,
                                              imuq_vec3_f32_t *t);
 /// Translation of a unit dq, t = 2 q_d q_r*, from the components (no normalisation: for a
@@ -122,7 +126,9 @@ imuq_status_t imuq_dualquat_to_mat4_f32(imuq_dualquat_f32_t dq, imuq_mat4_f32_t 
 /// Robust near zero rotation: below 1e-6 rad (where the axis would be ill-defined and
 /// infinitely far away) the motion is reported as a pure translation: angle 0, axis t/|t|
 /// (x when t = 0), moment 0, disp |t|; the rotation dropped there is < 1e-6 rad.
-/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE (identity screw); IMUQ_ERR_NULL.
+/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE when the
+///         translation or the moment exceeds FLT_MAX; each with the identity screw (axis x,
+///         all else 0); IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_to_screw_f32(imuq_dualquat_f32_t dq, imuq_screw_f32_t *out);
 
 /* ---- algebra ---------------------------------------------------------------------------------- */
@@ -138,18 +144,21 @@ imuq_dualquat_f32_t imuq_dualquat_conj_dual_f32(imuq_dualquat_f32_t q);
 imuq_dualquat_f32_t imuq_dualquat_conj_full_f32(imuq_dualquat_f32_t q);
 /// Inverse q^-1 = q_r^-1 - eps q_r^-1 q_d q_r^-1, for any dq with a non-zero real part (for a
 /// unit dq this is the quaternion conjugate). q q^-1 = 1 to float rounding.
-/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE (out = identity); IMUQ_ERR_NULL.
+/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE when the dual
+///         part of the inverse overflows; each with out = identity; IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_inverse_f32(imuq_dualquat_f32_t q, imuq_dualquat_f32_t *out);
 /// Dual-number norm |q| = |q_r| + eps (q_r . q_d) / |q_r| (1 + eps 0 for a unit dq).
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE (out = 0 + eps 0) for q_r = 0; IMUQ_ERR_NOT_FINITE
-///         (out = 0 + eps 0); IMUQ_ERR_NULL.
+///         (out = 0 + eps 0); IMUQ_ERR_RANGE (out = 0 + eps 0) when a part of the norm exceeds
+///         FLT_MAX; IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_norm_f32(imuq_dualquat_f32_t q, imuq_dualnum_f32_t *out);
 /// Unit dual quaternion nearest in the dual-number sense: q / |q|, which makes |q_r| = 1 and
 /// then removes the component of q_d along q_r, so q_r . q_d = 0. Measured: ||q_r| - 1| <= 2e-7,
 /// |q_r . q_d| <= 1e-6 for |t| up to ~20 (the residual is ~0.6 ulp of |q_d|, i.e. it scales
 /// with the translation).
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE for q_r = 0 (a pure dual part encodes no transform);
-///         IMUQ_ERR_NOT_FINITE; IMUQ_ERR_NULL. Fallback identity.
+///         IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE when q_d / |q_r| overflows (tiny real part,
+///         large dual part); IMUQ_ERR_NULL. Fallback identity.
 imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f32_t *out);
 /// True when all eight components are finite.
 bool imuq_dualquat_is_finite_f32(imuq_dualquat_f32_t q);
@@ -162,10 +171,12 @@ bool imuq_dualquat_is_finite_f32(imuq_dualquat_f32_t q);
 /// accounted for (its |q_r|^2 is divided out; outside |q_r|^2 in [1e-4, 1e4] the dual
 /// quaternion is projected to unit first); the component of q_d along q_r is ignored.
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE (out = p unchanged, or 0 if p
-///         itself is not finite); IMUQ_ERR_NULL.
+///         itself is not finite); IMUQ_ERR_RANGE (out = p) when t or the result exceeds
+///         FLT_MAX; IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_transform_point_f32(imuq_dualquat_f32_t dq, imuq_vec3_f32_t p,
                                                 imuq_vec3_f32_t *out);
-/// d' = R d: a direction (free vector) is rotated, not translated. Errors as transform_point.
+/// d' = R d: a direction (free vector) is rotated, not translated. Errors as transform_point
+/// (out = d on error; IMUQ_ERR_RANGE when |d| near FLT_MAX overflows inside the rotation).
 imuq_status_t imuq_dualquat_transform_dir_f32(imuq_dualquat_f32_t dq, imuq_vec3_f32_t d,
                                               imuq_vec3_f32_t *out);
 
@@ -178,7 +189,8 @@ imuq_status_t imuq_dualquat_transform_dir_f32(imuq_dualquat_f32_t dq, imuq_vec3_
 /// becomes linear interpolation of the translation, with no division by the angle). t outside
 /// [0, 1] extrapolates. Inputs are projected to unit first.
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE (for a, b or t; out = identity);
-///         IMUQ_ERR_NULL.
+///         IMUQ_ERR_RANGE (out = identity) when translations near FLT_MAX or a huge |t|
+///         overflow; IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_sclerp_f32(imuq_dualquat_f32_t a, imuq_dualquat_f32_t b, float t,
                                        imuq_dualquat_f32_t *out);
 /// Dual quaternion linear blending (Kavan et al.): normalise(sum w_i s_i q_i) with s_i = +/-1
@@ -187,7 +199,8 @@ imuq_status_t imuq_dualquat_sclerp_f32(imuq_dualquat_f32_t a, imuq_dualquat_f32_
 /// weight returns that pose (made unit).
 /// @return IMUQ_OK; IMUQ_ERR_NULL for NULL poses/weights/out; IMUQ_ERR_RANGE for n = 0;
 ///         IMUQ_ERR_NOT_FINITE for NaN/Inf in any pose or weight; IMUQ_ERR_DEGENERATE when the
-///         weighted sum has a zero real part (e.g. all weights 0). Fallback identity.
+///         weighted sum has a zero real part (e.g. all weights 0); IMUQ_ERR_RANGE when the
+///         weighted sum overflows. Fallback identity.
 imuq_status_t imuq_dualquat_dlb_f32(const imuq_dualquat_f32_t *poses, const float *weights,
                                     size_t n, imuq_dualquat_f32_t *out);
 
