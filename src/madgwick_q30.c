@@ -67,6 +67,26 @@ static inline int32_t mul15(int32_t a, int32_t b)
     return asr(a * b + 0x4000, 15);
 }
 
+/* Exact a * b for int32 a, b, from four 16 x 16 products: 32-bit MULS only, no call (on
+ * ARMv6-M the compiler's 64-bit product is a call to __aeabi_lmul, ~50 instructions).
+ * a = ah 2^16 + al with al in [0, 2^16): |ah bh| <= 2^30, |ah bl| < 2^31, al bl < 2^32. */
+static inline int64_t smul64(int32_t a, int32_t b)
+{
+    const int32_t ah = asr(a, 16), bh = asr(b, 16);
+    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu), bl = (int32_t)((uint32_t)b & 0xFFFFu);
+    const int64_t mid = (int64_t)(ah * bl) + (int64_t)(bh * al);
+    return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
+}
+
+/* Exact a * b for int32 a and uint32 b (same method; ah bh: |.| <= 2^15 (2^16 - 1) < 2^31). */
+static inline int64_t smulu64(int32_t a, uint32_t b)
+{
+    const int32_t ah = asr(a, 16), bh = (int32_t)(b >> 16);
+    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu), bl = (int32_t)(b & 0xFFFFu);
+    const int64_t mid = (int64_t)(ah * bl) + (int64_t)(bh * al);
+    return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
+}
+
 static inline int32_t sat32(int64_t x)
 {
     return (x > INT32_MAX) ? INT32_MAX : (x < INT32_MIN) ? INT32_MIN : (int32_t)x;
@@ -357,19 +377,19 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
          * b += zeta dt w_e */
         const int32_t a0 = rshr(q0, 15), a1 = rshr(q1, 15), a2 = rshr(q2, 15), a3 = rshr(q3, 15);
         int32_t we[3];
-        const int64_t kz = (int64_t)self->zeta * (int64_t)dt; /* zeta dt, Q57 */
+        const int64_t kz = smulu64(self->zeta, dt); /* zeta dt, Q57 */
         const int32_t kz25 = (int32_t)rshr64(kz, 32);          /* Q25, <= 16 */
         we[0] = a0 * sh[1] - a1 * sh[0] - a2 * sh[3] + a3 * sh[2];
         we[1] = a0 * sh[2] + a1 * sh[3] - a2 * sh[0] - a3 * sh[1];
         we[2] = a0 * sh[3] - a1 * sh[2] + a2 * sh[1] - a3 * sh[0];
         for (i = 0; i < 3; ++i) {
-            b[i] = sat32((int64_t)b[i] + rshr64((int64_t)kz25 * we[i], 29));
+            b[i] = sat32((int64_t)b[i] + rshr64(smul64(kz25, we[i]), 29));
         }
     }
     for (i = 0; i < 3; ++i) {
         /* half-angle (w - b) dt / 2: Q25 x UQ0.32 = Q57, / 2 -> Q30 is >> 28 */
         const int32_t w = sat32((int64_t)gv[i] - b[i]);
-        int64_t t = rshr64((int64_t)w * (int64_t)dt, 28);
+        int64_t t = rshr64(smulu64(w, dt), 28);
         if (t > STEP_LIMIT_Q30) {
             t = STEP_LIMIT_Q30;
         } else if (t < -STEP_LIMIT_Q30) {
@@ -378,18 +398,18 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         th[i] = (int32_t)t;
     }
     /* q (x) (0, th), Q60; each |sum| <= 3 2^58 */
-    d[0] = -(int64_t)q1 * th[0] - (int64_t)q2 * th[1] - (int64_t)q3 * th[2];
-    d[1] = (int64_t)q0 * th[0] + (int64_t)q2 * th[2] - (int64_t)q3 * th[1];
-    d[2] = (int64_t)q0 * th[1] - (int64_t)q1 * th[2] + (int64_t)q3 * th[0];
-    d[3] = (int64_t)q0 * th[2] + (int64_t)q1 * th[1] - (int64_t)q2 * th[0];
+    d[0] = -smul64(q1, th[0]) - smul64(q2, th[1]) - smul64(q3, th[2]);
+    d[1] = smul64(q0, th[0]) + smul64(q2, th[2]) - smul64(q3, th[1]);
+    d[2] = smul64(q0, th[1]) - smul64(q1, th[2]) + smul64(q3, th[0]);
+    d[3] = smul64(q0, th[2]) + smul64(q1, th[1]) - smul64(q2, th[0]);
     if (sh != NULL) {
         /* k = beta dt: Q25 x UQ0.32 = Q57 -> Q30 (>> 27), limited to 0.25; k s_hat in Q60 */
-        int64_t k = rshr64((int64_t)self->beta * (int64_t)dt, 27);
+        int64_t k = rshr64(smulu64(self->beta, dt), 27);
         if (k > STEP_LIMIT_Q30) {
             k = STEP_LIMIT_Q30;
         }
         for (i = 0; i < 4; ++i) {
-            d[i] -= k * sh[i] * 32768; /* Q30 x Q15 -> Q60, |.| <= 2^58 */
+            d[i] -= smul64((int32_t)k, sh[i]) * 32768; /* Q30 x Q15 -> Q60, |.| <= 2^58 */
         }
     }
     n[0] = q0 + (int32_t)rshr64(d[0], 30);
@@ -397,16 +417,15 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
     n[2] = q2 + (int32_t)rshr64(d[2], 30);
     n[3] = q3 + (int32_t)rshr64(d[3], 30);
     /* |n| <= 1 + 0.433 + 0.25: components and |n|^2 (Q60) fit */
-    nn = (int64_t)n[0] * n[0] + (int64_t)n[1] * n[1] + (int64_t)n[2] * n[2] +
-         (int64_t)n[3] * n[3];
+    nn = smul64(n[0], n[0]) + smul64(n[1], n[1]) + smul64(n[2], n[2]) + smul64(n[3], n[3]);
     eps = rshr64(nn - ((int64_t)1 << 60), 30); /* Q30 */
     if (eps > -(1 << 23) && eps < (1 << 23)) {
         /* 1 / sqrt(1 + e) = 1 - e/2 + 3 e^2 / 8 - ..., |e| < 2^-7: error < 2^-22 e */
         const int32_t e = (int32_t)eps;
-        const int32_t e2 = (int32_t)rshr64((int64_t)e * e, 30);
+        const int32_t e2 = (int32_t)rshr64(smul64(e, e), 30);
         const int32_t r = IMUQ_Q30_ONE - asr(e, 1) + asr(3 * e2, 3);
         for (i = 0; i < 4; ++i) {
-            self->q[i] = (int32_t)rshr64((int64_t)n[i] * r, 30);
+            self->q[i] = (int32_t)rshr64(smul64(n[i], r), 30);
         }
     } else {
         imuq_quat_q30_t qn;
@@ -611,9 +630,9 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
 static imuq_vec3_q25_t gyro_from_raw(const imuq_madgwick_q30_t *self, const int16_t *g)
 {
     imuq_vec3_q25_t r;
-    r.x = sat32(rshr64((int64_t)g[0] * self->gyro_lsb_q37, 12));
-    r.y = sat32(rshr64((int64_t)g[1] * self->gyro_lsb_q37, 12));
-    r.z = sat32(rshr64((int64_t)g[2] * self->gyro_lsb_q37, 12));
+    r.x = sat32(rshr64(smul64(g[0], self->gyro_lsb_q37), 12));
+    r.y = sat32(rshr64(smul64(g[1], self->gyro_lsb_q37), 12));
+    r.z = sat32(rshr64(smul64(g[2], self->gyro_lsb_q37), 12));
     return r;
 }
 
