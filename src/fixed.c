@@ -331,42 +331,28 @@ static const int32_t k_cordic_atan[31] = {
     32768,      16384,     8192,      4096,      2048,      1024,     512,      256,
     128,        64,        32,        16,        8,         4,        2};
 
-imuq_angle_q29_t imuq_atan2_q29(int32_t y, int32_t x)
+/* Scales (X, Y), X >= 0, so that the larger magnitude lies in [2^28, 2^29] (exact left shift,
+ * or a rounded right shift for operands above 2^29): the CORDIC gain (1.647) times sqrt(2)
+ * then stays below 2^31. */
+static void cordic_prescale(int64_t *X, int64_t *Y)
 {
-    int64_t X = x;
-    int64_t Y = y;
-    int64_t off = 0;
-    int64_t z = 0;
-    int64_t r;
-    uint64_t m;
-    unsigned lz;
-    int32_t xi;
-    int32_t yi;
-    unsigned i;
-    if (y == 0) {
-        return x >= 0 ? 0 : IMUQ_ANGLE_Q29_PI;
-    }
-    if (x == 0) {
-        return y > 0 ? IMUQ_ANGLE_Q29_HALF_PI : -IMUQ_ANGLE_Q29_HALF_PI;
-    }
-    if (X < 0) {
-        X = -X;
-        Y = -Y;
-        off = y > 0 ? PI_Q31 : -PI_Q31;
-    }
-    m = (uint64_t)(X > (Y < 0 ? -Y : Y) ? X : (Y < 0 ? -Y : Y));
-    lz = fx_clz64(m);
-    /* Bring the larger magnitude into [2^28, 2^29]: the CORDIC gain (1.647) times sqrt(2)
-     * then stays below 2^31. */
+    const uint64_t ay = (uint64_t)(*Y < 0 ? -*Y : *Y);
+    const uint64_t m = (uint64_t)*X > ay ? (uint64_t)*X : ay;
+    const unsigned lz = fx_clz64(m);
     if (lz > 35u) {
-        X = fx_shl64(X, lz - 35u);
-        Y = fx_shl64(Y, lz - 35u);
+        *X = fx_shl64(*X, lz - 35u);
+        *Y = fx_shl64(*Y, lz - 35u);
     } else if (lz < 35u) {
-        X = fx_rshr64(X, 35u - lz);
-        Y = fx_rshr64(Y, 35u - lz);
+        *X = fx_rshr64(*X, 35u - lz);
+        *Y = fx_rshr64(*Y, 35u - lz);
     }
-    xi = (int32_t)X;
-    yi = (int32_t)Y;
+}
+
+/* CORDIC vectoring: the angle (Q31) of (x, y), x >= 0, |angle| <= pi / 2. */
+static int64_t cordic_vector(int32_t xi, int32_t yi)
+{
+    int64_t z = 0;
+    unsigned i;
     for (i = 0u; i < 31u; ++i) {
         const int32_t dx = i == 0u ? yi : fx_rshr32(yi, i);
         const int32_t dy = i == 0u ? xi : fx_rshr32(xi, i);
@@ -380,7 +366,28 @@ imuq_angle_q29_t imuq_atan2_q29(int32_t y, int32_t x)
             z -= k_cordic_atan[i];
         }
     }
-    r = fx_rshr64(off + z, 2u);
+    return z;
+}
+
+imuq_angle_q29_t imuq_atan2_q29(int32_t y, int32_t x)
+{
+    int64_t X = x;
+    int64_t Y = y;
+    int64_t off = 0;
+    int64_t r;
+    if (y == 0) {
+        return x >= 0 ? 0 : IMUQ_ANGLE_Q29_PI;
+    }
+    if (x == 0) {
+        return y > 0 ? IMUQ_ANGLE_Q29_HALF_PI : -IMUQ_ANGLE_Q29_HALF_PI;
+    }
+    if (X < 0) {
+        X = -X;
+        Y = -Y;
+        off = y > 0 ? PI_Q31 : -PI_Q31;
+    }
+    cordic_prescale(&X, &Y);
+    r = fx_rshr64(off + cordic_vector((int32_t)X, (int32_t)Y), 2u);
     if (r > IMUQ_ANGLE_Q29_PI) {
         r = IMUQ_ANGLE_Q29_PI;
     } else if (r <= -IMUQ_ANGLE_Q29_PI) {

@@ -2,6 +2,8 @@
  * (no double); not part of the integer-only path. */
 #include "imuq/fixed_conv.h"
 
+#include "imuq_math.h"
+
 /* 2^n as a float, 0 <= n <= 62 (exact). */
 static float pow2f(unsigned n)
 {
@@ -16,8 +18,8 @@ static float pow2f(unsigned n)
 /* Round-to-nearest float -> int64 for |v| < 2^62; NaN -> 0. */
 static int64_t round_to_i64(float v)
 {
-    if (!(v >= 0.0f) && !(v < 0.0f)) { /* NaN */
-        return 0;
+    if (!IMUQ_ISFINITE(v)) {
+        return v > 0.0f ? INT64_MAX : (v < 0.0f ? INT64_MIN : 0); /* NaN -> 0 */
     }
     if (v >= 0.0f) {
         return v >= 8388608.0f ? (int64_t)v : (int64_t)(v + 0.5f);
@@ -31,8 +33,8 @@ int32_t imuq_fixed_from_f32(float x, unsigned frac_bits)
     if (frac_bits > 62u) {
         frac_bits = 62u;
     }
-    if (!(x >= 0.0f) && !(x < 0.0f)) { /* NaN */
-        return 0;
+    if (!IMUQ_ISFINITE(x)) {
+        return x > 0.0f ? INT32_MAX : (x < 0.0f ? INT32_MIN : 0); /* NaN -> 0 */
     }
     v = x * pow2f(frac_bits);
     if (v >= 2147483648.0f) {

@@ -148,7 +148,8 @@ static inline unsigned fx_clz64(uint64_t x)
  * int32 x, uint32 m and 1 <= n <= 63 (|x| m < 2^63). */
 static inline int32_t fx_scale_round(int32_t x, uint32_t m, unsigned n)
 {
-    const uint64_t p = (fx_umul64(fx_uabs32(x), m) + ((uint64_t)1 << (n - 1u))) >> n;
+    const uint64_t half = n > 0u ? (uint64_t)1 << ((n - 1u) & 63u) : 0u;
+    const uint64_t p = (fx_umul64(fx_uabs32(x), m) + half) >> (n & 63u);
     const int64_t v = p > (uint64_t)INT32_MAX + 1u ? (int64_t)INT32_MAX + 1 : (int64_t)p;
     return fx_sat32(x < 0 ? -v : v);
 }

@@ -1,6 +1,8 @@
 /* Integer-only Q1.30 quaternions (include/imuq/quat_q30.h). No float, no libm. */
 #include "imuq/quat_q30.h"
 
+#include <stddef.h>
+
 #include "fixed_internal.h"
 
 /* Defined in fixed.c: sin and cos of angle / 2 without losing the halved bit. */
@@ -236,9 +238,9 @@ static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int t
         r[i] = fx_sat32(fx_rshr64(m.m[k], 27u));
     }
     for (i = 0u; i < 3u; ++i) {
-        const int64_t acc = fx_asr64(fx_mul64(r[3u * i], vx), 1u) +
-                            fx_asr64(fx_mul64(r[3u * i + 1u], vy), 1u) +
-                            fx_asr64(fx_mul64(r[3u * i + 2u], vz), 1u);
+        const int32_t *row = &r[(size_t)3u * i];
+        const int64_t acc = fx_asr64(fx_mul64(row[0], vx), 1u) +
+                            fx_asr64(fx_mul64(row[1], vy), 1u) + fx_asr64(fx_mul64(row[2], vz), 1u);
         const int64_t o = fx_rshr64(acc, 30u); /* |o| <= sqrt(3) 2^31 */
         /* o (1 + delta): o / 2 fits int32 */
         const int32_t oh = fx_sat32(fx_rshr64(o, 1u));
@@ -402,8 +404,6 @@ imuq_status_t imuq_quat_to_euler_q30(imuq_quat_q30_t q, imuq_euler_q29_t *out)
 {
     imuq_quat_q30_t u;
     mat58_t m;
-    uint64_t c2;
-    uint32_t cp;
     if (normalize4(q.w, q.x, q.y, q.z, &u) != IMUQ_OK) {
         out->roll = 0;
         out->pitch = 0;
@@ -415,8 +415,8 @@ imuq_status_t imuq_quat_to_euler_q30(imuq_quat_q30_t q, imuq_euler_q29_t *out)
     {
         const int32_t m00 = q58_to_q30(m.m[0]);
         const int32_t m10 = q58_to_q30(m.m[3]);
-        c2 = (uint64_t)fx_mul64(m00, m00) + (uint64_t)fx_mul64(m10, m10);
-        cp = imuq_isqrt_u64(c2);
+        const uint64_t c2 = (uint64_t)fx_mul64(m00, m00) + (uint64_t)fx_mul64(m10, m10);
+        uint32_t cp = imuq_isqrt_u64(c2);
         if (c2 - fx_umul64(cp, cp) > (uint64_t)cp) {
             cp += 1u;
         }
