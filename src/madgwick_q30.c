@@ -78,12 +78,13 @@ static inline int64_t smul64(int32_t a, int32_t b)
     return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
 }
 
-/* Exact a * b for int32 a and uint32 b (same method; ah bh: |.| <= 2^15 (2^16 - 1) < 2^31). */
+/* Exact a * b for int32 a and uint32 b (same method; bh is unsigned here: |ah bh| and
+ * |ah bl| <= 2^15 (2^16 - 1) < 2^31, and bh al < 2^32 is formed in uint32). */
 static inline int64_t smulu64(int32_t a, uint32_t b)
 {
     const int32_t ah = asr(a, 16), bh = (int32_t)(b >> 16);
     const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu), bl = (int32_t)(b & 0xFFFFu);
-    const int64_t mid = (int64_t)(ah * bl) + (int64_t)(bh * al);
+    const int64_t mid = (int64_t)(ah * bl) + (int64_t)((uint32_t)bh * (uint32_t)al);
     return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
 }
 
