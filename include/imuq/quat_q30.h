@@ -23,7 +23,7 @@
 ///
 /// Accuracy (measured by test/test_quat_q30.c and `make fixed-report`; see
 /// docs/fixed-point.md): mul, rotate and normalize <= 4 LSB per component, | |q| - 1 | <= 4
-/// LSB after normalize, Euler / angle_between <= 1.7e-5 rad (measured <= 6e-7 within 0.02 rad
+/// LSB after normalize, Euler / angle_between <= 1.7e-5 rad (measured <= 1.2e-6 within 0.02 rad
 /// of gimbal lock, RMS 2e-8).
 #ifndef IMUQ_QUAT_Q30_H
 #define IMUQ_QUAT_Q30_H
@@ -111,7 +111,7 @@ imuq_status_t imuq_quat_integrate_q30(imuq_quat_q30_t q, imuq_vec3_q25_t omega_r
 /// Zero q writes the identity matrix and returns IMUQ_ERR_DEGENERATE.
 imuq_status_t imuq_quat_to_mat3_q30(imuq_quat_q30_t q, imuq_mat3_q30_t *out);
 /// ZYX Euler angles of q (normalised first), each Q2.29 rad, error <= 1.7e-5 rad (measured
-/// <= 6e-7 within 0.02 rad of gimbal lock, RMS 2e-8). pitch = atan2(-m20, sqrt(m00^2 +
+/// <= 1.2e-6 within 0.02 rad of gimbal lock, RMS 2e-8). pitch = atan2(-m20, sqrt(m00^2 +
 /// m10^2)) stays accurate near +/-90 degrees. When cos(pitch) < 2^-12 returns IMUQ_INFO_GIMBAL_LOCK with roll = 0
 /// and the whole rotation about the vertical in yaw. Zero q writes zeros and returns
 /// IMUQ_ERR_DEGENERATE.
