@@ -29,6 +29,9 @@
 /// - magnetometer of zero length, or within about 0.6 degrees of vertical (no horizontal
 ///   component): IMU update for this sample, IMUQ_ROBUST_FLAG_IMU_ONLY set, returns IMUQ_OK.
 /// No input sequence produces a NaN or a non-unit quaternion.
+///
+/// Cost (docs/robust-filter.md): 872 instructions per MARG update on a Cortex-M4F (591 IMU);
+/// state 252 bytes. BROAD development trials: 1.51 deg mean total RMSE (9D), 1.59 deg (6D).
 #ifndef IMUQ_ROBUST_F32_H
 #define IMUQ_ROBUST_F32_H
 
