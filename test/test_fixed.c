@@ -79,7 +79,8 @@ static void test_mulQ30_OneIsNeutralAndMinTimesMinSaturates(void)
     TEST_ASSERT_EQUAL_INT(INT32_MIN, imuq_mul_q30(INT32_MIN, INT32_MAX)); /* -4.0 */
     TEST_ASSERT_EQUAL_INT(1, imuq_mul_q30(1, 1 << 29));                   /* 0.5 LSB -> 1 */
     TEST_ASSERT_EQUAL_INT(0, imuq_mul_q30(-1, 1 << 29));                  /* -0.5 LSB -> 0 */
-    TEST_ASSERT_EQUAL_INT(3 * IMUQ_Q16_ONE, imuq_mul_q16(IMUQ_Q16_ONE + IMUQ_Q16_ONE / 2, 2 * IMUQ_Q16_ONE));
+    TEST_ASSERT_EQUAL_INT(3 * IMUQ_Q16_ONE,
+                          imuq_mul_q16(IMUQ_Q16_ONE + IMUQ_Q16_ONE / 2, 2 * IMUQ_Q16_ONE));
     TEST_ASSERT_EQUAL_INT(6, imuq_mul_shift_i32(2, 3, 0u));
     TEST_ASSERT_EQUAL_INT(INT32_MAX, imuq_mul_shift_i32(INT32_MIN, INT32_MIN, 0u));
 }
@@ -153,7 +154,8 @@ static void test_atan2_SpecialCasesAreExact(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_ANGLE_Q29_HALF_PI, imuq_atan2_q29(7, 0));
     TEST_ASSERT_EQUAL_INT(-IMUQ_ANGLE_Q29_HALF_PI, imuq_atan2_q29(INT32_MIN, 0));
     /* (-1, -1) direction: -3 pi / 4, and the result is never below -pi */
-    TEST_ASSERT_DOUBLE_WITHIN(2e-8, -2.35619449019234492, imuq_atan2_q29(INT32_MIN, INT32_MIN) / 536870912.0);
+    TEST_ASSERT_DOUBLE_WITHIN(2e-8, -2.35619449019234492,
+                              imuq_atan2_q29(INT32_MIN, INT32_MIN) / 536870912.0);
     TEST_ASSERT_TRUE(imuq_atan2_q29(-1, INT32_MIN) > -IMUQ_ANGLE_Q29_PI);
     TEST_ASSERT_TRUE(imuq_atan2_q29(1, INT32_MIN) <= IMUQ_ANGLE_Q29_PI);
 }

@@ -113,8 +113,8 @@ imuq_status_t imuq_quat_to_mat3_q30(imuq_quat_q30_t q, imuq_mat3_q30_t *out);
 /// ZYX Euler angles of q (normalised first), each Q2.29 rad, error <= 1.7e-5 rad (measured
 /// <= 1.2e-6 within 0.02 rad of gimbal lock, RMS 2e-8). pitch = atan2(-m20, sqrt(m00^2 +
 /// m10^2)) stays accurate near +/-90 degrees. When cos(pitch) < 2^-12 returns
-/// IMUQ_INFO_GIMBAL_LOCK with roll = 0 and the whole rotation about the vertical in yaw. Zero q writes zeros and returns
-/// IMUQ_ERR_DEGENERATE.
+/// IMUQ_INFO_GIMBAL_LOCK with roll = 0 and the whole rotation about the vertical in yaw.
+/// Zero q writes zeros and returns IMUQ_ERR_DEGENERATE.
 imuq_status_t imuq_quat_to_euler_q30(imuq_quat_q30_t q, imuq_euler_q29_t *out);
 /// Unit quaternion of ZYX Euler angles (Q2.29 rad, any value).
 imuq_quat_q30_t imuq_quat_from_euler_q30(imuq_euler_q29_t e);
