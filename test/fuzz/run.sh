@@ -78,7 +78,8 @@ for t in "$@"; do
     runs=$(sed -n 's/^stat::number_of_executed_units: *\([0-9]*\).*/\1/p' "$log" | tail -n 1)
     cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2)
     if [ $rc -ne 0 ]; then
-        printf '%-14s FAILED (exit %s) after %s s; log %s\n' "$t" "$rc" "$secs" "$log"
+        printf '%-14s FAILED (exit %s) after %s execs; log %s\n' "$t" "$rc" \
+            "$(grep -oE '^#[0-9]+' "$log" | tail -n 1 | tr -d '#')" "$log"
         grep -E 'fuzz property failed|ERROR: |SUMMARY: |runtime error|Test unit written' "$log" | head -n 12
         grep -A2 'fuzz property failed' "$log" | sed -n 2p
         failed=$((failed + 1)); bad="$bad $t"
