@@ -19,6 +19,10 @@
  * the dual quaternion to unit first otherwise (keeps n2 |p| away from overflow). */
 #define IMUQ_DQ_FAST_N2_LO 1e-4f
 #define IMUQ_DQ_FAST_N2_HI 1e4f
+/* normalize: at most this many projections of q_d off q_r, stopping once the part left along
+ * q_r is below IMUQ_DQ_PROJ_DONE times the largest component of q_d. */
+#define IMUQ_DQ_MAX_PROJECTIONS 6U
+#define IMUQ_DQ_PROJ_DONE 1e-10f
 /* Tolerance on the last row (0, 0, 0, 1) of a homogeneous matrix. */
 #define IMUQ_DQ_MAT4_ROW_TOL 1e-5f
 
@@ -52,6 +56,21 @@ static imuq_dualquat_f32_t dq_make(imuq_quat_f32_t r, imuq_quat_f32_t d)
     q.real = r;
     q.dual = d;
     return q;
+}
+
+static float max4_abs(imuq_quat_f32_t q)
+{
+    float m = IMUQ_FABSF(q.w);
+    if (IMUQ_FABSF(q.x) > m) {
+        m = IMUQ_FABSF(q.x);
+    }
+    if (IMUQ_FABSF(q.y) > m) {
+        m = IMUQ_FABSF(q.y);
+    }
+    if (IMUQ_FABSF(q.z) > m) {
+        m = IMUQ_FABSF(q.z);
+    }
+    return m;
 }
 
 static imuq_dualquat_f32_t dq_scale(imuq_dualquat_f32_t q, float s)
@@ -115,6 +134,7 @@ imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f
     float n;
     imuq_quat_f32_t r;
     imuq_quat_f32_t d;
+    unsigned pass;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -136,10 +156,22 @@ imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f
         *out = imuq_dualquat_identity_f32(); /* dual part beyond float range after scaling */
         return IMUQ_ERR_RANGE;
     }
-    d = imuq_quat_add_f32(d, imuq_quat_scale_f32(r, -imuq_quat_dot_f32(r, d)));
-    /* a second pass removes what rounding of the first left along r (about 5 ulps of |d|
-     * down to about 2) */
-    d = imuq_quat_add_f32(d, imuq_quat_scale_f32(r, -imuq_quat_dot_f32(r, d)));
+    /* Each projection pass leaves about eps |d| along r, so a dual part that lies almost
+     * along r (|d_perp| << |d|, e.g. non-unit input) needs several: repeat until what is left
+     * along r is negligible (2 passes for ordinary input, at most 6 for |d| / |d_perp| up to
+     * the float range). */
+    for (pass = 0U; pass < IMUQ_DQ_MAX_PROJECTIONS; ++pass) {
+        const float dot = imuq_quat_dot_f32(r, d);
+        const float dmax = max4_abs(d);
+        if (pass >= 2U && !(IMUQ_FABSF(dot) > IMUQ_DQ_PROJ_DONE * dmax)) {
+            break;
+        }
+        d = imuq_quat_add_f32(d, imuq_quat_scale_f32(r, -dot));
+    }
+    if (!imuq_quat_is_finite_f32(d)) {
+        *out = imuq_dualquat_identity_f32(); /* |q_d| / |q_r| beyond FLT_MAX */
+        return IMUQ_ERR_RANGE;
+    }
     *out = dq_make(r, d);
     return IMUQ_OK;
 }

@@ -302,6 +302,7 @@ imuq_quat_f32_t imuq_quat_exp_f32(imuq_quat_f32_t q)
 imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
 {
     imuq_quat_f32_t u;
+    imuq_vec3_f32_t axis;
     float m;
     float k0;
     float ln;
@@ -318,10 +319,12 @@ imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
     /* ln|q| = ln(m) + ln(k): finite even where |q| = m k itself exceeds FLT_MAX */
     ln = IMUQ_LOGF(m) + IMUQ_LOGF(k0);
     s = imuq_vec3_norm_f32(quat_vec(u));
-    if (s > 0.0f) {
-        /* theta = atan2(s, w) in [0, pi]; theta / s is accurate for tiny s too. */
-        const float k = IMUQ_ATAN2F(s, u.w) / s;
-        *out = quat_make(ln, u.x * k, u.y * k, u.z * k);
+    /* The axis comes from q's own vector part (normalised with its own scaling), not from u:
+     * where |v| << |w| the components of u are subnormal and have lost most of their digits,
+     * which matters near theta = pi (w < 0). */
+    if (s > 0.0f && imuq_vec3_normalize_f32(quat_vec(q), &axis) == IMUQ_OK) {
+        const float theta = IMUQ_ATAN2F(s, u.w); /* [0, pi] */
+        *out = quat_make(ln, axis.x * theta, axis.y * theta, axis.z * theta);
     } else if (u.w < 0.0f) {
         /* q = -|q|: a half turn whose axis is undefined; the x axis is chosen. */
         *out = quat_make(ln, IMUQ_PI_F, 0.0f, 0.0f);

@@ -472,6 +472,22 @@ static void test_normalize_RandomDualQuaternions_SatisfyBothConstraints(void)
     TEST_ASSERT_FLOAT_WITHIN(2.0 * F32_EPS, 0.0, worst_rel);
 }
 
+/* A dual part lying almost exactly along the real part (|d_perp| / |d| ~ 1e-14): one or two
+ * projections leave rounding noise of ~eps |d| along q_r; normalise must keep projecting
+ * (found by the dualquat_f32 fuzz target). */
+static void test_normalize_DualPartAlmostAlongRealPart_StillOrthogonal(void)
+{
+    imuq_dualquat_f32_t q;
+    imuq_dualquat_f32_t u;
+    q.real = quat4(0x1.90909p+17f, 0x1.90909p+17f, 0x1.90909p+17f, 0x1.21212p-127f);
+    q.dual = quat4(0x1.b0b0bp+49f, 0x1.b0b0bp+49f, 0x1.b0b0bp+49f, -0x1.91ap+2f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_dualquat_normalize_f32(q, &u));
+    TEST_ASSERT_FLOAT_WITHIN(2e-7, 1.0, qnorm_d(u.real));
+    TEST_ASSERT_FLOAT_WITHIN(F32_EPS * (1.0 + qnorm_d(u.dual)), 0.0,
+                             (double)u.real.w * (double)u.dual.w + (double)u.real.x * (double)u.dual.x +
+                                 (double)u.real.y * (double)u.dual.y + (double)u.real.z * (double)u.dual.z);
+}
+
 /* ScLERP returns the ends at t = 0 and 1, and its midpoint m is the screw halfway: applying
  * the half step a* m twice gives the whole relative motion a* b. */
 static void test_sclerp_RandomPairs_ExactEndsAndHalfwayMidpoint(void)
@@ -845,6 +861,12 @@ static void test_normalize_ZeroRealNaNOrNull_ReturnsStatusAndIdentity(void)
     q.dual = quat4(0.0f, 1e20f, 0.0f, 0.0f);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_dualquat_normalize_f32(q, &out));
     assert_dq_identity(out);
+    /* |q_d| / |q_r| just beyond FLT_MAX: every component fits, the projection overflows
+     * (found by the dualquat_f32 fuzz target) */
+    q.real = quat4(-0.25f, 1.0f, 0.5f, -1.1754942e-38f);
+    q.dual = quat4(1.1754944e-38f, FLT_MAX, -FLT_MAX, 1.0f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_dualquat_normalize_f32(q, &out));
+    assert_dq_identity(out);
 }
 
 static void test_inverseAndNorm_ZeroRealOrNaN_ReturnStatus(void)
@@ -1118,6 +1140,7 @@ int main(void)
     RUN_TEST(test_inverse_RandomPoses_ComposesToIdentity);
     RUN_TEST(test_transform_RandomPoses_EqualsMatrixAndSandwich);
     RUN_TEST(test_normalize_RandomDualQuaternions_SatisfyBothConstraints);
+    RUN_TEST(test_normalize_DualPartAlmostAlongRealPart_StillOrthogonal);
     RUN_TEST(test_sclerp_RandomPairs_ExactEndsAndHalfwayMidpoint);
     RUN_TEST(test_sclerp_RandomPairs_HasConstantScrewSpeed);
     RUN_TEST(test_dlb_OnePose_ReturnsThatPose);

@@ -689,6 +689,32 @@ static void test_log_QuaternionLongerThanFltMax_HasFiniteLogNorm(void)
     TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS * PI_D, -0.75 * PI_D, (double)l.x);
 }
 
+/* Half turn with a subnormal vector part after normalisation (w = -FLT_MAX): theta / |v| would
+ * overflow; the axis must be taken first (found by the quat_f32 fuzz target). */
+static void test_log_NegativeRealWithSubnormalVectorPart_IsFinite(void)
+{
+    const imuq_quat_f32_t q = {-FLT_MAX, 1.0f, -1.0f, 1e-20f};
+    imuq_quat_f32_t l;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_log_f32(q, &l));
+    TEST_ASSERT_TRUE(imuq_quat_is_finite_f32(l));
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS * 89.0, log((double)FLT_MAX), (double)l.w);
+    TEST_ASSERT_FLOAT_WITHIN(1e-6, PI_D, vnorm_d(vec3(l.x, l.y, l.z)));
+    TEST_ASSERT_FLOAT_WITHIN(1e-6, PI_D / sqrt(2.0), (double)l.x);
+}
+
+/* Half turn whose normalised vector part is subnormal: the axis must come from q itself,
+ * not from the digits left in the normalised components (found by the quat_f32 fuzz target:
+ * the angle came out 3.1418). */
+static void test_log_HalfTurnWithTinyVectorPart_KeepsAngleAtMostPi(void)
+{
+    const imuq_quat_f32_t q = {-FLT_MAX, -0x1p-10f, -0x1p-10f, -0x1p-10f};
+    imuq_quat_f32_t l;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_log_f32(q, &l));
+    TEST_ASSERT_FLOAT_WITHIN(2.0 * F32_EPS * PI_D, PI_D, vnorm_d(vec3(l.x, l.y, l.z)));
+    TEST_ASSERT_FLOAT_WITHIN(2.0 * F32_EPS * PI_D, -PI_D / sqrt(3.0), (double)l.x);
+    TEST_ASSERT_FLOAT_WITHIN(2.0 * F32_EPS * PI_D, -PI_D / sqrt(3.0), (double)l.z);
+}
+
 /* ==== rotation vectors ======================================================================== */
 
 /* q -> rotation vector -> q, and the angle lies in [0, pi]. */
@@ -1080,6 +1106,8 @@ int main(void)
     RUN_TEST(test_exp_SpecialValues);
     RUN_TEST(test_log_SpecialValuesAndErrors);
     RUN_TEST(test_log_QuaternionLongerThanFltMax_HasFiniteLogNorm);
+    RUN_TEST(test_log_NegativeRealWithSubnormalVectorPart_IsFinite);
+    RUN_TEST(test_log_HalfTurnWithTinyVectorPart_KeepsAngleAtMostPi);
     RUN_TEST(test_rotvec_RandomQuaternions_RoundTrip);
     RUN_TEST(test_fromRotvec_TinyAngles_AreExactToFirstOrder);
     RUN_TEST(test_fromRotvec_NonFiniteOrOverflowingInput_ReturnsIdentity);
