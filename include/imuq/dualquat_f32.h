@@ -153,8 +153,9 @@ imuq_status_t imuq_dualquat_inverse_f32(imuq_dualquat_f32_t q, imuq_dualquat_f32
 ///         FLT_MAX; IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_norm_f32(imuq_dualquat_f32_t q, imuq_dualnum_f32_t *out);
 /// Unit dual quaternion nearest in the dual-number sense: q / |q|, which makes |q_r| = 1 and
-/// then removes the component of q_d along q_r, so q_r . q_d = 0. Measured: ||q_r| - 1| <= 2e-7,
-/// |q_r . q_d| <= 1e-6 for |t| up to ~20 (the residual is ~0.6 ulp of |q_d|, i.e. it scales
+/// then removes the component of q_d along q_r (repeating the projection while rounding leaves
+/// a noticeable part along q_r), so q_r . q_d = 0. Measured: ||q_r| - 1| <= 2e-7,
+/// |q_r . q_d| <= 1e-6 for |t| up to ~20 (the residual is ~0.5 ulp of |q_d|, i.e. it scales
 /// with the translation).
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE for q_r = 0 (a pure dual part encodes no transform);
 ///         IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE when q_d / |q_r| overflows (tiny real part,
