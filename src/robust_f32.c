@@ -49,8 +49,14 @@ const imuq_robust_config_f32_t imuq_robust_default_config_f32 = {
 /* ---- small private helpers (float[4] quaternions w, x, y, z) ----------------------------- */
 static void qmul(const float a[4], const float b[4], float out[4])
 {
-    const float a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-    const float b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    const float a0 = a[0];
+    const float a1 = a[1];
+    const float a2 = a[2];
+    const float a3 = a[3];
+    const float b0 = b[0];
+    const float b1 = b[1];
+    const float b2 = b[2];
+    const float b3 = b[3];
     out[0] = a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3;
     out[1] = a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2;
     out[2] = a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1;
@@ -60,8 +66,13 @@ static void qmul(const float a[4], const float b[4], float out[4])
 /* a (x) b for a with a[3] == 0 (the tilt correction has no vertical part) */
 static void qmul_z0(const float a[4], const float b[4], float out[4])
 {
-    const float a0 = a[0], a1 = a[1], a2 = a[2];
-    const float b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    const float a0 = a[0];
+    const float a1 = a[1];
+    const float a2 = a[2];
+    const float b0 = b[0];
+    const float b1 = b[1];
+    const float b2 = b[2];
+    const float b3 = b[3];
     out[0] = a0 * b0 - a1 * b1 - a2 * b2;
     out[1] = a0 * b1 + a1 * b0 + a2 * b3;
     out[2] = a0 * b2 - a1 * b3 + a2 * b0;
@@ -71,7 +82,10 @@ static void qmul_z0(const float a[4], const float b[4], float out[4])
 /* q normalised in place; a degenerate q (cannot happen from unit inputs) becomes identity. */
 static void qnormalize(float q[4])
 {
-    const float w = q[0], x = q[1], y = q[2], z = q[3];
+    const float w = q[0];
+    const float x = q[1];
+    const float y = q[2];
+    const float z = q[3];
     const float n2 = w * w + x * x + y * y + z * z;
     if (n2 > 1e-12f && n2 < 1e12f) {
         const float inv = 1.0f / IMUQ_SQRTF(n2);
@@ -91,8 +105,13 @@ static void qnormalize(float q[4])
  * first (out may alias v, and the compiler need not reload after each store). */
 static void qrotate(const float q[4], const float v[3], float out[3])
 {
-    const float w = q[0], x = q[1], y = q[2], z = q[3];
-    const float vx = v[0], vy = v[1], vz = v[2];
+    const float w = q[0];
+    const float x = q[1];
+    const float y = q[2];
+    const float z = q[3];
+    const float vx = v[0];
+    const float vy = v[1];
+    const float vz = v[2];
     const float tx = 2.0f * (y * vz - z * vy);
     const float ty = 2.0f * (z * vx - x * vz);
     const float tz = 2.0f * (x * vy - y * vx);

@@ -166,8 +166,14 @@ static int64_t iabs64(int64_t x)
 /* Q1.30 Hamilton product, each component one rounding of an exact int64 sum. */
 static void qmul(const int32_t a[4], const int32_t b[4], int32_t out[4])
 {
-    const int32_t a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-    const int32_t b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    const int32_t a0 = a[0];
+    const int32_t a1 = a[1];
+    const int32_t a2 = a[2];
+    const int32_t a3 = a[3];
+    const int32_t b0 = b[0];
+    const int32_t b1 = b[1];
+    const int32_t b2 = b[2];
+    const int32_t b3 = b[3];
     out[0] = sat32((int64_t)mulq(a0, b0, 30) - mulq(a1, b1, 30) - mulq(a2, b2, 30) - mulq(a3, b3, 30));
     out[1] = sat32((int64_t)mulq(a0, b1, 30) + mulq(a1, b0, 30) + mulq(a2, b3, 30) - mulq(a3, b2, 30));
     out[2] = sat32((int64_t)mulq(a0, b2, 30) - mulq(a1, b3, 30) + mulq(a2, b0, 30) + mulq(a3, b1, 30));
@@ -237,9 +243,13 @@ static inline int32_t clamp27(int32_t v)
  * |t_i| <= 2 sqrt(3) 2^27 < 2^30 and every sum below stays under 2^27 + 3 2^29 < 2^31. */
 static void qrotate(const int32_t q[4], const int32_t v[3], int32_t out[3])
 {
-    const int32_t w = rsh32(q[0], 15), x = rsh32(q[1], 15), y = rsh32(q[2], 15),
-                  z = rsh32(q[3], 15);
-    const int32_t vx = clamp27(v[0]), vy = clamp27(v[1]), vz = clamp27(v[2]);
+    const int32_t w = rsh32(q[0], 15);
+    const int32_t x = rsh32(q[1], 15);
+    const int32_t y = rsh32(q[2], 15);
+    const int32_t z = rsh32(q[3], 15);
+    const int32_t vx = clamp27(v[0]);
+    const int32_t vy = clamp27(v[1]);
+    const int32_t vz = clamp27(v[2]);
     /* t = 2 (u x v), then v + w t + u x t */
     const int32_t tx = 2 * (mul15(y, vz) - mul15(z, vy));
     const int32_t ty = 2 * (mul15(z, vx) - mul15(x, vz));
@@ -253,14 +263,19 @@ static void qrotate(const int32_t q[4], const int32_t v[3], int32_t out[3])
  * magnetometer (qrotate rounds it to Q1.15 anyway). Sixteen 16 x 16 MULS. */
 static void qmul_coarse(const int32_t a[4], const int32_t b[4], int32_t out[4])
 {
-    const int32_t a0 = rsh32(a[0], 15), a1 = rsh32(a[1], 15), a2 = rsh32(a[2], 15),
-                  a3 = rsh32(a[3], 15);
-    const int32_t b0 = rsh32(b[0], 15), b1 = rsh32(b[1], 15), b2 = rsh32(b[2], 15),
-                  b3 = rsh32(b[3], 15);
-    out[0] = sat32((int64_t)a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3);
-    out[1] = sat32((int64_t)a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2);
-    out[2] = sat32((int64_t)a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1);
-    out[3] = sat32((int64_t)a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0);
+    const int32_t a0 = rsh32(a[0], 15);
+    const int32_t a1 = rsh32(a[1], 15);
+    const int32_t a2 = rsh32(a[2], 15);
+    const int32_t a3 = rsh32(a[3], 15);
+    const int32_t b0 = rsh32(b[0], 15);
+    const int32_t b1 = rsh32(b[1], 15);
+    const int32_t b2 = rsh32(b[2], 15);
+    const int32_t b3 = rsh32(b[3], 15);
+    /* |a_i b_j| <= 2^30: each product fits int32, the sum of four does not */
+    out[0] = sat32((int64_t)(a0 * b0) - (int64_t)(a1 * b1) - (int64_t)(a2 * b2) - (int64_t)(a3 * b3));
+    out[1] = sat32((int64_t)(a0 * b1) + (int64_t)(a1 * b0) + (int64_t)(a2 * b3) - (int64_t)(a3 * b2));
+    out[2] = sat32((int64_t)(a0 * b2) - (int64_t)(a1 * b3) + (int64_t)(a2 * b0) + (int64_t)(a3 * b1));
+    out[3] = sat32((int64_t)(a0 * b3) + (int64_t)(a1 * b2) - (int64_t)(a2 * b1) + (int64_t)(a3 * b0));
 }
 
 /* corr (x) a for a tilt correction corr = (1 + d0, c1, c2, 0) (unit, Q1.30) as
@@ -268,9 +283,13 @@ static void qmul_coarse(const int32_t a[4], const int32_t b[4], int32_t out[4])
  * error 2^-15 of the correction itself). */
 static void qcorrect(const int32_t corr[4], const int32_t a[4], int32_t out[4])
 {
-    const int32_t d0 = corr[0] - ONE_Q30, c1 = corr[1], c2 = corr[2];
-    const int32_t a0 = rsh32(a[0], 15), a1 = rsh32(a[1], 15), a2 = rsh32(a[2], 15),
-                  a3 = rsh32(a[3], 15);
+    const int32_t d0 = corr[0] - ONE_Q30;
+    const int32_t c1 = corr[1];
+    const int32_t c2 = corr[2];
+    const int32_t a0 = rsh32(a[0], 15);
+    const int32_t a1 = rsh32(a[1], 15);
+    const int32_t a2 = rsh32(a[2], 15);
+    const int32_t a3 = rsh32(a[3], 15);
     const int32_t o0 = sat32((int64_t)a[0] + mul15(a0, d0) - mul15(a1, c1) - mul15(a2, c2));
     const int32_t o1 = sat32((int64_t)a[1] + mul15(a1, d0) + mul15(a0, c1) + mul15(a3, c2));
     const int32_t o2 = sat32((int64_t)a[2] + mul15(a2, d0) - mul15(a3, c1) + mul15(a0, c2));
@@ -648,12 +667,9 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
     qnormalize(s->qg);
 }
 
-static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a20[3],
-                         imuq_vec3_q16_t acc)
+/* Jerk gate: a jump between consecutive samples (Q10.5 m/s^2 copies) starts the hold. */
+static void jerk_gate(imuq_robust_q30_t *s, imuq_vec3_q16_t acc)
 {
-    uint32_t fl = 0u;
-    int32_t ai[3];
-    qrotate(s->qg, a20, ai);
     const int32_t a5[3] = {rsh32(acc.x, 11), rsh32(acc.y, 11), rsh32(acc.z, 11)};
     int32_t j2 = 0;
     bool jerk_big = false;
@@ -670,35 +686,11 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a
     if (s->acc_n > 0u && (jerk_big || j2 > (s->jerk_sq >> 2))) {
         s->gate_us = s->jerk_hold_us;
     }
-    if (s->gate_us > 0u) {
-        s->gate_us = s->gate_us > k->dt_us ? s->gate_us - k->dt_us : 0u;
-        fl |= IMUQ_ROBUST_FLAG_ACC_GATED;
-    } else if (s->t_us < s->init_us || s->acc_n == 0u) {
-        if (s->acc_n < UINT16_MAX) {
-            s->acc_n++;
-        }
-        for (int i = 0; i < 3; ++i) {
-            const int64_t x40 = (int64_t)ai[i] * ((int64_t)1 << 20);
-            s->lp_y[i] += (x40 - s->lp_y[i]) / (int64_t)s->acc_n;
-            s->lp_p[i] = 0;
-            s->lp_u[i] = ai[i];
-        }
-    } else {
-        /* the increment form of robust_f32.c, in Q40 with exact int64 accumulation */
-        const unsigned ke_shift = k->ke_sh + 22u - 40u;
-        for (int i = 0; i < 3; ++i) {
-            const int64_t y = s->lp_y[i];
-            const int64_t e0 = (int64_t)s->lp_u[i] * ((int64_t)1 << 20) - y;
-            const int64_t e1 = (int64_t)ai[i] * ((int64_t)1 << 20) - y;
-            const int32_t sum22 = rsh32(e0 + e1, 18);
-            const int32_t p36 = rsh32(s->lp_p[i], 4);
-            const int64_t dp = (int64_t)mulq(k->ke_m, sum22, ke_shift) - mulq(k->kp, p36, 26);
-            s->lp_y[i] = y + 2 * s->lp_p[i] + dp;
-            s->lp_p[i] += dp;
-            s->lp_u[i] = ai[i];
-        }
-    }
-    /* tilt: rotate q_a so that R(q_a) y points up */
+}
+
+/* Tilt: rotate q_a so that R(q_a) y points up. */
+static void tilt_step(imuq_robust_q30_t *s)
+{
     const int32_t y20[3] = {rsh32(s->lp_y[0], 20), rsh32(s->lp_y[1], 20), rsh32(s->lp_y[2], 20)};
     int32_t v[3];
     qrotate(s->qa, y20, v);
@@ -749,6 +741,44 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a
         }
         qnormalize(s->qa);
     }
+}
+
+static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a20[3],
+                         imuq_vec3_q16_t acc)
+{
+    uint32_t fl = 0u;
+    int32_t ai[3];
+    qrotate(s->qg, a20, ai);
+    jerk_gate(s, acc);
+    if (s->gate_us > 0u) {
+        s->gate_us = s->gate_us > k->dt_us ? s->gate_us - k->dt_us : 0u;
+        fl |= IMUQ_ROBUST_FLAG_ACC_GATED;
+    } else if (s->t_us < s->init_us || s->acc_n == 0u) {
+        if (s->acc_n < UINT16_MAX) {
+            s->acc_n++;
+        }
+        for (int i = 0; i < 3; ++i) {
+            const int64_t x40 = (int64_t)ai[i] * ((int64_t)1 << 20);
+            s->lp_y[i] += (x40 - s->lp_y[i]) / (int64_t)s->acc_n;
+            s->lp_p[i] = 0;
+            s->lp_u[i] = ai[i];
+        }
+    } else {
+        /* the increment form of robust_f32.c, in Q40 with exact int64 accumulation */
+        const unsigned ke_shift = k->ke_sh + 22u - 40u;
+        for (int i = 0; i < 3; ++i) {
+            const int64_t y = s->lp_y[i];
+            const int64_t e0 = (int64_t)s->lp_u[i] * ((int64_t)1 << 20) - y;
+            const int64_t e1 = (int64_t)ai[i] * ((int64_t)1 << 20) - y;
+            const int32_t sum22 = rsh32(e0 + e1, 18);
+            const int32_t p36 = rsh32(s->lp_p[i], 4);
+            const int64_t dp = (int64_t)mulq(k->ke_m, sum22, ke_shift) - mulq(k->kp, p36, 26);
+            s->lp_y[i] = y + 2 * s->lp_p[i] + dp;
+            s->lp_p[i] += dp;
+            s->lp_u[i] = ai[i];
+        }
+    }
+    tilt_step(s);
     return fl;
 }
 

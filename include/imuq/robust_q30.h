@@ -24,8 +24,8 @@
 /// Accelerations beyond +-2048 m/s^2 saturate, and the low-pass input beyond +-128 m/s^2 (13 g;
 /// taps above that are gated anyway). The quaternion is always unit within a few LSB.
 ///
-/// Cost (docs/robust-filter.md): 9,467 instructions per MARG update on a Cortex-M0 (6,985 IMU),
-/// 4,531 on a Cortex-M4; agreement with the float filter within 0.006 deg on BROAD.
+/// Cost (docs/robust-filter.md): 9,265 instructions per MARG update on a Cortex-M0 (6,976 IMU),
+/// 4,489 on a Cortex-M4; agreement with the float filter within 0.006 deg on BROAD.
 #ifndef IMUQ_ROBUST_Q30_H
 #define IMUQ_ROBUST_Q30_H
 
