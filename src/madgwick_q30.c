@@ -88,6 +88,17 @@ static inline int64_t smulu64(int32_t a, uint32_t b)
     return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
 }
 
+/* round(a b / 2^30) within 2 LSB, in 32-bit arithmetic, for |a| < 1.75 2^30 (a Q1.30
+ * component) and |b| <= 2^28 (a small Q1.30 increment). a = ah 2^15 + al, b = bh 2^15 + bl
+ * (al, bl in [0, 2^15)): |ah bh| < 2^29, |ah bl| < 1.75 2^30, al bh < 2^28; al bl / 2^30 < 1
+ * is dropped. */
+static inline int32_t mulq30s(int32_t a, int32_t b)
+{
+    const int32_t ah = asr(a, 15), bh = asr(b, 15);
+    const int32_t al = (int32_t)((uint32_t)a & 0x7FFFu), bl = (int32_t)((uint32_t)b & 0x7FFFu);
+    return ah * bh + asr(ah * bl + 0x4000, 15) + asr(al * bh + 0x4000, 15);
+}
+
 static inline int32_t sat32(int64_t x)
 {
     return (x > INT32_MAX) ? INT32_MAX : (x < INT32_MIN) ? INT32_MIN : (int32_t)x;
@@ -136,13 +147,41 @@ static bool block15(const int32_t *v, int32_t *w, int n)
     if (m == 0u) {
         return false;
     }
-    while (m >= 0x8000u) {
-        m >>= 1;
-        sh++;
+    /* binary steps: m < 2^31 down to [2^14, 2^15), or m >= 1 up to it */
+    if (m >= 0x800000u) {
+        m >>= 8;
+        sh += 8;
     }
-    while (m < 0x4000u) {
-        m <<= 1;
-        sh--;
+    if (m >= 0x80000u) {
+        m >>= 4;
+        sh += 4;
+    }
+    if (m >= 0x20000u) {
+        m >>= 2;
+        sh += 2;
+    }
+    if (m >= 0x10000u) {
+        m >>= 1;
+        sh += 1;
+    }
+    if (m >= 0x8000u) {
+        sh += 1;
+    } else {
+        if (m < 0x80u) {
+            m <<= 8;
+            sh -= 8;
+        }
+        if (m < 0x800u) {
+            m <<= 4;
+            sh -= 4;
+        }
+        if (m < 0x2000u) {
+            m <<= 2;
+            sh -= 2;
+        }
+        if (m < 0x4000u) {
+            sh -= 1;
+        }
     }
     for (i = 0; i < n; ++i) {
         if (sh > 0) {
@@ -368,7 +407,7 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
     const int32_t q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
     int32_t b[3], th[3], n[4];
     const int32_t gv[3] = {g.x, g.y, g.z};
-    int64_t d[4], nn, eps;
+    int32_t d[4];
     int i;
     b[0] = self->bias[0];
     b[1] = self->bias[1];
@@ -398,44 +437,61 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         }
         th[i] = (int32_t)t;
     }
-    /* q (x) (0, th), Q60; each |sum| <= 3 2^58 */
-    d[0] = -smul64(q1, th[0]) - smul64(q2, th[1]) - smul64(q3, th[2]);
-    d[1] = smul64(q0, th[0]) + smul64(q2, th[2]) - smul64(q3, th[1]);
-    d[2] = smul64(q0, th[1]) - smul64(q1, th[2]) + smul64(q3, th[0]);
-    d[3] = smul64(q0, th[2]) + smul64(q1, th[1]) - smul64(q2, th[0]);
+    /* q (x) (0, th) in Q1.30 (|th| <= 2^28: 32-bit partial products); |d_i| <= 0.44 */
+    d[0] = -mulq30s(q1, th[0]) - mulq30s(q2, th[1]) - mulq30s(q3, th[2]);
+    d[1] = mulq30s(q0, th[0]) + mulq30s(q2, th[2]) - mulq30s(q3, th[1]);
+    d[2] = mulq30s(q0, th[1]) - mulq30s(q1, th[2]) + mulq30s(q3, th[0]);
+    d[3] = mulq30s(q0, th[2]) + mulq30s(q1, th[1]) - mulq30s(q2, th[0]);
     if (sh != NULL) {
-        /* k = beta dt: Q25 x UQ0.32 = Q57 -> Q30 (>> 27), limited to 0.25; k s_hat in Q60 */
-        int64_t k = rshr64(smulu64(self->beta, dt), 27);
-        if (k > STEP_LIMIT_Q30) {
-            k = STEP_LIMIT_Q30;
+        /* k = beta dt: Q25 x UQ0.32 = Q57 -> Q30 (>> 27), limited to 0.25; k s_hat (Q15):
+         * k = kh 2^15 + kl, |kh s| <= 2^28, kl s < 2^30 */
+        int64_t k64 = rshr64(smulu64(self->beta, dt), 27);
+        int32_t k, kh, kl;
+        if (k64 > STEP_LIMIT_Q30) {
+            k64 = STEP_LIMIT_Q30;
         }
+        k = (int32_t)k64;
+        kh = asr(k, 15);
+        kl = (int32_t)((uint32_t)k & 0x7FFFu);
         for (i = 0; i < 4; ++i) {
-            d[i] -= smul64((int32_t)k, sh[i]) * 32768; /* Q30 x Q15 -> Q60, |.| <= 2^58 */
+            d[i] -= kh * sh[i] + asr(kl * sh[i] + 0x4000, 15);
         }
     }
-    n[0] = q0 + (int32_t)rshr64(d[0], 30);
-    n[1] = q1 + (int32_t)rshr64(d[1], 30);
-    n[2] = q2 + (int32_t)rshr64(d[2], 30);
-    n[3] = q3 + (int32_t)rshr64(d[3], 30);
-    /* |n| <= 1 + 0.433 + 0.25: components and |n|^2 (Q60) fit */
-    nn = smul64(n[0], n[0]) + smul64(n[1], n[1]) + smul64(n[2], n[2]) + smul64(n[3], n[3]);
-    eps = rshr64(nn - ((int64_t)1 << 60), 30); /* Q30 */
-    if (eps > -(1 << 23) && eps < (1 << 23)) {
-        /* 1 / sqrt(1 + e) = 1 - e/2 + 3 e^2 / 8 - ..., |e| < 2^-7: error < 2^-22 e */
-        const int32_t e = (int32_t)eps;
-        const int32_t e2 = (int32_t)rshr64(smul64(e, e), 30);
-        const int32_t r = IMUQ_Q30_ONE - asr(e, 1) + asr(3 * e2, 3);
+    n[0] = q0 + d[0];
+    n[1] = q1 + d[1];
+    n[2] = q2 + d[2];
+    n[3] = q3 + d[3];
+    /* |n|^2 in Q30 from n = nh 2^15 + nl: n^2 / 2^30 = nh^2 + 2 nh nl / 2^15 (+ < 1 LSB);
+     * |n| <= 1 + 0.433 + 0.25, so sum nh^2 < 2.9 2^30 fits uint32, |nh nl| < 1.75 2^30 */
+    {
+        uint32_t sq = 0u;
+        int32_t cross = 0, eps;
         for (i = 0; i < 4; ++i) {
-            self->q[i] = (int32_t)rshr64(smul64(n[i], r), 30);
+            const int32_t nh = asr(n[i], 15);
+            const int32_t nl = (int32_t)((uint32_t)n[i] & 0x7FFFu);
+            const uint32_t ah = (nh < 0) ? (uint32_t)-nh : (uint32_t)nh;
+            sq += ah * ah;
+            cross += asr(nh * nl + 0x2000, 14);
         }
-    } else {
-        imuq_quat_q30_t qn;
-        qn.w = n[0];
-        qn.x = n[1];
-        qn.y = n[2];
-        qn.z = n[3];
-        (void)imuq_quat_normalize_q30(qn, &qn);
-        store_quat(self, qn);
+        if (sq > 0x40000000u - 0x800000u && sq < 0x40000000u + 0x800000u) {
+            /* 1 / sqrt(1 + e) = 1 - e/2 + 3 e^2 / 8 - ..., |e| < 2^-7: q = n - n delta */
+            int32_t e2, delta;
+            eps = ((sq >= 0x40000000u) ? (int32_t)(sq - 0x40000000u)
+                                       : -(int32_t)(0x40000000u - sq)) + cross;
+            e2 = asr(eps, 8) * asr(eps, 8); /* (e / 2^8)^2 < 2^30: e^2 in Q30 is e2 / 2^14 */
+            delta = asr(eps, 1) - asr(3 * asr(e2, 14), 3);
+            for (i = 0; i < 4; ++i) {
+                self->q[i] = n[i] - mulq30s(n[i], delta);
+            }
+        } else {
+            imuq_quat_q30_t qn;
+            qn.w = n[0];
+            qn.x = n[1];
+            qn.y = n[2];
+            qn.z = n[3];
+            (void)imuq_quat_normalize_q30(qn, &qn);
+            store_quat(self, qn);
+        }
     }
     self->bias[0] = b[0];
     self->bias[1] = b[1];
