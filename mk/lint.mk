@@ -13,7 +13,7 @@ CLANG_TIDY ?= clang-tidy
 LINT_DIR := $(BUILD)/lint
 
 LINT_LIB_SRCS := $(sort $(wildcard src/*.c))
-LINT_HOST_SRCS := $(sort $(wildcard host_sim/*.c))
+LINT_HOST_SRCS := $(sort $(wildcard host_sim/*.c host_sim/*/*.c))
 LINT_HDRS := $(sort $(wildcard include/imuq/*.h))
 LINT_CPPCHECK_FLAGS := --enable=warning,style,performance,portability --inline-suppr \
 	--error-exitcode=1 --std=c99 --quiet -Iinclude -Ihost_sim -UIMUQ_CONFIG_HEADER \
