@@ -19,6 +19,12 @@
 #define SQRT2_F 1.41421356237309505f
 #define SQRT_HALF_F 0.70710678118654752f
 #define TWO_PI_F 6.28318530717958648f
+/* Largest accepted input norms (squared): 1000 rad/s, 1e4 m/s^2 (1000 g), 1e12 in the
+ * magnetometer's unit. Beyond them a sample is rejected (IMUQ_ERR_RANGE): no sensor reads
+ * that, and every square and low-pass state stays far from FLT_MAX. */
+#define GYR_MAX_SQ 1e6f
+#define ACC_MAX_SQ 1e8f
+#define MAG_MAX_SQ 1e24f
 /* Below this squared length (m/s^2)^2 the accelerometer is treated as absent. */
 #define ACC_MIN_SQ 1e-6f
 /* sin^2(0.6 deg): a field closer than this to vertical carries no heading. */
@@ -158,6 +164,11 @@ static float wrap_pi(float a)
 static float probe3(imuq_vec3_f32_t v)
 {
     return (v.x - v.x) + (v.y - v.y) + (v.z - v.z);
+}
+
+static float sq3(imuq_vec3_f32_t v)
+{
+    return v.x * v.x + v.y * v.y + v.z * v.z;
 }
 
 /* 2nd-order Butterworth low-pass, bilinear transform with prewarping: w_c = sqrt(2) / tau,
@@ -562,26 +573,27 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
         return IMUQ_ERR_NOT_INIT;
     }
     const uint32_t keep = self->flags & IMUQ_ROBUST_FLAG_INITIALISED;
-    imuq_status_t st = IMUQ_OK;
-    float probe = probe3(gyr) + probe3(acc) + (dt - dt);
-    if (mag != NULL) {
-        probe += probe3(*mag);
-    }
-    if (!(probe >= 0.0f)) {
-        st = IMUQ_ERR_NOT_FINITE;
-    } else if (!(dt > 0.0f) || dt > self->par.dt_max_s) {
-        st = IMUQ_ERR_RANGE;
-    }
-    if (st != IMUQ_OK) {
+    /* One test covers NaN, Inf and impossible magnitudes: the squared norms compare false or
+     * too large for all of them (physically impossible magnitudes would overflow the
+     * low-passes, Inf - Inf). Only a rejected sample pays for telling the cases apart. */
+    const float g2 = sq3(gyr);
+    const float a2 = sq3(acc);
+    const float m2 = mag != NULL ? sq3(*mag) : 0.0f;
+    if (!(g2 < GYR_MAX_SQ && a2 < ACC_MAX_SQ && m2 < MAG_MAX_SQ && dt > 0.0f &&
+          dt <= self->par.dt_max_s)) {
+        float probe = probe3(gyr) + probe3(acc) + (dt - dt);
+        if (mag != NULL) {
+            probe += probe3(*mag);
+        }
         if (self->rejected < UINT32_MAX) {
             self->rejected++;
         }
         self->flags = keep | IMUQ_ROBUST_FLAG_REJECTED;
-        return st;
+        return probe >= 0.0f ? IMUQ_ERR_RANGE : IMUQ_ERR_NOT_FINITE;
     }
     const float g[3] = {gyr.x, gyr.y, gyr.z};
     const float a[3] = {acc.x, acc.y, acc.z};
-    const bool acc_ok = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > ACC_MIN_SQ;
+    const bool acc_ok = a2 > ACC_MIN_SQ;
     uint32_t fl = keep;
     if (self->t <= 0.0f) {
         /* first valid sample: the rest low-passes start at the sample */

@@ -542,6 +542,57 @@ static void test_badInput_NonFiniteOrBadDt_RejectedStateUnchanged(void)
     TEST_ASSERT_FALSE(imuq_robust_get_flags_f32(&filt) & IMUQ_ROBUST_FLAG_REJECTED);
 }
 
+static void test_badInput_HugeFiniteValues_RejectedStateStaysFinite(void)
+{
+    /* found by fuzzing: a finite gyro near FLT_MAX overflowed the rest low-pass into NaN */
+    imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
+    imuq_robust_f32_t before;
+    const imuq_vec3_f32_t ok = {0.01f, 0.0f, 0.0f};
+    const imuq_vec3_f32_t okacc = {0.0f, 0.0f, 9.81f};
+    const imuq_vec3_f32_t okmag = {20.0f, 0.0f, -40.0f};
+    const imuq_vec3_f32_t huge = {3e38f, -3e38f, 1e20f};
+    const imuq_vec3_f32_t big_gyr = {1000.0f, 0.0f, 0.0f};
+    const imuq_vec3_f32_t big_acc = {0.0f, 0.0f, 1e4f};
+    const imuq_vec3_f32_t big_mag = {1e12f, 0.0f, 0.0f};
+    cfg.rest_min_s = 0.0f; /* bias learning at once: the fuzzer's configuration */
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+    for (int k = 0; k < 100; ++k) {
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, ok, okacc, okmag, 0.01f));
+    }
+    const imuq_vec3_f32_t in[4][3] = {{huge, okacc, okmag}, {ok, huge, okmag}, {ok, okacc, huge},
+                                      {big_gyr, big_acc, big_mag}};
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            imuq_vec3_f32_t v[3] = {in[i][0], in[i][1], in[i][2]};
+            if (i == 3) { /* each limit on its own */
+                v[0] = j == 0 ? big_gyr : ok;
+                v[1] = j == 1 ? big_acc : okacc;
+                v[2] = j == 2 ? big_mag : okmag;
+            }
+            memcpy(&before, &filt, sizeof filt);
+            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_robust_update_marg_f32(&filt, v[0], v[1], v[2], 0.01f));
+            before.flags = filt.flags;
+            before.rejected = filt.rejected;
+            TEST_ASSERT_EQUAL_MEMORY(&before, &filt, sizeof filt);
+        }
+    }
+    /* just below the limits: accepted, and nothing becomes NaN */
+    const imuq_vec3_f32_t g_lim = {999.0f, 0.0f, 0.0f};
+    const imuq_vec3_f32_t a_lim = {9999.0f, 0.0f, 0.0f};
+    const imuq_vec3_f32_t m_lim = {9.9e11f, 0.0f, 0.0f};
+    for (int k = 0; k < 1000; ++k) {
+        const float sgn = (k & 1) ? 1.0f : -1.0f;
+        const imuq_vec3_f32_t g = {sgn * g_lim.x, 0.0f, 0.0f};
+        const imuq_vec3_f32_t a = {sgn * a_lim.x, 0.0f, 1.0f};
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m_lim, 0.01f));
+    }
+    const imuq_vec3_f32_t b = imuq_robust_get_bias_f32(&filt);
+    const imuq_quat_f32_t q = imuq_robust_get_quat_f32(&filt);
+    TEST_ASSERT_TRUE(isfinite(b.x) && isfinite(b.y) && isfinite(b.z));
+    TEST_ASSERT_TRUE(isfinite(filt.lp_y[0]) && isfinite(filt.gyr_lp[0]) && isfinite(filt.mag_norm));
+    TEST_ASSERT_FLOAT_WITHIN(1e-5, 1.0, sqrt((double)(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z)));
+}
+
 static void test_badInput_ZeroAcc_GyroOnly(void)
 {
     const imuq_vec3_f32_t zero = {0.0f, 0.0f, 0.0f};
@@ -662,6 +713,7 @@ int main(void)
     RUN_TEST(test_marg_FastMotion_TracksTruth);
     RUN_TEST(test_earth_NedAndNwu_AreEnuRotated);
     RUN_TEST(test_badInput_NonFiniteOrBadDt_RejectedStateUnchanged);
+    RUN_TEST(test_badInput_HugeFiniteValues_RejectedStateStaysFinite);
     RUN_TEST(test_badInput_ZeroAcc_GyroOnly);
     RUN_TEST(test_badInput_ZeroOrVerticalMag_ImuUpdate);
     RUN_TEST(test_badInput_RandomGarbage_NeverNanAlwaysUnit);

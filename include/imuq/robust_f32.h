@@ -23,14 +23,16 @@
 /// - NULL self: IMUQ_ERR_NULL, nothing happens.
 /// - NaN or Inf in any input (gyro, acc, mag or dt): sample rejected, state unchanged except
 ///   the rejection counter and IMUQ_ROBUST_FLAG_REJECTED; returns IMUQ_ERR_NOT_FINITE.
-/// - dt <= 0 or dt > cfg.dt_max_s: sample rejected as above; returns IMUQ_ERR_RANGE.
+/// - dt <= 0 or dt > cfg.dt_max_s, or a physically impossible magnitude (|gyro| >= 1000 rad/s,
+///   |acc| >= 1e4 m/s^2, |mag| >= 1e12 in its unit): sample rejected as above; returns
+///   IMUQ_ERR_RANGE.
 /// - acceleration of (near) zero length, below 1e-3 m/s^2: gyroscope-only integration for
 ///   this sample (the low-pass holds), IMUQ_ROBUST_FLAG_GYRO_ONLY set, returns IMUQ_OK.
 /// - magnetometer of zero length, or within about 0.6 degrees of vertical (no horizontal
 ///   component): IMU update for this sample, IMUQ_ROBUST_FLAG_IMU_ONLY set, returns IMUQ_OK.
 /// No input sequence produces a NaN or a non-unit quaternion.
 ///
-/// Cost (docs/robust-filter.md): 872 instructions per MARG update on a Cortex-M4F (591 IMU);
+/// Cost (docs/robust-filter.md): 869 instructions per MARG update on a Cortex-M4F (587 IMU);
 /// state 252 bytes. BROAD development trials: 1.51 deg mean total RMSE (9D), 1.59 deg (6D).
 #ifndef IMUQ_ROBUST_F32_H
 #define IMUQ_ROBUST_F32_H
