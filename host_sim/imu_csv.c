@@ -49,6 +49,10 @@ static int read_line(imuq_csv_t *c)
     }
     c->line++;
     while (ch != EOF && ch != '\n') {
+        if (ch == '\0') {
+            set_err(c, "NUL byte in the line");
+            return -1;
+        }
         if (len + 1 >= c->cap) {
             char *nb = realloc(c->buf, c->cap * 2);
             if (nb == NULL) {
@@ -141,6 +145,7 @@ int imuq_csv_open(imuq_csv_t *c, const char *path)
         }
         return -1;
     }
+    c->header_line = c->line;
     c->hdr_buf = c->buf; /* keep the header line; rows get a new buffer */
     c->buf = NULL;
     c->cap = 0;
@@ -195,7 +200,7 @@ int imuq_csv_require(imuq_csv_t *c, const char *const *names, size_t n, int *idx
     }
     if (missing) {
         unsigned long save = c->line;
-        c->line = 1;
+        c->line = c->header_line;
         set_err(c, "missing column%s: %s", missing > 1 ? "s" : "", list);
         c->line = save;
         return -1;

@@ -5,7 +5,8 @@
  * columns are ignored. Required: t,gx,gy,gz,ax,ay,az (s, rad/s, m/s^2); optional magnetometer
  * mx,my,mz (uT) and the truth columns qw,qx,qy,qz,moving (all five or none). Numbers are
  * parsed with strtod ("nan" accepted, so untracked truth rows read as NaN). Blank lines and a
- * trailing '\r' are tolerated. Errors carry the file name and the 1-based line number.
+ * trailing '\r' are tolerated; a NUL byte is an error. Errors carry the file name and the
+ * 1-based line number.
  *
  * Two layers: imuq_csv_* (generic: header, columns by name, fields of one row) and
  * imuq_imu_csv_* (the replay format on top of it), plus imuq_imu_csv_load (whole file). */
@@ -28,7 +29,8 @@ typedef struct imuq_csv {
     FILE *fp;
     bool owns_fp;                       /* false for stdin */
     const char *name;                   /* file name for messages ("-" is shown as "<stdin>") */
-    unsigned long line;                 /* 1-based number of the last line read (1 = header) */
+    unsigned long line;                 /* 1-based number of the last line read */
+    unsigned long header_line;          /* line number of the header (blank lines may precede) */
     size_t ncols;                       /* columns in the header */
     char *hdr_buf;                      /* header storage (col names point into it) */
     const char *col[IMUQ_CSV_MAX_COLS]; /* header names */

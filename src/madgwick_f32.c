@@ -272,7 +272,7 @@ static imuq_status_t gyro_only(imuq_madgwick_f32_t *self, imuq_vec3_f32_t g, flo
     if (!finite3(g)) {
         return reject(self, IMUQ_ERR_NOT_FINITE);
     }
-    if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
+    if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) == 0u) {
         self->flags = IMUQ_MADGWICK_FLAG_GYRO_ONLY;
         return IMUQ_OK;
     }
@@ -312,9 +312,9 @@ imuq_status_t imuq_madgwick_update_imu_f32(imuq_madgwick_f32_t *self, imuq_vec3_
         if (an <= NORM_SQ_MIN) {
             return gyro_only(self, gyr_rad_s, dt_s);
         }
-        return reject(self, finite3(acc) ? IMUQ_ERR_RANGE : IMUQ_ERR_NOT_FINITE);
+        return reject(self, bad_sample_status(gyr_rad_s, acc, acc, dt_s));
     }
-    if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
+    if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) == 0u) {
         return start(self, gyr_rad_s, acc, acc, false);
     }
     ra = 1.0f / IMUQ_SQRTF(an);
@@ -346,9 +346,9 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
     }
     mn = mag.x * mag.x + mag.y * mag.y + mag.z * mag.z;
     if (!(mn < NORM_SQ_MAX)) { /* Inf, NaN or huge */
-        return reject(self, finite3(mag) ? IMUQ_ERR_RANGE : IMUQ_ERR_NOT_FINITE);
+        return reject(self, bad_sample_status(gyr_rad_s, acc, mag, dt_s));
     }
-    if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
+    if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) == 0u) {
         return start(self, gyr_rad_s, acc, mag, true);
     }
     ra = 1.0f / IMUQ_SQRTF(an);
@@ -356,7 +356,8 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
     ay = acc.y * ra;
     az = acc.z * ra;
     if (!(mn > NORM_SQ_MIN)) {
-        goto imu_only;
+        return imu_step(self, gyr_rad_s, ax, ay, az, dt_s,
+                        IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
     }
     rm = 1.0f / IMUQ_SQRTF(mn);
     mx = mag.x * rm;
@@ -394,7 +395,8 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
     hz = FMA(r22, mz, FMA(r21, my, r20 * mx));
     hxy = FMA(hy, hy, hx * hx);
     if (hxy < MAG_HORIZ_SQ_MIN) { /* field (nearly) vertical: no heading information */
-        goto imu_only;
+        return imu_step(self, gyr_rad_s, ax, ay, az, dt_s,
+                        IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
     }
     /* The reference b = (b_x, 0, b_z), b_x = sqrt(h_x^2 + h_y^2), b_z = h_z (the classic C
      * code takes sqrt(h_x^2 + h_y^2) for 2 b_x: the bug this fixes). v = R^T b. */
@@ -410,9 +412,6 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
     return step(self, gyr_rad_s, dt_s, r, FMA(-v2, my, FMA(v1, mz, FMA(-r22, ay, r21 * az))),
                 FMA(-v0, mz, FMA(v2, mx, FMA(-r20, az, r22 * ax))),
                 FMA(-v1, mx, FMA(v0, my, FMA(-r21, ax, r20 * ay))), IMUQ_MADGWICK_FLAG_INITIALISED);
-imu_only:
-    return imu_step(self, gyr_rad_s, ax, ay, az, dt_s,
-                    IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
 }
 
 imuq_quat_f32_t imuq_madgwick_get_quat_f32(const imuq_madgwick_f32_t *self)

@@ -474,12 +474,13 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
             cross += asr(nh * nl + 0x2000, 14);
         }
         if (sq > 0x40000000u - 0x800000u && sq < 0x40000000u + 0x800000u) {
-            /* 1 / sqrt(1 + e) = 1 - e/2 + 3 e^2 / 8 - ..., |e| < 2^-7: q = n - n delta */
+            /* 1 / sqrt(1 + e) = 1 - delta, |e| < 2^-7: q = n - n delta */
             int32_t e2, delta;
             eps = ((sq >= 0x40000000u) ? (int32_t)(sq - 0x40000000u)
                                        : -(int32_t)(0x40000000u - sq)) + cross;
-            e2 = asr(eps, 8) * asr(eps, 8); /* (e / 2^8)^2 < 2^30: e^2 in Q30 is e2 / 2^14 */
-            delta = asr(eps, 1) - asr(3 * asr(e2, 14), 3);
+            e2 = asr(asr(eps, 8) * asr(eps, 8), 14); /* e^2 in Q30, < 2^17 */
+            /* delta = e/2 - 3 e^2/8 + 5 e^3/16 (truncation 35 e^4 / 128 < 2^-29 e) */
+            delta = asr(eps, 1) - asr(3 * e2, 3) + asr(5 * mulq30s(e2, eps), 4);
             for (i = 0; i < 4; ++i) {
                 self->q[i] = n[i] - mulq30s(n[i], delta);
             }
@@ -523,7 +524,7 @@ static int prologue(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, imuq_vec3_q16_
     }
     *st = IMUQ_OK;
     if (!unit15(av, a15, 3)) {
-        if (self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) {
+        if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) != 0u) {
             *st = integrate(self, g, dt, NULL,
                             IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_GYRO_ONLY);
         } else {
@@ -531,7 +532,7 @@ static int prologue(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, imuq_vec3_q16_
         }
         return 0;
     }
-    if (!(self->flags & IMUQ_MADGWICK_FLAG_INITIALISED)) {
+    if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) == 0u) {
         first_sample(self, a15, m15, mag != NULL && *mag_ok);
         if (mag != NULL && !*mag_ok) {
             self->flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
@@ -552,7 +553,10 @@ static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, i
     const int32_t q0 = rshr(q15[0], 1), q1 = rshr(q15[1], 1), q2 = rshr(q15[2], 1),
                   q3 = rshr(q15[3], 1);
     if (!block15(f, g, nf)) {
-        s[0] = s[1] = s[2] = s[3] = 0;
+        s[0] = 0;
+        s[1] = 0;
+        s[2] = 0;
+        s[3] = 0;
         return;
     }
     s[0] = asr(-q2 * g[0], 4) + asr(q1 * g[1], 4);

@@ -80,6 +80,18 @@ static void test_csv_MissingColumns_AreAllListed(void)
     TEST_ASSERT_EQUAL_INT(-1, imuq_imu_csv_load(p, &d, err, sizeof err));
     TEST_ASSERT_NOT_NULL(strstr(err, "empty"));
     TEST_ASSERT_EQUAL_INT(-1, imuq_imu_csv_load("build/test/does-not-exist.csv", &d, err, sizeof err));
+    p = tmp_csv("\n\nt,gx,gy,ax,ay,az\n0,0,0,0,0,1\n"); /* the header's own line is named */
+    TEST_ASSERT_EQUAL_INT(-1, imuq_imu_csv_load(p, &d, err, sizeof err));
+    TEST_ASSERT_NOT_NULL(strstr(err, ":3: missing column: gz"));
+    {
+        static const char nul[] = "t,gx,gy,gz,ax,ay,az\n0,0,0\0,0,0,0,1\n";
+        FILE *f = fopen("build/test/madgwick_broad_tmp.csv", "wb");
+        TEST_ASSERT_NOT_NULL(f);
+        TEST_ASSERT_EQUAL_UINT(sizeof nul - 1u, fwrite(nul, 1, sizeof nul - 1u, f));
+        fclose(f);
+        TEST_ASSERT_EQUAL_INT(-1, imuq_imu_csv_load("build/test/madgwick_broad_tmp.csv", &d, err, sizeof err));
+        TEST_ASSERT_NOT_NULL(strstr(err, ":2: NUL"));
+    }
     p = tmp_csv("t,gx,gx,gz,ax,ay,az\n");
     TEST_ASSERT_EQUAL_INT(-1, imuq_imu_csv_load(p, &d, err, sizeof err));
     TEST_ASSERT_NOT_NULL(strstr(err, "twice"));

@@ -518,6 +518,10 @@ static void test_badInput_HugeFiniteValues_RejectedWithRangeError(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_f32(&f, v3(1e30, 0, 0), v3(1, 2, 9), 0.01f));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_f32(&f, v3(0, 0, 0), v3(1e20, 2, 9), 0.01f));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_marg_f32(&f, v3(0, 0, 0), v3(1, 2, 9), v3(0, 3e20, 0), 0.01f));
+    /* a NaN elsewhere in the same sample takes precedence over RANGE */
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_madgwick_update_imu_f32(&f, vf((float)NAN, 0.0f, 0.0f), v3(1e20, 2, 9), 0.01f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_madgwick_update_marg_f32(&f, vf(0.0f, (float)NAN, 0.0f), v3(1, 2, 9), v3(0, 3e20, 0), 0.01f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_madgwick_update_marg_f32(&f, v3(0, 0, 0), v3(3e20, 2, 9), v3(1, 0, 0), (float)NAN));
     state_copy(&f, after);
     TEST_ASSERT_EQUAL_MEMORY(before, after, sizeof before);
 }

@@ -286,12 +286,13 @@ static void test_badInput_ZeroAcceleration_GyroOnlyAndZeroMag_ImuOnly(void)
     TEST_ASSERT_EQUAL_HEX(IMUQ_MADGWICK_FLAG_GYRO_ONLY, imuq_madgwick_get_flags_q30(&x));
 }
 
-/* Random int32 inputs, extremes included, any dt: |q|^2 stays within 2^-20 of 1. */
+/* Random int32 inputs, extremes included, any dt: |q| stays within 8 LSB of 1 (issue 8). */
 static void test_property_RandomIntegerInputs_KeepTheQuaternionUnit(void)
 {
     const int32_t special[6] = {0, INT32_MIN, INT32_MAX, 0x40000000, -0x40000000, 1};
     imuq_madgwick_config_q30_t c = imuq_madgwick_default_config_q30;
     imuq_madgwick_q30_t x;
+    double worst = 0.0;
     int k, i;
     c.zeta = IMUQ_RATE_Q25_ONE / 10;
     c.beta = 4 * IMUQ_RATE_Q25_ONE;
@@ -315,9 +316,11 @@ static void test_property_RandomIntegerInputs_KeepTheQuaternionUnit(void)
                      : imuq_madgwick_update_imu_q30(&x, (imuq_vec3_q25_t){in[0], in[1], in[2]}, vq16(in[3], in[4], in[5]), dt);
         TEST_ASSERT_TRUE(st == IMUQ_OK || st == IMUQ_ERR_RANGE);
         q = imuq_madgwick_get_quat_q30(&x);
-        n2 = ((double)q.w * q.w + (double)q.x * q.x + (double)q.y * q.y + (double)q.z * q.z) / 1152921504606846976.0;
-        TEST_ASSERT_FLOAT_WITHIN(1.0 / 1048576.0, 1.0, n2);
+        n2 = sqrt((double)q.w * q.w + (double)q.x * q.x + (double)q.y * q.y + (double)q.z * q.z);
+        worst = (fabs(n2 - 1073741824.0) > worst) ? fabs(n2 - 1073741824.0) : worst;
+        TEST_ASSERT_FLOAT_WITHIN(8.0, 1073741824.0, n2);
     }
+    imuq_test_printf("  max | |q| - 1 |: %.2f LSB\n", worst);
 }
 
 /* ---- raw counts ---------------------------------------------------------------------------- */

@@ -20,6 +20,10 @@
 /// - NaN or Inf in any input (gyro, acc, mag or dt): sample rejected, state unchanged except
 ///   the rejection counter and IMUQ_MADGWICK_FLAG_REJECTED; returns IMUQ_ERR_NOT_FINITE.
 /// - dt <= 0 or dt > cfg.dt_max_s: sample rejected as above; returns IMUQ_ERR_RANGE.
+/// - finite but physically impossible magnitudes: acc or mag with |v|^2 >= 1e30 (components
+///   beyond ~1e15 in the caller's unit), or a gyro so large that the step overflows: rejected
+///   as above with IMUQ_ERR_RANGE. A NaN or Inf anywhere in the same sample takes precedence
+///   (IMUQ_ERR_NOT_FINITE).
 /// - acceleration of zero length (or too small to normalise): gyroscope-only integration for
 ///   this sample, IMUQ_MADGWICK_FLAG_GYRO_ONLY set, returns IMUQ_OK.
 /// - magnetometer of zero length, or within about 0.6 degrees of parallel to the measured
@@ -109,7 +113,8 @@ imuq_status_t imuq_madgwick_set_quaternion_f32(imuq_madgwick_f32_t *self, imuq_q
 /// One IMU (6-axis) update: gyro rad/s, acc any unit, dt s. Bad input: see the file comment.
 /// Cost: O(1), one square root per normalisation (no divisions besides 1/sqrt).
 /// @return IMUQ_OK (also for gyro-only samples); IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT;
-///         IMUQ_ERR_NOT_FINITE or IMUQ_ERR_RANGE (sample rejected, state unchanged).
+///         IMUQ_ERR_NOT_FINITE (NaN/Inf input) or IMUQ_ERR_RANGE (bad dt or an impossibly
+///         large finite input): sample rejected, state unchanged.
 imuq_status_t imuq_madgwick_update_imu_f32(imuq_madgwick_f32_t *self, imuq_vec3_f32_t gyr_rad_s,
                                            imuq_vec3_f32_t acc, float dt_s);
 

@@ -25,7 +25,7 @@
 /// state unchanged, counter incremented, IMUQ_MADGWICK_FLAG_REJECTED); a zero acceleration →
 /// gyro-only integration (IMUQ_MADGWICK_FLAG_GYRO_ONLY); a zero magnetometer or one within
 /// ~0.6 degree of the vertical → IMU update (IMUQ_MADGWICK_FLAG_IMU_ONLY). The quaternion
-/// stays unit (|q|^2 within 2^-20 of 1) for every input sequence.
+/// stays unit (| |q| - 1 | <= 8 LSB of Q1.30, measured <= 4.6) for every input sequence.
 ///
 /// State lives in a caller-owned imuq_madgwick_q30_t; no globals, no allocation. Vectors are
 /// passed by value; raw-count arrays are read only.
