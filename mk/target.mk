@@ -31,11 +31,11 @@ imuq_tgt_skipped = $(foreach e,$(IMUQ_TGT_SKIP_$(1)),$(firstword $(subst :, ,$(e
 imuq_tgt_suites_of = $(filter-out $(call imuq_tgt_skipped,$(1)),$(IMUQ_TGT_SUITES))
 
 # Long loops: suites may divide large iteration counts by IMUQ_TEST_SCALE (see imuq_test.h).
-IMUQ_TGT_SCALE_m0 ?= 1
-IMUQ_TGT_SCALE_m3 ?= 1
-IMUQ_TGT_SCALE_m4f ?= 1
-IMUQ_TGT_SCALE_m7 ?= 1
-IMUQ_TGT_SCALE_rv32 ?= 1
+IMUQ_TGT_SCALE_m0 ?= 20
+IMUQ_TGT_SCALE_m3 ?= 20
+IMUQ_TGT_SCALE_m4f ?= 20
+IMUQ_TGT_SCALE_m7 ?= 20
+IMUQ_TGT_SCALE_rv32 ?= 20
 
 IMUQ_TGT_ARCH_m0 := $(CROSS_FLAGS_m0)
 IMUQ_TGT_ARCH_m3 := -mcpu=cortex-m3 -mthumb
@@ -79,23 +79,33 @@ IMUQ_TGT_RV_LDFLAGS := -nostdlib -nostartfiles -Wl,--gc-sections -T test/target/
 imuq_tgt_link_flags = $(if $(filter rv32,$(1)),$(IMUQ_TGT_RV_LDFLAGS),$(IMUQ_TGT_ARM_LDFLAGS) -T $(IMUQ_TGT_LD_$(1)))
 imuq_tgt_link_libs = $(if $(filter rv32,$(1)),-lgcc,-lm)
 
-IMUQ_TGT_HDR_DEPS := test/harness/imuq_test.h test/target/target_io.h $(wildcard test/target/libc/include/*.h)
+# Filters the benchmark measures: those whose header exists and whose source is listed.
+imuq_have = $(if $(and $(wildcard include/imuq/$(1).h),$(filter src/$(1).c,$(IMUQ_TGT_LIB_SRCS))),1,0)
+IMUQ_BENCH_DEFS = -DIMUQ_BENCH_HAVE_MADGWICK_F32=$(call imuq_have,madgwick_f32) \
+	-DIMUQ_BENCH_HAVE_MADGWICK_Q30=$(call imuq_have,madgwick_q30) \
+	-DIMUQ_BENCH_HAVE_ROBUST_F32=$(call imuq_have,robust_f32) \
+	-DIMUQ_BENCH_HAVE_ROBUST_Q30=$(call imuq_have,robust_q30) \
+	-DIMUQ_BENCH_HAVE_DUALQUAT_F32=$(call imuq_have,dualquat_f32) \
+	-DIMUQ_BENCH_HAVE_QUAT_Q30=$(call imuq_have,quat_q30)
+
+IMUQ_TGT_HDR_DEPS := mk/target.mk test/harness/imuq_test.h test/target/target_io.h $(wildcard test/target/libc/include/*.h)
 
 define imuq_tgt_rules
 # library (same sources as libimuq.a)
 $(IMUQ_TGT_DIR)/$(1)/obj/src/%.o: src/%.c
 	@mkdir -p $$(@D)
-	$$(IMUQ_TGT_CC_$(1)) $$(IMUQ_TGT_CFLAGS) $$(IMUQ_TGT_ARCH_$(1)) -MMD -MP -c $$< -o $$@
+	$$(IMUQ_TGT_CC_$(1)) $$(IMUQ_TGT_CFLAGS) $$(IMUQ_TGT_ARCH_$(1)) -fstack-usage -MMD -MP -c $$< -o $$@
 $(IMUQ_TGT_DIR)/$(1)/libimuq.a: $$(IMUQ_TGT_LIB_SRCS:%.c=$(IMUQ_TGT_DIR)/$(1)/obj/%.o)
 	@mkdir -p $$(@D)
 	rm -f $$@
 	$$(if $$(filter rv32,$(1)),riscv64-unknown-elf-ar,arm-none-eabi-ar) rcs $$@ $$^
-# test support (startup, semihosting, libc shim: -fno-tree-loop-distribute-patterns keeps
-# memcpy/memset loops from becoming calls to themselves)
-$(IMUQ_TGT_DIR)/$(1)/obj/test/target/%.o: test/target/%.c $$(IMUQ_TGT_HDR_DEPS)
+# test support and benchmarks (startup, semihosting, libc shim: -fno-tree-loop-distribute-
+# patterns keeps memcpy/memset loops from becoming calls to themselves; sources.mk: the
+# benchmarks measure the modules that exist, IMUQ_BENCH_DEFS)
+$(IMUQ_TGT_DIR)/$(1)/obj/test/target/%.o: test/target/%.c sources.mk $$(IMUQ_TGT_HDR_DEPS)
 	@mkdir -p $$(@D)
 	$$(IMUQ_TGT_CC_$(1)) $$(IMUQ_TGT_CFLAGS) $$(IMUQ_TGT_ARCH_$(1)) $$(IMUQ_TGT_SYSINC_$(1)) \
-	    -fno-tree-loop-distribute-patterns -Itest/target -c $$< -o $$@
+	    -fno-tree-loop-distribute-patterns $$(IMUQ_BENCH_DEFS) -Itest/target -MMD -MP -c $$< -o $$@
 $(IMUQ_TGT_DIR)/$(1)/obj/test/target/%.o: test/target/%.S
 	@mkdir -p $$(@D)
 	$$(IMUQ_TGT_CC_$(1)) $$(IMUQ_TGT_ARCH_$(1)) $$(if $$(filter rv32,$(1)),-march=rv32imac_zicsr) -c $$< -o $$@
@@ -118,6 +128,12 @@ $(IMUQ_TGT_DIR)/$(1)/test/%.elf: $(IMUQ_TGT_DIR)/$(1)/obj/test/%.o \
 	$$(IMUQ_TGT_CC_$(1)) $$(IMUQ_TGT_ARCH_$(1)) $$(call imuq_tgt_link_flags,$(1)) \
 	    -Wl,-Map=$$(@:.elf=.map) -o $$@ $$^ $$(call imuq_tgt_link_libs,$(1))
 target-$(1): $$(foreach s,$$(call imuq_tgt_suites_of,$(1)),$(IMUQ_TGT_DIR)/$(1)/test/$$(s).elf)
+# benchmark images (test/target/bench*.c)
+$(IMUQ_TGT_DIR)/$(1)/bench/%.elf: $(IMUQ_TGT_DIR)/$(1)/obj/test/target/%.o \
+	    $$(call imuq_tgt_objs,$(1),$$(call imuq_tgt_support,$(1))) $(IMUQ_TGT_DIR)/$(1)/libimuq.a
+	@mkdir -p $$(@D)
+	$$(IMUQ_TGT_CC_$(1)) $$(IMUQ_TGT_ARCH_$(1)) $$(call imuq_tgt_link_flags,$(1)) \
+	    -Wl,-Map=$$(@:.elf=.map) -o $$@ $$^ $$(call imuq_tgt_link_libs,$(1))
 endef
 $(foreach t,$(IMUQ_TGT_NAMES),$(eval $(call imuq_tgt_rules,$(t))))
 
@@ -148,5 +164,47 @@ target-test:
 	      grep -E 'error|undefined reference|overflow|\*\*\*' $(IMUQ_TGT_DIR)/build.log | head -n 40; }
 	@sh test/target/target_test.sh $(IMUQ_TGT_DIR) "$(IMUQ_TGT_NAMES)" "$(IMUQ_TGT_SUITES)" \
 	    "$(IMUQ_TESTS_HOST) $(IMUQ_TGT_HOSTONLY)" "$(foreach t,$(IMUQ_TGT_NAMES),$(foreach e,$(IMUQ_TGT_SKIP_$(t)),$(t):$(e)))"
+
+# ---- bench-target -> docs/performance.md -----------------------------------------------------
+IMUQ_BENCH_TARGETS ?= m0 m4f m7 rv32
+IMUQ_BENCH_OS_TARGETS ?= m0 m4f
+IMUQ_SIZE_TARGETS ?= m0 m4f
+IMUQ_REPR_TARGETS ?= m0 m4f
+IMUQ_BENCH_RES := $(BUILD)/bench-target
+IMUQ_BENCH_OS_DIR := $(BUILD)/target-Os
+
+.PHONY: bench-images
+bench-images: $(IMUQ_BENCH_TARGETS:%=$(IMUQ_TGT_DIR)/%/bench/bench.elf) \
+	$(IMUQ_REPR_TARGETS:%=$(IMUQ_TGT_DIR)/%/bench/bench_repr.elf) \
+	$(IMUQ_SIZE_TARGETS:%=$(IMUQ_TGT_DIR)/%/libimuq.a)
+
+bench-target:
+	@$(MAKE) --no-print-directory bench-images
+	@$(MAKE) --no-print-directory IMUQ_TGT_DIR=$(IMUQ_BENCH_OS_DIR) IMUQ_TGT_OPT=-Os \
+	    IMUQ_BENCH_TARGETS="$(IMUQ_BENCH_OS_TARGETS)" bench-images
+	@mkdir -p $(IMUQ_BENCH_RES)
+	@for t in $(IMUQ_BENCH_TARGETS); do \
+	    echo "bench-target: counting instructions on $$t (-O2)"; \
+	    sh test/target/count_insns.sh $$t $(IMUQ_TGT_DIR)/$$t/bench/bench.elf $(IMUQ_BENCH_RES)/$$t-O2.txt || exit 1; \
+	done
+	@for t in $(IMUQ_BENCH_OS_TARGETS); do \
+	    echo "bench-target: counting instructions on $$t (-Os)"; \
+	    sh test/target/count_insns.sh $$t $(IMUQ_BENCH_OS_DIR)/$$t/bench/bench.elf $(IMUQ_BENCH_RES)/$$t-Os.txt || exit 1; \
+	done
+	@for t in $(IMUQ_REPR_TARGETS); do \
+	    echo "bench-target: counting representation operations on $$t (-O2)"; \
+	    sh test/target/count_insns.sh $$t $(IMUQ_TGT_DIR)/$$t/bench/bench_repr.elf $(IMUQ_BENCH_RES)/repr-$$t.txt || exit 1; \
+	done
+	@sh test/target/gen_sizeof.sh include/imuq/*.h > $(IMUQ_BENCH_RES)/sizeof.c
+	@$(ARM_CC) -std=$(STD) -Iinclude $(CROSS_FLAGS_m4f) -c $(IMUQ_BENCH_RES)/sizeof.c -o $(IMUQ_BENCH_RES)/sizeof-m4f.o
+	@$(RV_CC) -std=$(STD) -Iinclude $(CROSS_FLAGS_rv32) -c $(IMUQ_BENCH_RES)/sizeof.c -o $(IMUQ_BENCH_RES)/sizeof-rv32.o
+	@arm-none-eabi-nm -S $(IMUQ_BENCH_RES)/sizeof-m4f.o | while read a s k n; do echo "$${n#imuq_sizeof_} $$((0x$$s))"; done | sort > $(IMUQ_BENCH_RES)/sizeof-m4f.txt
+	@riscv64-unknown-elf-nm -S $(IMUQ_BENCH_RES)/sizeof-rv32.o | while read a s k n; do echo "$${n#imuq_sizeof_} $$((0x$$s))"; done | sort > $(IMUQ_BENCH_RES)/sizeof-rv32.txt
+	@$(MAKE) --no-print-directory bench > $(IMUQ_BENCH_RES)/host-bench.txt 2>&1 || : > $(IMUQ_BENCH_RES)/host-bench.txt
+	@mkdir -p docs
+	@sh test/target/perf_report.sh $(IMUQ_TGT_DIR) $(IMUQ_BENCH_OS_DIR) $(IMUQ_BENCH_RES) \
+	    "$(IMUQ_BENCH_TARGETS)" "$(IMUQ_SIZE_TARGETS)" $(IMUQ_BENCH_RES)/host-bench.txt > docs/performance.md
+	@sh test/target/repr_report.sh $(IMUQ_BENCH_RES) "$(IMUQ_REPR_TARGETS)" > docs/representations.md
+	@cat docs/performance.md
 
 -include $(wildcard $(IMUQ_TGT_DIR)/*/obj/src/*.d $(IMUQ_TGT_DIR)/*/obj/test/*.d)

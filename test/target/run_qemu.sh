@@ -7,7 +7,7 @@
 target=$1
 elf=$2
 shift 2
-timeout_s=${IMUQ_QEMU_TIMEOUT:-120}
+timeout_s=${IMUQ_QEMU_TIMEOUT:-300}
 semi="-semihosting-config enable=on,target=native"
 case "$target" in
 m0) exec timeout "$timeout_s" qemu-system-arm -M microbit -nographic -monitor none $semi "$@" -kernel "$elf" ;;

@@ -3,7 +3,11 @@
 
 #include <stdint.h>
 
+#define SYS_OPEN 0x01u
+#define SYS_CLOSE 0x02u
 #define SYS_WRITE0 0x04u
+#define SYS_WRITE 0x05u
+#define SYS_READ 0x06u
 #define SYS_EXIT_EXTENDED 0x20u
 #define ADP_STOPPED_APPLICATION_EXIT 0x20026u
 
@@ -60,6 +64,64 @@ void imuq_target_puts(const char *s)
         imuq_target_putc(*s);
         ++s;
     }
+}
+
+static unsigned str_len(const char *s)
+{
+    unsigned n = 0U;
+    while (s[n] != '\0') {
+        ++n;
+    }
+    return n;
+}
+
+/* mode: 1 "rb", 5 "wb" (the semihosting fopen mode numbers) */
+static intptr_t file_open(const char *path, uintptr_t mode)
+{
+    uintptr_t block[3];
+    block[0] = (uintptr_t)path;
+    block[1] = mode;
+    block[2] = str_len(path);
+    return (intptr_t)semihost(SYS_OPEN, block);
+}
+
+static void file_close(intptr_t fd)
+{
+    uintptr_t block[1];
+    block[0] = (uintptr_t)fd;
+    (void)semihost(SYS_CLOSE, block);
+}
+
+int imuq_target_file_read(const char *path, void *buf, unsigned n)
+{
+    uintptr_t block[3];
+    uintptr_t left;
+    const intptr_t fd = file_open(path, 1U);
+    if (fd < 0) {
+        return -1;
+    }
+    block[0] = (uintptr_t)fd;
+    block[1] = (uintptr_t)buf;
+    block[2] = n;
+    left = semihost(SYS_READ, block); /* bytes NOT read */
+    file_close(fd);
+    return (left == 0U) ? 0 : -1;
+}
+
+int imuq_target_file_write(const char *path, const void *buf, unsigned n)
+{
+    uintptr_t block[3];
+    uintptr_t left;
+    const intptr_t fd = file_open(path, 5U);
+    if (fd < 0) {
+        return -1;
+    }
+    block[0] = (uintptr_t)fd;
+    block[1] = (uintptr_t)buf;
+    block[2] = n;
+    left = semihost(SYS_WRITE, block); /* bytes NOT written */
+    file_close(fd);
+    return (left == 0U) ? 0 : -1;
 }
 
 void imuq_target_exit(int code)

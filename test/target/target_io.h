@@ -12,4 +12,9 @@ void imuq_target_puts(const char *s);
 void imuq_target_flush(void);
 void imuq_target_exit(int code) __attribute__((noreturn));
 
+/* Whole-file read and write on the host through semihosting (path relative to QEMU's
+ * working directory). Return 0 on success (read: exactly n bytes), -1 otherwise. */
+int imuq_target_file_read(const char *path, void *buf, unsigned n);
+int imuq_target_file_write(const char *path, const void *buf, unsigned n);
+
 #endif /* IMUQ_TARGET_IO_H */

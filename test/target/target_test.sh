@@ -13,6 +13,11 @@ tp=0
 tf=0
 ts=0
 summary=""
+jobs=${IMUQ_TGT_JOBS:-$(nproc 2>/dev/null || echo 2)}
+# Each target's suites run in one background job (at most $jobs at a time); the outputs are
+# printed afterwards in target order.
+running=""
+nrun=0
 for t in $targets; do
     images=""
     for s in $suites; do
@@ -27,14 +32,28 @@ for t in $targets; do
         fi
         images="$images $dir/$t/test/$s.elf"
     done
-    echo "== target $t"
+    mkdir -p "$dir/$t"
     if [ -z "$images" ]; then
-        line="0 passed, 0 failed"
-    else
-        # shellcheck disable=SC2086
-        line=$(sh "$here/../scripts/run_suites.sh" -r "sh $here/run_qemu.sh $t" $images | tee "$dir/$t/run.txt" | tail -n 1)
-        sed '$d' "$dir/$t/run.txt"
+        echo "0 passed, 0 failed" >"$dir/$t/run.txt"
+        continue
     fi
+    # shellcheck disable=SC2086
+    sh "$here/../scripts/run_suites.sh" -r "sh $here/run_qemu.sh $t" $images >"$dir/$t/run.txt" 2>&1 &
+    running="$running $!"
+    nrun=$((nrun + 1))
+    if [ "$nrun" -ge "$jobs" ]; then
+        first=${running# }
+        first=${first%% *}
+        wait "$first"
+        running=${running#" $first"}
+        nrun=$((nrun - 1))
+    fi
+done
+wait
+for t in $targets; do
+    echo "== target $t"
+    sed '$d' "$dir/$t/run.txt"
+    line=$(tail -n 1 "$dir/$t/run.txt")
     echo "target $t: $line"
     p=$(echo "$line" | sed -E 's/^([0-9]+) passed.*/\1/')
     f=$(echo "$line" | sed -E 's/^[0-9]+ passed, ([0-9]+) failed.*/\1/')

@@ -6,7 +6,9 @@
  * Accuracy goal: a few ulp in double over the ranges tests use (checked against the host's
  * libm by test/target/libm_check.c); the float functions go through double and round once.
  * Method: sqrt is exact (digit by digit on integers, correctly rounded); sin/cos reduce by
- * pi/2 in three 33-bit parts (Cody-Waite, valid for |x| < 2^20) and use Taylor polynomials
+ * pi/2 in three 33-bit parts (Cody-Waite, valid for |x| < 2^20 pi/2; larger arguments give a
+ * bounded value in [-1, 1], not the true sine: they are first reduced exactly modulo the
+ * double nearest 2 pi) and use Taylor polynomials
  * on [-pi/4, pi/4]; atan halves the angle twice and sums its series; exp and log reduce by
  * ln 2 (split in hi/lo parts). Constants: computed from pi and ln 2 to 50+ digits (they
  * equal fdlibm's). */
@@ -277,6 +279,12 @@ static unsigned reduce_pio2(double x, double *r)
     if (fabs(x) <= 0x1.921fb54442d18p-1) {
         *r = x;
         return 0U;
+    }
+    if (fabs(x) >= 0x1p20 * pio2_hi) {
+        /* Beyond the three-part reduction: an exact fmod by the double nearest 2 pi keeps
+         * the result a sine or cosine value in [-1, 1], but not the true one (the true
+         * reduction needs 2/pi to 1100 bits). Test support only; see the file comment. */
+        x = fmod(x, 2.0 * pi_hi);
     }
     n = round_near(x * two_over_pi);
     *r = ((x - n * pio2_1) - n * pio2_2) - n * pio2_3 - n * pio2_3t;
