@@ -45,7 +45,12 @@ for cc in $ccs; do
             mkdir -p "$dir"
             log=$dir/matrix.log
             extra=""
-            [ "$bits" = 32 ] && extra=$m32_extra
+            # i386 float maths on the x87 keeps intermediates in 80-bit registers, and clang
+            # does not round them at assignments and casts as ISO C requires (gcc does, with
+            # -fexcess-precision=standard in ISO mode), so underflow/overflow guards see other
+            # values. imuq's 32-bit targets have IEEE single-precision units (or soft float):
+            # the -m32 cells use SSE2 maths, which matches them.
+            [ "$bits" = 32 ] && extra="-msse2 -mfpmath=sse $m32_extra"
             make -j"$jobs" BUILD="$dir" CC="$cc" STD="$std" EXTRA_CFLAGS="-m$bits $extra" \
                 EXTRA_LDFLAGS="-m$bits" test >"$log" 2>&1
             rc=$?
