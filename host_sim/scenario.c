@@ -27,13 +27,16 @@ imuq_scenario_config_t imuq_scenario_default_config(void)
     c.mag_field_ut = 50.0;
     c.mag_dip_deg = 60.0;
     c.translate = true;
+    c.rest_s = 2.0;
+    c.ramp_s = 1.0;
     return c;
 }
 
 int imuq_scenario_init(imuq_scenario_t *s, const imuq_scenario_config_t *cfg)
 {
     if (s == NULL || cfg == NULL || !(cfg->rate_hz > 0.0) || !(cfg->duration_s > 0.0) ||
-        !isfinite(cfg->rate_hz) || !isfinite(cfg->duration_s) ||
+        !isfinite(cfg->rate_hz) || !isfinite(cfg->duration_s) || !(cfg->rest_s >= 0.0) ||
+        !(cfg->rest_s < 1e6) || !(cfg->ramp_s >= 0.0) || !(cfg->ramp_s < 1e6) ||
         cfg->rate_hz * cfg->duration_s > 1e9) {
         return -1;
     }
@@ -74,24 +77,68 @@ static double wrap_pi(double a)
     return a;
 }
 
+/* Motion envelope: 0 during the rest phase, then a smoothstep u^2 (3 - 2u) over ramp_s up to
+ * 1, so angles, rates, velocity and position all start from rest continuously. e[0..2]: value,
+ * first and second time derivative. */
+static void envelope(const imuq_scenario_config_t *cfg, double tm, double e[3])
+{
+    if (tm < 0.0) {
+        e[0] = 0.0;
+        e[1] = 0.0;
+        e[2] = 0.0;
+    } else if (tm >= cfg->ramp_s) {
+        e[0] = 1.0;
+        e[1] = 0.0;
+        e[2] = 0.0;
+    } else {
+        const double r = cfg->ramp_s;
+        const double u = tm / r;
+        e[0] = u * u * (3.0 - 2.0 * u);
+        e[1] = 6.0 * u * (1.0 - u) / r;
+        e[2] = 6.0 * (1.0 - 2.0 * u) / (r * r);
+    }
+}
+
 void imuq_scenario_truth(const imuq_scenario_config_t *cfg, double t_s, double q[4],
                          double euler_rad[3], double gyr_rad_s[3], double acc_lin_e[3])
 {
     const double wr = 2.0 * PI * 0.23;
     const double wp = 2.0 * PI * 0.17;
     const double wy = 2.0 * PI * 0.045;
-    double phi = 35.0 * DEG * sin(wr * t_s);
-    double theta = 25.0 * DEG * sin(wp * t_s + 0.6);
-    double psi = 100.0 * DEG * sin(wy * t_s) + 4.0 * DEG * t_s;
-    double dphi = 35.0 * DEG * wr * cos(wr * t_s);
-    double dtheta = 25.0 * DEG * wp * cos(wp * t_s + 0.6);
-    double dpsi = 100.0 * DEG * wy * cos(wy * t_s) + 4.0 * DEG;
-    double cr = cos(phi / 2.0);
-    double sr = sin(phi / 2.0);
-    double cp = cos(theta / 2.0);
-    double sp = sin(theta / 2.0);
-    double cy = cos(psi / 2.0);
-    double sy = sin(psi / 2.0);
+    const double tm = t_s - cfg->rest_s; /* motion time */
+    double env[3];
+    double phi0;
+    double theta0;
+    double psi0;
+    double phi;
+    double theta;
+    double psi;
+    double dphi;
+    double dtheta;
+    double dpsi;
+    double cr;
+    double sr;
+    double cp;
+    double sp;
+    double cy;
+    double sy;
+    envelope(cfg, tm, env);
+    /* motion angles (envelope 1) and their rates, then scaled by the envelope */
+    phi0 = 35.0 * DEG * sin(wr * tm);
+    theta0 = 25.0 * DEG * sin(wp * tm + 0.6);
+    psi0 = 100.0 * DEG * sin(wy * tm) + 4.0 * DEG * tm;
+    phi = env[0] * phi0;
+    theta = env[0] * theta0;
+    psi = env[0] * psi0;
+    dphi = env[1] * phi0 + env[0] * 35.0 * DEG * wr * cos(wr * tm);
+    dtheta = env[1] * theta0 + env[0] * 25.0 * DEG * wp * cos(wp * tm + 0.6);
+    dpsi = env[1] * psi0 + env[0] * (100.0 * DEG * wy * cos(wy * tm) + 4.0 * DEG);
+    cr = cos(phi / 2.0);
+    sr = sin(phi / 2.0);
+    cp = cos(theta / 2.0);
+    sp = sin(theta / 2.0);
+    cy = cos(psi / 2.0);
+    sy = sin(psi / 2.0);
     /* q = qz(yaw) qy(pitch) qx(roll) */
     q[0] = cy * cp * cr + sy * sp * sr;
     q[1] = cy * cp * sr - sy * sp * cr;
@@ -105,12 +152,17 @@ void imuq_scenario_truth(const imuq_scenario_config_t *cfg, double t_s, double q
     gyr_rad_s[1] = cos(phi) * dtheta + sin(phi) * cos(theta) * dpsi;
     gyr_rad_s[2] = -sin(phi) * dtheta + cos(phi) * cos(theta) * dpsi;
     if (cfg->translate) {
-        const double f1 = 2.0 * PI * 0.35;
-        const double f2 = 2.0 * PI * 0.5;
-        const double f3 = 2.0 * PI * 0.8;
-        acc_lin_e[0] = -0.4 * f1 * f1 * sin(f1 * t_s);
-        acc_lin_e[1] = -0.3 * f2 * f2 * sin(f2 * t_s + 0.4);
-        acc_lin_e[2] = -0.15 * f3 * f3 * sin(f3 * t_s + 1.1);
+        /* position p_i = env A_i sin(f_i tm + c_i); acceleration is its second derivative */
+        static const double amp[3] = {0.4, 0.3, 0.15};
+        static const double hz[3] = {0.35, 0.5, 0.8};
+        static const double ph[3] = {0.0, 0.4, 1.1};
+        int i;
+        for (i = 0; i < 3; ++i) {
+            const double f = 2.0 * PI * hz[i];
+            const double sn = amp[i] * sin(f * tm + ph[i]);
+            const double cs = amp[i] * f * cos(f * tm + ph[i]);
+            acc_lin_e[i] = env[2] * sn + 2.0 * env[1] * cs - env[0] * f * f * sn;
+        }
     } else {
         acc_lin_e[0] = 0.0;
         acc_lin_e[1] = 0.0;

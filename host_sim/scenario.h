@@ -1,13 +1,18 @@
 /* host_sim: the built-in synthetic IMU scenario with known truth (host code, double).
  *
- * Truth (earth frame ENU, q maps sensor -> earth, Euler ZYX as in conventions.h):
- *   roll(t)  = 35 deg sin(2 pi 0.23 t)
- *   pitch(t) = 25 deg sin(2 pi 0.17 t + 0.6)
- *   yaw(t)   = 100 deg sin(2 pi 0.045 t) + 4 deg/s t   (wrapped to +-180 deg)
+ * Truth (earth frame ENU, q maps sensor -> earth, Euler ZYX as in conventions.h): the module
+ * boots at rest, level and facing north, for rest_s (default 2 s); then, with the motion time
+ * tm = t - rest_s and the envelope e(tm) rising from 0 to 1 over ramp_s (default 1 s, a
+ * smoothstep u^2 (3 - 2u), so rates, velocity and position start from rest continuously):
+ *   roll  = e 35 deg sin(2 pi 0.23 tm)
+ *   pitch = e 25 deg sin(2 pi 0.17 tm + 0.6)
+ *   yaw   = e (100 deg sin(2 pi 0.045 tm) + 4 deg/s tm)   (wrapped to +-180 deg)
  * so the body turns about all three axes at once; angular rate follows from the Euler rates
- * analytically. Translation: the sensor moves on a 3-D Lissajous path of +-0.4 m / +-0.3 m /
- * +-0.15 m (0.35, 0.5 and 0.8 Hz), peak linear acceleration about 2.5 m/s^2; the
- * accelerometer sees R^T (a + g) with g = 9.80665 m/s^2.
+ * analytically. Translation: the sensor moves on e times a 3-D Lissajous path of +-0.4 m /
+ * +-0.3 m / +-0.15 m (0.35, 0.5 and 0.8 Hz; per-axis peaks 1.9, 3.0 and 3.8 m/s^2, norm up to
+ * 5.2 m/s^2, 6.0 m/s^2 during the fade-in, rms 3.7 m/s^2); the accelerometer sees R^T (a + g)
+ * with g = 9.80665 m/s^2.
+ * rest_s = 0 and ramp_s = 0 give the motion from the first sample (a moving start).
  * Magnetic field: 50 uT with 60 deg dip (northern hemisphere), m_E = B (0, cos I, -sin I).
  *
  * Sensor model (the defaults of imuq_scenario_default_config):
@@ -41,6 +46,8 @@ typedef struct imuq_scenario_config {
     double mag_field_ut;     /* total intensity */
     double mag_dip_deg;      /* inclination, positive downwards */
     bool translate;          /* false: rotation only */
+    double rest_s;           /* [0, 1e6) s at rest (level, heading north) before the motion */
+    double ramp_s;           /* [0, 1e6) s over which the motion fades in (smoothstep) */
 } imuq_scenario_config_t;
 
 typedef struct imuq_scenario_sample {
@@ -67,10 +74,10 @@ typedef struct imuq_scenario {
     uint64_t count; /* samples in the scenario */
 } imuq_scenario_t;
 
-/* 200 Hz, 20 s, seed 1, the sensor model above. */
+/* 200 Hz, 20 s (2 s rest, 1 s fade-in, 17 s full motion), seed 1, the sensor model above. */
 imuq_scenario_config_t imuq_scenario_default_config(void);
 
-/* Validates cfg (rate, duration > 0, finite). Returns 0, or -1. */
+/* Validates cfg (rate, duration > 0, finite; rest_s, ramp_s in [0, 1e6)). Returns 0, or -1. */
 int imuq_scenario_init(imuq_scenario_t *s, const imuq_scenario_config_t *cfg);
 
 /* Next sample; returns 1, or 0 after the last sample. */

@@ -20,6 +20,10 @@ static void usage(FILE *out)
             "imuq CAN frames (docs/can-protocol.md) -> the sinks; prints a summary.\n"
             "input:\n"
             "  --duration S       built-in scenario length (default 20 s)\n"
+            "  --rest S           rest (level, north) before the motion (default 2 s; 0: the\n"
+            "                     motion from the first sample)\n"
+            "  --ramp S           the motion fades in over S s (default 1; --rest 0 --ramp 0:\n"
+            "                     a moving start, full motion from the first sample)\n"
             "  --rate HZ          built-in scenario sample rate (default 200 Hz)\n"
             "  --seed N           noise seed (default 1)\n"
             "  --still            no translation, rotation only\n"
@@ -164,6 +168,14 @@ static int parse_scenario_number(sim_opts_t *o, const char *a, const char *v)
     if (strcmp(a, "--duration") == 0) {
         if (parse_pos_double(v, &o->cfg.scenario.duration_s) != 0) {
             what = "a positive number of seconds";
+        }
+    } else if (strcmp(a, "--rest") == 0 || strcmp(a, "--ramp") == 0) {
+        double *dst = strcmp(a, "--rest") == 0 ? &o->cfg.scenario.rest_s : &o->cfg.scenario.ramp_s;
+        /* "0" is allowed: a moving start */
+        if (strcmp(v, "0") == 0) {
+            *dst = 0.0;
+        } else if (parse_pos_double(v, dst) != 0 || !(*dst < 1e6)) {
+            what = "0 or a positive number of seconds below 1e6";
         }
     } else if (strcmp(a, "--rate") == 0) {
         if (parse_pos_double(v, &o->cfg.scenario.rate_hz) != 0) {

@@ -511,20 +511,30 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
     const float dip = atan2_approx(me[2], hn);
     const float err = wrap_pi(atan2_approx(me[0], me[1]) - s->delta);
     uint32_t fl = 0u;
-    if (s->mag_n == 0u || s->t < c->init_s) {
-        /* initial alignment: running means of the references and of the heading */
-        if (s->mag_n < UINT16_MAX) {
-            s->mag_n++;
-        }
-        const float kn = 1.0f / (float)s->mag_n;
-        s->mag_norm += kn * (norm - s->mag_norm);
-        s->mag_dip += kn * (dip - s->mag_dip);
+    /* Growing memory: the references and the heading are means of everything seen, weighted
+     * in proportion to time (gain 2 / (n + 1): sample i of n weighs i), until that is slower
+     * than their configured time constants, i.e. while the elapsed time is below twice the time
+     * constant. None of them is frozen by the first second: after a start in motion the tilt,
+     * hence the measured dip and heading, is still converging then (tau_acc), and a dip
+     * reference fixed from it would reject the true field for mag_new_field_s; the later, better
+     * samples weigh more. At rest from the start this is as exact as a plain mean. */
+    if (s->mag_n < UINT16_MAX) {
+        s->mag_n++;
+    }
+    const float kn = 2.0f / ((float)s->mag_n + 1.0f);
+    const float kt = dt * c->inv_tau_ref;
+    const float k_ref = kn > kt ? kn : kt;
+    const float kh = gain1(dt, c->inv_tau_head);
+    const float k_head = kn > kh ? kn : kh;
+    if (s->t < c->init_s) {
+        /* initial alignment: nothing to compare with yet, every sample counts fully */
+        s->mag_norm += k_ref * (norm - s->mag_norm);
+        s->mag_dip += k_ref * (dip - s->mag_dip);
         s->cand_norm = s->mag_norm;
         s->cand_dip = s->mag_dip;
-        s->delta = wrap_pi(s->delta + kn * err);
+        s->delta = wrap_pi(s->delta + k_head * err);
         return 0u;
     }
-    const float k_ref = gain1(dt, c->inv_tau_ref);
     const float dn = (norm - s->mag_norm) * c->inv_norm_rel / s->mag_norm;
     const float dd = (dip - s->mag_dip) * c->inv_dip;
     const float wn = 1.0f - dn * dn;
@@ -559,7 +569,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
             s->reject_t = 0.0f;
         }
     }
-    s->delta = wrap_pi(s->delta + gain1(dt, c->inv_tau_head) * wt * err);
+    s->delta = wrap_pi(s->delta + k_head * wt * err);
     return fl;
 }
 

@@ -807,16 +807,20 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
     }
     const int32_t err = wrap_q29((int64_t)heading - s->delta);
     uint32_t fl = 0u;
-    if (s->mag_n == 0u || s->t_us < s->init_us) {
-        if (s->mag_n < UINT16_MAX) {
-            s->mag_n++;
-        }
-        const int32_t n = (int32_t)s->mag_n;
-        s->mag_norm += (norm - s->mag_norm) / n;
-        s->mag_dip += (int32_t)(((int64_t)dip - s->mag_dip) / n);
+    /* growing memory, gain 2 / (n + 1) while faster than the time constants (see
+     * robust_f32.c): Q30, n + 1 >= 2 so the quotient fits */
+    if (s->mag_n < UINT16_MAX) {
+        s->mag_n++;
+    }
+    const int32_t kn = (int32_t)(((uint32_t)1 << 31) / ((uint32_t)s->mag_n + 1u));
+    const int32_t k_ref = kn > k->k1[2] ? kn : k->k1[2];
+    const int32_t k_head = kn > k->k1[3] ? kn : k->k1[3];
+    if (s->t_us < s->init_us) {
+        s->mag_norm = follow(s->mag_norm, k_ref, norm);
+        s->mag_dip = follow(s->mag_dip, k_ref, dip);
         s->cand_norm = s->mag_norm;
         s->cand_dip = s->mag_dip;
-        s->delta = wrap_q29((int64_t)s->delta + err / n);
+        s->delta = wrap_q29((int64_t)s->delta + mulq(k_head, err, 30));
         return 0u;
     }
     /* weights 1 - dn^2, 1 - dd^2 (Q30), dn = (norm - ref) / (rel ref), dd = (dip - ref) / th */
@@ -839,7 +843,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
         wt = mulq(wn, wd, 30);
     }
     if (wt > 0) {
-        const int32_t kr = mulq(k->k1[2], wt, 30);
+        const int32_t kr = mulq(k_ref, wt, 30);
         s->mag_norm = follow(s->mag_norm, kr, norm);
         s->mag_dip = follow(s->mag_dip, kr, dip);
         s->cand_norm = norm;
@@ -851,8 +855,8 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
         const int64_t cnum = (int64_t)norm - s->cand_norm;
         const int64_t cdd = mul64(sat32((int64_t)dip - s->cand_dip), s->inv_dip_q16); /* Q45 */
         if (iabs64(cnum) < cden && iabs64(cdd) < ((int64_t)1 << 45)) {
-            s->cand_norm = follow(s->cand_norm, k->k1[2], norm);
-            s->cand_dip = follow(s->cand_dip, k->k1[2], dip);
+            s->cand_norm = follow(s->cand_norm, k_ref, norm);
+            s->cand_dip = follow(s->cand_dip, k_ref, dip);
             s->reject_us += k->dt_us;
             if (s->reject_us >= s->new_field_us) {
                 s->mag_norm = s->cand_norm;
@@ -866,7 +870,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
             s->reject_us = 0u;
         }
     }
-    const int32_t kh = mulq(k->k1[3], wt, 30);
+    const int32_t kh = mulq(k_head, wt, 30);
     s->delta = wrap_q29((int64_t)s->delta + mulq(kh, err, 30));
     return fl;
 }

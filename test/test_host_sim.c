@@ -99,6 +99,50 @@ static void test_scenario_SensorsAtRestSeeGravityAndTheDippedField(void)
     TEST_ASSERT_EQUAL_INT(1000, i);
 }
 
+static void test_scenario_BootsAtRestThenMovesSmoothly(void)
+{
+    /* the default scenario: 2 s at rest, level and facing north; then the motion fades in */
+    imuq_scenario_config_t c = imuq_scenario_default_config();
+    double q[4];
+    double e[3];
+    double g[3];
+    double a[3];
+    double t;
+    double peak = 0.0;
+    TEST_ASSERT_FLOAT_WITHIN(1e-12, 2.0, c.rest_s);
+    for (t = 0.0; t < 2.0; t += 0.01) {
+        int k;
+        imuq_scenario_truth(&c, t, q, e, g, a);
+        TEST_ASSERT_FLOAT_WITHIN(1e-12, 1.0, q[0]);
+        for (k = 0; k < 3; ++k) {
+            TEST_ASSERT_FLOAT_WITHIN(1e-12, 0.0, e[k]);
+            TEST_ASSERT_FLOAT_WITHIN(1e-12, 0.0, g[k]);
+            TEST_ASSERT_FLOAT_WITHIN(1e-12, 0.0, a[k]);
+        }
+    }
+    /* continuous start: just after the rest the rates are still small */
+    imuq_scenario_truth(&c, 2.01, q, e, g, a);
+    TEST_ASSERT_TRUE(sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) < 0.05);
+    /* then the combined motion with linear acceleration of a few m/s^2 */
+    for (t = 2.0; t < 20.0; t += 0.005) {
+        double n;
+        imuq_scenario_truth(&c, t, q, e, g, a);
+        n = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        peak = n > peak ? n : peak;
+    }
+    TEST_ASSERT_TRUE(peak > 3.0 && peak < 7.0);
+    /* rest 0, ramp 0: the motion from the first sample, as before the rest phase existed */
+    c.rest_s = 0.0;
+    c.ramp_s = 0.0;
+    imuq_scenario_truth(&c, 0.0, q, e, g, a);
+    TEST_ASSERT_FLOAT_WITHIN(1e-9, 25.0 * sin(0.6), e[1] * 180.0 / PI);
+    c.rest_s = -1.0;
+    {
+        imuq_scenario_t s;
+        TEST_ASSERT_EQUAL_INT(-1, imuq_scenario_init(&s, &c));
+    }
+}
+
 static void test_scenario_DefaultIs20sAt200HzAndEndsCleanly(void)
 {
     imuq_scenario_config_t c = imuq_scenario_default_config();
@@ -396,16 +440,17 @@ static void run_sim_mem(bool fd, bool still)
         TEST_ASSERT_FLOAT_WITHIN(0.05, r->est_deg[1], e[1] * 180.0 / PI);
         TEST_ASSERT_FLOAT_WITHIN(0.05, r->est_deg[2], e[2] * 180.0 / PI);
     }
-    /* the filter follows the truth: in the rotation-only scenario every filter of imuq stays
-     * within a few degrees after warm-up (a frame or sign mismatch gives tens of degrees) */
+    /* the filter follows the truth: the default (robust) filter stays within a few degrees
+     * after warm-up, rotation only and with translation (a frame or sign mismatch gives tens of
+     * degrees; a field wrongly rejected under linear acceleration gave 17 deg rms) */
     TEST_ASSERT_TRUE(res.has_truth);
     TEST_ASSERT_EQUAL_UINT(2000U, res.all.n);
     TEST_ASSERT_EQUAL_UINT(1600U, res.after_warmup.n);
-    if (still) {
-        imuq_test_printf("filter %s: error after warm-up %.2f deg rms, %.2f max\n", res.filter,
-                         res.after_warmup.rms_deg, res.after_warmup.max_deg);
-        TEST_ASSERT_TRUE(res.after_warmup.rms_deg < 5.0);
-    }
+    imuq_test_printf("filter %s%s: error after warm-up %.2f deg rms, %.2f max\n", res.filter,
+                     still ? "" : " (translation)", res.after_warmup.rms_deg,
+                     res.after_warmup.max_deg);
+    TEST_ASSERT_TRUE(strcmp(res.filter, "robust") == 0);
+    TEST_ASSERT_TRUE(res.after_warmup.rms_deg < 5.0);
     TEST_ASSERT_TRUE(isfinite(res.after_warmup.rms_deg));
     /* bus load: frames * worst-case bits over the duration */
     TEST_ASSERT_FLOAT_WITHIN(1e-9,
@@ -554,6 +599,7 @@ int main(void)
     imuq_test_begin("test_host_sim");
     RUN_TEST(test_scenario_GyroTruthIntegratesToTheTruthOrientation);
     RUN_TEST(test_scenario_SensorsAtRestSeeGravityAndTheDippedField);
+    RUN_TEST(test_scenario_BootsAtRestThenMovesSmoothly);
     RUN_TEST(test_scenario_DefaultIs20sAt200HzAndEndsCleanly);
     RUN_TEST(test_busload_WorstCaseBits_MatchTheStandardFigures);
     RUN_TEST(test_svg_Plot_IsWellFormedWithLinesInsideTheCanvas);

@@ -449,6 +449,68 @@ static void test_marg_FastMotion_TracksTruth(void)
     TEST_ASSERT_TRUE(rmse < 0.5);
 }
 
+/* Combined rotation and translation from the first sample (a module that boots while moving):
+ * the sensor rolls and pitches by tens of degrees while turning, and moves on a Lissajous path
+ * of +-0.4 / +-0.3 / +-0.15 m at 0.35 / 0.5 / 0.8 Hz (1.9 / 3.0 / 3.8 m/s^2 peak, as in the
+ * host simulator's scenario). The field is undisturbed throughout. Returns the fraction of
+ * samples after init_s with the field rejected, the heading RMSE from 15 s to 30 s and the
+ * largest heading error in the last 5 s (deg). */
+static void translation_run(double *rejected_frac, double *head_rmse, double *head_end)
+{
+    sim_t s;
+    imuq_vec3_f32_t g, a, m;
+    double sum = 0.0, end = 0.0;
+    long n = 0, rej = 0, after_init = 0;
+    static const double amp[3] = {0.4, 0.3, 0.15};
+    static const double hz[3] = {0.35, 0.5, 0.8};
+    static const double ph[3] = {0.0, 0.4, 1.1};
+    sim_init(&s, 20.0, 14.0, 0.0);
+    s.gyr_noise = 0.1 * DEG;
+    init_default();
+    for (long k = 0; k < steps(30.0); ++k) {
+        const double t = (double)k * DT;
+        const double w[3] = {0.8 * cos(1.45 * t), 0.45 * cos(1.07 * t + 0.6),
+                             0.07 + 0.5 * cos(0.28 * t)};
+        for (int i = 0; i < 3; ++i) {
+            const double f = 2.0 * PI * hz[i];
+            s.a_lin[i] = -amp[i] * f * f * sin(f * t + ph[i]);
+        }
+        sim_step(&s, w, &g, &a, &m);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
+        if (t >= (double)imuq_robust_default_config_f32.init_s) {
+            after_init++;
+            if (imuq_robust_get_flags_f32(&filt) & IMUQ_ROBUST_FLAG_MAG_REJECTED) {
+                rej++;
+            }
+        }
+        if (t >= 15.0) {
+            const double e = fabs(heading_err(&s, imuq_robust_get_quat_f32(&filt))) / DEG;
+            sum += e * e;
+            n++;
+            if (t >= 25.0 && e > end) {
+                end = e;
+            }
+        }
+    }
+    *rejected_frac = (double)rej / (double)after_init;
+    *head_rmse = sqrt(sum / (double)n);
+    *head_end = end;
+}
+
+static void test_magnet_TranslationWithCleanField_NotRejectedAndHeadingHeld(void)
+{
+    /* linear acceleration is not a magnetic disturbance: the field norm is untouched and the
+     * dip (measured against the estimated vertical) is off only by the tilt error */
+    double frac, rmse, end;
+    translation_run(&frac, &rmse, &end);
+    imuq_test_printf("    moving start, 3.8 m/s^2 translation: field rejected in %.1f %% of the "
+                     "samples; heading RMSE 15-30 s %.2f deg, max 25-30 s %.2f deg\n",
+                     100.0 * frac, rmse, end);
+    TEST_ASSERT_TRUE(frac < 0.1);
+    TEST_ASSERT_TRUE(rmse < 2.0);
+    TEST_ASSERT_TRUE(end < 2.0);
+}
+
 static void test_earth_NedAndNwu_AreEnuRotated(void)
 {
     imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
@@ -711,6 +773,7 @@ int main(void)
     RUN_TEST(test_magnet_Approaching_HeadingHeldAndRecovers);
     RUN_TEST(test_magnet_PermanentFieldChange_AcceptedAfterConfiguredTime);
     RUN_TEST(test_marg_FastMotion_TracksTruth);
+    RUN_TEST(test_magnet_TranslationWithCleanField_NotRejectedAndHeadingHeld);
     RUN_TEST(test_earth_NedAndNwu_AreEnuRotated);
     RUN_TEST(test_badInput_NonFiniteOrBadDt_RejectedStateUnchanged);
     RUN_TEST(test_badInput_HugeFiniteValues_RejectedStateStaysFinite);
