@@ -33,6 +33,19 @@
 #define IMUQ_ISFINITE(x) __builtin_isfinite(x)
 #endif
 
+/* IMUQ_FMAF(a, b, c) = a * b + c, fused (one rounding) where the target has a single-precision
+ * fused multiply-add instruction (Cortex-M4F/M7 vfma: __ARM_FEATURE_FMA with a single-precision
+ * FPU; x86 with -mfma and other targets that define __FP_FAST_FMAF), plain elsewhere (no call
+ * to a software fmaf). ISO C mode turns off contraction, so the fusion is spelled out. The two
+ * forms differ only by float rounding. */
+#if defined(__GNUC__) && !defined(__SOFTFP__) &&                                               \
+    (defined(__FP_FAST_FMAF) ||                                                                 \
+     (defined(__ARM_FEATURE_FMA) && defined(__ARM_FP) && (__ARM_FP & 4)))
+#define IMUQ_FMAF(a, b, c) __builtin_fmaf((a), (b), (c))
+#else
+#define IMUQ_FMAF(a, b, c) ((a) * (b) + (c))
+#endif
+
 #define IMUQ_PI_F 3.14159265358979323846f
 #define IMUQ_HALF_PI_F 1.57079632679489661923f
 
