@@ -521,7 +521,8 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
     if (s->mag_n < UINT16_MAX) {
         s->mag_n++;
     }
-    const float kn = 2.0f / ((float)s->mag_n + 1.0f);
+    /* n saturated (65535 samples): the configured time constants alone, however long */
+    const float kn = s->mag_n < UINT16_MAX ? 2.0f / ((float)s->mag_n + 1.0f) : 0.0f;
     const float kt = dt * c->inv_tau_ref;
     const float k_ref = kn > kt ? kn : kt;
     const float kh = gain1(dt, c->inv_tau_head);

@@ -812,7 +812,9 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
     if (s->mag_n < UINT16_MAX) {
         s->mag_n++;
     }
-    const int32_t kn = (int32_t)(((uint32_t)1 << 31) / ((uint32_t)s->mag_n + 1u));
+    const int32_t kn = s->mag_n < UINT16_MAX
+                           ? (int32_t)(((uint32_t)1 << 31) / ((uint32_t)s->mag_n + 1u))
+                           : 0;
     const int32_t k_ref = kn > k->k1[2] ? kn : k->k1[2];
     const int32_t k_head = kn > k->k1[3] ? kn : k->k1[3];
     if (s->t_us < s->init_us) {

@@ -32,8 +32,12 @@
 ///   component): IMU update for this sample, IMUQ_ROBUST_FLAG_IMU_ONLY set, returns IMUQ_OK.
 /// No input sequence produces a NaN or a non-unit quaternion.
 ///
-/// Cost (docs/robust-filter.md): 869 instructions per MARG update on a Cortex-M4F (587 IMU);
-/// state 252 bytes. BROAD development trials: 1.51 deg mean total RMSE (9D), 1.59 deg (6D).
+/// Field references and heading start with a growing memory: gain max(2 / (n + 1), dt / tau)
+/// over the n field samples so far, so a start in motion (tilt still converging) cannot freeze
+/// a wrong dip reference (docs/robust-filter.md, "Start in motion").
+///
+/// Cost (docs/robust-filter.md): 885 instructions per MARG update on a Cortex-M4F (587 IMU);
+/// state 252 bytes. BROAD development trials: 1.49 deg mean total RMSE (9D), 1.59 deg (6D).
 #ifndef IMUQ_ROBUST_F32_H
 #define IMUQ_ROBUST_F32_H
 
@@ -54,7 +58,8 @@ extern "C" {
 typedef struct imuq_robust_config_f32 {
     float tau_acc_s;          ///< s, [0.05, 100]: accelerometer low-pass time constant; the
                               ///< 2nd-order Butterworth has f_c = sqrt(2) / (2 pi tau).
-    float tau_heading_s;      ///< s, [0.05, 1000]: heading (magnetometer) time constant.
+    float tau_heading_s;      ///< s, [0.05, 1000]: heading (magnetometer) time constant
+                              ///< (from t = 2 tau on; before, the growing memory is faster).
     float rest_tau_s;         ///< s, [0.01, 10]: low-pass of gyro and acc for rest detection.
     float rest_min_s;         ///< s, [0, 100]: time the rest conditions must hold.
     float rest_gyr_rad_s;     ///< rad/s, > 0: max |gyro - its low-pass| at rest.
@@ -64,14 +69,16 @@ typedef struct imuq_robust_config_f32 {
     float bias_max_rad_s;     ///< rad/s, [0, 1]: bias estimate clipped to this norm (0: off).
     float jerk_m_s2;          ///< m/s^2, > 0: |acc - previous acc| above this starts the gate.
     float jerk_hold_s;        ///< s, [0, 10]: low-pass input paused this long after a jerk.
-    float tau_mag_ref_s;      ///< s, [0.1, 10000]: learning of the field norm/dip references.
+    float tau_mag_ref_s;      ///< s, [0.1, 10000]: learning of the field norm/dip references
+                              ///< (from t = 2 tau on, or after 65535 field samples).
     float mag_norm_rel;       ///< 1, (0, 1]: relative norm deviation where the weight is 0.
     float mag_dip_rad;        ///< rad, (0, 1.5]: dip deviation where the weight is 0.
     float mag_new_field_s;    ///< s, [0.1, 10000]: continuous rejection after which the
                               ///< current field is accepted as the new reference.
     float mag_latency_s;      ///< s, [-0.1, 0.1]: magnetometer latency compensation
                               ///< m += tau (m x omega) (0: off; see docs).
-    float init_s;             ///< s, [0, 10]: initial alignment window (running means).
+    float init_s;             ///< s, [0, 10]: initial alignment window (acc running mean;
+                              ///< field samples are not tested for disturbance).
     float dt_max_s;           ///< s, (0, 10]: a sample with a larger dt is rejected.
     imuq_earth_frame_t earth; ///< Earth frame of every output and of set_quaternion.
 } imuq_robust_config_f32_t;
@@ -140,7 +147,7 @@ typedef struct imuq_robust_f32 {
     uint32_t flags;   ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t rejected; ///< Samples rejected since init/reset (saturates).
     uint16_t acc_n;   ///< Samples in the initial low-pass mean (saturates).
-    uint16_t mag_n;   ///< Samples in the initial heading/reference means (saturates).
+    uint16_t mag_n;   ///< Field samples in the growing memory (saturates at UINT16_MAX).
     uint8_t earth;    ///< imuq_earth_frame_t of the outputs.
     uint8_t ready;    ///< Init marker.
     uint8_t reserved[2];

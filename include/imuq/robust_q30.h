@@ -24,8 +24,11 @@
 /// Accelerations beyond +-2048 m/s^2 saturate, and the low-pass input beyond +-128 m/s^2 (13 g;
 /// taps above that are gated anyway). The quaternion is always unit within a few LSB.
 ///
-/// Cost (docs/robust-filter.md): 9,265 instructions per MARG update on a Cortex-M0 (6,976 IMU),
-/// 4,489 on a Cortex-M4; agreement with the float filter within 0.006 deg on BROAD.
+/// Field references and heading start with the float filter's growing memory (gain
+/// max(2^31 / (n + 1), k_tau) in Q30).
+///
+/// Cost (docs/robust-filter.md): 9,478 instructions per MARG update on a Cortex-M0 (6,976 IMU),
+/// 4,505 on a Cortex-M4; agreement with the float filter within 0.006 deg on BROAD.
 #ifndef IMUQ_ROBUST_Q30_H
 #define IMUQ_ROBUST_Q30_H
 
@@ -118,7 +121,7 @@ typedef struct imuq_robust_q30 {
     uint32_t flags;       ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t rejected;    ///< Rejected samples (saturates).
     uint16_t acc_n;       ///< Samples in the initial low-pass mean.
-    uint16_t mag_n;       ///< Samples in the initial heading mean.
+    uint16_t mag_n;       ///< Field samples in the growing memory (saturates).
     int16_t acc_prev[3];  ///< Q10.5 m/s^2 previous acc (jerk gate).
     uint8_t earth;        ///< imuq_earth_frame_t.
     uint8_t ready;        ///< Init marker.
