@@ -110,8 +110,20 @@ objsize() { # OBJ -> text+data+bss in bytes
 }
 mods=$(ls "$o2"/m4f/obj/src/*.o 2>/dev/null | sed 's|.*/||; s|\.o$||' | sort)
 
-filter_os_size() { # TARGET MODULE
-    objsize "$os/$1/obj/src/$2.o"
+filter_os_size() { # TARGET MODULE: the module's objects (MODULE.o and MODULE_*.o) together
+    tot=0
+    have=0
+    for o in "$os/$1/obj/src/$2.o" "$os/$1/obj/src/$2"_*.o; do
+        [ -f "$o" ] || continue
+        tot=$((tot + $(objsize "$o")))
+        have=1
+    done
+    if [ "$have" -eq 1 ]; then echo "$tot"; else echo "-"; fi
+}
+filter_objs() { # TARGET MODULE -> the object names summed by filter_os_size
+    for o in "$os/$1/obj/src/$2.o" "$os/$1/obj/src/$2"_*.o; do
+        [ -f "$o" ] && printf '%s ' "$(basename "$o")"
+    done | sed 's/ $//'
 }
 
 # ---- targets of issue 7 ---------------------------------------------------------------------
@@ -138,16 +150,17 @@ cat <<EOF
 | float IMU update on M4F, instructions | 150 | ${mf_m4f_imu} | $(check "$mf_m4f_imu" 150) |
 | fixed MARG update on M0, instructions | 4000 | ${mq_m0_marg} | $(check "$mq_m0_marg" 4000) |
 | fixed IMU update on M0, instructions | 2000 | ${mq_m0_imu} | $(check "$mq_m0_imu" 2000) |
-| float filter code, -Os on M4F (madgwick_f32.o), bytes | 2048 | ${mf_size} | $(check "$mf_size" 2048) |
-| fixed filter code, -Os on M0 (madgwick_q30.o), bytes | 3072 | ${mq_size} | $(check "$mq_size" 3072) |
+| float filter code, -Os on M4F ($(filter_objs m4f madgwick_f32)), bytes | 2048 | ${mf_size} | $(check "$mf_size" 2048) |
+| fixed filter code, -Os on M0 ($(filter_objs m0 madgwick_q30)), bytes | 3072 | ${mq_size} | $(check "$mq_size" 3072) |
 | float filter state (sizeof imuq_madgwick_f32_t), bytes | 64 | ${sz_mf:--} | $(check "${sz_mf:--}" 64) |
 | fixed filter state (sizeof imuq_madgwick_q30_t), bytes | 64 | ${sz_mq:--} | $(check "${sz_mq:--}" 64) |
 
 Peers, measured the same way by the issue (gcc 12.2.1 -O2 -fno-math-errno, 384-update
 warm-up): the classic Madgwick C code with sqrtf, float MARG on M4F 347 instructions, IMU 181;
 on M0 (float) MARG 29,286, IMU 15,435. x-io Fusion: MARG on M4F 255; on M0 16,622 (MARG),
-11,086 (IMU). The object sizes count the filter's own module only; the functions it calls in
-other modules (quat_f32.o, fixed.o, ...) are listed in the size table below.
+11,086 (IMU). The code sizes count the filter's own objects (text + data + bss); the functions
+it calls in other modules (quat_f32.o, fixed.o, ...) are in the per-module table below, and
+every module is built with -ffunction-sections, so a link keeps only what it calls.
 
 ## Code size per module (bytes: text + data + bss of the object)
 

@@ -56,7 +56,7 @@ gcc 12.2.1; each figure is the mean over 8 different inputs (trigonometric funct
 soft-float helpers take data-dependent paths), including the call and argument passing.
 
 EOF
-rows="quat:unit quaternion (float32) q30:unit quaternion (Q1.30, integer only) mat3:rotation matrix 3x3 (float32) axang:axis-angle (float32) euler:Euler angles ZYX (float32) dq:dual quaternion (float32, rigid transform) mat34:3x4 matrix [R | t] (float32, rigid transform)"
+rows="quat:unit quaternion (float32) q30:unit quaternion (Q1.30, integer only) mat3:rotation matrix 3x3 (float32) axang:axis-angle (float32) euler:Euler angles ZYX (float32) dq:dual quaternion (float32, rigid transform) mat34:3x4 matrix R,t (float32, rigid transform)"
 printf '| representation |'
 for t in $targets; do printf ' %s compose | %s rotate | %s renormalise | %s interpolate |' "$t" "$t" "$t" "$t"; done
 echo
