@@ -138,7 +138,7 @@ endef
 $(foreach t,$(IMUQ_TGT_NAMES),$(eval $(call imuq_tgt_rules,$(t))))
 
 # Host check of the RV32 libc shim against the host's libm and printf.
-IMUQ_TGT_GCC_INC := $(shell $(CC) -print-file-name=include 2>/dev/null)
+IMUQ_TGT_GCC_INC = $(shell $(CC) -print-file-name=include 2>/dev/null)
 $(IMUQ_TGT_DIR)/host/shim_%.o: test/target/libc/%.c test/target/libc/rename_for_host.h $(wildcard test/target/libc/include/*.h)
 	@mkdir -p $(@D)
 	$(CC) -std=$(STD) -O2 $(IMUQ_WARN) -ffreestanding -fno-builtin -nostdinc \

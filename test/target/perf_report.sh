@@ -201,7 +201,10 @@ cat <<EOF
 benchmark paints 3 KB below sp, calls one update, and scans for the deepest overwritten
 word); it includes every callee, the soft-float helpers on M0/RV32 and libm. "frame": the
 update function's own frame from \`-fstack-usage\` (gcc's static figure for that function
-alone).
+alone, on its largest path). "measured" counts written words only, for the path these inputs
+take: a frame reserved but not written, or allocated only on another path (gcc shrink-wraps
+the float filters' slow path), does not show, so "measured" can be below "frame". For a
+stack budget take the larger of the two plus a margin.
 
 EOF
 printf '| filter update |'
