@@ -120,6 +120,93 @@ static double agreement_run(bool six_d, double seconds)
     return worst / DEG;
 }
 
+/* A start in motion: rotation and a 1.9 / 3.0 / 3.8 m/s^2 Lissajous translation from the first
+ * sample, clean field (the case where a dip reference frozen at start-up rejected the field).
+ * Returns the largest fixed-float angle after 2 s (deg); *rejected: fraction of the samples
+ * after 1 s in which the fixed filter rejected the field. */
+static double moving_start_run(double seconds, double *rejected)
+{
+    double q[4] = {0.9659258, 0.0, 0.2588190, 0.0}; /* pitched 30 deg */
+    uint32_t rng = 7u;
+    double worst = 0.0;
+    long rej = 0, counted = 0;
+    static const double amp[3] = {0.4, 0.3, 0.15};
+    static const double hz[3] = {0.35, 0.5, 0.8};
+    static const double ph[3] = {0.0, 0.4, 1.1};
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&ff, &imuq_robust_default_config_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_config_q30));
+    const long n = (long)(seconds / DT);
+    for (long k = 0; k < n; ++k) {
+        const double t = (double)k * DT;
+        const double w[3] = {0.8 * cos(1.45 * t), 0.45 * cos(1.07 * t + 0.6),
+                             0.07 + 0.5 * cos(0.28 * t)};
+        const double h[3] = {0.5 * DT * w[0], 0.5 * DT * w[1], 0.5 * DT * w[2]};
+        const double an = sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+        const double sc = an > 1e-15 ? sin(an) / an : 1.0;
+        const double dq[4] = {cos(an), sc * h[0], sc * h[1], sc * h[2]};
+        const double q0[4] = {q[0], q[1], q[2], q[3]};
+        q[0] = q0[0] * dq[0] - q0[1] * dq[1] - q0[2] * dq[2] - q0[3] * dq[3];
+        q[1] = q0[0] * dq[1] + q0[1] * dq[0] + q0[2] * dq[3] - q0[3] * dq[2];
+        q[2] = q0[0] * dq[2] - q0[1] * dq[3] + q0[2] * dq[0] + q0[3] * dq[1];
+        q[3] = q0[0] * dq[3] + q0[1] * dq[2] - q0[2] * dq[1] + q0[3] * dq[0];
+        const double r00 = 1 - 2 * (q[2] * q[2] + q[3] * q[3]), r01 = 2 * (q[1] * q[2] - q[0] * q[3]);
+        const double r02 = 2 * (q[1] * q[3] + q[0] * q[2]), r10 = 2 * (q[1] * q[2] + q[0] * q[3]);
+        const double r11 = 1 - 2 * (q[1] * q[1] + q[3] * q[3]), r12 = 2 * (q[2] * q[3] - q[0] * q[1]);
+        const double r20 = 2 * (q[1] * q[3] - q[0] * q[2]), r21 = 2 * (q[2] * q[3] + q[0] * q[1]);
+        const double r22 = 1 - 2 * (q[1] * q[1] + q[2] * q[2]);
+        double fe[3];
+        for (int i = 0; i < 3; ++i) {
+            const double f = 2.0 * 3.14159265358979323846 * hz[i];
+            fe[i] = -amp[i] * f * f * sin(f * t + ph[i]);
+        }
+        fe[2] += 9.81;
+        const double me[3] = {0.0, 22.0, -40.0};
+        imuq_vec3_f32_t g, a, m;
+        g.x = (float)(w[0] + 0.004 + 0.002 * unoise(&rng));
+        g.y = (float)(w[1] - 0.003 + 0.002 * unoise(&rng));
+        g.z = (float)(w[2] + 0.005 + 0.002 * unoise(&rng));
+        a.x = (float)(r00 * fe[0] + r10 * fe[1] + r20 * fe[2] + 0.02 * unoise(&rng));
+        a.y = (float)(r01 * fe[0] + r11 * fe[1] + r21 * fe[2] + 0.02 * unoise(&rng));
+        a.z = (float)(r02 * fe[0] + r12 * fe[1] + r22 * fe[2] + 0.02 * unoise(&rng));
+        m.x = (float)(r00 * me[0] + r10 * me[1] + r20 * me[2] + 0.1 * unoise(&rng));
+        m.y = (float)(r01 * me[0] + r11 * me[1] + r21 * me[2] + 0.1 * unoise(&rng));
+        m.z = (float)(r02 * me[0] + r12 * me[1] + r22 * me[2] + 0.1 * unoise(&rng));
+        const imuq_vec3_q25_t gq = imuq_vec3_q25_from_f32(g);
+        const imuq_vec3_q16_t aq = imuq_vec3_q16_from_f32(a);
+        const imuq_vec3_q16_t mq = imuq_vec3_q16_from_f32(m);
+        const imuq_dt_q32_t dq32 = imuq_dt_q32_from_f32((float)DT);
+        g = imuq_vec3_q25_to_f32(gq);
+        a = imuq_vec3_q16_to_f32(aq);
+        m = imuq_vec3_q16_to_f32(mq);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&ff, g, a, m, (float)DT));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_q30(&fx, gq, aq, mq, dq32));
+        if (t >= 1.0) {
+            counted++;
+            if (imuq_robust_get_flags_q30(&fx) & IMUQ_ROBUST_FLAG_MAG_REJECTED) {
+                rej++;
+            }
+        }
+        if (t >= 2.0) {
+            const double d = angle_between(imuq_robust_get_quat_f32(&ff), imuq_robust_get_quat_q30(&fx));
+            if (d > worst) {
+                worst = d;
+            }
+        }
+    }
+    *rejected = (double)rej / (double)counted;
+    return worst / DEG;
+}
+
+static void test_agreement_MovingStartWithTranslation_FixedAgreesAndKeepsTheField(void)
+{
+    double rejected;
+    const double worst = moving_start_run(30.0, &rejected);
+    imuq_test_printf("    moving start: max |fixed - float| after 2 s %.5f deg; field rejected "
+                     "in %.1f %% of the samples\n", worst, 100.0 * rejected);
+    TEST_ASSERT_TRUE(worst < 0.01);
+    TEST_ASSERT_TRUE(rejected < 0.1);
+}
+
 static void test_agreement_Marg_FixedWithin0p01DegOfFloat(void)
 {
     const double worst = agreement_run(false, 80.0);
@@ -302,6 +389,7 @@ int main(void)
     RUN_TEST(test_agreement_Marg_FixedWithin0p01DegOfFloat);
     RUN_TEST(test_agreement_Imu_FixedWithin0p01DegOfFloat);
     RUN_TEST(test_agreement_BiasMatchesFloat);
+    RUN_TEST(test_agreement_MovingStartWithTranslation_FixedAgreesAndKeepsTheField);
     RUN_TEST(test_config_DefaultsEqualFloatDefaults);
     RUN_TEST(test_config_InvalidFields_Rejected);
     RUN_TEST(test_badInput_BadDt_RejectedStateUnchanged);
