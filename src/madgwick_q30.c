@@ -13,19 +13,20 @@
  * - renormalisation of q uses the series 1/sqrt(1 + e) = 1 - e/2 + 3e^2/8 for |e| < 2^-7
  *   (the filter case), else the general imuq_quat_normalize_q30.
  * No float, no double, no division. Right shifts of signed values go through asr(), which is
- * defined for negative values (complement trick) and compiles to one arithmetic shift. */
+ * defined for negative values (complement trick) and compiles to one arithmetic shift.
+ * The rarely used API (start-up from the first sample, set_quaternion, the raw-count updates,
+ * Euler, gravity, linear acceleration) is in madgwick_q30_util.c, so an application links
+ * only what it uses. */
 #include "imuq/madgwick_q30.h"
 
 #include <stddef.h>
 
-#define READY_MARK 0xA5u
+#include "madgwick_q30_internal.h"
+
 /* acc/mag components must lie in [-2^30, 2^30] */
 #define IN_LIMIT 0x40000000u
-/* 1e-4 in Q30: |h_xy|^2 below this (unit m): field parallel to the vertical */
-#define MAG_HORIZ_SQ_MIN_Q30 107374
 /* per-step half-angle and gain k = beta dt are limited to 0.25 (Q1.30) so that |n| < 2 */
 #define STEP_LIMIT_Q30 ((int32_t)0x10000000)
-#define SQRT_HALF_Q30 ((int32_t)759250125)
 
 const imuq_madgwick_config_q30_t imuq_madgwick_default_config_q30 = {
     3355443,       /* beta 0.1 rad/s in Q6.25 */
@@ -34,76 +35,7 @@ const imuq_madgwick_config_q30_t imuq_madgwick_default_config_q30 = {
     146413717,     /* +/-2000 deg/s on 16 bits: 1.0653e-3 rad/s per count * 2^37 */
     IMUQ_EARTH_ENU, IMUQ_MADGWICK_START_FIRST_SAMPLE};
 
-/* ---- integer helpers --------------------------------------------------------------------- */
-static inline int32_t asr(int32_t x, unsigned n)
-{
-    return (x >= 0) ? (x >> n) : ~(~x >> n);
-}
-
-static inline int64_t asr64(int64_t x, unsigned n)
-{
-    return (x >= 0) ? (x >> n) : ~(~x >> n);
-}
-
-/* round(x / 2^n), n >= 1, for |x| well inside the type (all callers: |x| < 2^62) */
-static inline int64_t rshr64(int64_t x, unsigned n)
-{
-    return asr64(x + ((int64_t)1 << (n - 1u)), n);
-}
-
-static inline int32_t rshr(int32_t x, unsigned n)
-{
-    return asr(x + (int32_t)(1u << (n - 1u)), n);
-}
-
-/* round(a b / 2^14), round(a b / 2^15) for |a b| < 2^31 - 2^14 */
-static inline int32_t mul14(int32_t a, int32_t b)
-{
-    return asr(a * b + 0x2000, 14);
-}
-
-static inline int32_t mul15(int32_t a, int32_t b)
-{
-    return asr(a * b + 0x4000, 15);
-}
-
-/* Exact a * b for int32 a, b, from four 16 x 16 products: 32-bit MULS only, no call (on
- * ARMv6-M the compiler's 64-bit product is a call to __aeabi_lmul, ~50 instructions).
- * a = ah 2^16 + al with al in [0, 2^16): |ah bh| <= 2^30, |ah bl| < 2^31, al bl < 2^32. */
-static inline int64_t smul64(int32_t a, int32_t b)
-{
-    const int32_t ah = asr(a, 16), bh = asr(b, 16);
-    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu), bl = (int32_t)((uint32_t)b & 0xFFFFu);
-    const int64_t mid = (int64_t)(ah * bl) + (int64_t)(bh * al);
-    return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
-}
-
-/* Exact a * b for int32 a and uint32 b (same method; bh is unsigned here: |ah bh| and
- * |ah bl| <= 2^15 (2^16 - 1) < 2^31, and bh al < 2^32 is formed in uint32). */
-static inline int64_t smulu64(int32_t a, uint32_t b)
-{
-    const int32_t ah = asr(a, 16), bh = (int32_t)(b >> 16);
-    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu), bl = (int32_t)(b & 0xFFFFu);
-    const int64_t mid = (int64_t)(ah * bl) + (int64_t)((uint32_t)bh * (uint32_t)al);
-    return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
-}
-
-/* round(a b / 2^30) within 2 LSB, in 32-bit arithmetic, for |a| < 1.75 2^30 (a Q1.30
- * component) and |b| <= 2^28 (a small Q1.30 increment). a = ah 2^15 + al, b = bh 2^15 + bl
- * (al, bl in [0, 2^15)): |ah bh| < 2^29, |ah bl| < 1.75 2^30, al bh < 2^28; al bl / 2^30 < 1
- * is dropped. */
-static inline int32_t mulq30s(int32_t a, int32_t b)
-{
-    const int32_t ah = asr(a, 15), bh = asr(b, 15);
-    const int32_t al = (int32_t)((uint32_t)a & 0x7FFFu), bl = (int32_t)((uint32_t)b & 0x7FFFu);
-    return ah * bh + asr(ah * bl + 0x4000, 15) + asr(al * bh + 0x4000, 15);
-}
-
-static inline int32_t sat32(int64_t x)
-{
-    return (x > INT32_MAX) ? INT32_MAX : (x < INT32_MIN) ? INT32_MIN : (int32_t)x;
-}
-
+/* ---- integer helpers (asr ... sat32: madgwick_q30_internal.h) ----------------------------- */
 static inline bool in_limit(int32_t x)
 {
     return (uint32_t)x + IN_LIMIT <= 2u * IN_LIMIT;
@@ -241,43 +173,7 @@ static int32_t isqrt_fast(uint32_t x)
     return (int32_t)((s + (1u << j >> 1)) >> j);
 }
 
-/* ---- state helpers ----------------------------------------------------------------------- */
-static imuq_quat_q30_t frame_from_nwu(uint8_t earth)
-{
-    imuq_quat_q30_t c = {IMUQ_Q30_ONE, 0, 0, 0};
-    if (earth == (uint8_t)IMUQ_EARTH_ENU) {
-        c.w = SQRT_HALF_Q30;
-        c.z = SQRT_HALF_Q30;
-    } else if (earth == (uint8_t)IMUQ_EARTH_NED) {
-        c.w = 0;
-        c.x = IMUQ_Q30_ONE;
-    }
-    return c;
-}
-
-static imuq_quat_q30_t nwu_quat(const imuq_madgwick_q30_t *self)
-{
-    imuq_quat_q30_t q;
-    q.w = self->q[0];
-    q.x = self->q[1];
-    q.y = self->q[2];
-    q.z = self->q[3];
-    return q;
-}
-
-static void store_quat(imuq_madgwick_q30_t *self, imuq_quat_q30_t q)
-{
-    self->q[0] = q.w;
-    self->q[1] = q.x;
-    self->q[2] = q.y;
-    self->q[3] = q.z;
-}
-
-static bool is_ready(const imuq_madgwick_q30_t *self)
-{
-    return self->ready == READY_MARK;
-}
-
+/* ---- state helpers (frame, quaternion access: madgwick_q30_internal.h) ------------------ */
 static void restart(imuq_madgwick_q30_t *self)
 {
     /* the identity in the configured frame: q_NWU = c* */
@@ -334,27 +230,6 @@ imuq_status_t imuq_madgwick_reset_q30(imuq_madgwick_q30_t *self)
     return IMUQ_OK;
 }
 
-imuq_status_t imuq_madgwick_set_quaternion_q30(imuq_madgwick_q30_t *self, imuq_quat_q30_t q)
-{
-    imuq_quat_q30_t n;
-    imuq_status_t st;
-    if (self == NULL) {
-        return IMUQ_ERR_NULL;
-    }
-    if (!is_ready(self)) {
-        return IMUQ_ERR_NOT_INIT;
-    }
-    st = imuq_quat_normalize_q30(q, &n);
-    if (st != IMUQ_OK) {
-        return st;
-    }
-    (void)imuq_quat_normalize_q30(
-        imuq_quat_mul_q30(imuq_quat_conj_q30(frame_from_nwu(self->earth)), n), &n);
-    store_quat(self, n);
-    self->flags |= IMUQ_MADGWICK_FLAG_INITIALISED;
-    return IMUQ_OK;
-}
-
 static imuq_status_t reject(imuq_madgwick_q30_t *self)
 {
     if (self->rejected != UINT32_MAX) {
@@ -362,41 +237,6 @@ static imuq_status_t reject(imuq_madgwick_q30_t *self)
     }
     self->flags = (self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) | IMUQ_MADGWICK_FLAG_REJECTED;
     return IMUQ_ERR_RANGE;
-}
-
-/* First valid sample (as the float filter: imuq_quat_from_gravity_f32 with yaw 0, then the
- * heading from the magnetometer). a15, m15: Q15 unit vectors; use_mag false for IMU. */
-static void first_sample(imuq_madgwick_q30_t *self, const int32_t *a15, const int32_t *m15,
-                         bool use_mag)
-{
-    imuq_euler_q29_t e;
-    imuq_quat_q30_t qt;
-    uint32_t flags = IMUQ_MADGWICK_FLAG_INITIALISED;
-    const uint32_t yz = (uint32_t)(a15[1] * a15[1]) + (uint32_t)(a15[2] * a15[2]); /* Q30 */
-    e.yaw = 0;
-    e.roll = imuq_atan2_q29(a15[1], a15[2]);
-    e.pitch = imuq_atan2_q29(-a15[0], (int32_t)imuq_isqrt_u32(yz));
-    qt = imuq_quat_from_euler_q30(e);
-    if (use_mag) {
-        imuq_vec3_q30_t m, h;
-        m.x = m15[0] * 32768; /* Q15 -> Q30 (|m15| <= 2^15) */
-        m.y = m15[1] * 32768;
-        m.z = m15[2] * 32768;
-        h = imuq_quat_rotate_q30(qt, m);
-        if (imuq_mul_q30(h.x, h.x) + imuq_mul_q30(h.y, h.y) > MAG_HORIZ_SQ_MIN_Q30) {
-            imuq_quat_q30_t qz;
-            /* rotate about up by -heading: half angle -atan2(h_y, h_x) / 2 */
-            const imuq_angle_q29_t half = -asr(imuq_atan2_q29(h.y, h.x), 1);
-            imuq_sincos_q30(half, &qz.z, &qz.w);
-            qz.x = 0;
-            qz.y = 0;
-            (void)imuq_quat_normalize_q30(imuq_quat_mul_q30(qz, qt), &qt);
-        } else {
-            flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
-        }
-    }
-    store_quat(self, qt);
-    self->flags = flags;
 }
 
 /* Integrates q' = q + q (x) (0, (w - b) dt / 2) - k s_hat (k = beta dt; s_hat Q15 unit or
@@ -533,7 +373,7 @@ static int prologue(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, imuq_vec3_q16_
         return 0;
     }
     if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) == 0u) {
-        first_sample(self, a15, m15, mag != NULL && *mag_ok);
+        imuq_madgwick_first_sample_q30(self, a15, m15, mag != NULL && *mag_ok);
         if (mag != NULL && !*mag_ok) {
             self->flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
         }
@@ -687,108 +527,12 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
     return integrate(self, gyr, dt, sh, IMUQ_MADGWICK_FLAG_INITIALISED);
 }
 
-/* raw counts * gyro_lsb_q37 -> Q6.25 rad/s (>> 12), saturating */
-static imuq_vec3_q25_t gyro_from_raw(const imuq_madgwick_q30_t *self, const int16_t *g)
-{
-    imuq_vec3_q25_t r;
-    r.x = sat32(rshr64(smul64(g[0], self->gyro_lsb_q37), 12));
-    r.y = sat32(rshr64(smul64(g[1], self->gyro_lsb_q37), 12));
-    r.z = sat32(rshr64(smul64(g[2], self->gyro_lsb_q37), 12));
-    return r;
-}
-
-static imuq_vec3_q16_t vec_from_raw(const int16_t *v)
-{
-    imuq_vec3_q16_t r;
-    r.x = v[0];
-    r.y = v[1];
-    r.z = v[2];
-    return r;
-}
-
-imuq_status_t imuq_madgwick_update_imu_raw_q30(imuq_madgwick_q30_t *self, const int16_t gyr[3],
-                                               const int16_t acc[3], uint32_t dt_us)
-{
-    if (self == NULL || gyr == NULL || acc == NULL) {
-        return IMUQ_ERR_NULL;
-    }
-    if (!is_ready(self)) {
-        return IMUQ_ERR_NOT_INIT;
-    }
-    return imuq_madgwick_update_imu_q30(self, gyro_from_raw(self, gyr), vec_from_raw(acc),
-                                        imuq_dt_from_us_q32(dt_us));
-}
-
-imuq_status_t imuq_madgwick_update_marg_raw_q30(imuq_madgwick_q30_t *self, const int16_t gyr[3],
-                                                const int16_t acc[3], const int16_t mag[3],
-                                                uint32_t dt_us)
-{
-    if (self == NULL || gyr == NULL || acc == NULL || mag == NULL) {
-        return IMUQ_ERR_NULL;
-    }
-    if (!is_ready(self)) {
-        return IMUQ_ERR_NOT_INIT;
-    }
-    return imuq_madgwick_update_marg_q30(self, gyro_from_raw(self, gyr), vec_from_raw(acc),
-                                         vec_from_raw(mag), imuq_dt_from_us_q32(dt_us));
-}
-
 imuq_quat_q30_t imuq_madgwick_get_quat_q30(const imuq_madgwick_q30_t *self)
 {
     if (self == NULL || !is_ready(self)) {
         return imuq_quat_identity_q30();
     }
     return imuq_quat_mul_q30(frame_from_nwu(self->earth), nwu_quat(self));
-}
-
-imuq_status_t imuq_madgwick_get_euler_q30(const imuq_madgwick_q30_t *self, imuq_euler_q29_t *out)
-{
-    if (self == NULL || out == NULL) {
-        if (out != NULL) {
-            out->roll = 0;
-            out->pitch = 0;
-            out->yaw = 0;
-        }
-        return IMUQ_ERR_NULL;
-    }
-    return imuq_quat_to_euler_q30(imuq_madgwick_get_quat_q30(self), out);
-}
-
-imuq_vec3_q30_t imuq_madgwick_get_gravity_q30(const imuq_madgwick_q30_t *self)
-{
-    imuq_vec3_q30_t up = {0, 0, IMUQ_Q30_ONE};
-    if (self == NULL || !is_ready(self)) {
-        return up;
-    }
-    return imuq_quat_rotate_inv_q30(nwu_quat(self), up);
-}
-
-imuq_status_t imuq_madgwick_get_linear_accel_q30(const imuq_madgwick_q30_t *self,
-                                                 imuq_vec3_q16_t acc, imuq_q16_t g_norm,
-                                                 imuq_vec3_q16_t *sensor, imuq_vec3_q16_t *earth)
-{
-    imuq_vec3_q16_t lin = {0, 0, 0};
-    imuq_vec3_q30_t up;
-    if (self == NULL) {
-        if (sensor != NULL) {
-            *sensor = lin;
-        }
-        if (earth != NULL) {
-            *earth = lin;
-        }
-        return IMUQ_ERR_NULL;
-    }
-    up = imuq_madgwick_get_gravity_q30(self);
-    lin.x = imuq_sub_sat_i32(acc.x, imuq_mul_q30(g_norm, up.x));
-    lin.y = imuq_sub_sat_i32(acc.y, imuq_mul_q30(g_norm, up.y));
-    lin.z = imuq_sub_sat_i32(acc.z, imuq_mul_q30(g_norm, up.z));
-    if (sensor != NULL) {
-        *sensor = lin;
-    }
-    if (earth != NULL) {
-        *earth = imuq_quat_rotate_q16(imuq_madgwick_get_quat_q30(self), lin);
-    }
-    return IMUQ_OK;
 }
 
 imuq_vec3_q25_t imuq_madgwick_get_bias_q30(const imuq_madgwick_q30_t *self)

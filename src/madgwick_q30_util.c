@@ -1,0 +1,160 @@
+/* Madgwick filter, integer-only fixed point: the rarely used part of the API (see
+ * madgwick_q30.c for init and the update path): start-up from the first sample,
+ * set_quaternion, the raw-count updates, Euler, gravity and linear acceleration. A separate
+ * object, so that an application links only what it calls. No float, no division. */
+#include <stddef.h>
+
+#include "imuq/madgwick_q30.h"
+#include "madgwick_q30_internal.h"
+
+imuq_status_t imuq_madgwick_set_quaternion_q30(imuq_madgwick_q30_t *self, imuq_quat_q30_t q)
+{
+    imuq_quat_q30_t n;
+    imuq_status_t st;
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    st = imuq_quat_normalize_q30(q, &n);
+    if (st != IMUQ_OK) {
+        return st;
+    }
+    (void)imuq_quat_normalize_q30(
+        imuq_quat_mul_q30(imuq_quat_conj_q30(frame_from_nwu(self->earth)), n), &n);
+    store_quat(self, n);
+    self->flags |= IMUQ_MADGWICK_FLAG_INITIALISED;
+    return IMUQ_OK;
+}
+
+/* First valid sample (as the float filter: imuq_quat_from_gravity_f32 with yaw 0, then the
+ * heading from the magnetometer). a15, m15: Q15 unit vectors; use_mag false for IMU. */
+void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a15,
+                                    const int32_t *m15, bool use_mag)
+{
+    imuq_euler_q29_t e;
+    imuq_quat_q30_t qt;
+    uint32_t flags = IMUQ_MADGWICK_FLAG_INITIALISED;
+    const uint32_t yz = (uint32_t)(a15[1] * a15[1]) + (uint32_t)(a15[2] * a15[2]); /* Q30 */
+    e.yaw = 0;
+    e.roll = imuq_atan2_q29(a15[1], a15[2]);
+    e.pitch = imuq_atan2_q29(-a15[0], (int32_t)imuq_isqrt_u32(yz));
+    qt = imuq_quat_from_euler_q30(e);
+    if (use_mag) {
+        imuq_vec3_q30_t m, h;
+        m.x = m15[0] * 32768; /* Q15 -> Q30 (|m15| <= 2^15) */
+        m.y = m15[1] * 32768;
+        m.z = m15[2] * 32768;
+        h = imuq_quat_rotate_q30(qt, m);
+        if (imuq_mul_q30(h.x, h.x) + imuq_mul_q30(h.y, h.y) > MAG_HORIZ_SQ_MIN_Q30) {
+            imuq_quat_q30_t qz;
+            /* rotate about up by -heading: half angle -atan2(h_y, h_x) / 2 */
+            const imuq_angle_q29_t half = -asr(imuq_atan2_q29(h.y, h.x), 1);
+            imuq_sincos_q30(half, &qz.z, &qz.w);
+            qz.x = 0;
+            qz.y = 0;
+            (void)imuq_quat_normalize_q30(imuq_quat_mul_q30(qz, qt), &qt);
+        } else {
+            flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
+        }
+    }
+    store_quat(self, qt);
+    self->flags = flags;
+}
+
+/* raw counts * gyro_lsb_q37 -> Q6.25 rad/s (>> 12), saturating */
+static imuq_vec3_q25_t gyro_from_raw(const imuq_madgwick_q30_t *self, const int16_t *g)
+{
+    imuq_vec3_q25_t r;
+    r.x = sat32(rshr64(smul64(g[0], self->gyro_lsb_q37), 12));
+    r.y = sat32(rshr64(smul64(g[1], self->gyro_lsb_q37), 12));
+    r.z = sat32(rshr64(smul64(g[2], self->gyro_lsb_q37), 12));
+    return r;
+}
+
+static imuq_vec3_q16_t vec_from_raw(const int16_t *v)
+{
+    imuq_vec3_q16_t r;
+    r.x = v[0];
+    r.y = v[1];
+    r.z = v[2];
+    return r;
+}
+
+imuq_status_t imuq_madgwick_update_imu_raw_q30(imuq_madgwick_q30_t *self, const int16_t gyr[3],
+                                               const int16_t acc[3], uint32_t dt_us)
+{
+    if (self == NULL || gyr == NULL || acc == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    return imuq_madgwick_update_imu_q30(self, gyro_from_raw(self, gyr), vec_from_raw(acc),
+                                        imuq_dt_from_us_q32(dt_us));
+}
+
+imuq_status_t imuq_madgwick_update_marg_raw_q30(imuq_madgwick_q30_t *self, const int16_t gyr[3],
+                                                const int16_t acc[3], const int16_t mag[3],
+                                                uint32_t dt_us)
+{
+    if (self == NULL || gyr == NULL || acc == NULL || mag == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    return imuq_madgwick_update_marg_q30(self, gyro_from_raw(self, gyr), vec_from_raw(acc),
+                                         vec_from_raw(mag), imuq_dt_from_us_q32(dt_us));
+}
+
+imuq_status_t imuq_madgwick_get_euler_q30(const imuq_madgwick_q30_t *self, imuq_euler_q29_t *out)
+{
+    if (self == NULL || out == NULL) {
+        if (out != NULL) {
+            out->roll = 0;
+            out->pitch = 0;
+            out->yaw = 0;
+        }
+        return IMUQ_ERR_NULL;
+    }
+    return imuq_quat_to_euler_q30(imuq_madgwick_get_quat_q30(self), out);
+}
+
+imuq_vec3_q30_t imuq_madgwick_get_gravity_q30(const imuq_madgwick_q30_t *self)
+{
+    imuq_vec3_q30_t up = {0, 0, IMUQ_Q30_ONE};
+    if (self == NULL || !is_ready(self)) {
+        return up;
+    }
+    return imuq_quat_rotate_inv_q30(nwu_quat(self), up);
+}
+
+imuq_status_t imuq_madgwick_get_linear_accel_q30(const imuq_madgwick_q30_t *self,
+                                                 imuq_vec3_q16_t acc, imuq_q16_t g_norm,
+                                                 imuq_vec3_q16_t *sensor, imuq_vec3_q16_t *earth)
+{
+    imuq_vec3_q16_t lin = {0, 0, 0};
+    imuq_vec3_q30_t up;
+    if (self == NULL) {
+        if (sensor != NULL) {
+            *sensor = lin;
+        }
+        if (earth != NULL) {
+            *earth = lin;
+        }
+        return IMUQ_ERR_NULL;
+    }
+    up = imuq_madgwick_get_gravity_q30(self);
+    lin.x = imuq_sub_sat_i32(acc.x, imuq_mul_q30(g_norm, up.x));
+    lin.y = imuq_sub_sat_i32(acc.y, imuq_mul_q30(g_norm, up.y));
+    lin.z = imuq_sub_sat_i32(acc.z, imuq_mul_q30(g_norm, up.z));
+    if (sensor != NULL) {
+        *sensor = lin;
+    }
+    if (earth != NULL) {
+        *earth = imuq_quat_rotate_q16(imuq_madgwick_get_quat_q30(self), lin);
+    }
+    return IMUQ_OK;
+}
