@@ -527,8 +527,9 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
     const float k_ref = kn > kt ? kn : kt;
     const float kh = gain1(dt, c->inv_tau_head);
     const float k_head = kn > kh ? kn : kh;
-    if (s->t < c->init_s) {
-        /* initial alignment: nothing to compare with yet, every sample counts fully */
+    if (s->mag_n == 1u || s->t < c->init_s) {
+        /* initial alignment (or the first field sample ever, e.g. after IMU-only updates):
+         * nothing to compare with yet, every sample counts fully */
         s->mag_norm += k_ref * (norm - s->mag_norm);
         s->mag_dip += k_ref * (dip - s->mag_dip);
         s->cand_norm = s->mag_norm;

@@ -817,7 +817,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
                            : 0;
     const int32_t k_ref = kn > k->k1[2] ? kn : k->k1[2];
     const int32_t k_head = kn > k->k1[3] ? kn : k->k1[3];
-    if (s->t_us < s->init_us) {
+    if (s->mag_n == 1u || s->t_us < s->init_us) {
         s->mag_norm = follow(s->mag_norm, k_ref, norm);
         s->mag_dip = follow(s->mag_dip, k_ref, dip);
         s->cand_norm = s->mag_norm;

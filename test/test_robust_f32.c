@@ -171,6 +171,29 @@ static void test_start_StaticTiltedPose_AlignedWithinOneSecond(void)
     TEST_ASSERT_TRUE(tot < 0.01 * DEG);
 }
 
+static void test_start_FieldFirstSeenAfterInit_SetsHeadingAtOnce(void)
+{
+    /* IMU-only updates for 2 s (past init_s), then the magnetometer appears: its first sample
+     * sets the references and the heading (no comparison against an empty reference) */
+    sim_t s;
+    const double w[3] = {0.0, 0.0, 0.0};
+    imuq_vec3_f32_t g, a, m;
+    double tot, hd, inc;
+    sim_init(&s, -110.0, 10.0, -20.0);
+    init_default();
+    for (long k = 0; k < steps(2.0); ++k) {
+        sim_step(&s, w, &g, &a, &m);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_f32(&filt, g, a, (float)DT));
+    }
+    for (long k = 0; k < steps(1.0); ++k) {
+        sim_step(&s, w, &g, &a, &m);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
+        TEST_ASSERT_FALSE(imuq_robust_get_flags_f32(&filt) & IMUQ_ROBUST_FLAG_MAG_REJECTED);
+        errors(&s, imuq_robust_get_quat_f32(&filt), &tot, &hd, &inc);
+        TEST_ASSERT_TRUE(tot < 0.01 * DEG);
+    }
+}
+
 static void test_rest_ConstantGyroBias_LearnedWithin20s(void)
 {
     /* bias (0.5, -0.3, 0.8) deg/s, +-0.1 deg/s gyro noise: at 20 s of rest the estimate is
@@ -765,6 +788,7 @@ int main(void)
 {
     imuq_test_begin("test_robust_f32");
     RUN_TEST(test_start_StaticTiltedPose_AlignedWithinOneSecond);
+    RUN_TEST(test_start_FieldFirstSeenAfterInit_SetsHeadingAtOnce);
     RUN_TEST(test_rest_ConstantGyroBias_LearnedWithin20s);
     RUN_TEST(test_rest_SlowConstantRotation_IsNotRest);
     RUN_TEST(test_accel_Sustained2ms2For10s_TiltMovesLessThanBound);
