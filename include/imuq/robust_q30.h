@@ -27,8 +27,8 @@
 /// Field references and heading start with the float filter's growing memory (gain
 /// max(2^31 / (n + 1), k_tau) in Q30).
 ///
-/// Cost (docs/robust-filter.md): 9,478 instructions per MARG update on a Cortex-M0 (6,976 IMU),
-/// 4,505 on a Cortex-M4; agreement with the float filter within 0.006 deg on BROAD.
+/// Cost (docs/robust-filter.md): 9,471 instructions per MARG update on a Cortex-M0 (6,978 IMU),
+/// 4,507 on a Cortex-M4; agreement with the float filter within 0.006 deg on BROAD.
 #ifndef IMUQ_ROBUST_Q30_H
 #define IMUQ_ROBUST_Q30_H
 
