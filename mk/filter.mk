@@ -9,7 +9,7 @@
 # shared/); override with `make accuracy BROAD_DIR=/path/to/broad`.
 
 BROAD_DIR ?= $(CURDIR)/../shared/data/broad
-ACCURACY_FILTERS ?= madgwick,madgwick-fixed
+ACCURACY_FILTERS ?= robust,robust-fixed,madgwick,madgwick-fixed
 FILTER_DOC := docs/filter.md
 
 tools: $(BUILD)/bin/imuq-replay $(BUILD)/bin/imuq-bench $(BUILD)/bin/imuq-accuracy
