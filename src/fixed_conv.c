@@ -21,10 +21,16 @@ static int64_t round_to_i64(float v)
     if (!IMUQ_ISFINITE(v)) {
         return v > 0.0f ? INT64_MAX : (v < 0.0f ? INT64_MIN : 0); /* NaN -> 0 */
     }
-    if (v >= 0.0f) {
-        return v >= 8388608.0f ? (int64_t)v : (int64_t)(v + 0.5f);
+    {
+        /* Split off the integer part first: v + 0.5f itself rounds (0.49999997f + 0.5f is
+         * 1.0f), so it would misround just below .5. For |v| < 2^23, v - trunc(v) is exact. */
+        const float a = (v >= 0.0f) ? v : -v;
+        int64_t i = (int64_t)a;
+        if (a < 8388608.0f && (a - (float)i) >= 0.5f) {
+            ++i;
+        }
+        return (v >= 0.0f) ? i : -i;
     }
-    return v <= -8388608.0f ? (int64_t)v : -(int64_t)(-v + 0.5f);
 }
 
 int32_t imuq_fixed_from_f32(float x, unsigned frac_bits)

@@ -222,12 +222,16 @@ static void qnormalize(int32_t q[4])
 }
 
 /* round(q v / 2^15) for |q| <= 2^15 (Q1.15) and |v| < 2^30: two 16 x 16 MULS, all in int32
- * (|q vh 2| <= 2^30, |q vl| < 2^31), |error| <= 1 LSB. */
+ * (|q vh 2| <= 2^30, |q vl| < 2^31), |error| <= 1 LSB. q is clamped to +-2^15 first: a Q1.30
+ * component a few LSB above 1 (a not yet renormalised state) rounds to 2^15 + 1, and
+ * (2^15 + 1) vl + 2^14 would overflow int32 (found by the robust_q30 fuzz target). */
 static inline int32_t mul15(int32_t q15, int32_t v)
 {
+    const int32_t lim = (int32_t)1 << 15;
+    const int32_t q = q15 > lim ? lim : (q15 < -lim ? -lim : q15);
     const int32_t vh = asr32(v, 16); /* |vh| < 2^14 */
     const int32_t vl = (int32_t)((uint32_t)v & 0xFFFFu);
-    return q15 * vh * 2 + asr32(q15 * vl + 16384, 15);
+    return q * vh * 2 + asr32(q * vl + 16384, 15);
 }
 
 static inline int32_t clamp27(int32_t v)

@@ -283,6 +283,21 @@ static void test_convStructs_RoundTripComponentWise(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.75, imuq_fixed_to_f32(3, 2u));
 }
 
+/* Regression (fuzz finding): adding 0.5f in float rounds 0.49999997f + 0.5f up to 1.0f, so a
+ * value just below one half LSB was rounded up. Rounding must split off the integer part. */
+static void test_conv_JustBelowHalfAnLsb_RoundsDown(void)
+{
+    const float below_half = 0.49999997f; /* the float just below 0.5 */
+    TEST_ASSERT_EQUAL_INT(0, imuq_fixed_from_f32(below_half, 0u));
+    TEST_ASSERT_EQUAL_INT(0, imuq_fixed_from_f32(-below_half, 0u));
+    TEST_ASSERT_EQUAL_INT(1, imuq_fixed_from_f32(0.5f, 0u));
+    TEST_ASSERT_EQUAL_INT(-1, imuq_fixed_from_f32(-0.5f, 0u));
+    TEST_ASSERT_EQUAL_INT(3, imuq_fixed_from_f32(2.5f, 0u));
+    TEST_ASSERT_EQUAL_INT(2, imuq_fixed_from_f32(2.49999976f, 0u));
+    /* the same in a Q format: 0.49999997 LSB of Q1.30 */
+    TEST_ASSERT_EQUAL_INT(0, imuq_q30_from_f32(below_half * (1.0f / 1073741824.0f)));
+}
+
 int main(void)
 {
     imuq_test_begin("test_fixed");
@@ -315,5 +330,6 @@ int main(void)
     RUN_TEST(test_conv_RoundsSaturatesAndMapsNanToZero);
     RUN_TEST(test_convDt_ClampsToItsRange);
     RUN_TEST(test_convStructs_RoundTripComponentWise);
+    RUN_TEST(test_conv_JustBelowHalfAnLsb_RoundsDown);
     return imuq_test_end();
 }
