@@ -85,12 +85,13 @@ int imuq_broad_score(const double *q_est, const double *q_true, const int *movin
         delta = 2.0 * atan2(s, c);
     }
     for (i = 0; i < n; ++i) {
-        double e[4], r[4], tt, hh, ii;
+        double e[4], tt, hh, ii;
         if (!moving[i] || !finite4(q_true + 4 * i)) {
             continue;
         }
         error_quat(q_est + 4 * i, q_true + 4 * i, e);
         if (align_heading) { /* (c, 0, 0, s) (x) e */
+            double r[4];
             r[0] = c * e[0] - s * e[3];
             r[1] = c * e[1] - s * e[2];
             r[2] = c * e[2] + s * e[1];

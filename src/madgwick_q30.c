@@ -305,7 +305,7 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
      * |n| <= 1 + 0.433 + 0.25, so sum nh^2 < 2.9 2^30 fits uint32, |nh nl| < 1.75 2^30 */
     {
         uint32_t sq = 0u;
-        int32_t cross = 0, eps;
+        int32_t cross = 0;
         for (i = 0; i < 4; ++i) {
             const int32_t nh = asr(n[i], 15);
             const int32_t nl = (int32_t)((uint32_t)n[i] & 0x7FFFu);
@@ -316,7 +316,7 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         if (sq > 0x40000000u - 0x800000u && sq < 0x40000000u + 0x800000u) {
             /* 1 / sqrt(1 + e) = 1 - delta, |e| < 2^-7: q = n - n delta */
             int32_t e2, delta;
-            eps = ((sq >= 0x40000000u) ? (int32_t)(sq - 0x40000000u)
+            const int32_t eps = ((sq >= 0x40000000u) ? (int32_t)(sq - 0x40000000u)
                                        : -(int32_t)(0x40000000u - sq)) + cross;
             e2 = asr(asr(eps, 8) * asr(eps, 8), 14); /* e^2 in Q30, < 2^17 */
             /* delta = e/2 - 3 e^2/8 + 5 e^3/16 (truncation 35 e^4 / 128 < 2^-29 e) */
