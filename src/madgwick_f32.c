@@ -165,14 +165,28 @@ static HOT_INLINE imuq_status_t step(imuq_madgwick_f32_t *self, float gx, float 
                                      float dt, float r, float ux, float uy, float uz,
                                      uint32_t flags)
 {
-    const float q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
+    const float q0 = self->q[0];
+    const float q1 = self->q[1];
+    const float q2 = self->q[2];
+    const float q3 = self->q[3];
     const float gg = FMA(uz, uz, FMA(uy, uy, FMA(ux, ux, FMA(r, r, GRAD_SQ_EPS))));
     const float rg = 1.0f / IMUQ_SQRTF(gg);
     const float bdt = self->beta * dt;
     const float k = bdt * rg;
     const float hdt = 0.5f * dt;
-    float bx = self->bias[0], by = self->bias[1], bz = self->bias[2];
-    float p0, p1, p2, p3, n0, n1, n2, n3, nn, rn;
+    float bx = self->bias[0];
+    float by = self->bias[1];
+    float bz = self->bias[2];
+    float p0;
+    float p1;
+    float p2;
+    float p3;
+    float n0;
+    float n1;
+    float n2;
+    float n3;
+    float nn;
+    float rn;
     if (f32_bits(self->zeta) != 0u) { /* zeta >= 0 (init): any set bit means bias tracking */
         const float kz = 2.0f * self->zeta * dt * rg;
         bx = FMA(kz, ux, bx);
@@ -214,7 +228,10 @@ static HOT_INLINE imuq_status_t imu_step(imuq_madgwick_f32_t *self, float gx, fl
                                          float ax, float ay, float az, float la, float dt,
                                          uint32_t flags)
 {
-    const float q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
+    const float q0 = self->q[0];
+    const float q1 = self->q[1];
+    const float q2 = self->q[2];
+    const float q3 = self->q[3];
     const float vx = 2.0f * FMA(q1, q3, -q0 * q2);
     const float vy = 2.0f * FMA(q2, q3, q0 * q1);
     const float vz = FMA(-2.0f, FMA(q2, q2, q1 * q1), 1.0f);
@@ -241,21 +258,43 @@ static HOT_INLINE imuq_status_t marg_step(imuq_madgwick_f32_t *self, float gx, f
                                           float gz, float ax, float ay, float az, float mx,
                                           float my, float mz, float dt)
 {
-    const float q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
-    const float x2 = q1 + q1, y2 = q2 + q2, z2 = q3 + q3;
-    const float wx = q0 * x2, wy = q0 * y2, wz = q0 * z2;
-    const float xx = q1 * x2, xy = q1 * y2, xz = q1 * z2;
-    const float yy = q2 * y2, yz = q2 * z2, zz = q3 * z2;
+    const float q0 = self->q[0];
+    const float q1 = self->q[1];
+    const float q2 = self->q[2];
+    const float q3 = self->q[3];
+    const float x2 = q1 + q1;
+    const float y2 = q2 + q2;
+    const float z2 = q3 + q3;
+    const float wx = q0 * x2;
+    const float wy = q0 * y2;
+    const float wz = q0 * z2;
+    const float xx = q1 * x2;
+    const float xy = q1 * y2;
+    const float xz = q1 * z2;
+    const float yy = q2 * y2;
+    const float yz = q2 * z2;
+    const float zz = q3 * z2;
     /* R(q) with Madgwick's polynomial diagonal (1 - 2 (..)) */
-    const float r00 = 1.0f - (yy + zz), r01 = xy - wz, r02 = xz + wy;
-    const float r10 = xy + wz, r11 = 1.0f - (xx + zz), r12 = yz - wx;
-    const float r20 = xz - wy, r21 = yz + wx, r22 = 1.0f - (xx + yy);
+    const float r00 = 1.0f - (yy + zz);
+    const float r01 = xy - wz;
+    const float r02 = xz + wy;
+    const float r10 = xy + wz;
+    const float r11 = 1.0f - (xx + zz);
+    const float r12 = yz - wx;
+    const float r20 = xz - wy;
+    const float r21 = yz + wx;
+    const float r22 = 1.0f - (xx + yy);
     /* h = R m: the measured field in the earth frame */
     const float hx = FMA(r02, mz, FMA(r01, my, r00 * mx));
     const float hy = FMA(r12, mz, FMA(r11, my, r10 * mx));
     const float hz = FMA(r22, mz, FMA(r21, my, r20 * mx));
     const float hxy = FMA(hy, hy, hx * hx);
-    float bx, bz, v0, v1, v2, r;
+    float bx;
+    float bz;
+    float v0;
+    float v1;
+    float v2;
+    float r;
     if (hxy < MAG_HORIZ_SQ_MIN) { /* field (nearly) vertical: no heading information */
         return imu_step(self, gx, gy, gz, ax, ay, az, 1.0f, dt,
                         IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
@@ -292,7 +331,10 @@ static COLD imuq_status_t update_slow(imuq_madgwick_f32_t *self, float gx, float
         (g_finite && m_finite && IMUQ_ISFINITE((ax - ax) + (ay - ay) + (az - az) + (dt_s - dt_s)))
             ? IMUQ_ERR_RANGE
             : IMUQ_ERR_NOT_FINITE;
-    float an, mn, ra, rm;
+    float an;
+    float mn;
+    float ra;
+    float rm;
     if (!is_ready(self)) {
         return IMUQ_ERR_NOT_INIT;
     }
@@ -321,7 +363,8 @@ static COLD imuq_status_t update_slow(imuq_madgwick_f32_t *self, float gx, float
     }
     if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) == 0u) {
         /* start-up sample (acc usable, finite): sets the orientation directly */
-        const imuq_vec3_f32_t acc = {ax, ay, az}, mag = {mx, my, mz};
+        const imuq_vec3_f32_t acc = {ax, ay, az};
+        const imuq_vec3_f32_t mag = {mx, my, mz};
         if (!g_finite) {
             return reject(self, IMUQ_ERR_NOT_FINITE);
         }
@@ -379,7 +422,8 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
         const float mn = FMA(mag.z, mag.z, FMA(mag.y, mag.y, mag.x * mag.x));
         if (usual_sample(self, an, dt_s) &&
             bits_between(f32_bits(mn), BITS_NORM_SQ_MIN, BITS_NORM_SQ_MAX)) {
-            const float ra = 1.0f / IMUQ_SQRTF(an), rm = 1.0f / IMUQ_SQRTF(mn);
+            const float ra = 1.0f / IMUQ_SQRTF(an);
+            const float rm = 1.0f / IMUQ_SQRTF(mn);
             return marg_step(self, gyr_rad_s.x, gyr_rad_s.y, gyr_rad_s.z, acc.x * ra,
                              acc.y * ra, acc.z * ra, mag.x * rm, mag.y * rm, mag.z * rm, dt_s);
         }

@@ -120,10 +120,20 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
 imuq_status_t imuq_madgwick_residual_f32(const imuq_madgwick_f32_t *self, imuq_vec3_f32_t acc,
                                          imuq_vec3_f32_t mag, float *out)
 {
-    imuq_vec3_f32_t a, m, h, b, up, v;
+    imuq_vec3_f32_t a;
+    imuq_vec3_f32_t m;
+    imuq_vec3_f32_t h;
+    imuq_vec3_f32_t b;
+    imuq_vec3_f32_t up;
+    imuq_vec3_f32_t v;
     imuq_quat_f32_t q;
     imuq_status_t st;
-    float fx, fy, fz, gx, gy, gz;
+    float fx;
+    float fy;
+    float fz;
+    float gx;
+    float gy;
+    float gz;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }

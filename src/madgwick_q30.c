@@ -62,24 +62,11 @@ static uint32_t rsqrt_norm(uint32_t x)
     return y;
 }
 
-/* Block shift: w_i = round(v_i / 2^sh) with a common sh chosen so that max |w_i| lies in
- * [2^14, 2^15) (n <= 6, |v_i| <= 2^30). Keeps the relative precision of the largest
- * component at 15 bits whatever the scale. Returns false (w zeroed) for a zero vector. */
-static bool block15(const int32_t *v, int32_t *w, int n)
+/* Exponent step of block15: the sh for which m / 2^sh lies in [2^14, 2^15), for
+ * 1 <= m < 2^31. Binary steps: m down to [2^14, 2^15), or m up to it. */
+static inline int block15_shift(uint32_t m)
 {
-    uint32_t m = 0u;
-    int i, sh = 0;
-    for (i = 0; i < n; ++i) {
-        const uint32_t a = (v[i] < 0) ? 0u - (uint32_t)v[i] : (uint32_t)v[i];
-        if (a > m) {
-            m = a;
-        }
-        w[i] = 0;
-    }
-    if (m == 0u) {
-        return false;
-    }
-    /* binary steps: m < 2^31 down to [2^14, 2^15), or m >= 1 up to it */
+    int sh = 0;
     if (m >= 0x800000u) {
         m >>= 8;
         sh += 8;
@@ -115,6 +102,28 @@ static bool block15(const int32_t *v, int32_t *w, int n)
             sh -= 1;
         }
     }
+    return sh;
+}
+
+/* Block shift: w_i = round(v_i / 2^sh) with a common sh chosen so that max |w_i| lies in
+ * [2^14, 2^15) (n <= 6, |v_i| <= 2^30). Keeps the relative precision of the largest
+ * component at 15 bits whatever the scale. Returns false (w zeroed) for a zero vector. */
+static bool block15(const int32_t *v, int32_t *w, int n)
+{
+    uint32_t m = 0u;
+    int i;
+    int sh;
+    for (i = 0; i < n; ++i) {
+        const uint32_t a = (v[i] < 0) ? 0u - (uint32_t)v[i] : (uint32_t)v[i];
+        if (a > m) {
+            m = a;
+        }
+        w[i] = 0;
+    }
+    if (m == 0u) {
+        return false;
+    }
+    sh = block15_shift(m);
     for (i = 0; i < n; ++i) {
         if (sh > 0) {
             w[i] = rshr(v[i], (unsigned)sh);
@@ -136,7 +145,8 @@ static bool block15(const int32_t *v, int32_t *w, int n)
 static bool unit15(const int32_t *v, int32_t *out, int n)
 {
     int32_t w[4];
-    uint32_t n2 = 0u, r;
+    uint32_t n2 = 0u;
+    uint32_t r;
     int i;
     if (!block15(v, w, n)) {
         for (i = 0; i < n; ++i) {
@@ -244,8 +254,13 @@ static imuq_status_t reject(imuq_madgwick_q30_t *self)
 static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uint32_t dt,
                                const int32_t *sh, uint32_t flags)
 {
-    const int32_t q0 = self->q[0], q1 = self->q[1], q2 = self->q[2], q3 = self->q[3];
-    int32_t b[3], th[3], n[4];
+    const int32_t q0 = self->q[0];
+    const int32_t q1 = self->q[1];
+    const int32_t q2 = self->q[2];
+    const int32_t q3 = self->q[3];
+    int32_t b[3];
+    int32_t th[3];
+    int32_t n[4];
     const int32_t gv[3] = {g.x, g.y, g.z};
     int32_t d[4];
     int i;
@@ -255,7 +270,10 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
     if (sh != NULL && self->zeta > 0) {
         /* Madgwick eqs. (47)-(48): w_e = 2 q* (x) s_hat (Q15 q and s_hat: Q30, |w_e / 2| <= 1);
          * b += zeta dt w_e */
-        const int32_t a0 = rshr(q0, 15), a1 = rshr(q1, 15), a2 = rshr(q2, 15), a3 = rshr(q3, 15);
+        const int32_t a0 = rshr(q0, 15);
+        const int32_t a1 = rshr(q1, 15);
+        const int32_t a2 = rshr(q2, 15);
+        const int32_t a3 = rshr(q3, 15);
         int32_t we[3];
         const int64_t kz = smulu64(self->zeta, dt); /* zeta dt, Q57 */
         const int32_t kz25 = (int32_t)rshr64(kz, 32);          /* Q25, <= 16 */
@@ -286,7 +304,9 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         /* k = beta dt: Q25 x UQ0.32 = Q57 -> Q30 (>> 27), limited to 0.25; k s_hat (Q15):
          * k = kh 2^15 + kl, |kh s| <= 2^28, kl s < 2^30 */
         int64_t k64 = rshr64(smulu64(self->beta, dt), 27);
-        int32_t k, kh, kl;
+        int32_t k;
+        int32_t kh;
+        int32_t kl;
         if (k64 > STEP_LIMIT_Q30) {
             k64 = STEP_LIMIT_Q30;
         }
@@ -315,7 +335,8 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         }
         if (sq > 0x40000000u - 0x800000u && sq < 0x40000000u + 0x800000u) {
             /* 1 / sqrt(1 + e) = 1 - delta, |e| < 2^-7: q = n - n delta */
-            int32_t e2, delta;
+            int32_t e2;
+            int32_t delta;
             const int32_t eps = ((sq >= 0x40000000u) ? (int32_t)(sq - 0x40000000u)
                                        : -(int32_t)(0x40000000u - sq)) + cross;
             e2 = asr(asr(eps, 8) * asr(eps, 8), 14); /* e^2 in Q30, < 2^17 */
@@ -390,8 +411,10 @@ static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, i
                      int32_t *s)
 {
     int32_t g[6];
-    const int32_t q0 = rshr(q15[0], 1), q1 = rshr(q15[1], 1), q2 = rshr(q15[2], 1),
-                  q3 = rshr(q15[3], 1);
+    const int32_t q0 = rshr(q15[0], 1);
+    const int32_t q1 = rshr(q15[1], 1);
+    const int32_t q2 = rshr(q15[2], 1);
+    const int32_t q3 = rshr(q15[3], 1);
     if (!block15(f, g, nf)) {
         s[0] = 0;
         s[1] = 0;
@@ -404,11 +427,16 @@ static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, i
     s[2] = asr(-q0 * g[0], 4) + asr(q3 * g[1], 4) - asr(q2 * g[2], 3);
     s[3] = asr(q1 * g[0], 4) + asr(q2 * g[1], 4);
     if (nf == 6) {
-        const int32_t bx14 = rshr(bx, 1), bz14 = rshr(bz, 1);
-        const int32_t bxq0 = mul14(bx14, q0), bxq1 = mul14(bx14, q1), bxq2 = mul14(bx14, q2),
-                      bxq3 = mul14(bx14, q3);
-        const int32_t bzq0 = mul14(bz14, q0), bzq1 = mul14(bz14, q1), bzq2 = mul14(bz14, q2),
-                      bzq3 = mul14(bz14, q3);
+        const int32_t bx14 = rshr(bx, 1);
+        const int32_t bz14 = rshr(bz, 1);
+        const int32_t bxq0 = mul14(bx14, q0);
+        const int32_t bxq1 = mul14(bx14, q1);
+        const int32_t bxq2 = mul14(bx14, q2);
+        const int32_t bxq3 = mul14(bx14, q3);
+        const int32_t bzq0 = mul14(bz14, q0);
+        const int32_t bzq1 = mul14(bz14, q1);
+        const int32_t bzq2 = mul14(bz14, q2);
+        const int32_t bzq3 = mul14(bz14, q3);
         s[0] += asr(-bzq2 * g[3], 4) + asr((bzq1 - bxq3) * g[4], 4) + asr(bxq2 * g[5], 4);
         s[1] += asr(bzq3 * g[3], 4) + asr((bxq2 + bzq0) * g[4], 4) +
                 asr((bxq3 - 2 * bzq1) * g[5], 4);
@@ -439,7 +467,9 @@ static void q15_of(const imuq_madgwick_q30_t *self, int32_t *q)
 static imuq_status_t imu_correct(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uint32_t dt,
                                  const int32_t *q, const int32_t *a, uint32_t flags)
 {
-    int32_t f[3], s[4], sh[4];
+    int32_t f[3];
+    int32_t s[4];
+    int32_t sh[4];
     gravity_residual(q, a, f);
     gradient(q, f, 3, 0, 0, s);
     (void)unit15(s, sh, 4); /* s == 0 (at the optimum): no correction */
@@ -449,7 +479,9 @@ static imuq_status_t imu_correct(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, u
 imuq_status_t imuq_madgwick_update_imu_q30(imuq_madgwick_q30_t *self, imuq_vec3_q25_t gyr,
                                            imuq_vec3_q16_t acc, imuq_dt_q32_t dt)
 {
-    int32_t a[3], m[3] = {0, 0, 0}, q[4];
+    int32_t a[3];
+    int32_t m[3] = {0, 0, 0};
+    int32_t q[4];
     bool mag_ok;
     imuq_status_t st;
     if (self == NULL) {
@@ -469,9 +501,27 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
                                             imuq_vec3_q16_t acc, imuq_vec3_q16_t mag,
                                             imuq_dt_q32_t dt)
 {
-    int32_t a[3], m[3], q[4], f[6], s[4], sh[4];
-    int32_t q0q0, q0q1, q0q2, q0q3, q1q1, q1q2, q1q3, q2q2, q2q3, q3q3;
-    int32_t hx, hy, hz, bx, bz;
+    int32_t a[3];
+    int32_t m[3];
+    int32_t q[4];
+    int32_t f[6];
+    int32_t s[4];
+    int32_t sh[4];
+    int32_t q0q0;
+    int32_t q0q1;
+    int32_t q0q2;
+    int32_t q0q3;
+    int32_t q1q1;
+    int32_t q1q2;
+    int32_t q1q3;
+    int32_t q2q2;
+    int32_t q2q3;
+    int32_t q3q3;
+    int32_t hx;
+    int32_t hy;
+    int32_t hz;
+    int32_t bx;
+    int32_t bz;
     uint32_t hxy;
     bool mag_ok;
     imuq_status_t st;

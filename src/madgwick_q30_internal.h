@@ -49,8 +49,10 @@ static inline int32_t mul15(int32_t a, int32_t b)
  * a = ah 2^16 + al with al in [0, 2^16): |ah bh| <= 2^30, |ah bl| < 2^31, al bl < 2^32. */
 static inline int64_t smul64(int32_t a, int32_t b)
 {
-    const int32_t ah = asr(a, 16), bh = asr(b, 16);
-    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu), bl = (int32_t)((uint32_t)b & 0xFFFFu);
+    const int32_t ah = asr(a, 16);
+    const int32_t bh = asr(b, 16);
+    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu);
+    const int32_t bl = (int32_t)((uint32_t)b & 0xFFFFu);
     const int64_t mid = (int64_t)(ah * bl) + (int64_t)(bh * al);
     return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
 }
@@ -59,8 +61,10 @@ static inline int64_t smul64(int32_t a, int32_t b)
  * |ah bl| <= 2^15 (2^16 - 1) < 2^31, and bh al < 2^32 is formed in uint32). */
 static inline int64_t smulu64(int32_t a, uint32_t b)
 {
-    const int32_t ah = asr(a, 16), bh = (int32_t)(b >> 16);
-    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu), bl = (int32_t)(b & 0xFFFFu);
+    const int32_t ah = asr(a, 16);
+    const int32_t bh = (int32_t)(b >> 16);
+    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu);
+    const int32_t bl = (int32_t)(b & 0xFFFFu);
     const int64_t mid = (int64_t)(ah * bl) + (int64_t)((uint32_t)bh * (uint32_t)al);
     return (int64_t)(ah * bh) * 4294967296 + mid * 65536 + (int64_t)((uint32_t)al * (uint32_t)bl);
 }
@@ -71,8 +75,10 @@ static inline int64_t smulu64(int32_t a, uint32_t b)
  * is dropped. */
 static inline int32_t mulq30s(int32_t a, int32_t b)
 {
-    const int32_t ah = asr(a, 15), bh = asr(b, 15);
-    const int32_t al = (int32_t)((uint32_t)a & 0x7FFFu), bl = (int32_t)((uint32_t)b & 0x7FFFu);
+    const int32_t ah = asr(a, 15);
+    const int32_t bh = asr(b, 15);
+    const int32_t al = (int32_t)((uint32_t)a & 0x7FFFu);
+    const int32_t bl = (int32_t)((uint32_t)b & 0x7FFFu);
     return ah * bh + asr(ah * bl + 0x4000, 15) + asr(al * bh + 0x4000, 15);
 }
 

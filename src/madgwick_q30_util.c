@@ -42,7 +42,8 @@ void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a1
     e.pitch = imuq_atan2_q29(-a15[0], (int32_t)imuq_isqrt_u32(yz));
     qt = imuq_quat_from_euler_q30(e);
     if (use_mag) {
-        imuq_vec3_q30_t m, h;
+        imuq_vec3_q30_t m;
+        imuq_vec3_q30_t h;
         m.x = m15[0] * 32768; /* Q15 -> Q30 (|m15| <= 2^15) */
         m.y = m15[1] * 32768;
         m.z = m15[2] * 32768;
