@@ -576,6 +576,77 @@ static imuq_status_t decode_values(imuq_can_msg_t msg, const uint8_t *d, imuq_ca
     return degenerate ? IMUQ_ERR_DEGENERATE : IMUQ_OK;
 }
 
+/* Identifier: the frame's message and node; false (msg, node untouched) for a frame of another
+ * format (standard/extended), outside the configured ID span, or from a node not in the mask. */
+static bool rx_lookup_id(const imuq_can_rx_t *rx, const imuq_can_frame_t *frame,
+                         imuq_can_msg_t *msg, uint8_t *node)
+{
+    if (frame->extended != rx->cfg.extended || frame->id < rx->cfg.base_id ||
+        frame->id - rx->cfg.base_id >= IMUQ_CAN_ID_SPAN) {
+        return false;
+    }
+    const uint32_t offset = frame->id - rx->cfg.base_id;
+    const uint8_t n = (uint8_t)(offset & 0x0FU);
+    if ((((uint32_t)rx->cfg.node_mask >> n) & 1U) == 0U) {
+        return false;
+    }
+    *msg = (imuq_can_msg_t)(offset >> 4);
+    *node = n;
+    return true;
+}
+
+/* Format and length: CAN FD exactly for the FD state message, and the message's own length. */
+static bool rx_format_ok(const imuq_can_frame_t *frame, imuq_can_msg_t msg)
+{
+    const bool is_fd = (msg == IMUQ_CAN_MSG_FD_STATE);
+    return frame->len <= IMUQ_CAN_MAX_DLEN && frame->fd == is_fd &&
+           frame->len == imuq_can_msg_len(msg);
+}
+
+/* CRC: false for a mismatch. On success writes the frame's counter (0 for the quaternion
+ * message, which carries neither CRC nor counter). */
+static bool rx_crc_ok(const uint8_t *d, imuq_can_msg_t msg, uint8_t node, uint8_t *counter)
+{
+    const uint16_t data_id = imuq_can_data_id(msg, node);
+    *counter = 0U;
+    if (msg == IMUQ_CAN_MSG_FD_STATE) {
+        if (get_u32(d, FD_POS_CRC) != fd_crc(d, data_id)) {
+            return false;
+        }
+        *counter = d[FD_POS_COUNTER];
+    } else if (msg != IMUQ_CAN_MSG_QUAT) {
+        if (d[POS_CRC] != classic_crc(d, data_id)) {
+            return false;
+        }
+        *counter = (uint8_t)(d[POS_COUNTER] & COUNTER_MASK);
+    }
+    return true;
+}
+
+/* Counter: records the counter of (msg, node) and returns false if it is not the successor of
+ * the previous one from that node (result->repeated / ->lost say how). The first frame of a
+ * stream and the quaternion message (no counter) always pass. */
+static bool rx_sequence_ok(imuq_can_rx_t *rx, imuq_can_msg_t msg, uint8_t node, uint8_t counter,
+                           imuq_can_rx_result_t *result)
+{
+    bool ok = true;
+    if (msg != IMUQ_CAN_MSG_QUAT) {
+        const uint16_t bit = (uint16_t)(1U << node);
+        if ((rx->seen[msg] & bit) != 0U) {
+            const uint32_t wrap = (msg == IMUQ_CAN_MSG_FD_STATE) ? 0xFFU : COUNTER_MASK;
+            const uint32_t delta = ((uint32_t)counter - (uint32_t)rx->last_counter[node][msg]) & wrap;
+            if (delta != 1U) {
+                ok = false;
+                result->repeated = (delta == 0U);
+                result->lost = (delta == 0U) ? 0U : delta - 1U;
+            }
+        }
+        rx->seen[msg] = (uint16_t)(rx->seen[msg] | bit);
+        rx->last_counter[node][msg] = counter;
+    }
+    return ok;
+}
+
 imuq_status_t imuq_can_rx_decode(imuq_can_rx_t *rx, const imuq_can_frame_t *frame,
                                  imuq_can_values_t *values, imuq_can_rx_result_t *result)
 {
@@ -592,60 +663,25 @@ imuq_status_t imuq_can_rx_decode(imuq_can_rx_t *rx, const imuq_can_frame_t *fram
         return IMUQ_ERR_NOT_INIT;
     }
 
-    /* identifier */
-    if (frame->extended != rx->cfg.extended || frame->id < rx->cfg.base_id ||
-        frame->id - rx->cfg.base_id >= IMUQ_CAN_ID_SPAN) {
-        return IMUQ_ERR_UNKNOWN_ID;
-    }
-    const uint32_t offset = frame->id - rx->cfg.base_id;
-    const imuq_can_msg_t msg = (imuq_can_msg_t)(offset >> 4);
-    const uint8_t node = (uint8_t)(offset & 0x0FU);
-    if ((((uint32_t)rx->cfg.node_mask >> node) & 1U) == 0U) {
+    imuq_can_msg_t msg = IMUQ_CAN_MSG_COUNT;
+    uint8_t node = 0U;
+    if (!rx_lookup_id(rx, frame, &msg, &node)) {
         return IMUQ_ERR_UNKNOWN_ID;
     }
     result->msg = msg;
     result->node_id = node;
 
-    /* format and length */
-    const bool is_fd = (msg == IMUQ_CAN_MSG_FD_STATE);
-    if (frame->len > IMUQ_CAN_MAX_DLEN || frame->fd != is_fd || frame->len != imuq_can_msg_len(msg)) {
+    if (!rx_format_ok(frame, msg)) {
         return IMUQ_ERR_LENGTH;
     }
 
-    /* CRC */
-    const uint8_t *d = frame->data;
-    const uint16_t data_id = imuq_can_data_id(msg, node);
     uint8_t counter = 0U;
-    if (is_fd) {
-        if (get_u32(d, FD_POS_CRC) != fd_crc(d, data_id)) {
-            return IMUQ_ERR_CRC;
-        }
-        counter = d[FD_POS_COUNTER];
-    } else if (msg != IMUQ_CAN_MSG_QUAT) {
-        if (d[POS_CRC] != classic_crc(d, data_id)) {
-            return IMUQ_ERR_CRC;
-        }
-        counter = (uint8_t)(d[POS_COUNTER] & COUNTER_MASK);
+    if (!rx_crc_ok(frame->data, msg, node, &counter)) {
+        return IMUQ_ERR_CRC;
     }
     result->counter = counter;
 
-    /* counter */
-    bool seq_error = false;
-    if (msg != IMUQ_CAN_MSG_QUAT) {
-        const uint16_t bit = (uint16_t)(1U << node);
-        if ((rx->seen[msg] & bit) != 0U) {
-            const uint32_t wrap = is_fd ? 0xFFU : COUNTER_MASK;
-            const uint32_t delta = ((uint32_t)counter - (uint32_t)rx->last_counter[node][msg]) & wrap;
-            if (delta != 1U) {
-                seq_error = true;
-                result->repeated = (delta == 0U);
-                result->lost = (delta == 0U) ? 0U : delta - 1U;
-            }
-        }
-        rx->seen[msg] = (uint16_t)(rx->seen[msg] | bit);
-        rx->last_counter[node][msg] = counter;
-    }
-
-    const imuq_status_t vs = decode_values(msg, d, values, result);
-    return seq_error ? IMUQ_ERR_SEQUENCE : vs;
+    const bool seq_ok = rx_sequence_ok(rx, msg, node, counter, result);
+    const imuq_status_t vs = decode_values(msg, frame->data, values, result);
+    return seq_ok ? vs : IMUQ_ERR_SEQUENCE;
 }
