@@ -146,7 +146,8 @@ size_t imuq_can_format_values(const imuq_can_frame_t *f, const imuq_can_rx_confi
     const imuq_can_rx_config_t def = imuq_can_rx_default_config();
     imuq_status_t s = imuq_can_rx_init(&rx, cfg != NULL ? cfg : &def);
     imuq_can_values_t v = imuq_can_values_zero();
-    imuq_can_rx_result_t r;
+    /* zeroed: r is read only after a decode, but it must not be indeterminate on any path */
+    imuq_can_rx_result_t r = {0};
     if (s == IMUQ_OK) {
         s = (f != NULL) ? imuq_can_rx_decode(&rx, f, &v, &r) : IMUQ_ERR_NULL;
     }
