@@ -71,7 +71,7 @@ static void say(const char *fmt, ...)
     printf("socketcan-check: ");
     vprintf(fmt, ap);
     printf("\n");
-    fflush(stdout);
+    (void)fflush(stdout);
     va_end(ap);
 }
 
@@ -262,7 +262,7 @@ static pid_t spawn(char *const argv[], const char *out_path)
             }
         }
         execv(argv[0], argv);
-        fprintf(stderr, "socketcan-check: cannot run %s: %s\n", argv[0], strerror(errno));
+        (void)fprintf(stderr, "socketcan-check: cannot run %s: %s\n", argv[0], strerror(errno));
         _exit(127);
     }
     return pid;
@@ -307,7 +307,7 @@ static long read_frames(const char *path, char **buf, size_t *len)
         char *p = strchr(line, ')');
         char *frame;
         size_t n;
-        if (p == NULL) {
+        if (p == NULL || p[1] == '\0') {
             continue;
         }
         p = strchr(p + 2, ' '); /* after the interface name */
@@ -316,12 +316,12 @@ static long read_frames(const char *path, char **buf, size_t *len)
         }
         frame = p + 1;
         n = strcspn(frame, " \r\n");
-        if (*len + n + 2U > cap) {
+        if (*buf == NULL || *len + n + 2U > cap) {
             char *nb;
             cap = (cap + n + 2U) * 2U;
             nb = realloc(*buf, cap);
             if (nb == NULL) {
-                fclose(f);
+                (void)fclose(f);
                 return -1;
             }
             *buf = nb;
@@ -345,8 +345,42 @@ static long read_frames(const char *path, char **buf, size_t *len)
         (*buf)[*len] = '\0';
         ++count;
     }
-    fclose(f);
+    (void)fclose(f); /* opened for reading: nothing to lose */
     return count;
+}
+
+/* The raw first candump line of an FD log (the first line for a classic one): shows the
+ * kernel's flags nibble. expected is the frame list imuq-sim logged (may be NULL). */
+static void show_candump_line(const char *path, const char *expected)
+{
+    const int fd_log = (expected != NULL && strstr(expected, "##") != NULL);
+    FILE *f = fopen(path, "r");
+    char line[512];
+    if (f == NULL) {
+        return;
+    }
+    while (fgets(line, sizeof line, f) != NULL) {
+        if (strstr(line, "##") != NULL || !fd_log) {
+            printf("  candump line: %s", line);
+            break;
+        }
+    }
+    (void)fclose(f);
+}
+
+/* The first differing line of two frame lists. */
+static void show_first_difference(const char *e, size_t el, const char *a, size_t al)
+{
+    size_t i = 0U;
+    size_t line_start = 0U;
+    while (i < el && i < al && e[i] == a[i]) {
+        if (e[i] == '\n') {
+            line_start = i + 1U;
+        }
+        ++i;
+    }
+    printf("  expected: %.*s\n", (int)strcspn(e + line_start, "\n"), e + line_start);
+    printf("  actual:   %.*s\n", (int)strcspn(a + line_start, "\n"), a + line_start);
 }
 
 static int same_frames(const char *what, const char *expected_path, const char *actual_path)
@@ -361,33 +395,12 @@ static int same_frames(const char *what, const char *expected_path, const char *
     printf("socketcan-check: %s: %ld frames, imuq-sim logged %ld: %s\n", what, na, ne,
            ok ? "identical" : "MISMATCH");
     if (strstr(what, "candump") != NULL) {
-        /* the raw first line (FD: shows the kernel's flags nibble) */
-        FILE *f = fopen(actual_path, "r");
-        if (f != NULL) {
-            char line[512];
-            while (fgets(line, sizeof line, f) != NULL) {
-                if (strstr(line, "##") != NULL || strstr(e != NULL ? e : "", "##") == NULL) {
-                    printf("  candump line: %s", line);
-                    break;
-                }
-            }
-            fclose(f);
-        }
+        show_candump_line(actual_path, e);
     }
     if (!ok && e != NULL && a != NULL) {
-        /* show the first differing line of each */
-        size_t i = 0U;
-        size_t line_start = 0U;
-        while (i < el && i < al && e[i] == a[i]) {
-            if (e[i] == '\n') {
-                line_start = i + 1U;
-            }
-            ++i;
-        }
-        printf("  expected: %.*s\n", (int)strcspn(e + line_start, "\n"), e + line_start);
-        printf("  actual:   %.*s\n", (int)strcspn(a + line_start, "\n"), a + line_start);
+        show_first_difference(e, el, a, al);
     }
-    fflush(stdout);
+    (void)fflush(stdout);
     free(e);
     free(a);
     return ok ? 0 : -1;
@@ -396,11 +409,22 @@ static int same_frames(const char *what, const char *expected_path, const char *
 static int round_trip(const check_config_t *c, int fd_mode)
 {
     const char *mode = fd_mode ? "fd" : "classic";
-    char sim[512], rx[512], simlog[512], rxlog[512], dumplog[512], rxout[512], ready[512];
+    char sim[512];
+    char rx[512];
+    char simlog[512];
+    char rxlog[512];
+    char dumplog[512];
+    char rxout[512];
+    char ready[512];
     char *sim_argv[16];
     char *rx_argv[16];
-    pid_t rx_pid, cd_pid = -1, sim_pid;
-    int rc_sim, rc_rx, i, waited;
+    pid_t rx_pid;
+    pid_t cd_pid = -1;
+    pid_t sim_pid;
+    int rc_sim;
+    int rc_rx;
+    int i;
+    int waited;
     struct stat st;
 
     (void)snprintf(sim, sizeof sim, "%s/imuq-sim", c->bin_dir);
@@ -414,7 +438,7 @@ static int round_trip(const check_config_t *c, int fd_mode)
 
     printf("socketcan-check: --- %s CAN%s on %s ---\n", fd_mode ? "" : "classic",
            fd_mode ? " FD" : "", c->iface);
-    fflush(stdout);
+    (void)fflush(stdout);
     if (fd_mode ? set_link(c->iface, 72) : set_link(c->iface, 16)) {
         return 20;
     }
@@ -481,11 +505,11 @@ static int round_trip(const check_config_t *c, int fd_mode)
             while (fgets(line, sizeof line, f) != NULL) {
                 printf("  canrx| %s", line);
             }
-            fclose(f);
+            (void)fclose(f);
         }
     }
     printf("socketcan-check: imuq-sim exit %d, imuq-canrx --strict exit %d\n", rc_sim, rc_rx);
-    fflush(stdout);
+    (void)fflush(stdout);
     if (rc_sim != 0) {
         return 21;
     }
@@ -507,7 +531,8 @@ int main(int argc, char **argv)
     int pid1 = (getpid() == 1);
     int rc = 0;
     int i;
-    struct timeval t0, t1;
+    struct timeval t0;
+    struct timeval t1;
 
     c.bin_dir = "/bin";
     c.candump = "/bin/candump";
@@ -526,8 +551,10 @@ int main(int argc, char **argv)
         } else if (i + 1 < argc && strcmp(argv[i], "--duration") == 0) {
             c.duration = argv[++i];
         } else if (!pid1) {
-            fprintf(stderr, "usage: %s [--bin DIR] [--candump PATH] [--iface IF] [--work DIR] "
-                            "[--duration S]\n", argv[0]);
+            (void)fprintf(stderr,
+                          "usage: %s [--bin DIR] [--candump PATH] [--iface IF] [--work DIR] "
+                          "[--duration S]\n",
+                          argv[0]);
             return 2;
         }
     }
@@ -545,7 +572,7 @@ int main(int argc, char **argv)
     printf("socketcan-check: %s (code %d) after %.1f s in the %s\n", rc == 0 ? "PASS" : "FAIL",
            rc, (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_usec - t0.tv_usec) * 1e-6,
            pid1 ? "guest" : "host");
-    fflush(stdout);
+    (void)fflush(stdout);
     if (pid1) {
         pid1_report(rc);
     }
