@@ -64,17 +64,23 @@ can-vectors: $(CAN_VENV_STAMP)
 # s390x evaluates float arithmetic in double under ISO excess precision (FLT_EVAL_METHOD 1),
 # which -Wdouble-promotion rejects; the imuq targets do not, so use the fast mode here: this
 # build exists only to check byte order.
-CAN_BE_CC ?= s390x-linux-gnu-gcc
+# Debian's gcc-multilib (needed by the -m32 compiler matrix) conflicts with every gcc cross
+# compiler, so without s390x-linux-gnu-gcc this uses clang --target=s390x-linux-gnu with the
+# cross libc and libgcc (libc6-dev-s390x-cross, libgcc-12-dev-s390x-cross,
+# binutils-s390x-linux-gnu), which coexist with gcc-multilib.
+CAN_BE_CC ?= $(if $(shell command -v s390x-linux-gnu-gcc),s390x-linux-gnu-gcc -fexcess-precision=fast,clang --target=s390x-linux-gnu)
 CAN_BE_RUN ?= qemu-s390x
 CAN_BE_SRCS := test/test_can.c test/harness/imuq_test.c host_sim/can_values.c \
 	$(IMUQ_SRCS_CAN) src/status.c
 
 can-bigendian:
-	@if ! command -v $(CAN_BE_CC) >/dev/null || ! command -v $(CAN_BE_RUN) >/dev/null; then \
-	    echo "can-bigendian: SKIPPED: $(CAN_BE_CC) or $(CAN_BE_RUN) missing" \
-	         "(apt-get install gcc-s390x-linux-gnu qemu-user)"; exit 0; fi; \
+	@if ! command -v $(firstword $(CAN_BE_CC)) >/dev/null || ! command -v $(CAN_BE_RUN) >/dev/null \
+	    || ! [ -f /usr/s390x-linux-gnu/include/stdio.h ]; then \
+	    echo "can-bigendian: SKIPPED: $(firstword $(CAN_BE_CC)), the s390x libc or $(CAN_BE_RUN)" \
+	         "missing (apt-get install libc6-dev-s390x-cross libgcc-12-dev-s390x-cross" \
+	         "binutils-s390x-linux-gnu qemu-user)"; exit 0; fi; \
 	mkdir -p $(BUILD)/bigendian && \
-	$(CAN_BE_CC) -std=$(STD) -O2 -fexcess-precision=fast $(IMUQ_WARN) -Iinclude -Itest/harness \
+	$(CAN_BE_CC) -std=$(STD) -O2 $(IMUQ_WARN) -Iinclude -Itest/harness \
 	    -Itest -Ihost_sim -static -o $(BUILD)/bigendian/test_can $(CAN_BE_SRCS) -lm && \
 	{ $(CAN_BE_RUN) $(BUILD)/bigendian/test_can >$(BUILD)/bigendian/test_can.log; rc=$$?; \
 	  echo "can-bigendian: test_can on s390x (big-endian) under $(CAN_BE_RUN):" \
