@@ -26,7 +26,8 @@
 
 typedef struct {
     const char *prefix;
-    double marg, imu_aligned;
+    double marg;
+    double imu_aligned;
 } reference_t;
 
 /* Madgwick (corrected, beta 0.12) reference rows of the BROAD README */
@@ -34,9 +35,29 @@ static const reference_t k_ref[] = {{"02_", 1.67, 2.37}, {"07_", 4.51, 7.24}, {"
                                     {"24_", 2.00, 2.09}, {"28_", 6.18, 6.48}};
 
 typedef struct {
-    double marg, marg_al, imu_al; /* RMSE deg */
-    double *q9, *q6;              /* estimates (n x 4) */
+    double marg; /* RMSE deg */
+    double marg_al;
+    double imu_al;
+    double *q9; /* estimates (n x 4) */
+    double *q6;
 } run_t;
+
+/* everything main() collects: options, filters, trials, results */
+typedef struct {
+    const char *dir;
+    const char *md;
+    char filters_buf[512];
+    float beta;
+    int nf;
+    const char *fname[MAX_FILTERS];
+    const imuq_filter_adapter_t *ad[MAX_FILTERS];
+    int partner[MAX_FILTERS];
+    int nt;
+    char *trial[MAX_TRIALS];
+    run_t res[MAX_TRIALS][MAX_FILTERS];
+    double agree9[MAX_TRIALS][MAX_FILTERS];
+    double agree6[MAX_TRIALS][MAX_FILTERS];
+} accuracy_t;
 
 static int cmp_str(const void *a, const void *b)
 {
@@ -58,7 +79,7 @@ static int run_filter(const imuq_filter_adapter_t *ad, const imuq_imu_data_t *d,
     }
     f = ad->create(&opt, err, sizeof err);
     if (f == NULL) {
-        fprintf(stderr, "imuq-accuracy: %s: %s\n", ad->name, err);
+        (void)fprintf(stderr, "imuq-accuracy: %s: %s\n", ad->name, err);
         return -1;
     }
     for (k = 0; k < d->n; ++k) {
@@ -91,8 +112,12 @@ static double max_angle_after_2s(const imuq_imu_data_t *d, const double *a, cons
     double worst = 0.0;
     size_t k;
     for (k = 0; k < d->n; ++k) {
-        const double *p = a + 4 * k, *q = b + 4 * k;
-        double dot, na, nb, ang;
+        const double *p = a + 4 * k;
+        const double *q = b + 4 * k;
+        double dot;
+        double na;
+        double nb;
+        double ang;
         if (d->rows[k].t - d->rows[0].t <= 2.0) {
             continue;
         }
@@ -108,221 +133,350 @@ static double max_angle_after_2s(const imuq_imu_data_t *d, const double *a, cons
     return worst;
 }
 
-int main(int argc, char **argv)
+static void usage(void)
 {
-    const char *dir = NULL, *md = NULL;
-    char filters_buf[512] = "madgwick,madgwick-fixed";
-    const char *fname[MAX_FILTERS];
-    const imuq_filter_adapter_t *ad[MAX_FILTERS];
-    int nf = 0, nt = 0, i, j, fail = 0;
-    char *trial[MAX_TRIALS];
-    static run_t res[MAX_TRIALS][MAX_FILTERS];
-    double agree9[MAX_TRIALS][MAX_FILTERS], agree6[MAX_TRIALS][MAX_FILTERS];
-    int partner[MAX_FILTERS];
-    float beta = 0.12f;
-    DIR *dp;
-    struct dirent *de;
-    FILE *fm = NULL;
-    char *tok;
+    (void)fprintf(stderr, "usage: imuq-accuracy --dir DIR [--filters a,b] [--beta B] [--markdown FILE]\n");
+}
 
+/* options into a; 0, or 2 on a usage error (message printed) */
+static int parse_args(accuracy_t *a, int argc, char **argv)
+{
+    int i;
     for (i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--dir") == 0 && i + 1 < argc) {
-            dir = argv[++i];
+            a->dir = argv[++i];
         } else if (strcmp(argv[i], "--filters") == 0 && i + 1 < argc) {
-            (void)snprintf(filters_buf, sizeof filters_buf, "%s", argv[++i]);
+            (void)snprintf(a->filters_buf, sizeof a->filters_buf, "%s", argv[++i]);
         } else if (strcmp(argv[i], "--markdown") == 0 && i + 1 < argc) {
-            md = argv[++i];
+            a->md = argv[++i];
         } else if (strcmp(argv[i], "--beta") == 0 && i + 1 < argc) {
-            beta = strtof(argv[++i], NULL);
+            a->beta = strtof(argv[++i], NULL);
         } else {
-            fprintf(stderr, "usage: imuq-accuracy --dir DIR [--filters a,b] [--beta B] [--markdown FILE]\n");
+            usage();
             return 2;
         }
     }
-    if (dir == NULL) {
-        fprintf(stderr, "imuq-accuracy: --dir is required\n");
+    if (a->dir == NULL) {
+        (void)fprintf(stderr, "imuq-accuracy: --dir is required\n");
         return 2;
     }
-    for (tok = strtok(filters_buf, ","); tok != NULL && nf < MAX_FILTERS; tok = strtok(NULL, ",")) {
-        ad[nf] = imuq_filter_find(tok);
-        if (ad[nf] == NULL) {
-            fprintf(stderr, "imuq-accuracy: unknown filter '%s'\n", tok);
+    return 0;
+}
+
+/* the filter list into a->ad/fname, and each NAME's NAME-fixed partner; 0, or 2 (unknown) */
+static int parse_filters(accuracy_t *a)
+{
+    char *tok;
+    int i;
+    int j;
+    for (tok = strtok(a->filters_buf, ","); tok != NULL && a->nf < MAX_FILTERS;
+         tok = strtok(NULL, ",")) {
+        a->ad[a->nf] = imuq_filter_find(tok);
+        if (a->ad[a->nf] == NULL) {
+            (void)fprintf(stderr, "imuq-accuracy: unknown filter '%s'\n", tok);
             return 2;
         }
-        fname[nf] = ad[nf]->name;
-        nf++;
+        a->fname[a->nf] = a->ad[a->nf]->name;
+        a->nf++;
     }
-    for (i = 0; i < nf; ++i) { /* NAME and NAME-fixed */
-        partner[i] = -1;
-        for (j = 0; j < nf; ++j) {
-            const size_t len = strlen(fname[i]);
-            if (strncmp(fname[j], fname[i], len) == 0 && strcmp(fname[j] + len, "-fixed") == 0) {
-                partner[i] = j;
+    for (i = 0; i < a->nf; ++i) { /* NAME and NAME-fixed */
+        a->partner[i] = -1;
+        for (j = 0; j < a->nf; ++j) {
+            const size_t len = strlen(a->fname[i]);
+            if (strncmp(a->fname[j], a->fname[i], len) == 0 && strcmp(a->fname[j] + len, "-fixed") == 0) {
+                a->partner[i] = j;
             }
         }
     }
-    dp = opendir(dir);
+    return 0;
+}
+
+static void free_trials(accuracy_t *a)
+{
+    int i;
+    for (i = 0; i < a->nt; ++i) {
+        free(a->trial[i]);
+        a->trial[i] = NULL;
+    }
+    a->nt = 0;
+}
+
+/* the *.csv paths of a->dir, sorted; 0, 1 (out of memory) or 2 (cannot open); frees on failure */
+static int list_trials(accuracy_t *a)
+{
+    DIR *dp = opendir(a->dir);
+    const struct dirent *de;
     if (dp == NULL) {
-        fprintf(stderr, "imuq-accuracy: cannot open %s\n", dir);
+        (void)fprintf(stderr, "imuq-accuracy: cannot open %s\n", a->dir);
         return 2;
     }
-    while ((de = readdir(dp)) != NULL && nt < MAX_TRIALS) {
+    while ((de = readdir(dp)) != NULL && a->nt < MAX_TRIALS) {
         const size_t len = strlen(de->d_name);
         if (len > 4 && strcmp(de->d_name + len - 4, ".csv") == 0) {
-            trial[nt] = malloc(strlen(dir) + len + 2);
-            if (trial[nt] == NULL) {
+            const size_t size = strlen(a->dir) + len + 2;
+            char *path = malloc(size);
+            if (path == NULL) {
+                (void)closedir(dp);
+                free_trials(a);
                 return 1;
             }
-            sprintf(trial[nt], "%s/%s", dir, de->d_name);
-            nt++;
+            (void)snprintf(path, size, "%s/%s", a->dir, de->d_name);
+            a->trial[a->nt++] = path;
         }
     }
-    closedir(dp);
-    qsort(trial, (size_t)nt, sizeof trial[0], cmp_str);
+    (void)closedir(dp);
+    qsort(a->trial, (size_t)a->nt, sizeof a->trial[0], cmp_str);
+    return 0;
+}
 
-    for (i = 0; i < nt; ++i) {
-        imuq_imu_data_t d;
-        char err[IMUQ_CSV_ERR_LEN + 64];
-        double *tru;
-        int *mov;
-        size_t k;
-        if (imuq_imu_csv_load(trial[i], &d, err, sizeof err) != 0) {
-            fprintf(stderr, "imuq-accuracy: %s\n", err);
-            return 2;
-        }
-        tru = malloc(d.n * 4 * sizeof *tru);
-        mov = malloc(d.n * sizeof *mov);
-        if (tru == NULL || mov == NULL) {
-            return 1;
-        }
-        for (k = 0; k < d.n; ++k) {
-            memcpy(tru + 4 * k, d.rows[k].truth, 4 * sizeof *tru);
-            mov[k] = d.rows[k].moving;
-        }
-        for (j = 0; j < nf; ++j) {
-            imuq_broad_result_t r;
-            run_t *x = &res[i][j];
-            x->q9 = malloc(d.n * 4 * sizeof(double));
-            x->q6 = malloc(d.n * 4 * sizeof(double));
-            if (x->q9 == NULL || x->q6 == NULL || run_filter(ad[j], &d, false, beta, x->q9) != 0 ||
-                run_filter(ad[j], &d, true, beta, x->q6) != 0) {
-                return 1;
-            }
-            x->marg = (imuq_broad_score(x->q9, tru, mov, d.n, false, &r) == 0) ? r.total_rmse_deg : (double)NAN;
-            x->marg_al = (imuq_broad_score(x->q9, tru, mov, d.n, true, &r) == 0) ? r.total_rmse_deg : (double)NAN;
-            x->imu_al = (imuq_broad_score(x->q6, tru, mov, d.n, true, &r) == 0) ? r.total_rmse_deg : (double)NAN;
-        }
-        for (j = 0; j < nf; ++j) {
-            agree9[i][j] = agree6[i][j] = (double)NAN;
-            if (partner[j] >= 0) {
-                agree9[i][j] = max_angle_after_2s(&d, res[i][j].q9, res[i][partner[j]].q9);
-                agree6[i][j] = max_angle_after_2s(&d, res[i][j].q6, res[i][partner[j]].q6);
-            }
-        }
-        for (j = 0; j < nf; ++j) {
-            free(res[i][j].q9);
-            free(res[i][j].q6);
-        }
-        free(tru);
-        free(mov);
-        imuq_imu_data_free(&d);
-    }
+static double score_or_nan(const double *q, const double *tru, const int *mov, size_t n, bool align)
+{
+    imuq_broad_result_t r;
+    return (imuq_broad_score(q, tru, mov, n, align, &r) == 0) ? r.total_rmse_deg : (double)NAN;
+}
 
-    if (md != NULL) {
-        fm = fopen(md, "w");
-        if (fm == NULL) {
-            fprintf(stderr, "imuq-accuracy: cannot write %s\n", md);
-            return 1;
+/* filter j over trial data d (9D and 6D) into a->res[i][j]; 0, or 1 on failure */
+static int run_and_score(accuracy_t *a, int i, int j, const imuq_imu_data_t *d, const double *tru,
+                         const int *mov)
+{
+    run_t *x = &a->res[i][j];
+    x->q9 = malloc(d->n * 4 * sizeof(double));
+    x->q6 = malloc(d->n * 4 * sizeof(double));
+    if (x->q9 == NULL || x->q6 == NULL || run_filter(a->ad[j], d, false, a->beta, x->q9) != 0 ||
+        run_filter(a->ad[j], d, true, a->beta, x->q6) != 0) {
+        return 1;
+    }
+    x->marg = score_or_nan(x->q9, tru, mov, d->n, false);
+    x->marg_al = score_or_nan(x->q9, tru, mov, d->n, true);
+    x->imu_al = score_or_nan(x->q6, tru, mov, d->n, true);
+    return 0;
+}
+
+/* every filter over the truth d of trial i, and the fixed/float agreement */
+static int score_loaded_trial(accuracy_t *a, int i, const imuq_imu_data_t *d)
+{
+    double *tru = malloc(d->n * 4 * sizeof *tru);
+    int *mov = malloc(d->n * sizeof *mov);
+    int rc = 0;
+    int j;
+    size_t k;
+    if (tru == NULL || mov == NULL) {
+        rc = 1;
+    }
+    for (k = 0; rc == 0 && k < d->n; ++k) {
+        memcpy(tru + 4 * k, d->rows[k].truth, 4 * sizeof *tru);
+        mov[k] = d->rows[k].moving;
+    }
+    for (j = 0; rc == 0 && j < a->nf; ++j) {
+        rc = run_and_score(a, i, j, d, tru, mov);
+    }
+    for (j = 0; rc == 0 && j < a->nf; ++j) {
+        a->agree9[i][j] = (double)NAN;
+        a->agree6[i][j] = (double)NAN;
+        if (a->partner[j] >= 0) {
+            a->agree9[i][j] = max_angle_after_2s(d, a->res[i][j].q9, a->res[i][a->partner[j]].q9);
+            a->agree6[i][j] = max_angle_after_2s(d, a->res[i][j].q6, a->res[i][a->partner[j]].q6);
         }
     }
-    for (i = 0; i < 2; ++i) {
-        FILE *f = (i == 0) ? stdout : fm;
-        int t;
-        if (f == NULL) {
-            continue;
+    for (j = 0; j < a->nf; ++j) {
+        free(a->res[i][j].q9);
+        free(a->res[i][j].q6);
+        a->res[i][j].q9 = NULL;
+        a->res[i][j].q6 = NULL;
+    }
+    free(tru);
+    free(mov);
+    return rc;
+}
+
+/* loads trial i and scores it; 0, 1 (out of memory, filter) or 2 (malformed trial) */
+static int score_trial(accuracy_t *a, int i)
+{
+    imuq_imu_data_t d;
+    char err[IMUQ_CSV_ERR_LEN + 64];
+    int rc;
+    if (imuq_imu_csv_load(a->trial[i], &d, err, sizeof err) != 0) {
+        (void)fprintf(stderr, "imuq-accuracy: %s\n", err);
+        return 2;
+    }
+    rc = score_loaded_trial(a, i, &d);
+    imuq_imu_data_free(&d);
+    return rc;
+}
+
+static const char *trial_base(const accuracy_t *a, int t)
+{
+    const char *b = strrchr(a->trial[t], '/');
+    return b ? b + 1 : a->trial[t];
+}
+
+/* " 02 | 07 | ..." (the two-digit trial numbers) */
+static void print_trial_columns(FILE *f, const accuracy_t *a)
+{
+    int t;
+    for (t = 0; t < a->nt; ++t) {
+        (void)fprintf(f, " %.2s |", trial_base(a, t));
+    }
+}
+
+static void print_rmse_table(FILE *f, const accuracy_t *a)
+{
+    int j;
+    int t;
+    (void)fprintf(f, "Total RMSE in degrees, BROAD metric (beta %.2f; 9D: BROAD-exact / heading-aligned; "
+                     "6D: heading-aligned).\n\n| filter | mode |", (double)a->beta);
+    print_trial_columns(f, a);
+    (void)fprintf(f, " mean |\n|---|---|");
+    for (t = 0; t <= a->nt; ++t) {
+        (void)fprintf(f, "---|");
+    }
+    (void)fprintf(f, "\n");
+    for (j = 0; j < a->nf; ++j) {
+        double s1 = 0.0;
+        double s2 = 0.0;
+        double s3 = 0.0;
+        (void)fprintf(f, "| %s | 9D |", a->fname[j]);
+        for (t = 0; t < a->nt; ++t) {
+            (void)fprintf(f, " %.2f / %.2f |", a->res[t][j].marg, a->res[t][j].marg_al);
+            s1 += a->res[t][j].marg;
+            s2 += a->res[t][j].marg_al;
         }
-        fprintf(f, "Total RMSE in degrees, BROAD metric (beta %.2f; 9D: BROAD-exact / heading-aligned; "
-                   "6D: heading-aligned).\n\n| filter | mode |", (double)beta);
-        for (t = 0; t < nt; ++t) {
-            const char *b = strrchr(trial[t], '/');
-            fprintf(f, " %.2s |", b ? b + 1 : trial[t]);
+        (void)fprintf(f, " %.2f / %.2f |\n| %s | 6D |", s1 / a->nt, s2 / a->nt, a->fname[j]);
+        for (t = 0; t < a->nt; ++t) {
+            (void)fprintf(f, " %.2f |", a->res[t][j].imu_al);
+            s3 += a->res[t][j].imu_al;
         }
-        fprintf(f, " mean |\n|---|---|");
-        for (t = 0; t <= nt; ++t) {
-            fprintf(f, "---|");
-        }
-        fprintf(f, "\n");
-        for (j = 0; j < nf; ++j) {
-            double s1 = 0.0, s2 = 0.0, s3 = 0.0;
-            fprintf(f, "| %s | 9D |", fname[j]);
-            for (t = 0; t < nt; ++t) {
-                fprintf(f, " %.2f / %.2f |", res[t][j].marg, res[t][j].marg_al);
-                s1 += res[t][j].marg;
-                s2 += res[t][j].marg_al;
-            }
-            fprintf(f, " %.2f / %.2f |\n| %s | 6D |", s1 / nt, s2 / nt, fname[j]);
-            for (t = 0; t < nt; ++t) {
-                fprintf(f, " %.2f |", res[t][j].imu_al);
-                s3 += res[t][j].imu_al;
-            }
-            fprintf(f, " %.2f |\n", s3 / nt);
-        }
-        for (j = 0; j < nf; ++j) {
-            if (partner[j] < 0) {
-                continue;
-            }
-            fprintf(f, "\nLargest angle between %s and %s after the first 2 s (deg; target <= 0.1):\n\n"
-                       "| mode |", fname[partner[j]], fname[j]);
-            for (t = 0; t < nt; ++t) {
-                const char *b = strrchr(trial[t], '/');
-                fprintf(f, " %.2s |", b ? b + 1 : trial[t]);
-            }
-            fprintf(f, "\n|---|");
-            for (t = 0; t < nt; ++t) {
-                fprintf(f, "---|");
-            }
-            fprintf(f, "\n| 9D |");
-            for (t = 0; t < nt; ++t) {
-                fprintf(f, " %.4f |", agree9[t][j]);
-            }
-            fprintf(f, "\n| 6D |");
-            for (t = 0; t < nt; ++t) {
-                fprintf(f, " %.4f |", agree6[t][j]);
-            }
-            fprintf(f, "\n");
+        (void)fprintf(f, " %.2f |\n", s3 / a->nt);
+    }
+}
+
+static void print_agreement_table(FILE *f, const accuracy_t *a, int j)
+{
+    int t;
+    (void)fprintf(f, "\nLargest angle between %s and %s after the first 2 s (deg; target <= 0.1):\n\n"
+                     "| mode |", a->fname[a->partner[j]], a->fname[j]);
+    print_trial_columns(f, a);
+    (void)fprintf(f, "\n|---|");
+    for (t = 0; t < a->nt; ++t) {
+        (void)fprintf(f, "---|");
+    }
+    (void)fprintf(f, "\n| 9D |");
+    for (t = 0; t < a->nt; ++t) {
+        (void)fprintf(f, " %.4f |", a->agree9[t][j]);
+    }
+    (void)fprintf(f, "\n| 6D |");
+    for (t = 0; t < a->nt; ++t) {
+        (void)fprintf(f, " %.4f |", a->agree6[t][j]);
+    }
+    (void)fprintf(f, "\n");
+}
+
+/* the tables to f; write errors are found by the caller through ferror/fclose */
+static void print_tables(FILE *f, const accuracy_t *a)
+{
+    int j;
+    print_rmse_table(f, a);
+    for (j = 0; j < a->nf; ++j) {
+        if (a->partner[j] >= 0) {
+            print_agreement_table(f, a, j);
         }
     }
-    if (fm != NULL) {
-        fclose(fm);
+}
+
+/* the tables to a->md (when given); 0, or 1 when it cannot be written (message printed) */
+static int write_markdown(const accuracy_t *a)
+{
+    FILE *fm;
+    int bad;
+    if (a->md == NULL) {
+        return 0;
     }
-    /* checks */
-    for (i = 0; i < nt; ++i) {
-        const char *b = strrchr(trial[i], '/');
-        b = b ? b + 1 : trial[i];
-        for (j = 0; j < nf; ++j) {
-            size_t r;
-            if (partner[j] >= 0 && (!(agree9[i][j] <= 0.1) || !(agree6[i][j] <= 0.1))) {
-                fprintf(stderr, "accuracy: FAIL %s: %s vs %s differ by %.4f (9D) / %.4f (6D) deg\n", b,
-                        fname[j], fname[partner[j]], agree9[i][j], agree6[i][j]);
+    fm = fopen(a->md, "w");
+    if (fm == NULL) {
+        (void)fprintf(stderr, "imuq-accuracy: cannot write %s\n", a->md);
+        return 1;
+    }
+    print_tables(fm, a);
+    bad = ferror(fm) != 0;
+    if (fclose(fm) != 0 || bad) {
+        (void)fprintf(stderr, "imuq-accuracy: writing %s failed\n", a->md);
+        return 1;
+    }
+    return 0;
+}
+
+/* the Madgwick row of trial i (name b) against the README reference; 1 when it is off */
+static int check_reference(const accuracy_t *a, int i, int j, const char *b)
+{
+    int fail = 0;
+    size_t r;
+    for (r = 0; r < sizeof k_ref / sizeof k_ref[0]; ++r) {
+        if (strncmp(b, k_ref[r].prefix, 3) == 0 &&
+            (!(fabs(a->res[i][j].marg - k_ref[r].marg) <= 0.02) ||
+             !(fabs(a->res[i][j].imu_al - k_ref[r].imu_aligned) <= 0.02))) {
+            (void)fprintf(stderr, "accuracy: FAIL %s: madgwick %.3f / %.3f, reference %.2f / %.2f\n", b,
+                          a->res[i][j].marg, a->res[i][j].imu_al, k_ref[r].marg, k_ref[r].imu_aligned);
+            fail = 1;
+        }
+    }
+    return fail;
+}
+
+/* fixed/float agreement and reference rows; 1 when any check fails (messages printed) */
+static int check_results(const accuracy_t *a)
+{
+    int fail = 0;
+    int i;
+    int j;
+    for (i = 0; i < a->nt; ++i) {
+        const char *b = trial_base(a, i);
+        for (j = 0; j < a->nf; ++j) {
+            if (a->partner[j] >= 0 && (!(a->agree9[i][j] <= 0.1) || !(a->agree6[i][j] <= 0.1))) {
+                (void)fprintf(stderr, "accuracy: FAIL %s: %s vs %s differ by %.4f (9D) / %.4f (6D) deg\n", b,
+                              a->fname[j], a->fname[a->partner[j]], a->agree9[i][j], a->agree6[i][j]);
                 fail = 1;
             }
-            if (strcmp(fname[j], "madgwick") != 0 || fabs((double)beta - 0.12) > 1e-6) {
-                continue;
-            }
-            for (r = 0; r < sizeof k_ref / sizeof k_ref[0]; ++r) {
-                if (strncmp(b, k_ref[r].prefix, 3) == 0 &&
-                    (!(fabs(res[i][j].marg - k_ref[r].marg) <= 0.02) ||
-                     !(fabs(res[i][j].imu_al - k_ref[r].imu_aligned) <= 0.02))) {
-                    fprintf(stderr, "accuracy: FAIL %s: madgwick %.3f / %.3f, reference %.2f / %.2f\n", b,
-                            res[i][j].marg, res[i][j].imu_al, k_ref[r].marg, k_ref[r].imu_aligned);
-                    fail = 1;
-                }
+            if (strcmp(a->fname[j], "madgwick") == 0 && !(fabs((double)a->beta - 0.12) > 1e-6)) {
+                fail |= check_reference(a, i, j, b);
             }
         }
     }
-    printf("\naccuracy: %s\n", fail ? "FAILED (see above)" : "all checks passed (reference rows within 0.02 deg, fixed/float within 0.1 deg)");
-    for (i = 0; i < nt; ++i) {
-        free(trial[i]);
+    return fail;
+}
+
+int main(int argc, char **argv)
+{
+    static accuracy_t a; /* large (results of every trial x filter): not on the stack */
+    int rc;
+    int fail;
+    int i;
+
+    (void)snprintf(a.filters_buf, sizeof a.filters_buf, "%s", "madgwick,madgwick-fixed");
+    a.beta = 0.12f;
+    rc = parse_args(&a, argc, argv);
+    if (rc == 0) {
+        rc = parse_filters(&a);
+    }
+    if (rc == 0) {
+        rc = list_trials(&a);
+    }
+    for (i = 0; rc == 0 && i < a.nt; ++i) {
+        rc = score_trial(&a, i);
+    }
+    if (rc == 0) {
+        rc = write_markdown(&a);
+    }
+    if (rc != 0) {
+        free_trials(&a);
+        return rc;
+    }
+    print_tables(stdout, &a);
+    fail = check_results(&a);
+    (void)printf("\naccuracy: %s\n", fail ? "FAILED (see above)" : "all checks passed (reference rows within 0.02 deg, fixed/float within 0.1 deg)");
+    free_trials(&a);
+    if (fflush(stdout) != 0 || ferror(stdout) != 0) {
+        (void)fprintf(stderr, "imuq-accuracy: writing stdout failed\n");
+        return 1;
     }
     return fail;
 }

@@ -35,7 +35,8 @@ static double now_ns(void)
 
 static int cmp_d(const void *a, const void *b)
 {
-    const double x = *(const double *)a, y = *(const double *)b;
+    const double x = *(const double *)a;
+    const double y = *(const double *)b;
     return (x > y) - (x < y);
 }
 
@@ -85,7 +86,8 @@ static double run_once(int kind, const sample_t *s, double *sink)
     imuq_madgwick_config_f32_t cf = imuq_madgwick_default_config_f32;
     imuq_madgwick_config_q30_t cx = imuq_madgwick_default_config_q30;
     const imuq_dt_q32_t dtq = imuq_dt_q32_from_f32(DT_S);
-    double t0, t1;
+    double t0;
+    double t1;
     int k;
     cf.beta = 0.12f;
     cx.beta = imuq_rate_q25_from_f32(0.12f);
@@ -123,7 +125,8 @@ int main(void)
 {
     sample_t *s = malloc(sizeof(sample_t) * N_SAMPLES);
     double sink = 0.0;
-    int kind, r;
+    int kind;
+    int r;
     if (s == NULL) {
         return 1;
     }
@@ -139,7 +142,7 @@ int main(void)
         qsort(t, N_REPS, sizeof t[0], cmp_d);
         printf("| %s | %.1f | %.1f | %.1f |\n", k_names[kind], t[N_REPS / 2], t[0], t[N_REPS - 1]);
     }
-    fprintf(stderr, "(checksum %g)\n", sink);
+    (void)fprintf(stderr, "(checksum %g)\n", sink);
     free(s);
     return 0;
 }

@@ -19,7 +19,9 @@ static void qnorm(const double *q, double out[4])
 /* e = normalise(a (x) conj(b)) for unit a, b */
 static void error_quat(const double *est, const double *tru, double e[4])
 {
-    double a[4], b[4], r[4];
+    double a[4];
+    double b[4];
+    double r[4];
     qnorm(est, a);
     qnorm(tru, b);
     b[1] = -b[1];
@@ -50,9 +52,17 @@ static int finite4(const double *q)
 int imuq_broad_score(const double *q_est, const double *q_true, const int *moving, size_t n,
                      bool align_heading, imuq_broad_result_t *out)
 {
-    size_t i, m = 0;
-    double sww = 0.0, swz = 0.0, szz = 0.0, c = 1.0, s = 0.0, delta = 0.0;
-    double st = 0.0, sh = 0.0, si = 0.0;
+    size_t i;
+    size_t m = 0;
+    double sww = 0.0;
+    double swz = 0.0;
+    double szz = 0.0;
+    double c = 1.0;
+    double s = 0.0;
+    double delta = 0.0;
+    double st = 0.0;
+    double sh = 0.0;
+    double si = 0.0;
     memset(out, 0, sizeof *out);
     /* pass 1: validity and the heading-offset normal equations */
     for (i = 0; i < n; ++i) {
@@ -85,7 +95,10 @@ int imuq_broad_score(const double *q_est, const double *q_true, const int *movin
         delta = 2.0 * atan2(s, c);
     }
     for (i = 0; i < n; ++i) {
-        double e[4], tt, hh, ii;
+        double e[4];
+        double tt;
+        double hh;
+        double ii;
         if (!moving[i] || !finite4(q_true + 4 * i)) {
             continue;
         }

@@ -122,7 +122,9 @@ static const char *trim(char *s)
 int imuq_csv_open(imuq_csv_t *c, const char *path)
 {
     int r;
-    size_t i, j, n;
+    size_t i;
+    size_t j;
+    size_t n;
     memset(c, 0, sizeof *c);
     c->name = (strcmp(path, "-") == 0) ? "<stdin>" : path;
     if (strcmp(path, "-") == 0) {
@@ -184,7 +186,8 @@ int imuq_csv_column(const imuq_csv_t *c, const char *name)
 
 int imuq_csv_require(imuq_csv_t *c, const char *const *names, size_t n, int *idx)
 {
-    size_t i, len = 0;
+    size_t i;
+    size_t len = 0;
     int missing = 0;
     char list[IMUQ_CSV_ERR_LEN / 2];
     list[0] = '\0';
@@ -268,7 +271,9 @@ static const char *const k_names[15] = {"t",  "gx", "gy", "gz", "ax", "ay", "az"
 
 int imuq_imu_csv_open(imuq_imu_csv_t *r, const char *path)
 {
-    int i, nmag = 0, ntruth = 0;
+    int i;
+    int nmag = 0;
+    int ntruth = 0;
     memset(r, 0, sizeof *r);
     if (imuq_csv_open(&r->csv, path) != 0) {
         return -1;
@@ -300,7 +305,8 @@ int imuq_imu_csv_open(imuq_imu_csv_t *r, const char *path)
 int imuq_imu_csv_read(imuq_imu_csv_t *r, imuq_imu_row_t *row)
 {
     double v[15];
-    int i, st = imuq_csv_next(&r->csv);
+    int i;
+    const int st = imuq_csv_next(&r->csv);
     if (st != 1) {
         return st;
     }

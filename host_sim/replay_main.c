@@ -20,25 +20,25 @@
 static void usage(FILE *f)
 {
     const imuq_filter_adapter_t *const *a;
-    fprintf(f,
-            "usage: imuq-replay --in FILE.csv --out EST.csv [--filter NAME] [--beta B] [--zeta Z]\n"
-            "                   [--6d] [--earth enu|ned|nwu] [--rate HZ] [--score] [--align-heading]\n"
-            "  --in FILE      input CSV with header: t,gx,gy,gz,ax,ay,az[,mx,my,mz][,qw,qx,qy,qz,moving]\n"
-            "                 (s, rad/s, m/s^2, uT; other columns ignored); '-' reads stdin\n"
-            "  --out FILE     estimate CSV t,qw,qx,qy,qz (sensor -> earth); '-' writes stdout\n"
-            "  --filter NAME  filter (default madgwick):\n");
+    (void)fprintf(f,
+                  "usage: imuq-replay --in FILE.csv --out EST.csv [--filter NAME] [--beta B] [--zeta Z]\n"
+                  "                   [--6d] [--earth enu|ned|nwu] [--rate HZ] [--score] [--align-heading]\n"
+                  "  --in FILE      input CSV with header: t,gx,gy,gz,ax,ay,az[,mx,my,mz][,qw,qx,qy,qz,moving]\n"
+                  "                 (s, rad/s, m/s^2, uT; other columns ignored); '-' reads stdin\n"
+                  "  --out FILE     estimate CSV t,qw,qx,qy,qz (sensor -> earth); '-' writes stdout\n"
+                  "  --filter NAME  filter (default madgwick):\n");
     for (a = imuq_filter_list(); *a != NULL; ++a) {
-        fprintf(f, "                   %-15s %s\n", (*a)->name, (*a)->description);
+        (void)fprintf(f, "                   %-15s %s\n", (*a)->name, (*a)->description);
     }
-    fprintf(f,
-            "  --beta B       gain in rad/s (filter default if absent)\n"
-            "  --zeta Z       gyro-bias gain in rad/s^2 (filter default if absent)\n"
-            "  --6d           ignore the magnetometer (IMU mode)\n"
-            "  --earth FRAME  earth frame of the output (default enu, as BROAD)\n"
-            "  --rate HZ      fixed sample rate: dt = 1/HZ instead of differences of t\n"
-            "  --score        print total_rmse_deg=... heading_rmse_deg=... inclination_rmse_deg=...\n"
-            "                 (BROAD metric; needs the truth columns and --earth enu)\n"
-            "  --align-heading  with --score: remove one constant heading offset first\n");
+    (void)fprintf(f,
+                  "  --beta B       gain in rad/s (filter default if absent)\n"
+                  "  --zeta Z       gyro-bias gain in rad/s^2 (filter default if absent)\n"
+                  "  --6d           ignore the magnetometer (IMU mode)\n"
+                  "  --earth FRAME  earth frame of the output (default enu, as BROAD)\n"
+                  "  --rate HZ      fixed sample rate: dt = 1/HZ instead of differences of t\n"
+                  "  --score        print total_rmse_deg=... heading_rmse_deg=... inclination_rmse_deg=...\n"
+                  "                 (BROAD metric; needs the truth columns and --earth enu)\n"
+                  "  --align-heading  with --score: remove one constant heading offset first\n");
 }
 
 static int parse_float(const char *opt, const char *s, float *out)
@@ -48,222 +48,359 @@ static int parse_float(const char *opt, const char *s, float *out)
     errno = 0;
     v = strtod(s, &end);
     if (end == s || *end != '\0' || errno != 0 || !isfinite(v)) {
-        fprintf(stderr, "imuq-replay: %s: '%s' is not a number\n", opt, s);
+        (void)fprintf(stderr, "imuq-replay: %s: '%s' is not a number\n", opt, s);
         return -1;
     }
     *out = (float)v;
     return 0;
 }
 
-int main(int argc, char **argv)
-{
-    const char *in = NULL, *out = NULL, *filter_name = "madgwick";
-    imuq_filter_options_t opt = imuq_filter_default_options();
-    float rate = 0.0f;
-    int score = 0, align = 0, i, rc = 0;
+#define REPLAY_HELP (-1) /* parse_args: --help printed, exit 0 */
+
+typedef struct {
+    const char *in;
+    const char *out;
+    const char *filter_name;
+    imuq_filter_options_t opt;
+    float rate; /* --rate, 0 when absent */
+    int score;
+    int align;
+} replay_args_t;
+
+typedef struct {
+    replay_args_t args;
     const imuq_filter_adapter_t *ad;
     imuq_imu_data_t data;
-    char err[IMUQ_CSV_ERR_LEN + 64];
-    char tmp_name[4096];
     void *filt;
-    double *est = NULL, *tru = NULL;
-    int *mov = NULL;
-    unsigned long rejected = 0;
     FILE *fo;
-    size_t k;
+    int to_stdout;      /* --out - */
+    char tmp_name[4096]; /* "" when writing stdout */
+    double *est;        /* --score: estimates, truth and moving flags (n x 4, n x 4, n) */
+    double *tru;
+    int *mov;
+    unsigned long rejected;
+} replay_t;
 
+static int is_value_option(const char *a)
+{
+    return strcmp(a, "--in") == 0 || strcmp(a, "--out") == 0 || strcmp(a, "--filter") == 0 ||
+           strcmp(a, "--beta") == 0 || strcmp(a, "--zeta") == 0 || strcmp(a, "--earth") == 0 ||
+           strcmp(a, "--rate") == 0;
+}
+
+static int parse_earth(const char *e, imuq_earth_frame_t *earth)
+{
+    if (strcmp(e, "enu") == 0) {
+        *earth = IMUQ_EARTH_ENU;
+    } else if (strcmp(e, "ned") == 0) {
+        *earth = IMUQ_EARTH_NED;
+    } else if (strcmp(e, "nwu") == 0) {
+        *earth = IMUQ_EARTH_NWU;
+    } else {
+        (void)fprintf(stderr, "imuq-replay: --earth must be enu, ned or nwu, not '%s'\n", e);
+        return 2;
+    }
+    return 0;
+}
+
+/* option a (one of is_value_option) with its value v; 0, or 2 on a bad value (message printed) */
+static int parse_value_option(replay_args_t *p, const char *a, const char *v)
+{
+    if (strcmp(a, "--in") == 0) {
+        p->in = v;
+    } else if (strcmp(a, "--out") == 0) {
+        p->out = v;
+    } else if (strcmp(a, "--filter") == 0) {
+        p->filter_name = v;
+    } else if (strcmp(a, "--beta") == 0) {
+        if (parse_float(a, v, &p->opt.beta) != 0 || p->opt.beta < 0.0f) {
+            (void)fprintf(stderr, "imuq-replay: --beta must be a number >= 0\n");
+            return 2;
+        }
+    } else if (strcmp(a, "--zeta") == 0) {
+        if (parse_float(a, v, &p->opt.zeta) != 0 || p->opt.zeta < 0.0f) {
+            (void)fprintf(stderr, "imuq-replay: --zeta must be a number >= 0\n");
+            return 2;
+        }
+    } else if (strcmp(a, "--rate") == 0) {
+        if (parse_float(a, v, &p->rate) != 0 || !(p->rate > 0.0f)) {
+            (void)fprintf(stderr, "imuq-replay: --rate must be a number > 0\n");
+            return 2;
+        }
+    } else { /* --earth */
+        return parse_earth(v, &p->opt.earth);
+    }
+    return 0;
+}
+
+/* the command line into p; 0, REPLAY_HELP, or 2 on a usage error (message printed) */
+static int parse_args(replay_args_t *p, int argc, char **argv)
+{
+    int i;
     for (i = 1; i < argc; ++i) {
         const char *a = argv[i];
-        const int has_val = i + 1 < argc;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--6d") == 0) {
-            opt.six_d = true;
+            return REPLAY_HELP;
+        }
+        if (strcmp(a, "--6d") == 0) {
+            p->opt.six_d = true;
         } else if (strcmp(a, "--score") == 0) {
-            score = 1;
+            p->score = 1;
         } else if (strcmp(a, "--align-heading") == 0) {
-            align = 1;
-        } else if (!has_val && (strcmp(a, "--in") == 0 || strcmp(a, "--out") == 0 ||
-                                strcmp(a, "--filter") == 0 || strcmp(a, "--beta") == 0 ||
-                                strcmp(a, "--zeta") == 0 || strcmp(a, "--earth") == 0 ||
-                                strcmp(a, "--rate") == 0)) {
-            fprintf(stderr, "imuq-replay: %s needs a value\n", a);
-            return 2;
-        } else if (strcmp(a, "--in") == 0) {
-            in = argv[++i];
-        } else if (strcmp(a, "--out") == 0) {
-            out = argv[++i];
-        } else if (strcmp(a, "--filter") == 0) {
-            filter_name = argv[++i];
-        } else if (strcmp(a, "--beta") == 0) {
-            if (parse_float(a, argv[++i], &opt.beta) != 0 || opt.beta < 0.0f) {
-                fprintf(stderr, "imuq-replay: --beta must be a number >= 0\n");
+            p->align = 1;
+        } else if (is_value_option(a)) {
+            int rc;
+            if (i + 1 >= argc) {
+                (void)fprintf(stderr, "imuq-replay: %s needs a value\n", a);
                 return 2;
             }
-        } else if (strcmp(a, "--zeta") == 0) {
-            if (parse_float(a, argv[++i], &opt.zeta) != 0 || opt.zeta < 0.0f) {
-                fprintf(stderr, "imuq-replay: --zeta must be a number >= 0\n");
-                return 2;
-            }
-        } else if (strcmp(a, "--rate") == 0) {
-            if (parse_float(a, argv[++i], &rate) != 0 || !(rate > 0.0f)) {
-                fprintf(stderr, "imuq-replay: --rate must be a number > 0\n");
-                return 2;
-            }
-        } else if (strcmp(a, "--earth") == 0) {
-            const char *e = argv[++i];
-            if (strcmp(e, "enu") == 0) {
-                opt.earth = IMUQ_EARTH_ENU;
-            } else if (strcmp(e, "ned") == 0) {
-                opt.earth = IMUQ_EARTH_NED;
-            } else if (strcmp(e, "nwu") == 0) {
-                opt.earth = IMUQ_EARTH_NWU;
-            } else {
-                fprintf(stderr, "imuq-replay: --earth must be enu, ned or nwu, not '%s'\n", e);
-                return 2;
+            rc = parse_value_option(p, a, argv[++i]);
+            if (rc != 0) {
+                return rc;
             }
         } else {
-            fprintf(stderr, "imuq-replay: unknown option '%s' (see --help)\n", a);
+            (void)fprintf(stderr, "imuq-replay: unknown option '%s' (see --help)\n", a);
             return 2;
         }
     }
-    if (in == NULL || out == NULL) {
-        fprintf(stderr, "imuq-replay: --in and --out are required (see --help)\n");
-        return 2;
-    }
-    if (align && !score) {
-        fprintf(stderr, "imuq-replay: --align-heading needs --score\n");
-        return 2;
-    }
-    if (score && opt.earth != IMUQ_EARTH_ENU) {
-        fprintf(stderr, "imuq-replay: --score compares with ENU truth: use --earth enu\n");
-        return 2;
-    }
-    ad = imuq_filter_find(filter_name);
-    if (ad == NULL) {
-        fprintf(stderr, "imuq-replay: unknown filter '%s' (see --help)\n", filter_name);
-        return 2;
-    }
+    return 0;
+}
 
-    if (imuq_imu_csv_load(in, &data, err, sizeof err) != 0) {
-        fprintf(stderr, "imuq-replay: %s\n", err);
+/* the combinations of options; 0, or 2 (message printed) */
+static int check_args(const replay_args_t *p)
+{
+    if (p->in == NULL || p->out == NULL) {
+        (void)fprintf(stderr, "imuq-replay: --in and --out are required (see --help)\n");
         return 2;
     }
-    if (score && !data.has_truth) {
-        fprintf(stderr, "imuq-replay: --score: %s has no truth columns (qw,qx,qy,qz,moving)\n", in);
-        imuq_imu_data_free(&data);
+    if (p->align && !p->score) {
+        (void)fprintf(stderr, "imuq-replay: --align-heading needs --score\n");
         return 2;
     }
-    if (rate > 0.0f) {
-        opt.rate_hz = rate;
-    } else if (data.n > 1 && data.rows[data.n - 1].t > data.rows[0].t) {
-        opt.rate_hz = (float)((double)(data.n - 1) / (data.rows[data.n - 1].t - data.rows[0].t));
+    if (p->score && p->opt.earth != IMUQ_EARTH_ENU) {
+        (void)fprintf(stderr, "imuq-replay: --score compares with ENU truth: use --earth enu\n");
+        return 2;
     }
-    filt = ad->create(&opt, err, sizeof err);
-    if (filt == NULL) {
-        fprintf(stderr, "imuq-replay: %s: %s\n", ad->name, err);
-        imuq_imu_data_free(&data);
+    return 0;
+}
+
+/* loads --in and sets the filter rate; 0, or 2 (message printed, nothing left allocated) */
+static int load_input(replay_t *r)
+{
+    char err[IMUQ_CSV_ERR_LEN + 64];
+    const imuq_imu_data_t *d = &r->data;
+    if (imuq_imu_csv_load(r->args.in, &r->data, err, sizeof err) != 0) {
+        (void)fprintf(stderr, "imuq-replay: %s\n", err);
+        return 2;
+    }
+    if (r->args.score && !d->has_truth) {
+        (void)fprintf(stderr, "imuq-replay: --score: %s has no truth columns (qw,qx,qy,qz,moving)\n", r->args.in);
+        imuq_imu_data_free(&r->data);
+        return 2;
+    }
+    if (r->args.rate > 0.0f) {
+        r->args.opt.rate_hz = r->args.rate;
+    } else if (d->n > 1 && d->rows[d->n - 1].t > d->rows[0].t) {
+        r->args.opt.rate_hz = (float)((double)(d->n - 1) / (d->rows[d->n - 1].t - d->rows[0].t));
+    }
+    return 0;
+}
+
+/* stdout for "-", else a temporary file next to --out; 0, or 1 (message printed) */
+static int open_output(replay_t *r)
+{
+    if (strcmp(r->args.out, "-") == 0) {
+        r->fo = stdout;
+        r->to_stdout = 1;
+        r->tmp_name[0] = '\0';
+        return 0;
+    }
+    (void)snprintf(r->tmp_name, sizeof r->tmp_name, "%s.tmp.%ld", r->args.out, (long)getpid());
+    r->fo = fopen(r->tmp_name, "w");
+    if (r->fo == NULL) {
+        (void)fprintf(stderr, "imuq-replay: cannot write %s: %s\n", r->tmp_name, strerror(errno));
         return 1;
     }
+    return 0;
+}
 
-    if (strcmp(out, "-") == 0) {
-        fo = stdout;
-        tmp_name[0] = '\0';
-    } else {
-        (void)snprintf(tmp_name, sizeof tmp_name, "%s.tmp.%ld", out, (long)getpid());
-        fo = fopen(tmp_name, "w");
-        if (fo == NULL) {
-            fprintf(stderr, "imuq-replay: cannot write %s: %s\n", tmp_name, strerror(errno));
-            ad->destroy(filt);
-            imuq_imu_data_free(&data);
+static float sample_dt(const replay_t *r, size_t k)
+{
+    const imuq_imu_data_t *d = &r->data;
+    if (r->args.rate > 0.0f) {
+        return 1.0f / r->args.rate;
+    }
+    if (k > 0) {
+        return (float)(d->rows[k].t - d->rows[k - 1].t);
+    }
+    return (d->n > 1) ? (float)(d->rows[1].t - d->rows[0].t) : 1.0f / r->args.opt.rate_hz;
+}
+
+/* row k through the filter, to the output and (--score) to the score buffers; 0, or 1 */
+static int replay_row(replay_t *r, size_t k)
+{
+    const imuq_imu_row_t *row = &r->data.rows[k];
+    imuq_filter_sample_t s;
+    imuq_quat_f32_t q;
+    int rc = 0;
+    int j;
+    for (j = 0; j < 3; ++j) {
+        s.gyr[j] = row->gyr[j];
+        s.acc[j] = row->acc[j];
+        s.mag[j] = row->mag[j];
+    }
+    s.has_mag = r->data.has_mag && !r->args.opt.six_d;
+    if (r->ad->update(r->filt, &s, sample_dt(r, k)) < 0) {
+        r->rejected++;
+    }
+    q = r->ad->quat(r->filt);
+    if (fprintf(r->fo, "%.6f,%.9f,%.9f,%.9f,%.9f\n", row->t, (double)q.w, (double)q.x, (double)q.y,
+                (double)q.z) < 0) {
+        rc = 1;
+    }
+    if (r->args.score) {
+        r->est[4 * k + 0] = (double)q.w;
+        r->est[4 * k + 1] = (double)q.x;
+        r->est[4 * k + 2] = (double)q.y;
+        r->est[4 * k + 3] = (double)q.z;
+        for (j = 0; j < 4; ++j) {
+            r->tru[4 * k + (size_t)j] = row->truth[j];
+        }
+        r->mov[k] = row->moving;
+    }
+    return rc;
+}
+
+/* the whole replay to the open output; 0, or 1 (out of memory, write error) */
+static int replay_rows(replay_t *r)
+{
+    const size_t n = r->data.n;
+    int rc = 0;
+    size_t k;
+    if (r->args.score) {
+        r->est = malloc(n * 4 * sizeof *r->est);
+        r->tru = malloc(n * 4 * sizeof *r->tru);
+        r->mov = malloc(n * sizeof *r->mov);
+        if (r->est == NULL || r->tru == NULL || r->mov == NULL) {
+            (void)fprintf(stderr, "imuq-replay: out of memory\n");
+            rc = 1;
+        }
+    }
+    if (rc == 0 && fprintf(r->fo, "t,qw,qx,qy,qz\n") < 0) {
+        rc = 1;
+    }
+    for (k = 0; rc == 0 && k < n; ++k) {
+        rc = replay_row(r, k);
+    }
+    return rc;
+}
+
+/* closes (or flushes) the output and renames the temporary file to --out, or removes it */
+static int finish_output(replay_t *r, int rc)
+{
+    if (!r->to_stdout) {
+        if (fclose(r->fo) != 0) {
+            rc = 1;
+        }
+    } else if (fflush(r->fo) != 0) {
+        rc = 1;
+    }
+    r->fo = NULL;
+    if (rc != 0) {
+        (void)fprintf(stderr, "imuq-replay: writing %s failed\n", r->args.out);
+    } else if (r->tmp_name[0] != '\0' && rename(r->tmp_name, r->args.out) != 0) {
+        (void)fprintf(stderr, "imuq-replay: cannot rename %s to %s: %s\n", r->tmp_name, r->args.out,
+                      strerror(errno));
+        rc = 1;
+    }
+    if (rc != 0 && r->tmp_name[0] != '\0') {
+        (void)remove(r->tmp_name);
+    }
+    return rc;
+}
+
+/* --score: the BROAD metric to stdout (stderr when the estimate went to stdout); 0, 1 or 2 */
+static int print_score(const replay_t *r)
+{
+    imuq_broad_result_t res;
+    FILE *fs = r->to_stdout ? stderr : stdout;
+    if (imuq_broad_score(r->est, r->tru, r->mov, r->data.n, r->args.align != 0, &res) != 0) {
+        (void)fprintf(stderr, "imuq-replay: --score: no scorable samples\n");
+        return 2;
+    }
+    if (fprintf(fs, "total_rmse_deg=%.4f heading_rmse_deg=%.4f inclination_rmse_deg=%.4f\n",
+                res.total_rmse_deg, res.heading_rmse_deg, res.inclination_rmse_deg) < 0) {
+        return 1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    replay_t r;
+    int rc;
+
+    r.args.in = NULL;
+    r.args.out = NULL;
+    r.args.filter_name = "madgwick";
+    r.args.opt = imuq_filter_default_options();
+    r.args.rate = 0.0f;
+    r.args.score = 0;
+    r.args.align = 0;
+    r.filt = NULL;
+    r.fo = NULL;
+    r.to_stdout = 0;
+    r.tmp_name[0] = '\0';
+    r.est = NULL;
+    r.tru = NULL;
+    r.mov = NULL;
+    r.rejected = 0;
+
+    rc = parse_args(&r.args, argc, argv);
+    if (rc == REPLAY_HELP) {
+        return 0;
+    }
+    if (rc == 0) {
+        rc = check_args(&r.args);
+    }
+    if (rc != 0) {
+        return rc;
+    }
+    r.ad = imuq_filter_find(r.args.filter_name);
+    if (r.ad == NULL) {
+        (void)fprintf(stderr, "imuq-replay: unknown filter '%s' (see --help)\n", r.args.filter_name);
+        return 2;
+    }
+    rc = load_input(&r);
+    if (rc != 0) {
+        return rc;
+    }
+    {
+        char err[IMUQ_CSV_ERR_LEN + 64];
+        r.filt = r.ad->create(&r.args.opt, err, sizeof err);
+        if (r.filt == NULL) {
+            (void)fprintf(stderr, "imuq-replay: %s: %s\n", r.ad->name, err);
+            imuq_imu_data_free(&r.data);
             return 1;
         }
     }
-    if (score) {
-        est = malloc(data.n * 4 * sizeof *est);
-        tru = malloc(data.n * 4 * sizeof *tru);
-        mov = malloc(data.n * sizeof *mov);
-        if (est == NULL || tru == NULL || mov == NULL) {
-            fprintf(stderr, "imuq-replay: out of memory\n");
-            rc = 1;
-        }
+    if (open_output(&r) != 0) {
+        r.ad->destroy(r.filt);
+        imuq_imu_data_free(&r.data);
+        return 1;
     }
-    if (rc == 0 && fprintf(fo, "t,qw,qx,qy,qz\n") < 0) {
-        rc = 1;
+    rc = finish_output(&r, replay_rows(&r));
+    if (r.rejected > 0) {
+        (void)fprintf(stderr, "imuq-replay: %lu of %zu samples rejected by the filter\n", r.rejected, r.data.n);
     }
-    for (k = 0; rc == 0 && k < data.n; ++k) {
-        const imuq_imu_row_t *r = &data.rows[k];
-        imuq_filter_sample_t s;
-        imuq_quat_f32_t q;
-        float dt;
-        int j;
-        if (rate > 0.0f) {
-            dt = 1.0f / rate;
-        } else if (k > 0) {
-            dt = (float)(r->t - data.rows[k - 1].t);
-        } else {
-            dt = (data.n > 1) ? (float)(data.rows[1].t - r->t) : 1.0f / opt.rate_hz;
-        }
-        for (j = 0; j < 3; ++j) {
-            s.gyr[j] = r->gyr[j];
-            s.acc[j] = r->acc[j];
-            s.mag[j] = r->mag[j];
-        }
-        s.has_mag = data.has_mag && !opt.six_d;
-        if (ad->update(filt, &s, dt) < 0) {
-            rejected++;
-        }
-        q = ad->quat(filt);
-        if (fprintf(fo, "%.6f,%.9f,%.9f,%.9f,%.9f\n", r->t, (double)q.w, (double)q.x,
-                    (double)q.y, (double)q.z) < 0) {
-            rc = 1;
-        }
-        if (score) {
-            est[4 * k + 0] = (double)q.w;
-            est[4 * k + 1] = (double)q.x;
-            est[4 * k + 2] = (double)q.y;
-            est[4 * k + 3] = (double)q.z;
-            for (j = 0; j < 4; ++j) {
-                tru[4 * k + (size_t)j] = r->truth[j];
-            }
-            mov[k] = r->moving;
-        }
+    if (rc == 0 && r.args.score) {
+        rc = print_score(&r);
     }
-    if (fo != stdout) {
-        if (fclose(fo) != 0) {
-            rc = 1;
-        }
-    } else if (fflush(fo) != 0) {
-        rc = 1;
-    }
-    if (rc != 0) {
-        fprintf(stderr, "imuq-replay: writing %s failed\n", out);
-    } else if (tmp_name[0] != '\0' && rename(tmp_name, out) != 0) {
-        fprintf(stderr, "imuq-replay: cannot rename %s to %s: %s\n", tmp_name, out, strerror(errno));
-        rc = 1;
-    }
-    if (rc != 0 && tmp_name[0] != '\0') {
-        (void)remove(tmp_name);
-    }
-    if (rejected > 0) {
-        fprintf(stderr, "imuq-replay: %lu of %zu samples rejected by the filter\n", rejected, data.n);
-    }
-    if (rc == 0 && score) {
-        imuq_broad_result_t res;
-        FILE *fs = (fo == stdout) ? stderr : stdout;
-        if (imuq_broad_score(est, tru, mov, data.n, align != 0, &res) != 0) {
-            fprintf(stderr, "imuq-replay: --score: no scorable samples\n");
-            rc = 2;
-        } else {
-            fprintf(fs, "total_rmse_deg=%.4f heading_rmse_deg=%.4f inclination_rmse_deg=%.4f\n",
-                    res.total_rmse_deg, res.heading_rmse_deg, res.inclination_rmse_deg);
-        }
-    }
-    free(est);
-    free(tru);
-    free(mov);
-    ad->destroy(filt);
-    imuq_imu_data_free(&data);
+    free(r.est);
+    free(r.tru);
+    free(r.mov);
+    r.ad->destroy(r.filt);
+    imuq_imu_data_free(&r.data);
     return rc;
 }
