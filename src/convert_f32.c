@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "imuq_math.h"
+#include "imuq_f32_util.h"
 
 /* Gimbal lock: the Euler split is declared locked when the magnitude B (pitch near +90 deg)
  * or A (pitch near -90 deg) defined in imuq_quat_to_euler_f32 falls below this. A, B are
@@ -15,25 +16,6 @@
 #define IMUQ_TWO_PI_HI 6.28318548202514648438f
 #define IMUQ_TWO_PI_LO (-1.74845553146951715e-7f)
 #define IMUQ_SQRT1_2_F 0.70710678118654752440f
-
-static imuq_quat_f32_t quat_make(float w, float x, float y, float z)
-{
-    imuq_quat_f32_t q;
-    q.w = w;
-    q.x = x;
-    q.y = y;
-    q.z = z;
-    return q;
-}
-
-static imuq_vec3_f32_t vec_make(float x, float y, float z)
-{
-    imuq_vec3_f32_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
 
 /* Wraps an angle in (-3 pi, 3 pi) into (-pi, pi]. */
 static float wrap_pi(float a)

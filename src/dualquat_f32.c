@@ -6,6 +6,7 @@
 
 #include "imuq/convert_f32.h"
 #include "imuq_math.h"
+#include "imuq_f32_util.h"
 
 /* |q_r| below this counts as a zero real part: q_d / |q_r| could overflow and the rotation
  * is undefined. */
@@ -25,30 +26,6 @@
 #define IMUQ_DQ_PROJ_DONE 1e-10f
 /* Tolerance on the last row (0, 0, 0, 1) of a homogeneous matrix. */
 #define IMUQ_DQ_MAT4_ROW_TOL 1e-5f
-
-static imuq_quat_f32_t quat_make(float w, float x, float y, float z)
-{
-    imuq_quat_f32_t q;
-    q.w = w;
-    q.x = x;
-    q.y = y;
-    q.z = z;
-    return q;
-}
-
-static imuq_vec3_f32_t vec_make(float x, float y, float z)
-{
-    imuq_vec3_f32_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-
-static imuq_vec3_f32_t quat_vec(imuq_quat_f32_t q)
-{
-    return vec_make(q.x, q.y, q.z);
-}
 
 static imuq_dualquat_f32_t dq_make(imuq_quat_f32_t r, imuq_quat_f32_t d)
 {

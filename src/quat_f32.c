@@ -7,6 +7,7 @@
 #include <stddef.h>
 
 #include "imuq_math.h"
+#include "imuq_f32_util.h"
 
 /* Squared norms inside this band are used directly; outside it the components are scaled by
  * the largest magnitude first (no underflow to zero, no overflow to Inf). */
@@ -15,30 +16,6 @@
 /* Below this angle (rad) sin(a)/a is replaced by its Taylor polynomial 1 - a^2/6: the first
  * omitted term, a^4/120, is < 1e-18, far below float resolution. */
 #define IMUQ_Q_SMALL_ANGLE 1e-4f
-
-static imuq_quat_f32_t quat_make(float w, float x, float y, float z)
-{
-    imuq_quat_f32_t q;
-    q.w = w;
-    q.x = x;
-    q.y = y;
-    q.z = z;
-    return q;
-}
-
-static imuq_vec3_f32_t vec_make(float x, float y, float z)
-{
-    imuq_vec3_f32_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-
-static imuq_vec3_f32_t quat_vec(imuq_quat_f32_t q)
-{
-    return vec_make(q.x, q.y, q.z);
-}
 
 static float max4(float a, float b, float c, float d)
 {
