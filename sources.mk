@@ -17,12 +17,12 @@ IMUQ_SRCS_CAN := src/can.c src/can_crc.c
 IMUQ_HDRS := include/imuq/imuq.h include/imuq/config.h include/imuq/status.h include/imuq/conventions.h include/imuq/vec3_f32.h include/imuq/quat_f32.h include/imuq/convert_f32.h include/imuq/interp_f32.h include/imuq/dualquat_f32.h include/imuq/fixed.h include/imuq/quat_q30.h include/imuq/fixed_conv.h include/imuq/can.h include/imuq/madgwick_f32.h include/imuq/madgwick_q30.h include/imuq/robust_f32.h include/imuq/robust_q30.h
 
 # Host test suites: each NAME is test/NAME.c linked with the harness and libimuq.
-IMUQ_TESTS_CORE := test_harness test_vec3_f32 test_quat_f32 test_convert_f32 test_interp_f32
-IMUQ_TESTS_DUALQUAT := test_dualquat_f32
-IMUQ_TESTS_FIXED := test_fixed test_quat_q30
-IMUQ_TESTS_FILTER := test_madgwick_f32 test_madgwick_q30 test_madgwick_broad
-IMUQ_TESTS_CAN := test_can
-IMUQ_TESTS_ROBUST := test_robust_lp test_robust_f32 test_robust_q30
+IMUQ_TESTS_CORE := test_harness test_vec3_f32 test_quat_f32 test_convert_f32 test_interp_f32 test_bad_core
+IMUQ_TESTS_DUALQUAT := test_dualquat_f32 test_bad_dualquat
+IMUQ_TESTS_FIXED := test_fixed test_quat_q30 test_bad_fixed
+IMUQ_TESTS_FILTER := test_madgwick_f32 test_madgwick_q30 test_madgwick_broad test_bad_filter
+IMUQ_TESTS_CAN := test_can test_bad_can
+IMUQ_TESTS_ROBUST := test_robust_lp test_robust_f32 test_robust_q30 test_bad_robust
 IMUQ_TESTS_HOST := test_host_transport test_host_sim
 
 # Host-only code (host_sim/, POSIX allowed): linked into build/libimuqhost.a for the tools
