@@ -10,6 +10,8 @@
 #       targets it skipped and why). Any finding (crash, sanitizer report, broken property,
 #       timeout, leak) fails the run; the input is saved as $(FUZZ_BUILD)/artifacts/<name>-*.
 #       Reproduce with: $(FUZZ_BUILD)/bin/fuzz_<name> <artifact>
+#   make fuzz FUZZ_RUNS=N   N executions per target from a fixed seed instead of a time
+#       budget: deterministic, so CI uses it (a finding then fails the change that made it).
 #   make fuzz-build   build the targets only.
 #
 # Debian packages: clang (14 tested) and libclang-rt-14-dev (libFuzzer and the sanitizer
@@ -39,6 +41,7 @@ fuzz-build: fuzz-libs
 	@FUZZ_CC="$(FUZZ_CC)" FUZZ_SAN="$(FUZZ_SAN)" FUZZ_WARN="$(IMUQ_WARN)" STD=$(STD) \
 	    sh test/fuzz/run.sh build $(FUZZ_BUILD) 0 $(FUZZ_TARGETS)
 
+FUZZ_RUNS ?= 0
 fuzz: fuzz-libs
-	@FUZZ_CC="$(FUZZ_CC)" FUZZ_SAN="$(FUZZ_SAN)" FUZZ_WARN="$(IMUQ_WARN)" STD=$(STD) \
+	@FUZZ_RUNS=$(FUZZ_RUNS) FUZZ_CC="$(FUZZ_CC)" FUZZ_SAN="$(FUZZ_SAN)" FUZZ_WARN="$(IMUQ_WARN)" STD=$(STD) \
 	    sh test/fuzz/run.sh run $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)

@@ -1,7 +1,10 @@
 #!/bin/sh
 # Builds and runs the libFuzzer targets of test/fuzz/ (called by mk/fuzz.mk).
 #   run.sh build|run FUZZ_BUILD SECONDS TARGET...   (SECONDS 0: replay the corpora only)
-# Environment: FUZZ_CC, FUZZ_SAN, FUZZ_WARN, STD (set by mk/fuzz.mk).
+# Environment: FUZZ_CC, FUZZ_SAN, FUZZ_WARN, STD (set by mk/fuzz.mk); FUZZ_RUNS=N (N > 0)
+# replaces the time budget by N executions from a fixed seed (-seed=1) with a fresh work
+# corpus, so a run is deterministic: the same tree gives the same inputs and the same verdict
+# (what CI uses: a finding then belongs to the change that brought it).
 # A target test/fuzz/fuzz_NAME.c declares in comment lines
 #   fuzz-needs: SYMBOL...   every symbol must be defined in libimuq/libimuqhost, else skipped
 #   fuzz-host: yes          link the host library (host_sim/) too
@@ -58,6 +61,12 @@ for t in "$@"; do
     fi
     args=$(sed -n 's/^.*fuzz-args:\(.*\)$/\1/p' "$src" | sed 's#\*/##' | tr '\n' ' ')
     work=$out/work/$t
+    fruns=${FUZZ_RUNS:-0}
+    norand=""
+    if [ "$fruns" -gt 0 ]; then
+        work=$out/work-runs/$t
+        rm -rf "$work"
+    fi
     mkdir -p "$work"
     seeds=test/fuzz/corpus/$t
     [ -d "$seeds" ] || seeds=""
@@ -66,13 +75,20 @@ for t in "$@"; do
     # New inputs go to the work corpus only; the committed seeds are read, never written.
     # SECONDS = 0 replays the seeds and the work corpus once (a regression check), since
     # libFuzzer reads -max_total_time=0 as "no limit".
-    if [ "$secs" -eq 0 ]; then
+    if [ "$fruns" -gt 0 ]; then
+        limit="-runs=$fruns -seed=1"
+        # Heap addresses reach libFuzzer through comparison tracing; without ASLR the same
+        # tree replays the same executions (checked: identical corpora from two runs).
+        if setarch "$(uname -m)" -R true 2>/dev/null; then
+            norand="setarch $(uname -m) -R"
+        fi
+    elif [ "$secs" -eq 0 ]; then
         limit=-runs=0
     else
         limit=-max_total_time=$secs
     fi
     # shellcheck disable=SC2086
-    "$bin" $limit -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
+    $norand "$bin" $limit -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
         -artifact_prefix="$out/artifacts/$t-" $args "$work" $seeds >"$log" 2>&1
     rc=$?
     runs=$(sed -n 's/^stat::number_of_executed_units: *\([0-9]*\).*/\1/p' "$log" | tail -n 1)
@@ -84,10 +100,19 @@ for t in "$@"; do
         grep -A2 'fuzz property failed' "$log" | sed -n 2p
         failed=$((failed + 1)); bad="$bad $t"
     else
-        printf '%-14s ok  %12s execs in %s s (%s/s), cov %s, corpus %s\n' "$t" "${runs:-?}" "$secs" \
-            "$(( ${runs:-0} / (secs > 0 ? secs : 1) ))" "${cov:-?}" "$(ls "$work" | wc -l)"
+        if [ "$fruns" -gt 0 ]; then
+            printf '%-14s ok  %12s execs (-runs=%s -seed=1), cov %s, new inputs %s\n' "$t" \
+                "${runs:-?}" "$fruns" "${cov:-?}" "$(ls "$work" | wc -l)"
+        else
+            printf '%-14s ok  %12s execs in %s s (%s/s), cov %s, corpus %s\n' "$t" "${runs:-?}" "$secs" \
+                "$(( ${runs:-0} / (secs > 0 ? secs : 1) ))" "${cov:-?}" "$(ls "$work" | wc -l)"
+        fi
     fi
 done
 [ -n "$bad" ] && echo "failing fuzz targets:$bad"
-echo "fuzz: $ran targets run for $secs s each, $skipped skipped, $failed failed"
+if [ "${FUZZ_RUNS:-0}" -gt 0 ]; then
+    echo "fuzz: $ran targets run for $FUZZ_RUNS executions each (seed 1), $skipped skipped, $failed failed"
+else
+    echo "fuzz: $ran targets run for $secs s each, $skipped skipped, $failed failed"
+fi
 [ "$failed" -eq 0 ]
