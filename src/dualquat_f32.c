@@ -50,6 +50,22 @@ static float max4_abs(imuq_quat_f32_t q)
     return m;
 }
 
+/* max(m, |v.x|, |v.y|, |v.z|) */
+static float max3_abs(float m, imuq_vec3_f32_t v)
+{
+    float r = m;
+    if (IMUQ_FABSF(v.x) > r) {
+        r = IMUQ_FABSF(v.x);
+    }
+    if (IMUQ_FABSF(v.y) > r) {
+        r = IMUQ_FABSF(v.y);
+    }
+    if (IMUQ_FABSF(v.z) > r) {
+        r = IMUQ_FABSF(v.z);
+    }
+    return r;
+}
+
 static imuq_dualquat_f32_t dq_scale(imuq_dualquat_f32_t q, float s)
 {
     return dq_make(imuq_quat_scale_f32(q.real, s), imuq_quat_scale_f32(q.dual, s));
@@ -120,6 +136,13 @@ imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f
         return IMUQ_ERR_NOT_FINITE;
     }
     n = imuq_quat_norm_f32(q.real);
+    if (!IMUQ_ISFINITE(n)) {
+        /* components near FLT_MAX: |q_r| (at most 2 FLT_MAX) overflows, and q_d / Inf would
+         * silently drop the translation. q / |q| does not change when q is scaled, so scale
+         * by 1/4 (exact; |q_r| is then at most FLT_MAX / 2). */
+        q = dq_scale(q, 0.25f);
+        n = imuq_quat_norm_f32(q.real);
+    }
     if (!(n > IMUQ_DQ_MIN_REAL)) {
         *out = imuq_dualquat_identity_f32();
         return IMUQ_ERR_DEGENERATE;
@@ -194,6 +217,7 @@ imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualq
     imuq_quat_f32_t q;
     imuq_status_t st;
     size_t row;
+    float rmax;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -201,10 +225,20 @@ imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualq
     if (m == NULL) {
         return IMUQ_ERR_NULL;
     }
+    for (row = 0U; row < 12U; ++row) {
+        if (!IMUQ_ISFINITE(m->m[row])) {
+            return IMUQ_ERR_NOT_FINITE;
+        }
+    }
+    rmax = 0.0f;
     for (row = 0U; row < 3U; ++row) {
         r.m[3U * row] = m->m[4U * row];
         r.m[3U * row + 1U] = m->m[4U * row + 1U];
         r.m[3U * row + 2U] = m->m[4U * row + 2U];
+        rmax = max3_abs(rmax, vec_make(r.m[3U * row], r.m[3U * row + 1U], r.m[3U * row + 2U]));
+    }
+    if (!(rmax > IMUQ_DQ_MIN_REAL)) {
+        return IMUQ_ERR_DEGENERATE; /* (near-)zero R holds no rotation (Shepperd would say I) */
     }
     st = imuq_quat_from_mat3_f32(&r, &q);
     if (st != IMUQ_OK) {
@@ -245,6 +279,7 @@ imuq_status_t imuq_screw_from_point_pitch_f32(imuq_vec3_f32_t axis, imuq_vec3_f3
                                               imuq_screw_f32_t *out)
 {
     imuq_vec3_f32_t l;
+    imuq_screw_f32_t s;
     imuq_status_t st;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
@@ -257,10 +292,14 @@ imuq_status_t imuq_screw_from_point_pitch_f32(imuq_vec3_f32_t axis, imuq_vec3_f3
     if (st != IMUQ_OK) {
         return st;
     }
-    out->axis = l;
-    out->moment = imuq_vec3_cross_f32(point, l);
-    out->angle_rad = angle_rad;
-    out->disp = pitch * angle_rad;
+    s.axis = l;
+    s.moment = imuq_vec3_cross_f32(point, l);
+    s.angle_rad = angle_rad;
+    s.disp = pitch * angle_rad;
+    if (!imuq_vec3_is_finite_f32(s.moment) || !IMUQ_ISFINITE(s.disp)) {
+        return IMUQ_ERR_RANGE; /* point or pitch * angle near FLT_MAX overflowed */
+    }
+    *out = s;
     return IMUQ_OK;
 }
 
@@ -470,6 +509,9 @@ imuq_status_t imuq_dualquat_inverse_f32(imuq_dualquat_f32_t q, imuq_dualquat_f32
     if (st != IMUQ_OK) {
         return st;
     }
+    if (!(imuq_quat_norm_f32(ri) > IMUQ_DQ_MIN_REAL)) {
+        return IMUQ_ERR_RANGE; /* |q_r| >= 1e30: the inverse's real part underflows to ~0 */
+    }
     /* (r + eps d)^-1 = r^-1 - eps r^-1 d r^-1 */
     d = imuq_quat_scale_f32(imuq_quat_mul_f32(imuq_quat_mul_f32(ri, q.dual), ri), -1.0f);
     if (!imuq_quat_is_finite_f32(d)) {
@@ -676,47 +718,60 @@ imuq_status_t imuq_dualquat_dlb_f32(const imuq_dualquat_f32_t *poses, const floa
     imuq_dualquat_f32_t pivot;
     imuq_dualquat_f32_t u;
     imuq_dualquat_f32_t sum;
-    imuq_status_t st;
+    imuq_status_t st = IMUQ_OK;
     size_t i;
     size_t ip = 0U;
-    float wmax = -1.0f;
+    float wmax = 0.0f;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
-    *out = imuq_dualquat_identity_f32();
+    /* *out is written only at the end, after the last read of poses: out may point into
+     * poses (alias ok). */
     if (poses == NULL || weights == NULL) {
-        return IMUQ_ERR_NULL;
-    }
-    if (n == 0U) {
-        return IMUQ_ERR_RANGE;
-    }
-    for (i = 0U; i < n; ++i) {
-        if (!IMUQ_ISFINITE(weights[i]) || !imuq_dualquat_is_finite_f32(poses[i])) {
-            return IMUQ_ERR_NOT_FINITE;
+        st = IMUQ_ERR_NULL;
+    } else if (n == 0U) {
+        st = IMUQ_ERR_RANGE;
+    } else {
+        for (i = 0U; i < n; ++i) {
+            if (!IMUQ_ISFINITE(weights[i]) || !imuq_dualquat_is_finite_f32(poses[i])) {
+                st = IMUQ_ERR_NOT_FINITE;
+                break;
+            }
+            if (IMUQ_FABSF(weights[i]) > wmax) {
+                wmax = IMUQ_FABSF(weights[i]);
+                ip = i;
+            }
         }
-        if (IMUQ_FABSF(weights[i]) > wmax) {
-            wmax = IMUQ_FABSF(weights[i]);
-            ip = i;
-        }
     }
-    st = imuq_dualquat_normalize_f32(poses[ip], &pivot);
+    if (st == IMUQ_OK) {
+        st = imuq_dualquat_normalize_f32(poses[ip], &pivot);
+    }
     if (st != IMUQ_OK) {
+        *out = imuq_dualquat_identity_f32();
         return st;
+    }
+    if (!(wmax > 0.0f)) {
+        *out = imuq_dualquat_identity_f32(); /* all weights zero: no pose to blend */
+        return IMUQ_ERR_DEGENERATE;
     }
     sum = dq_scale(imuq_dualquat_identity_f32(), 0.0f);
     for (i = 0U; i < n; ++i) {
         st = imuq_dualquat_normalize_f32(poses[i], &u);
         if (st != IMUQ_OK) {
+            *out = imuq_dualquat_identity_f32();
             return st;
         }
-        /* antipodality: blend every pose on the pivot's side of the 4-sphere */
-        const float w = (imuq_quat_dot_f32(u.real, pivot.real) < 0.0f) ? -weights[i] : weights[i];
+        /* The blend is scale-invariant in the weights: w / wmax (|.| <= 1) keeps huge weights
+         * from overflowing the sum and denormal ones from vanishing in it. Antipodality:
+         * blend every pose on the pivot's side of the 4-sphere. */
+        const float wi = weights[i] / wmax;
+        const float w = (imuq_quat_dot_f32(u.real, pivot.real) < 0.0f) ? -wi : wi;
         sum.real = imuq_quat_add_f32(sum.real, imuq_quat_scale_f32(u.real, w));
         sum.dual = imuq_quat_add_f32(sum.dual, imuq_quat_scale_f32(u.dual, w));
     }
     if (!imuq_dualquat_is_finite_f32(sum)) {
-        return IMUQ_ERR_RANGE; /* huge weights or translations overflowed the sum */
+        *out = imuq_dualquat_identity_f32(); /* translations near FLT_MAX overflowed the sum */
+        return IMUQ_ERR_RANGE;
     }
-    st = imuq_dualquat_normalize_f32(sum, out);
-    return st;
+    return imuq_dualquat_normalize_f32(sum, out);
 }

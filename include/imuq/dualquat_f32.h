@@ -18,12 +18,15 @@
 /// A *unit* dual quaternion satisfies both |q_r| = 1 and q_r . q_d = 0. Functions that take a
 /// pose and return a status accept non-unit input and project it first (as
 /// imuq_dualquat_normalize_f32 does), so they never return NaN. Aliasing: inputs are passed
-/// by value or const pointer; outputs may alias inputs.
+/// by value or const pointer; an output may be the same object as an input, or point into
+/// one (imuq_dualquat_normalize_f32(q, &q), imuq_dualquat_dlb_f32(p, w, n, &p[0])).
 ///
-/// Degenerate input, everywhere: a (near-)zero real part gives IMUQ_ERR_DEGENERATE, NaN/Inf
-/// gives IMUQ_ERR_NOT_FINITE, a NULL pointer IMUQ_ERR_NULL, and a finite input whose result
-/// does not fit in float (translations or moments near FLT_MAX) IMUQ_ERR_RANGE; the output
-/// then holds the documented fallback (the identity transform unless stated).
+/// Degenerate input, everywhere: a (near-)zero real part (|q_r| <= 1e-30, which includes
+/// every all-subnormal real part) gives IMUQ_ERR_DEGENERATE, NaN/Inf gives
+/// IMUQ_ERR_NOT_FINITE, a NULL pointer IMUQ_ERR_NULL (nothing written through the NULL
+/// pointer), and a finite input whose result does not fit in float (translations or moments
+/// near FLT_MAX) IMUQ_ERR_RANGE; the output then holds the documented fallback (the identity
+/// transform unless stated). Subnormal components next to normal ones are ordinary input.
 #ifndef IMUQ_DUALQUAT_F32_H
 #define IMUQ_DUALQUAT_F32_H
 
@@ -80,17 +83,23 @@ imuq_dualquat_f32_t imuq_dualquat_identity_f32(void);
 ///         out is NULL. On error out = identity.
 imuq_status_t imuq_dualquat_from_rot_trans_f32(imuq_quat_f32_t rot, imuq_vec3_f32_t t,
                                                imuq_dualquat_f32_t *out);
-/// Pure translation by t: 1 + eps (0, t/2). IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf;
-/// otherwise as imuq_dualquat_from_rot_trans_f32.
+/// Pure translation by t: 1 + eps (0, t/2); t = 0 gives the identity, and every finite t fits
+/// (t/2 never overflows).
+/// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf in t; IMUQ_ERR_NULL if
+///         out is NULL.
 imuq_status_t imuq_dualquat_from_translation_f32(imuq_vec3_f32_t t, imuq_dualquat_f32_t *out);
 /// Pure rotation: rot / |rot| + eps 0. Errors as imuq_dualquat_from_rot_trans_f32.
 imuq_status_t imuq_dualquat_from_rotation_f32(imuq_quat_f32_t rot, imuq_dualquat_f32_t *out);
 /// From a 3x4 [R | t] matrix; R goes through Shepperd's method (imuq_quat_from_mat3_f32), so a
 /// slightly non-orthonormal R gives the normalised estimate.
-/// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE for NaN/Inf entries; IMUQ_ERR_NULL. Fallback identity.
+/// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE for NaN/Inf entries; IMUQ_ERR_DEGENERATE when R is
+///         (near-)zero (every |R_ij| <= 1e-30: no rotation to extract); IMUQ_ERR_RANGE when
+///         t overflows the dual part (as from_rot_trans); IMUQ_ERR_NULL if m (out = identity)
+///         or out is NULL. Fallback identity.
 imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualquat_f32_t *out);
 /// From a 4x4 homogeneous matrix. The last row must be (0, 0, 0, 1) within 1e-5 (otherwise
-/// it is not a rigid transform: IMUQ_ERR_RANGE, out = identity); else as from_mat34.
+/// it is not a rigid transform: IMUQ_ERR_RANGE, out = identity; this includes the all-zero
+/// matrix); else as from_mat34 (checked in this order: NULL, NaN/Inf, last row, R = 0).
 imuq_status_t imuq_dualquat_from_mat4_f32(const imuq_mat4_f32_t *m, imuq_dualquat_f32_t *out);
 /// From screw parameters: q = cos(T/2) + sin(T/2) L with the dual angle T = angle + eps disp
 /// and dual axis L = axis + eps moment. The axis is normalised and the moment's component
@@ -101,8 +110,10 @@ imuq_status_t imuq_dualquat_from_mat4_f32(const imuq_mat4_f32_t *m, imuq_dualqua
 imuq_status_t imuq_dualquat_from_screw_f32(const imuq_screw_f32_t *s, imuq_dualquat_f32_t *out);
 /// Screw parameters from an axis direction, a point on the axis, an angle and a pitch
 /// (translation per radian along the axis, so disp = pitch * angle): moment = point x axis.
+/// The axis is normalised (any non-zero finite length, subnormal to FLT_MAX).
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE for a zero axis; IMUQ_ERR_NOT_FINITE for NaN/Inf;
-///         IMUQ_ERR_NULL. On error *out is the identity screw (axis x, all else 0).
+///         IMUQ_ERR_RANGE when the moment or pitch * angle overflows (point or pitch near
+///         FLT_MAX); IMUQ_ERR_NULL. On error *out is the identity screw (axis x, all else 0).
 imuq_status_t imuq_screw_from_point_pitch_f32(imuq_vec3_f32_t axis, imuq_vec3_f32_t point,
                                               float angle_rad, float pitch,
                                               imuq_screw_f32_t *out);
@@ -110,7 +121,8 @@ imuq_status_t imuq_screw_from_point_pitch_f32(imuq_vec3_f32_t axis, imuq_vec3_f3
 /* ---- extraction ------------------------------------------------------------------------------ */
 
 /// Rotation quaternion (unit) and translation t = 2 q_d q_r* of dq (projected to a unit dual
-/// quaternion first). Either output pointer may be NULL if not wanted.
+/// quaternion first). Either output pointer (or both) may be NULL if not wanted; the status
+/// is the same. rot may point into the caller's dq (dq is passed by value).
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE for a zero / non-finite dq;
 ///         IMUQ_ERR_RANGE when |t| exceeds FLT_MAX; each with rot = identity, t = 0.
 imuq_status_t imuq_dualquat_to_rot_trans_f32(imuq_dualquat_f32_t dq, imuq_quat_f32_t *rot,
@@ -118,9 +130,11 @@ imuq_status_t imuq_dualquat_to_rot_trans_f32(imuq_dualquat_f32_t dq, imuq_quat_f
 /// Translation of a unit dq, t = 2 q_d q_r*, from the components (no normalisation: for a
 /// non-unit dq divide by |q_r|^2 or use imuq_dualquat_to_rot_trans_f32). IEEE semantics.
 imuq_vec3_f32_t imuq_dualquat_translation_f32(imuq_dualquat_f32_t dq);
-/// 3x4 matrix [R | t] of dq (projected first). Errors as to_rot_trans; fallback [I | 0].
+/// 3x4 matrix [R | t] of dq (projected first). Errors as to_rot_trans; fallback [I | 0];
+/// IMUQ_ERR_NULL if out is NULL. Every entry of *out is written.
 imuq_status_t imuq_dualquat_to_mat34_f32(imuq_dualquat_f32_t dq, imuq_mat34_f32_t *out);
-/// 4x4 homogeneous matrix of dq (projected first). Errors as to_rot_trans; fallback I.
+/// 4x4 homogeneous matrix of dq (projected first). Errors as to_rot_trans; fallback I;
+/// IMUQ_ERR_NULL if out is NULL. Every entry of *out is written.
 imuq_status_t imuq_dualquat_to_mat4_f32(imuq_dualquat_f32_t dq, imuq_mat4_f32_t *out);
 /// Screw parameters of dq (projected first, sign made w_r >= 0 so angle is in [0, pi]).
 /// Robust near zero rotation: below 1e-6 rad (where the axis would be ill-defined and
@@ -144,8 +158,10 @@ imuq_dualquat_f32_t imuq_dualquat_conj_dual_f32(imuq_dualquat_f32_t q);
 imuq_dualquat_f32_t imuq_dualquat_conj_full_f32(imuq_dualquat_f32_t q);
 /// Inverse q^-1 = q_r^-1 - eps q_r^-1 q_d q_r^-1, for any dq with a non-zero real part (for a
 /// unit dq this is the quaternion conjugate). q q^-1 = 1 to float rounding.
-/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE when the dual
-///         part of the inverse overflows; each with out = identity; IMUQ_ERR_NULL.
+/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE when the
+///         inverse is not representable: its dual part overflows (tiny real part, large dual
+///         part), or |q_r| >= ~1e30 so that its real part would fall to <= 1e-30; each with
+///         out = identity; IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_inverse_f32(imuq_dualquat_f32_t q, imuq_dualquat_f32_t *out);
 /// Dual-number norm |q| = |q_r| + eps (q_r . q_d) / |q_r| (1 + eps 0 for a unit dq).
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE (out = 0 + eps 0) for q_r = 0; IMUQ_ERR_NOT_FINITE
@@ -156,7 +172,8 @@ imuq_status_t imuq_dualquat_norm_f32(imuq_dualquat_f32_t q, imuq_dualnum_f32_t *
 /// then removes the component of q_d along q_r (repeating the projection while rounding leaves
 /// a noticeable part along q_r), so q_r . q_d = 0. Measured: ||q_r| - 1| <= 2e-7,
 /// |q_r . q_d| <= 1e-6 for |t| up to ~20 (the residual is ~0.5 ulp of |q_d|, i.e. it scales
-/// with the translation).
+/// with the translation). Components up to FLT_MAX are accepted (when |q_r| itself would
+/// overflow, q is scaled down first, which does not change q / |q|).
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE for q_r = 0 (a pure dual part encodes no transform);
 ///         IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE when q_d / |q_r| overflows (tiny real part,
 ///         large dual part); IMUQ_ERR_NULL. Fallback identity.
@@ -196,12 +213,15 @@ imuq_status_t imuq_dualquat_sclerp_f32(imuq_dualquat_f32_t a, imuq_dualquat_f32_
                                        imuq_dualquat_f32_t *out);
 /// Dual quaternion linear blending (Kavan et al.): normalise(sum w_i s_i q_i) with s_i = +/-1
 /// chosen so every real part lies in the hemisphere of the pose with the largest |weight|
-/// (antipodality: q and -q are the same pose). Weights need not sum to 1; one pose of non-zero
-/// weight returns that pose (made unit).
-/// @return IMUQ_OK; IMUQ_ERR_NULL for NULL poses/weights/out; IMUQ_ERR_RANGE for n = 0;
-///         IMUQ_ERR_NOT_FINITE for NaN/Inf in any pose or weight; IMUQ_ERR_DEGENERATE when the
-///         weighted sum has a zero real part (e.g. all weights 0); IMUQ_ERR_RANGE when the
-///         weighted sum overflows. Fallback identity.
+/// (antipodality: q and -q are the same pose). Weights need not sum to 1: they are divided by
+/// the largest |weight| (the blend does not depend on their scale), so any finite weights work,
+/// subnormal to FLT_MAX. One pose of non-zero weight returns that pose (made unit). out may
+/// point into poses (it is written after the last read).
+/// @return IMUQ_OK; IMUQ_ERR_NULL for NULL poses/weights/out (out = identity unless out is
+///         NULL); IMUQ_ERR_RANGE for n = 0; IMUQ_ERR_NOT_FINITE for NaN/Inf in any pose or
+///         weight; IMUQ_ERR_DEGENERATE when a pose has a zero real part, or the weighted sum
+///         has (all weights 0, or weights that cancel); IMUQ_ERR_RANGE when the weighted sum
+///         of translations near FLT_MAX overflows. Fallback identity.
 imuq_status_t imuq_dualquat_dlb_f32(const imuq_dualquat_f32_t *poses, const float *weights,
                                     size_t n, imuq_dualquat_f32_t *out);
 
