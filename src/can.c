@@ -11,6 +11,7 @@
 #define POS_COUNTER 1U
 #define POS_SIG0 2U /* first int16 signal */
 #define COUNTER_MASK 0x0FU
+#define FD_COUNTER_MASK 0xFFU
 
 /* FD_STATE layout (byte offsets). */
 #define FD_POS_CRC 0U
@@ -203,6 +204,16 @@ uint16_t imuq_can_data_id(imuq_can_msg_t msg, uint8_t node_id)
 {
     return (uint16_t)((DATA_ID_BASE + 0x100U * ((uint32_t)msg & 0xFFU) + (uint32_t)node_id) &
                       0xFFFFU);
+}
+
+/* Rolling counter range of msg: 4 bits (classic), 8 bits (FD_STATE). */
+static uint32_t counter_mask(imuq_can_msg_t msg)
+{
+    uint32_t mask = COUNTER_MASK;
+    if (msg == IMUQ_CAN_MSG_FD_STATE) {
+        mask = FD_COUNTER_MASK;
+    }
+    return mask;
 }
 
 static uint32_t max_id(bool extended)
@@ -411,7 +422,7 @@ imuq_status_t imuq_can_tx_step(imuq_can_tx_t *tx, const imuq_can_values_t *value
         const imuq_can_msg_t msg = (imuq_can_msg_t)m;
         const imuq_status_t s = imuq_can_encode(&tx->cfg.addr, msg, tx->counter[m], values,
                                                 &frames[n]);
-        if (s < 0 && s != IMUQ_ERR_NOT_FINITE) {
+        if (s < IMUQ_OK && s != IMUQ_ERR_NOT_FINITE) {
             return s; /* cannot happen after a successful init */
         }
         if (s == IMUQ_ERR_NOT_FINITE) {
@@ -422,9 +433,10 @@ imuq_status_t imuq_can_tx_step(imuq_can_tx_t *tx, const imuq_can_values_t *value
             if (worst == IMUQ_OK) {
                 worst = IMUQ_INFO_SATURATED;
             }
+        } else {
+            /* IMUQ_OK: nothing to count */
         }
-        const uint32_t wrap = (msg == IMUQ_CAN_MSG_FD_STATE) ? 0xFFU : COUNTER_MASK;
-        tx->counter[m] = (uint8_t)(((uint32_t)tx->counter[m] + 1U) & wrap);
+        tx->counter[m] = (uint8_t)(((uint32_t)tx->counter[m] + 1U) & counter_mask(msg));
         tx->frames_sent[m]++;
         n++;
     }
@@ -619,6 +631,8 @@ static bool rx_crc_ok(const uint8_t *d, imuq_can_msg_t msg, uint8_t node, uint8_
             return false;
         }
         *counter = (uint8_t)(d[POS_COUNTER] & COUNTER_MASK);
+    } else {
+        /* IMUQ_QUAT: no CRC, no counter */
     }
     return true;
 }
@@ -631,17 +645,17 @@ static bool rx_sequence_ok(imuq_can_rx_t *rx, imuq_can_msg_t msg, uint8_t node, 
 {
     bool ok = true;
     if (msg != IMUQ_CAN_MSG_QUAT) {
-        const uint16_t bit = (uint16_t)(1U << node);
-        if ((rx->seen[msg] & bit) != 0U) {
-            const uint32_t wrap = (msg == IMUQ_CAN_MSG_FD_STATE) ? 0xFFU : COUNTER_MASK;
-            const uint32_t delta = ((uint32_t)counter - (uint32_t)rx->last_counter[node][msg]) & wrap;
+        const uint32_t bit = (uint32_t)1U << node;
+        if (((uint32_t)rx->seen[msg] & bit) != 0U) {
+            const uint32_t delta =
+                ((uint32_t)counter - (uint32_t)rx->last_counter[node][msg]) & counter_mask(msg);
             if (delta != 1U) {
                 ok = false;
                 result->repeated = (delta == 0U);
                 result->lost = (delta == 0U) ? 0U : delta - 1U;
             }
         }
-        rx->seen[msg] = (uint16_t)(rx->seen[msg] | bit);
+        rx->seen[msg] = (uint16_t)((uint32_t)rx->seen[msg] | bit);
         rx->last_counter[node][msg] = counter;
     }
     return ok;

@@ -120,13 +120,15 @@ uint16_t imuq_can_data_id(imuq_can_msg_t msg, uint8_t node_id);
 // ---- checksums -----------------------------------------------------------------------------
 
 /// CRC-8/SAE-J1850 (AUTOSAR Crc_CalculateCRC8): poly 0x1D, init 0xFF, not reflected,
-/// xorout 0xFF. Check value over "123456789": 0x4B. len == 0 gives 0x00. data may be NULL
-/// only when len == 0.
+/// xorout 0xFF. Check value over "123456789": 0x4B. len == 0 gives 0x00 (the CRC of no
+/// bytes). data == NULL is read as an empty message whatever len says: the result is 0x00 and
+/// nothing is dereferenced.
 uint8_t imuq_crc8_sae_j1850(const uint8_t *data, size_t len);
 
 /// CRC-32/AUTOSAR (AUTOSAR Crc_CalculateCRC32P4, E2E profile 4): poly 0xF4ACFB13,
 /// reflected in and out, init 0xFFFFFFFF, xorout 0xFFFFFFFF. Check value over "123456789":
-/// 0x1697D06A. data may be NULL only when len == 0.
+/// 0x1697D06A. len == 0 gives 0x00000000 (the CRC of no bytes). data == NULL is read as an
+/// empty message whatever len says: the result is 0x00000000 and nothing is dereferenced.
 uint32_t imuq_crc32_autosar(const uint8_t *data, size_t len);
 
 // ---- encoder -------------------------------------------------------------------------------
@@ -144,15 +146,18 @@ typedef struct imuq_can_addr {
 ///
 /// Saturation: int16 signals outside +-32767 LSB are sent as +-32767 (quaternion +-1.99994,
 /// Euler +-327.67 deg, rate +-32.767 rad/s, acceleration +-327.67 m/s^2); STATUS rejected and
-/// error counts above 255 are sent as 255; flags above 16 bits are cut to the low 16 bits.
-/// Rounding is to nearest, ties away from zero. Non-finite input: a NaN or Inf component is
-/// sent as 0 (a non-finite quaternion is sent as the identity); the frame is still valid.
-/// The quaternion is sent as given (not renormalised).
+/// error counts above 255 are sent as 255. Flags above 16 bits are cut to the low 16 bits,
+/// sample_count is sent modulo 65536 and the counter modulo 16 / 256: these are wraps by
+/// design and are not reported. Rounding is to nearest, ties away from zero. Non-finite
+/// input: a NaN or Inf component is sent as 0 (a quaternion with any non-finite component is
+/// sent as the identity); the frame is still valid. The quaternion is sent as given (not
+/// renormalised).
 ///
 /// @return IMUQ_OK; IMUQ_INFO_SATURATED when a value was saturated (frame written);
 ///         IMUQ_ERR_NOT_FINITE when a value was replaced (frame written; takes precedence);
-///         IMUQ_ERR_NULL (out untouched); IMUQ_ERR_RANGE for an invalid msg, node_id > 15 or
-///         an identifier past 0x7FF / 0x1FFFFFFF (out untouched).
+///         IMUQ_ERR_NULL when addr, values or out is NULL (checked first; *out untouched);
+///         IMUQ_ERR_RANGE for an invalid msg, node_id > 15 or an identifier past 0x7FF /
+///         0x1FFFFFFF (*out untouched).
 imuq_status_t imuq_can_encode(const imuq_can_addr_t *addr, imuq_can_msg_t msg, uint8_t counter,
                               const imuq_can_values_t *values, imuq_can_frame_t *out);
 
@@ -182,7 +187,8 @@ imuq_can_tx_config_t imuq_can_tx_default_config(void);
 
 /// Validates cfg (node_id <= 15; base_id + 0x5F within the 11- or 29-bit range) and resets
 /// tx: sample_index 0, every counter 0, statistics 0.
-/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_CONFIG (tx marked not initialised).
+/// @return IMUQ_OK; IMUQ_ERR_NULL (*tx untouched); IMUQ_ERR_CONFIG (tx marked not
+///         initialised, so imuq_can_tx_step then returns IMUQ_ERR_NOT_INIT).
 imuq_status_t imuq_can_tx_init(imuq_can_tx_t *tx, const imuq_can_tx_config_t *cfg);
 
 /// Feeds one filter output (one sample). Message m is due when divider[m] != 0 and
@@ -191,9 +197,10 @@ imuq_status_t imuq_can_tx_init(imuq_can_tx_t *tx, const imuq_can_tx_config_t *cf
 /// message's counter then advances. sample_index always advances on success.
 /// capacity >= IMUQ_CAN_MSG_COUNT is always enough.
 /// @return IMUQ_OK; IMUQ_INFO_SATURATED / IMUQ_ERR_NOT_FINITE as imuq_can_encode (frames
-///         written, counted in tx->saturated / tx->not_finite); IMUQ_ERR_NULL;
-///         IMUQ_ERR_NOT_INIT; IMUQ_ERR_LENGTH when capacity is smaller than the number of
-///         frames due (nothing written, *count = 0, the sample is not consumed).
+///         written, counted in tx->saturated / tx->not_finite); IMUQ_ERR_NULL (nothing
+///         written); IMUQ_ERR_NOT_INIT (*count = 0, frames untouched); IMUQ_ERR_LENGTH when
+///         capacity is smaller than the number of frames due (frames and *tx untouched,
+///         *count = 0: the sample is not consumed).
 imuq_status_t imuq_can_tx_step(imuq_can_tx_t *tx, const imuq_can_values_t *values,
                                imuq_can_frame_t *frames, size_t capacity, size_t *count);
 
@@ -229,7 +236,8 @@ typedef struct imuq_can_rx_result {
 imuq_can_rx_config_t imuq_can_rx_default_config(void);
 
 /// Validates cfg (base_id + 0x5F within range) and forgets every counter.
-/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_CONFIG (rx marked not initialised).
+/// @return IMUQ_OK; IMUQ_ERR_NULL (*rx untouched); IMUQ_ERR_CONFIG (rx marked not
+///         initialised, so imuq_can_rx_decode then returns IMUQ_ERR_NOT_INIT).
 imuq_status_t imuq_can_rx_init(imuq_can_rx_t *rx, const imuq_can_rx_config_t *cfg);
 
 /// Decodes one frame. Checks, in this order: identifier and its format (unknown, other
@@ -248,7 +256,8 @@ imuq_status_t imuq_can_rx_init(imuq_can_rx_t *rx, const imuq_can_rx_config_t *cf
 /// Reserved bits are ignored (they are covered by the CRC). Precedence of the returned
 /// status when several apply: IMUQ_ERR_SEQUENCE, then IMUQ_ERR_NOT_FINITE, then
 /// IMUQ_ERR_DEGENERATE; result->lost and result->repeated are set on every decoded frame.
-/// @return as above; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT.
+/// @return as above; IMUQ_ERR_NULL (nothing written); IMUQ_ERR_NOT_INIT (*values untouched,
+///         *result reset: msg IMUQ_CAN_MSG_COUNT, node 0, counter 0, lost 0).
 imuq_status_t imuq_can_rx_decode(imuq_can_rx_t *rx, const imuq_can_frame_t *frame,
                                  imuq_can_values_t *values, imuq_can_rx_result_t *result);
 
