@@ -2,24 +2,33 @@
  * Constants are computed offline in 50-digit precision (mpmath) and rounded to nearest. */
 #include "imuq/fixed.h"
 
+#include <stddef.h>
+
 #include "fixed_internal.h"
 
 /* ---- shifts, saturation, add/sub ------------------------------------------------------ */
 
+/* Shift counts beyond the width give the exact answer: floor(x / 2^n) is 0 or -1 for any
+ * n >= 31 (int32) / n >= 63 (int64), and round(x / 2^n) is 0 for any n >= 64. */
 int32_t imuq_asr_i32(int32_t x, unsigned n)
 {
-    return fx_asr32(x, n & 31u);
+    return fx_asr32(x, (n > 31u) ? 31u : n);
 }
 
 int64_t imuq_asr_i64(int64_t x, unsigned n)
 {
-    return fx_asr64(x, n & 63u);
+    return fx_asr64(x, (n > 63u) ? 63u : n);
 }
 
 int64_t imuq_rshr_i64(int64_t x, unsigned n)
 {
-    n &= 63u;
-    return n == 0u ? x : fx_rshr64(x, n);
+    if (n == 0u) {
+        return x;
+    }
+    if (n > 63u) {
+        return 0; /* |x| / 2^64 <= 1/2, and -1/2 rounds up to 0 */
+    }
+    return fx_rshr64(x, n);
 }
 
 int32_t imuq_sat_i32(int64_t x)
@@ -65,7 +74,10 @@ int32_t imuq_mul_shift_i32(int32_t a, int32_t b, unsigned shift)
     if (shift == 0u) {
         return fx_sat32(p);
     }
-    return fx_sat32(fx_rshr64(p, shift > 62u ? 62u : shift));
+    if (shift > 63u) {
+        return 0; /* |p| <= 2^62, so |p| / 2^64 <= 1/4 */
+    }
+    return fx_sat32(fx_rshr64(p, shift));
 }
 
 /* ---- square roots --------------------------------------------------------------------- */
@@ -73,7 +85,7 @@ int32_t imuq_mul_shift_i32(int32_t a, int32_t b, unsigned shift)
 uint32_t imuq_isqrt_u32(uint32_t x)
 {
     uint32_t res = 0u;
-    uint32_t bit = 1u << 30;
+    uint32_t bit = (uint32_t)1 << 30;
     while (bit > x) {
         bit >>= 2;
     }
@@ -134,13 +146,19 @@ imuq_q30_t imuq_sqrt_q30(imuq_q30_t x)
 #define RSQRT_A2 1919894785u /* 1.2643362 / sqrt(2) */
 #define RSQRT_B2 435050322u  /* 0.2865 / (2 sqrt(2)) */
 
+/* 1.0 in Q62. */
+#define ONE_Q62 INT64_C(0x4000000000000000)
+
 /* One Newton step y <- y (3 - X y^2) / 2 for y in Q31, X in Q30 (both unsigned). */
 static uint32_t rsqrt_newton(uint32_t y, uint32_t X)
 {
-    const uint64_t y2 = (fx_umul64(y, y) + (1u << 30)) >> 31;                 /* Q31 */
-    const uint64_t t = (fx_umul64(X, (uint32_t)y2) + (1u << 30)) >> 31;       /* Q30 */
-    const uint32_t r = (uint32_t)(((uint64_t)3u << 30) - t);                  /* Q30 */
-    return (uint32_t)((fx_umul64(y, r) + (1u << 30)) >> 31);
+    const uint64_t half = (uint64_t)1 << 30; /* rounding of the >> 31 */
+    const uint64_t y2 = (fx_umul64(y, y) + half) >> 31;                 /* Q31 */
+    const uint64_t t = (fx_umul64(X, (uint32_t)y2) + half) >> 31;       /* Q30 */
+    const uint32_t t32 = (uint32_t)t;
+    const uint32_t r = ((uint32_t)3 << 30) - t32;                       /* Q30 */
+    const uint64_t yn = (fx_umul64(y, r) + half) >> 31;
+    return (uint32_t)yn;
 }
 
 uint32_t imuq_rsqrt_u64(uint64_t x, int *exp)
@@ -156,7 +174,7 @@ uint32_t imuq_rsqrt_u64(uint64_t x, int *exp)
     int64_t d40;
     int64_t yn;
     if (x == 0u) {
-        if (exp != 0) {
+        if (exp != NULL) {
             *exp = 0;
         }
         return 0u;
@@ -165,14 +183,14 @@ uint32_t imuq_rsqrt_u64(uint64_t x, int *exp)
     xn = x << s; /* [2^62, 2^64): X = xn / 2^62 in [1, 4) */
     X = (uint32_t)(xn >> 32);
     Xlo = (uint32_t)xn;
-    if (X - (1u << 30) <= (1u << 20)) {
+    if (X - ((uint32_t)1 << 30) <= ((uint32_t)1 << 20)) {
         /* X within 2^-10 of 1 (normalising a nearly unit vector): one Newton step from 1. */
-        y = (3u << 30) - X;
+        y = ((uint32_t)3 << 30) - X;
     } else if (X >= 0xFFC00000u) {
         /* X within 2^-10 (relative) of 4. */
-        y = (3u << 29) - (X >> 3);
+        y = ((uint32_t)3 << 29) - (X >> 3);
     } else {
-        if (X < (2u << 30)) {
+        if (X < ((uint32_t)2 << 30)) {
             y = RSQRT_A1 - (uint32_t)(fx_umul64(RSQRT_B1, X) >> 31);
         } else {
             y = RSQRT_A2 - (uint32_t)(fx_umul64(RSQRT_B2, X) >> 31);
@@ -186,16 +204,19 @@ uint32_t imuq_rsqrt_u64(uint64_t x, int *exp)
     prod = (fx_umul64(X, (uint32_t)(yy >> 32)) << 2) + (fx_umul64(X, (uint32_t)yy) >> 30) +
            (fx_umul64(Xlo, (uint32_t)(yy >> 31)) >> 31);
     /* prod ~ X y^2 in Q62; the last term is the contribution of the low 32 bits of xn. */
-    d = (int64_t)(((uint64_t)1 << 62) - prod);
+    d = ONE_Q62 - (int64_t)prod; /* prod < 2^63: X y^2 is within 1 % of 1.0 in Q62 */
     d40 = fx_asr64(d, 22);
     if (d40 > INT32_MAX) {
         d40 = INT32_MAX;
     } else if (d40 < -INT32_MAX) {
         d40 = -INT32_MAX;
+    } else {
+        /* in range */
     }
     yn = (int64_t)y + fx_rshr64(fx_mul64_su((int32_t)d40, y), 41u);
-    if (exp != 0) {
-        *exp = 32 - (int)(s / 2u);
+    if (exp != NULL) {
+        const unsigned half_s = s / 2u;
+        *exp = 32 - (int)half_s;
     }
     return (uint32_t)yn;
 }
@@ -204,7 +225,7 @@ imuq_q30_t imuq_rsqrt_q30(imuq_q30_t x)
 {
     int e = 0;
     uint32_t m;
-    if (x < (1 << 28)) {
+    if (x < (IMUQ_Q30_ONE / 4)) {
         return INT32_MAX;
     }
     m = imuq_rsqrt_u64((uint64_t)(uint32_t)x, &e);
@@ -259,14 +280,16 @@ static void sincos_t60(int64_t t60, int32_t *s_out, int32_t *c_out)
     p = SIN_S0_Q30 + (int32_t)fx_rshr64(fx_mul64(p, u), 32u);
     c = COS_C1_Q30 + (int32_t)fx_rshr64(fx_mul64(c, u), 32u);
     sn = (int32_t)fx_rshr64(fx_mul64(p, f), 31u);
-    cs = (int32_t)((1 << 30) + fx_rshr64(fx_mul64(c, u), 31u));
-    if (sn > (1 << 30)) {
-        sn = 1 << 30;
-    } else if (sn < -(1 << 30)) {
-        sn = -(1 << 30);
+    cs = (int32_t)(IMUQ_Q30_ONE + fx_rshr64(fx_mul64(c, u), 31u));
+    if (sn > IMUQ_Q30_ONE) {
+        sn = IMUQ_Q30_ONE;
+    } else if (sn < -IMUQ_Q30_ONE) {
+        sn = -IMUQ_Q30_ONE;
+    } else {
+        /* |sin| <= 1 */
     }
-    if (cs > (1 << 30)) {
-        cs = 1 << 30;
+    if (cs > IMUQ_Q30_ONE) {
+        cs = IMUQ_Q30_ONE;
     }
     switch ((unsigned)((uint64_t)k & 3u)) {
     case 0u:
@@ -293,10 +316,10 @@ void imuq_sincos_q30(imuq_angle_q29_t angle, imuq_q30_t *sin_out, imuq_q30_t *co
     int32_t s;
     int32_t c;
     sincos_t60(angle_to_t60(angle, 0u), &s, &c);
-    if (sin_out != 0) {
+    if (sin_out != NULL) {
         *sin_out = s;
     }
-    if (cos_out != 0) {
+    if (cos_out != NULL) {
         *cos_out = c;
     }
 }
@@ -345,6 +368,8 @@ static void cordic_prescale(int64_t *X, int64_t *Y)
     } else if (lz < 35u) {
         *X = fx_rshr64(*X, 35u - lz);
         *Y = fx_rshr64(*Y, 35u - lz);
+    } else {
+        /* already in [2^28, 2^29) */
     }
 }
 
@@ -392,6 +417,8 @@ imuq_angle_q29_t imuq_atan2_q29(int32_t y, int32_t x)
         r = IMUQ_ANGLE_Q29_PI;
     } else if (r <= -IMUQ_ANGLE_Q29_PI) {
         r = -IMUQ_ANGLE_Q29_PI + 1;
+    } else {
+        /* in (-pi, pi] */
     }
     return (imuq_angle_q29_t)r;
 }
@@ -437,6 +464,8 @@ imuq_angle_q29_t imuq_angle_wrap_q29(imuq_angle_q29_t angle)
         a -= two_pi;
     } else if (a <= -IMUQ_ANGLE_Q29_PI) {
         a += two_pi;
+    } else {
+        /* in (-pi, pi] */
     }
     return (imuq_angle_q29_t)a;
 }
@@ -511,10 +540,16 @@ static imuq_status_t normalize3(int32_t x, int32_t y, int32_t z, imuq_vec3_q30_t
 
 imuq_status_t imuq_vec3_normalize_q30(imuq_vec3_q30_t v, imuq_vec3_q30_t *out)
 {
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     return normalize3(v.x, v.y, v.z, out);
 }
 
 imuq_status_t imuq_vec3_direction_q16(imuq_vec3_q16_t v, imuq_vec3_q30_t *out)
 {
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     return normalize3(v.x, v.y, v.z, out);
 }

@@ -12,25 +12,26 @@ static float pow2f(unsigned n)
         p *= 65536.0f;
         n -= 16u;
     }
-    return p * (float)(1u << n);
+    {
+        const uint32_t low = (uint32_t)1 << n; /* n < 16 here */
+        const float lowf = (float)low;
+        return p * lowf;
+    }
 }
 
-/* Round-to-nearest float -> int64 for |v| < 2^62; NaN -> 0. */
+/* Round-to-nearest (ties away from zero) float -> int64 for finite |v| < 2^62: both callers
+ * check the range (and NaN / Inf) first. */
 static int64_t round_to_i64(float v)
 {
-    if (!IMUQ_ISFINITE(v)) {
-        return v > 0.0f ? INT64_MAX : (v < 0.0f ? INT64_MIN : 0); /* NaN -> 0 */
+    /* Split off the integer part first: v + 0.5f itself rounds (0.49999997f + 0.5f is
+     * 1.0f), so it would misround just below .5. For |v| < 2^23, v - trunc(v) is exact;
+     * above, every float is an integer. */
+    const float a = (v >= 0.0f) ? v : -v;
+    int64_t i = (int64_t)a;
+    if (a < 8388608.0f && (a - (float)i) >= 0.5f) {
+        ++i;
     }
-    {
-        /* Split off the integer part first: v + 0.5f itself rounds (0.49999997f + 0.5f is
-         * 1.0f), so it would misround just below .5. For |v| < 2^23, v - trunc(v) is exact. */
-        const float a = (v >= 0.0f) ? v : -v;
-        int64_t i = (int64_t)a;
-        if (a < 8388608.0f && (a - (float)i) >= 0.5f) {
-            ++i;
-        }
-        return (v >= 0.0f) ? i : -i;
-    }
+    return (v >= 0.0f) ? i : -i;
 }
 
 int32_t imuq_fixed_from_f32(float x, unsigned frac_bits)
@@ -113,27 +114,59 @@ imuq_quat_f32_t imuq_quat_q30_to_f32(imuq_quat_q30_t q)
     return r;
 }
 
-#define VEC_CONV(name_from, name_to, vtype, frac)                                            \
-    vtype name_from(imuq_vec3_f32_t v)                                                       \
-    {                                                                                        \
-        vtype r;                                                                             \
-        r.x = imuq_fixed_from_f32(v.x, frac);                                                \
-        r.y = imuq_fixed_from_f32(v.y, frac);                                                \
-        r.z = imuq_fixed_from_f32(v.z, frac);                                                \
-        return r;                                                                            \
-    }                                                                                        \
-    imuq_vec3_f32_t name_to(vtype v)                                                         \
-    {                                                                                        \
-        imuq_vec3_f32_t r;                                                                   \
-        r.x = imuq_fixed_to_f32(v.x, frac);                                                  \
-        r.y = imuq_fixed_to_f32(v.y, frac);                                                  \
-        r.z = imuq_fixed_to_f32(v.z, frac);                                                  \
-        return r;                                                                            \
-    }
+imuq_vec3_q30_t imuq_vec3_q30_from_f32(imuq_vec3_f32_t v)
+{
+    imuq_vec3_q30_t r;
+    r.x = imuq_fixed_from_f32(v.x, 30u);
+    r.y = imuq_fixed_from_f32(v.y, 30u);
+    r.z = imuq_fixed_from_f32(v.z, 30u);
+    return r;
+}
 
-VEC_CONV(imuq_vec3_q30_from_f32, imuq_vec3_q30_to_f32, imuq_vec3_q30_t, 30u)
-VEC_CONV(imuq_vec3_q16_from_f32, imuq_vec3_q16_to_f32, imuq_vec3_q16_t, 16u)
-VEC_CONV(imuq_vec3_q25_from_f32, imuq_vec3_q25_to_f32, imuq_vec3_q25_t, 25u)
+imuq_vec3_f32_t imuq_vec3_q30_to_f32(imuq_vec3_q30_t v)
+{
+    imuq_vec3_f32_t r;
+    r.x = imuq_fixed_to_f32(v.x, 30u);
+    r.y = imuq_fixed_to_f32(v.y, 30u);
+    r.z = imuq_fixed_to_f32(v.z, 30u);
+    return r;
+}
+
+imuq_vec3_q16_t imuq_vec3_q16_from_f32(imuq_vec3_f32_t v)
+{
+    imuq_vec3_q16_t r;
+    r.x = imuq_fixed_from_f32(v.x, 16u);
+    r.y = imuq_fixed_from_f32(v.y, 16u);
+    r.z = imuq_fixed_from_f32(v.z, 16u);
+    return r;
+}
+
+imuq_vec3_f32_t imuq_vec3_q16_to_f32(imuq_vec3_q16_t v)
+{
+    imuq_vec3_f32_t r;
+    r.x = imuq_fixed_to_f32(v.x, 16u);
+    r.y = imuq_fixed_to_f32(v.y, 16u);
+    r.z = imuq_fixed_to_f32(v.z, 16u);
+    return r;
+}
+
+imuq_vec3_q25_t imuq_vec3_q25_from_f32(imuq_vec3_f32_t v)
+{
+    imuq_vec3_q25_t r;
+    r.x = imuq_fixed_from_f32(v.x, 25u);
+    r.y = imuq_fixed_from_f32(v.y, 25u);
+    r.z = imuq_fixed_from_f32(v.z, 25u);
+    return r;
+}
+
+imuq_vec3_f32_t imuq_vec3_q25_to_f32(imuq_vec3_q25_t v)
+{
+    imuq_vec3_f32_t r;
+    r.x = imuq_fixed_to_f32(v.x, 25u);
+    r.y = imuq_fixed_to_f32(v.y, 25u);
+    r.z = imuq_fixed_to_f32(v.z, 25u);
+    return r;
+}
 
 imuq_euler_f32_t imuq_euler_q29_to_f32(imuq_euler_q29_t e)
 {

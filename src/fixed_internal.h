@@ -77,7 +77,10 @@ static inline int64_t fx_mul64_su(int32_t a, uint32_t b)
     return a < 0 ? -m : m;
 }
 
-/* floor(x / 2^n), 0 <= n <= 63, defined for every x. */
+/* floor(x / 2^n), 0 <= n <= 63, defined for every x. `>>` is applied to non-negative values
+ * only (C99 6.5.7p5) and gcc/clang compile the pair to one arithmetic shift. MISRA 10.1
+ * (shift and ~ of a signed operand) is a documented deviation here and in fx_asr32: the
+ * fixed-point idiom, checked by the tests for INT32_MIN / INT64_MIN. */
 static inline int64_t fx_asr64(int64_t x, unsigned n)
 {
     return x >= 0 ? (x >> n) : ~((~x) >> n);
@@ -89,16 +92,21 @@ static inline int32_t fx_asr32(int32_t x, unsigned n)
     return x >= 0 ? (x >> n) : ~((~x) >> n);
 }
 
-/* round(x / 2^n) to nearest, ties up, 1 <= n <= 63; never overflows. */
+/* round(x / 2^n) to nearest, ties up, 1 <= n <= 63; never overflows. (The rounding bit is
+ * named before its cast: MISRA 10.8 forbids casting a composite expression.) */
 static inline int64_t fx_rshr64(int64_t x, unsigned n)
 {
-    return fx_asr64(x, n) + (int64_t)(((uint64_t)x >> (n - 1u)) & 1u);
+    const unsigned s = n - 1u;
+    const uint64_t half_bit = ((uint64_t)x >> s) & 1u;
+    return fx_asr64(x, n) + (int64_t)half_bit;
 }
 
 /* round(x / 2^n), 1 <= n <= 31, for int32 x. */
 static inline int32_t fx_rshr32(int32_t x, unsigned n)
 {
-    return fx_asr32(x, n) + (int32_t)(((uint32_t)x >> (n - 1u)) & 1u);
+    const unsigned s = n - 1u;
+    const uint32_t half_bit = ((uint32_t)x >> s) & 1u;
+    return fx_asr32(x, n) + (int32_t)half_bit;
 }
 
 static inline int32_t fx_sat32(int64_t x)
@@ -106,10 +114,13 @@ static inline int32_t fx_sat32(int64_t x)
     return x > INT32_MAX ? INT32_MAX : (x < INT32_MIN ? INT32_MIN : (int32_t)x);
 }
 
-/* x * 2^n for |x * 2^n| < 2^63 (signed left shift without UB). */
+/* x * 2^n for |x * 2^n| < 2^63 and n <= 62 (signed left shift without UB; the power of two
+ * is formed unsigned, MISRA 10.1). */
 static inline int64_t fx_shl64(int64_t x, unsigned n)
 {
-    return x * ((int64_t)1 << n);
+    const uint64_t p = (uint64_t)1 << n;
+    const int64_t sp = (int64_t)p;
+    return x * sp;
 }
 
 /* Number of leading zero bits of a non-zero uint32 / uint64 (portable, no builtins). */

@@ -1,6 +1,7 @@
 /* Integer-only Q1.30 quaternions (include/imuq/quat_q30.h). No float, no libm. */
 #include "imuq/quat_q30.h"
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "fixed_internal.h"
@@ -8,7 +9,11 @@
 /* Defined in fixed.c: sin and cos of angle / 2 without losing the halved bit. */
 void imuq_fx_sincos_half_q30(imuq_angle_q29_t angle, imuq_q30_t *s, imuq_q30_t *c);
 
-#define ONE_Q30 ((int32_t)1 << 30)
+/* Powers of two as constants, not as signed shifts (MISRA 10.1). */
+#define ONE_Q30 IMUQ_Q30_ONE
+#define ONE_Q31 INT64_C(2147483648)         /* 1.0 in Q31 */
+#define ONE_Q58 INT64_C(0x0400000000000000)  /* 1.0 in Q58 */
+#define TWO_Q58 INT64_C(0x0800000000000000)  /* 2.0 in Q58 */
 
 static imuq_quat_q30_t quat(int32_t w, int32_t x, int32_t y, int32_t z)
 {
@@ -105,8 +110,9 @@ static imuq_status_t normalize4(int32_t w, int32_t x, int32_t y, int32_t z, imuq
          * scaling, no seed. */
         const uint64_t n4 = ((uint64_t)fx_mul64(w, w) >> 2) + ((uint64_t)fx_mul64(x, x) >> 2) +
                             ((uint64_t)fx_mul64(y, y) >> 2) + ((uint64_t)fx_mul64(z, z) >> 2);
-        const int64_t d = (int64_t)((uint64_t)1 << 58) - (int64_t)n4; /* e in Q58 */
-        if (d <= ((int64_t)1 << 50) && d >= -((int64_t)1 << 50)) {
+        const int64_t d = ONE_Q58 - (int64_t)n4; /* e in Q58 */
+        const int64_t e_max = INT64_C(0x0004000000000000); /* 2^-8 in Q58 */
+        if (d <= e_max && d >= -e_max) {
             const int32_t e1 = (int32_t)fx_rshr64(d, 25u); /* e in Q33, |e1| <= 2^25 */
             const int32_t e2 = (int32_t)fx_rshr64(fx_mul64(e1, e1), 33u);
             const int32_t e3 = (int32_t)fx_rshr64(fx_mul64(e2, e1), 33u);
@@ -169,6 +175,9 @@ static imuq_status_t normalize4_i64(int64_t w, int64_t x, int64_t y, int64_t z,
 
 imuq_status_t imuq_quat_normalize_q30(imuq_quat_q30_t q, imuq_quat_q30_t *out)
 {
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     return normalize4(q.w, q.x, q.y, q.z, out);
 }
 
@@ -207,7 +216,7 @@ static mat58_t mat58_of(imuq_quat_q30_t q)
 
 /* |n2 - 1| (Q58) below which the first-order correction 1/|q|^2 ~ 2 - |q|^2 is exact to
  * 2^-28 relative. */
-#define NEAR_UNIT_Q58 ((int64_t)1 << 44)
+#define NEAR_UNIT_Q58 INT64_C(0x0000100000000000) /* 2^44 */
 
 /* out = R(q/|q|) v (transpose = 0) or R^T v (transpose = 1). R in Q31 (entries of the
  * homogeneous matrix, saturated), v any Qm.n; the three products are halved so that their
@@ -216,12 +225,13 @@ static mat58_t mat58_of(imuq_quat_q30_t q)
 static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int transpose,
                     int32_t out[3])
 {
-    mat58_t m = mat58_of(q);
+    mat58_t m;
     static const unsigned char k_transposed[9] = {0, 3, 6, 1, 4, 7, 2, 5, 8};
     int32_t r[9];
     int32_t delta;
     unsigned i;
-    if (m.n2 - ((int64_t)1 << 58) > NEAR_UNIT_Q58 || ((int64_t)1 << 58) - m.n2 > NEAR_UNIT_Q58) {
+    m = mat58_of(q);
+    if (m.n2 - ONE_Q58 > NEAR_UNIT_Q58 || ONE_Q58 - m.n2 > NEAR_UNIT_Q58) {
         imuq_quat_q30_t u;
         if (normalize4(q.w, q.x, q.y, q.z, &u) != IMUQ_OK) {
             out[0] = vx;
@@ -232,7 +242,7 @@ static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int t
         m = mat58_of(u);
     }
     /* 1/|q|^2 ~ 1 + delta, delta = 1 - |q|^2 in Q31 (|delta| <= 2^17 here) */
-    delta = (int32_t)fx_rshr64(((int64_t)1 << 58) - m.n2, 27u);
+    delta = (int32_t)fx_rshr64(ONE_Q58 - m.n2, 27u);
     for (i = 0u; i < 9u; ++i) {
         const unsigned k = transpose ? k_transposed[i] : i;
         r[i] = fx_sat32(fx_rshr64(m.m[k], 27u));
@@ -315,7 +325,7 @@ static void exp_small(const int32_t h[3], int32_t e[4])
     /* c = 1/2 - a^2/24 + ..., cos = 1 - a^2 c; s = 1/6 - ..., sinc = 1 - a^2 s (in (0.87, 1],
      * kept unsigned in Q31 so that 1.0 is representable). */
     e[0] = (int32_t)(ONE_Q30 - fx_rshr64(fx_mul64(c, a2), 32u));
-    sinc = (uint32_t)(((int64_t)1 << 31) - fx_rshr64(fx_mul64(s, a2), 31u));
+    sinc = (uint32_t)(ONE_Q31 - fx_rshr64(fx_mul64(s, a2), 31u));
     for (i = 0; i < 3; ++i) {
         e[i + 1] = (int32_t)fx_rshr64(fx_mul64_su(h[i], sinc), 31u);
     }
@@ -332,6 +342,9 @@ imuq_status_t imuq_quat_integrate_q30(imuq_quat_q30_t q, imuq_vec3_q25_t omega_r
     unsigned k = 0u;
     unsigned i;
     imuq_quat_q30_t qe;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) {
         *out = quat(ONE_Q30, 0, 0, 0);
         return IMUQ_ERR_DEGENERATE;
@@ -378,9 +391,13 @@ imuq_status_t imuq_quat_to_mat3_q30(imuq_quat_q30_t q, imuq_mat3_q30_t *out)
     mat58_t m;
     int64_t k31;
     unsigned i;
-    const imuq_status_t st = normalize4(q.w, q.x, q.y, q.z, &u);
+    imuq_status_t st;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    st = normalize4(q.w, q.x, q.y, q.z, &u);
     m = mat58_of(u);
-    k31 = fx_rshr64(((int64_t)1 << 59) - m.n2, 27u); /* 1/|u|^2 to first order, Q31 */
+    k31 = fx_rshr64(TWO_Q58 - m.n2, 27u); /* 1/|u|^2 to first order, Q31 */
     for (i = 0u; i < 9u; ++i) {
         const int64_t e31 = fx_rshr64(m.m[i], 27u); /* |e31| <= 2^31 (+tiny) */
         int32_t v = fx_sat32(fx_rshr64(e31 * k31, 32u));
@@ -388,6 +405,8 @@ imuq_status_t imuq_quat_to_mat3_q30(imuq_quat_q30_t q, imuq_mat3_q30_t *out)
             v = ONE_Q30;
         } else if (v < -ONE_Q30) {
             v = -ONE_Q30;
+        } else {
+            /* in [-1, 1] */
         }
         out->m[i] = v;
     }
@@ -404,6 +423,9 @@ imuq_status_t imuq_quat_to_euler_q30(imuq_quat_q30_t q, imuq_euler_q29_t *out)
 {
     imuq_quat_q30_t u;
     mat58_t m;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     if (normalize4(q.w, q.x, q.y, q.z, &u) != IMUQ_OK) {
         out->roll = 0;
         out->pitch = 0;
@@ -424,7 +446,7 @@ imuq_status_t imuq_quat_to_euler_q30(imuq_quat_q30_t q, imuq_euler_q29_t *out)
             cp = (uint32_t)INT32_MAX;
         }
         out->pitch = imuq_atan2_q29(fx_sat32(-(int64_t)q58_to_q30(m.m[6])), (int32_t)cp);
-        if (cp < (1u << 18)) {
+        if (cp < ((uint32_t)1 << 18)) {
             /* Gimbal lock: roll = 0, yaw = atan2(-m01, m11) holds the whole rotation about
              * the vertical. */
             out->roll = 0;
@@ -470,6 +492,9 @@ imuq_status_t imuq_quat_from_axis_angle_q30(imuq_vec3_q30_t axis, imuq_angle_q29
     imuq_vec3_q30_t u;
     int32_t s;
     int32_t c;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     if (imuq_vec3_normalize_q30(axis, &u) != IMUQ_OK) {
         *out = quat(ONE_Q30, 0, 0, 0);
         return IMUQ_ERR_DEGENERATE;
@@ -521,9 +546,9 @@ imuq_angle_q29_t imuq_quat_angle_between_q29(imuq_quat_q30_t a, imuq_quat_q30_t 
 
 imuq_quat_q30_t imuq_quat_canonical_q30(imuq_quat_q30_t q)
 {
-    int neg = 0;
+    bool neg = false;
     if (q.w < 0) {
-        neg = 1;
+        neg = true;
     } else if (q.w == 0) {
         if (q.x != 0) {
             neg = q.x < 0;
@@ -532,6 +557,8 @@ imuq_quat_q30_t imuq_quat_canonical_q30(imuq_quat_q30_t q)
         } else {
             neg = q.z < 0;
         }
+    } else {
+        /* w > 0: canonical */
     }
     if (!neg) {
         return q;
@@ -544,12 +571,9 @@ imuq_quat_q30_t imuq_quat_canonical_q30(imuq_quat_q30_t q)
 static imuq_status_t nlerp_raw(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t t,
                                imuq_quat_q30_t *out)
 {
-    const int64_t sgn = fx_asr64(fx_mul64(a.w, b.w), 2u) + fx_asr64(fx_mul64(a.x, b.x), 2u) +
-                                fx_asr64(fx_mul64(a.y, b.y), 2u) +
-                                fx_asr64(fx_mul64(a.z, b.z), 2u) <
-                            0
-                        ? -1
-                        : 1;
+    const int64_t dot4 = fx_asr64(fx_mul64(a.w, b.w), 2u) + fx_asr64(fx_mul64(a.x, b.x), 2u) +
+                         fx_asr64(fx_mul64(a.y, b.y), 2u) + fx_asr64(fx_mul64(a.z, b.z), 2u);
+    const int64_t sgn = (dot4 < 0) ? INT64_C(-1) : INT64_C(1);
     const int64_t aw = a.w;
     const int64_t ax = a.x;
     const int64_t ay = a.y;
@@ -565,6 +589,9 @@ static imuq_status_t nlerp_raw(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t 
 imuq_status_t imuq_quat_nlerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t t,
                                   imuq_quat_q30_t *out)
 {
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     if ((a.w == 0 && a.x == 0 && a.y == 0 && a.z == 0) ||
         (b.w == 0 && b.x == 0 && b.y == 0 && b.z == 0)) {
         *out = quat(ONE_Q30, 0, 0, 0);
@@ -582,6 +609,9 @@ imuq_status_t imuq_quat_slerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30
     imuq_angle_q29_t omega;
     int32_t s0;
     int32_t s1;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     if (normalize4(a.w, a.x, a.y, a.z, &ua) != IMUQ_OK ||
         normalize4(b.w, b.x, b.y, b.z, &ub) != IMUQ_OK) {
         *out = quat(ONE_Q30, 0, 0, 0);
@@ -591,6 +621,8 @@ imuq_status_t imuq_quat_slerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30
         t = 0;
     } else if (t > ONE_Q30) {
         t = ONE_Q30;
+    } else {
+        /* in [0, 1] */
     }
     dot = fx_mul64(ua.w, ub.w) + fx_mul64(ua.x, ub.x) + fx_mul64(ua.y, ub.y) +
           fx_mul64(ua.z, ub.z);
@@ -598,8 +630,8 @@ imuq_status_t imuq_quat_slerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30
         ub = quat(-ub.w, -ub.x, -ub.y, -ub.z);
     }
     /* 4-D angle between ua and ub: half the rotation angle between them. */
-    omega = imuq_quat_angle_between_q29(ua, ub) >> 1; /* >= 0 */
-    if (omega < (1 << 22)) { /* 2^-7 rad: nlerp's deviation from slerp is < 2e-8 rad */
+    omega = fx_asr32(imuq_quat_angle_between_q29(ua, ub), 1u); /* >= 0 */
+    if (omega < INT32_C(0x00400000)) { /* 2^-7 rad: nlerp's deviation from slerp is < 2e-8 rad */
         return nlerp_raw(ua, ub, t, out);
     }
     /* sin((1 - t) omega) ua + sin(t omega) ub has norm sin(omega): normalising it replaces
@@ -638,16 +670,22 @@ static uint64_t length_q30(imuq_vec3_q30_t v, imuq_vec3_q30_t u)
     const int64_t s = fx_mul64(v.x, u.x) + fx_mul64(v.y, u.y) + fx_mul64(v.z, u.z);
     const uint64_t n2 = (uint64_t)fx_mul64(u.x, u.x) + (uint64_t)fx_mul64(u.y, u.y) +
                         (uint64_t)fx_mul64(u.z, u.z);
-    int64_t d = (int64_t)(n2 - ((uint64_t)1 << 60)); /* (|u|^2 - 1) 2^60, small */
-    uint64_t l = s > 0 ? (uint64_t)s : 0u;
-    if (d > ((int64_t)1 << 33)) {
-        d = (int64_t)1 << 33;
-    } else if (d < -((int64_t)1 << 33)) {
-        d = -((int64_t)1 << 33);
+    const int64_t d_max = INT64_C(0x200000000); /* 2^33 */
+    /* (|u|^2 - 1) 2^60, small: u is unit to a few LSB, so n2 ~ 2^60 fits int64 */
+    int64_t d = (int64_t)n2 - INT64_C(0x1000000000000000);
+    const uint64_t l = s > 0 ? (uint64_t)s : 0u;
+    const uint64_t l_hi = l >> 32;
+    int64_t r;
+    if (d > d_max) {
+        d = d_max;
+    } else if (d < -d_max) {
+        d = -d_max;
+    } else {
+        /* |d| <= 2^33 */
     }
     /* l (1 - d / 2^61) = l - (l / 2^32) (d / 4) / 2^27, both factors 32-bit */
-    return (uint64_t)((int64_t)l -
-                      fx_asr64(fx_mul64((int32_t)(l >> 32), (int32_t)fx_asr64(d, 2u)), 27u));
+    r = (int64_t)l - fx_asr64(fx_mul64((int32_t)l_hi, (int32_t)fx_asr64(d, 2u)), 27u);
+    return (uint64_t)r;
 }
 
 imuq_status_t imuq_quat_from_two_vectors_q30(imuq_vec3_q30_t from, imuq_vec3_q30_t to,
@@ -662,6 +700,9 @@ imuq_status_t imuq_quat_from_two_vectors_q30(imuq_vec3_q30_t from, imuq_vec3_q30
     int64_t cy;
     int64_t cz;
     int64_t tiny;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     if (imuq_vec3_normalize_q30(from, &u) != IMUQ_OK ||
         imuq_vec3_normalize_q30(to, &v) != IMUQ_OK) {
         *out = quat(ONE_Q30, 0, 0, 0);

@@ -32,7 +32,15 @@
 /// A 32x32->64 product is a call to __aeabi_lmul on ARMv6-M; the functions below document how
 /// many they use. No function in this header divides.
 ///
-/// Arguments are passed by value; output pointers of one call must not alias each other.
+/// ## Bad input
+/// There is no NaN or Inf in integers: every int32 / uint32 / uint64 value is accepted and
+/// gives the documented (saturated or clamped) answer, without undefined behaviour. Shift
+/// counts beyond the width give the exact result (0 or -1). The two functions that return a
+/// status (imuq_vec3_normalize_q30, imuq_vec3_direction_q16) return IMUQ_ERR_NULL for a NULL
+/// output and write nothing; imuq_sincos_q30 and imuq_rsqrt_u64 accept NULL outputs.
+///
+/// Arguments are passed by value, so an output pointer may point at an input's storage;
+/// output pointers of one call must not alias each other.
 #ifndef IMUQ_FIXED_H
 #define IMUQ_FIXED_H
 
@@ -97,12 +105,13 @@ typedef struct imuq_vec3_q25 {
 
 // ---- shifts, saturation, add/sub --------------------------------------------------------
 
-/// floor(x / 2^n) for any x, 0 <= n <= 31 (defined-behaviour arithmetic shift right).
+/// floor(x / 2^n) for any x and any n (defined-behaviour arithmetic shift right); n >= 31
+/// gives 0 or -1, the exact answer.
 int32_t imuq_asr_i32(int32_t x, unsigned n);
-/// floor(x / 2^n) for any x, 0 <= n <= 63.
+/// floor(x / 2^n) for any x and any n; n >= 63 gives 0 or -1.
 int64_t imuq_asr_i64(int64_t x, unsigned n);
-/// round(x / 2^n) to nearest, ties towards +inf, for any x, 1 <= n <= 63 (n == 0 returns x).
-/// Cannot overflow (computed as floor(x / 2^n) + bit n-1 of x).
+/// round(x / 2^n) to nearest, ties towards +inf, for any x and n (n == 0 returns x, n >= 64
+/// returns 0). Cannot overflow (computed as floor(x / 2^n) + bit n-1 of x).
 int64_t imuq_rshr_i64(int64_t x, unsigned n);
 /// x clamped to [INT32_MIN, INT32_MAX].
 int32_t imuq_sat_i32(int64_t x);
@@ -124,7 +133,7 @@ int32_t imuq_abs_sat_i32(int32_t a);
 int32_t imuq_mul_q30(int32_t a, int32_t b);
 /// round(a * b / 2^16), Q15.16 x Q15.16 -> Q15.16, rounded, saturating as imuq_mul_q30.
 int32_t imuq_mul_q16(int32_t a, int32_t b);
-/// round(a * b / 2^shift) for 0 <= shift <= 62: the general mixed-format multiply
+/// round(a * b / 2^shift), any shift (>= 64 gives 0): the general mixed-format multiply
 /// (Qa.m x Qb.n -> Q(m + n - shift)). Rounded to nearest; saturates to the int32 range.
 int32_t imuq_mul_shift_i32(int32_t a, int32_t b, unsigned shift);
 
@@ -146,7 +155,9 @@ imuq_q30_t imuq_rsqrt_q30(imuq_q30_t x);
 /// General inverse square root of an unsigned 64-bit value, in floating form:
 /// returns m in [2^30, 2^31] (Q1.30 mantissa in [1, 2]) and sets *exp so that
 /// 1/sqrt(x) ~= m * 2^(-30 - *exp) (*exp in [1, 32]); error <= 1 LSB of m (measured 0.51).
-/// x == 0 returns 0 and *exp = 0; exp may be NULL. Used by every normalisation in imuq.
+/// Every uint64 x is accepted (UINT64_MAX gives m = 2^30, *exp = 32).
+/// x == 0 (1/sqrt(0) is unbounded) returns 0, which no other x returns, and sets *exp = 0.
+/// exp may be NULL: m is still returned, nothing is written. Used by every normalisation.
 /// Method: even-shift normalisation to X in [1, 4), a linear minimax seed (2.2 %) and two
 /// Newton steps (12 products of 32x32->64), or, when X is within 2^-10 of 1 or 4 (nearly
 /// unit vectors), the seed (3 - X) / 2; then one Newton step in extended precision.
@@ -164,8 +175,9 @@ void imuq_sincos_q30(imuq_angle_q29_t angle, imuq_q30_t *sin_out, imuq_q30_t *co
 imuq_q30_t imuq_sin_q30(imuq_angle_q29_t angle);
 /// cos(angle), see imuq_sincos_q30.
 imuq_q30_t imuq_cos_q30(imuq_angle_q29_t angle);
-/// atan2(y, x) in Q2.29 rad, (-pi, pi]. y and x in any one common format (the ratio matters).
-/// atan2(0, 0) returns 0; atan2(0, x < 0) returns +pi. Method: CORDIC vectoring, 31
+/// atan2(y, x) in Q2.29 rad, (-pi, pi]. y and x in any one common format (the ratio matters);
+/// every int32 pair is accepted (INT32_MIN included). atan2(0, 0) (no direction) returns 0,
+/// as C's atan2f(+0, +0) does; atan2(0, x < 0) returns +pi. Method: CORDIC vectoring, 31
 /// iterations with rounded shifts on operands pre-normalised to [2^28, 2^29], a 31-entry atan
 /// table (124 bytes); no multiply, no divide. Error <= 2e-8 rad measured (bound asserted:
 /// 1.7e-5 rad).
@@ -193,9 +205,11 @@ int32_t imuq_vec3_dot_q30(imuq_vec3_q30_t a, imuq_vec3_q30_t b);
 imuq_vec3_q30_t imuq_vec3_cross_q30(imuq_vec3_q30_t a, imuq_vec3_q30_t b);
 /// Unit vector (Q1.30) in the direction of v, whose components may be in any one format
 /// (Q1.30, Q15.16, raw counts: only the direction matters). Error <= 2 LSB per component.
-/// A zero vector writes (0, 0, 0) and returns IMUQ_ERR_DEGENERATE.
+/// Every int32 component is accepted (INT32_MIN included). A zero vector writes (0, 0, 0)
+/// and returns IMUQ_ERR_DEGENERATE; out == NULL returns IMUQ_ERR_NULL. out may point at v.
 imuq_status_t imuq_vec3_normalize_q30(imuq_vec3_q30_t v, imuq_vec3_q30_t *out);
-/// Unit vector (Q1.30) in the direction of a Q15.16 vector; as imuq_vec3_normalize_q30.
+/// Unit vector (Q1.30) in the direction of a Q15.16 vector; as imuq_vec3_normalize_q30
+/// (zero: (0, 0, 0) and IMUQ_ERR_DEGENERATE; out == NULL: IMUQ_ERR_NULL).
 imuq_status_t imuq_vec3_direction_q16(imuq_vec3_q16_t v, imuq_vec3_q30_t *out);
 
 #ifdef __cplusplus

@@ -4,10 +4,11 @@
 /// These use float arithmetic, so they live in src/fixed_conv.c, outside the integer-only
 /// path: a Cortex-M0 build of the fixed-point filter need not link them. Formats: fixed.h.
 ///
-/// Float -> fixed conversions round to nearest, saturate values outside the format's range
-/// to INT32_MIN / INT32_MAX (UINT32_MAX / 0 for the unsigned dt), and map NaN to 0 (the
-/// documented answer for bad input). Fixed -> float conversions are exact up to float
-/// rounding (24-bit mantissa). Arguments are passed by value; no aliasing concerns.
+/// Float -> fixed conversions round to nearest (ties away from zero), saturate values outside
+/// the format's range, +Inf and -Inf to INT32_MAX / INT32_MIN (UINT32_MAX / 0 for the
+/// unsigned dt), map NaN to 0 (the documented answer for bad input) and denormals to 0.
+/// Fixed -> float conversions are exact up to float rounding (24-bit mantissa) and always
+/// finite. Arguments and results are passed by value; no pointers, no aliasing concerns.
 #ifndef IMUQ_FIXED_CONV_H
 #define IMUQ_FIXED_CONV_H
 
@@ -23,9 +24,10 @@
 extern "C" {
 #endif
 
-/// x * 2^frac_bits rounded, saturated to int32; NaN -> 0. frac_bits in [0, 62].
+/// x * 2^frac_bits rounded, saturated to int32; NaN -> 0. frac_bits in [0, 62] (larger values
+/// are treated as 62).
 int32_t imuq_fixed_from_f32(float x, unsigned frac_bits);
-/// x / 2^frac_bits as float. frac_bits in [0, 62].
+/// x / 2^frac_bits as float. frac_bits in [0, 62] (larger values are treated as 62).
 float imuq_fixed_to_f32(int32_t x, unsigned frac_bits);
 
 /// Q1.30 from float (saturates outside [-2, 2), NaN -> 0).

@@ -17,8 +17,10 @@
 ///
 /// Arguments are passed by value, so they may alias; an output pointer may point at an input
 /// value's storage. Functions returning a status write a documented fallback (the identity)
-/// on error. No function has undefined behaviour for any int32 input; results that do not
-/// fit saturate ("scaling and overflow behaviour" per function). Nothing divides (a Cortex-M0
+/// on error, except for a NULL output pointer: that returns IMUQ_ERR_NULL and writes nothing
+/// (never a crash). No function has undefined behaviour for any int32 input (there is no
+/// NaN in integers); results that do not fit saturate ("scaling and overflow behaviour" per
+/// function). Nothing divides (a Cortex-M0
 /// has no divide instruction): slerp normalises instead of dividing by sin(omega).
 ///
 /// Accuracy (measured by test/test_quat_q30.c and `make fixed-report`; see
@@ -83,6 +85,7 @@ imuq_q30_t imuq_quat_norm_sq_q30(imuq_quat_q30_t q);
 /// identity and returns IMUQ_ERR_DEGENERATE. A nearly unit q (| |q|^2 - 1 | <= 2^-8, the
 /// filter case) takes 4 + 2 + 4 products (1/|q| as a cubic in 1 - |q|^2; ~610 Cortex-M0
 /// instructions), any other q 4 + 5..12 + 4 (imuq_rsqrt_u64; ~1,040); no division.
+/// out == NULL returns IMUQ_ERR_NULL; out may point at q.
 imuq_status_t imuq_quat_normalize_q30(imuq_quat_q30_t q, imuq_quat_q30_t *out);
 /// Rotates v by q / |q|: q (0, v) q* (sensor -> earth), as R v with the homogeneous matrix in
 /// Q31 and a first-order 1/|q|^2 correction (a q with | |q|^2 - 1 | > 2^-14 is normalised
@@ -103,24 +106,27 @@ imuq_vec3_q16_t imuq_quat_rotate_inv_q16(imuq_quat_q30_t q, imuq_vec3_q16_t v);
 /// formed exactly in 64-bit. For |h| <= 0.5 rad per axis (e.g. 2000 deg/s at >= 70 Hz)
 /// exp(h) is a degree-12 series in |h|^2 (truncation < 2e-12): error <= 4 LSB per component
 /// relative to the exact step. Larger steps halve h k times (k <= 7) and square back,
-/// with error <= 2^k * 2 LSB (<= 2.4e-7). dt == 0 returns q normalised.
-/// Zero q writes the identity and returns IMUQ_ERR_DEGENERATE.
+/// with error <= 2^k * 2 LSB (<= 2.4e-7). dt == 0 or omega == 0 returns q normalised; a
+/// non-unit q is normalised. Zero q writes the identity and returns IMUQ_ERR_DEGENERATE;
+/// out == NULL returns IMUQ_ERR_NULL; out may point at q.
 imuq_status_t imuq_quat_integrate_q30(imuq_quat_q30_t q, imuq_vec3_q25_t omega_rad_s,
                                       imuq_dt_q32_t dt_s, imuq_quat_q30_t *out);
 /// Rotation matrix (Q1.30 elements in [-1, 1]) of q, which is normalised first.
-/// Zero q writes the identity matrix and returns IMUQ_ERR_DEGENERATE.
+/// Zero q writes the identity matrix and returns IMUQ_ERR_DEGENERATE; out == NULL returns
+/// IMUQ_ERR_NULL.
 imuq_status_t imuq_quat_to_mat3_q30(imuq_quat_q30_t q, imuq_mat3_q30_t *out);
 /// ZYX Euler angles of q (normalised first), each Q2.29 rad, error <= 1.7e-5 rad (measured
 /// <= 1.2e-6 within 0.02 rad of gimbal lock, RMS 2e-8). pitch = atan2(-m20, sqrt(m00^2 +
 /// m10^2)) stays accurate near +/-90 degrees. When cos(pitch) < 2^-12 returns
 /// IMUQ_INFO_GIMBAL_LOCK with roll = 0 and the whole rotation about the vertical in yaw.
-/// Zero q writes zeros and returns IMUQ_ERR_DEGENERATE.
+/// Zero q writes zeros and returns IMUQ_ERR_DEGENERATE; out == NULL returns IMUQ_ERR_NULL.
 imuq_status_t imuq_quat_to_euler_q30(imuq_quat_q30_t q, imuq_euler_q29_t *out);
 /// Unit quaternion of ZYX Euler angles (Q2.29 rad, any value).
 imuq_quat_q30_t imuq_quat_from_euler_q30(imuq_euler_q29_t e);
 /// Unit quaternion (w >= 0 for |angle| <= pi) of a rotation by angle (Q2.29 rad, any value in
 /// [-4, 4)) about axis, whose components may be in any one int32 format (normalised
-/// internally). A zero axis writes the identity and returns IMUQ_ERR_DEGENERATE.
+/// internally). A zero axis writes the identity and returns IMUQ_ERR_DEGENERATE; out == NULL
+/// returns IMUQ_ERR_NULL.
 imuq_status_t imuq_quat_from_axis_angle_q30(imuq_vec3_q30_t axis, imuq_angle_q29_t angle,
                                             imuq_quat_q30_t *out);
 /// Angle of the rotation from a to b, Q2.29 rad in [0, pi] (q and -q are the same
@@ -132,20 +138,22 @@ imuq_angle_q29_t imuq_quat_angle_between_q29(imuq_quat_q30_t a, imuq_quat_q30_t 
 imuq_quat_q30_t imuq_quat_canonical_q30(imuq_quat_q30_t q);
 /// Normalised linear interpolation from a (t = 0) to b (t = 1) on the shortest path;
 /// t in Q1.30, any value (outside [0, 1] extrapolates). A zero result (or zero input) writes
-/// the identity and returns IMUQ_ERR_DEGENERATE.
+/// the identity and returns IMUQ_ERR_DEGENERATE; out == NULL returns IMUQ_ERR_NULL. out may
+/// point at a or b.
 imuq_status_t imuq_quat_nlerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t t,
                                   imuq_quat_q30_t *out);
 /// Spherical linear interpolation (constant angular speed) from a to b on the shortest path,
 /// t in Q1.30 in [0, 1] (values outside are clamped). Inputs are normalised. Falls back to
 /// nlerp when the 4-D angle between a and b is below 2^-7 rad (deviation < 2e-8 rad). The
 /// division by sin(omega) is replaced by a normalisation. Error <= 2e-7 rad.
-/// Zero input writes the identity and returns IMUQ_ERR_DEGENERATE.
+/// Zero input writes the identity and returns IMUQ_ERR_DEGENERATE; out == NULL returns
+/// IMUQ_ERR_NULL. out may point at a or b.
 imuq_status_t imuq_quat_slerp_q30(imuq_quat_q30_t a, imuq_quat_q30_t b, imuq_q30_t t,
                                   imuq_quat_q30_t *out);
 /// Shortest-arc unit quaternion rotating the direction of `from` onto the direction of `to`;
 /// both vectors may be in any one int32 format (normalised internally). Antiparallel vectors
 /// give a 180 degree rotation about an axis perpendicular to `from`. A zero vector writes the
-/// identity and returns IMUQ_ERR_DEGENERATE.
+/// identity and returns IMUQ_ERR_DEGENERATE; out == NULL returns IMUQ_ERR_NULL.
 imuq_status_t imuq_quat_from_two_vectors_q30(imuq_vec3_q30_t from, imuq_vec3_q30_t to,
                                              imuq_quat_q30_t *out);
 
