@@ -339,7 +339,7 @@ static COLD imuq_status_t update_slow(imuq_madgwick_f32_t *self, float gx, float
         return IMUQ_ERR_NOT_INIT;
     }
     if (!(dt_s > 0.0f && dt_s <= self->dt_max_s)) {
-        return reject(self, IMUQ_ISFINITE(dt_s) ? IMUQ_ERR_RANGE : IMUQ_ERR_NOT_FINITE);
+        return reject(self, bad); /* a non-finite input anywhere takes precedence over RANGE */
     }
     an = FMA(az, az, FMA(ay, ay, ax * ax));
     if (!(an > NORM_SQ_MIN && an < NORM_SQ_MAX)) {

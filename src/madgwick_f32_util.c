@@ -11,10 +11,27 @@
 #define NORM_SQ_MIN IMUQ_MADGWICK_NORM_SQ_MIN
 #define MAG_HORIZ_SQ_MIN IMUQ_MADGWICK_MAG_HORIZ_SQ_MIN
 
+/* Saturation bound of the linear-acceleration inputs: far above any sensor, and low enough that
+ * acc - g_norm up and its rotation cannot overflow. */
+#define LIN_ACC_MAX 1e30f
+
 /* x - x is 0 for finite x and NaN for +-Inf and NaN. */
 static bool finite3(imuq_vec3_f32_t v)
 {
     return IMUQ_ISFINITE((v.x - v.x) + (v.y - v.y) + (v.z - v.z));
+}
+
+static float sat_lin(float x)
+{
+    float r = x;
+    if (x > LIN_ACC_MAX) {
+        r = LIN_ACC_MAX;
+    } else if (x < -LIN_ACC_MAX) {
+        r = -LIN_ACC_MAX;
+    } else {
+        /* in range: unchanged */
+    }
+    return r;
 }
 
 void imuq_madgwick_first_sample_f32(imuq_madgwick_f32_t *self, imuq_vec3_f32_t a,
@@ -91,12 +108,15 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
                                                  imuq_vec3_f32_t *sensor, imuq_vec3_f32_t *earth)
 {
     const imuq_vec3_f32_t zero = {0.0f, 0.0f, 0.0f};
+    imuq_vec3_f32_t a;
     imuq_vec3_f32_t lin;
     imuq_status_t st = IMUQ_OK;
     if (self == NULL) {
         st = IMUQ_ERR_NULL;
     } else if (!finite3(acc) || !IMUQ_ISFINITE(g_norm)) {
         st = IMUQ_ERR_NOT_FINITE;
+    } else {
+        /* valid input: st stays IMUQ_OK */
     }
     if (st != IMUQ_OK) {
         if (sensor != NULL) {
@@ -107,7 +127,11 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
         }
         return st;
     }
-    lin = imuq_vec3_sub_f32(acc, imuq_vec3_scale_f32(imuq_madgwick_get_gravity_f32(self), g_norm));
+    a.x = sat_lin(acc.x);
+    a.y = sat_lin(acc.y);
+    a.z = sat_lin(acc.z);
+    lin = imuq_vec3_sub_f32(
+        a, imuq_vec3_scale_f32(imuq_madgwick_get_gravity_f32(self), sat_lin(g_norm)));
     if (sensor != NULL) {
         *sensor = lin;
     }

@@ -25,6 +25,9 @@
 #define GYR_MAX_SQ 1e6f
 #define ACC_MAX_SQ 1e8f
 #define MAG_MAX_SQ 1e24f
+/* The stand-alone low-pass (imuq_robust_lp2_*) ignores inputs at or above this magnitude: the
+ * output of a stable filter stays within ~1.1 times its inputs, so no state can overflow. */
+#define LP2_ABS_MAX 1e30f
 /* Below this squared length (m/s^2)^2 the accelerometer is treated as absent. */
 #define ACC_MIN_SQ 1e-6f
 /* sin^2(0.6 deg): a field closer than this to vertical carries no heading. */
@@ -217,10 +220,12 @@ imuq_status_t imuq_robust_lp2_init_f32(imuq_robust_lp2_f32_t *lp, float tau_s, f
     if (!IMUQ_ISFINITE(tau_s) || !IMUQ_ISFINITE(dt_s) || !IMUQ_ISFINITE(y0)) {
         return IMUQ_ERR_NOT_FINITE;
     }
-    if (!(dt_s > 0.0f) || !(tau_s >= dt_s)) {
+    if (!(dt_s > 0.0f) || !(tau_s >= dt_s) || !(IMUQ_FABSF(y0) < LP2_ABS_MAX)) {
         return IMUQ_ERR_RANGE;
     }
-    lp2_gains(SQRT_HALF_F / tau_s, dt_s, &lp->k_e, &lp->k_p);
+    /* x = (sqrt(1/2) / tau) dt formed as sqrt(1/2) (dt / tau): dt / tau is in (0, 1] for every
+     * accepted pair, while 1 / tau overflows for tau below ~2e-39 */
+    lp2_gains(SQRT_HALF_F * (dt_s / tau_s), 1.0f, &lp->k_e, &lp->k_p);
     lp->y = y0;
     lp->u = y0;
     return IMUQ_OK;
@@ -231,7 +236,7 @@ float imuq_robust_lp2_step_f32(imuq_robust_lp2_f32_t *lp, float x)
     if (lp == NULL) {
         return 0.0f;
     }
-    if (IMUQ_ISFINITE(x)) {
+    if (IMUQ_FABSF(x) < LP2_ABS_MAX) { /* false for NaN and +-Inf as well */
         lp2_step(lp->k_e, lp->k_p, &lp->y, &lp->lo, &lp->p, &lp->u, x);
     }
     return lp->y;
@@ -691,6 +696,11 @@ imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self)
 imuq_status_t imuq_robust_get_euler_f32(const imuq_robust_f32_t *self, imuq_euler_f32_t *out)
 {
     if (self == NULL || out == NULL) {
+        if (out != NULL) {
+            out->roll = 0.0f;
+            out->pitch = 0.0f;
+            out->yaw = 0.0f;
+        }
         return IMUQ_ERR_NULL;
     }
     return imuq_quat_to_euler_f32(imuq_robust_get_quat_f32(self), out);

@@ -19,15 +19,19 @@
 /// - NULL self: IMUQ_ERR_NULL, nothing happens.
 /// - NaN or Inf in any input (gyro, acc, mag or dt): sample rejected, state unchanged except
 ///   the rejection counter and IMUQ_MADGWICK_FLAG_REJECTED; returns IMUQ_ERR_NOT_FINITE.
-/// - dt <= 0 or dt > cfg.dt_max_s: sample rejected as above; returns IMUQ_ERR_RANGE.
+/// - dt <= 0 or dt > cfg.dt_max_s: sample rejected as above; returns IMUQ_ERR_RANGE. A
+///   subnormal dt > 0 is a valid (tiny) step.
 /// - finite but physically impossible magnitudes: acc or mag with |v|^2 >= 1e30 (components
 ///   beyond ~1e15 in the caller's unit), or a gyro so large that the step overflows: rejected
-///   as above with IMUQ_ERR_RANGE. A NaN or Inf anywhere in the same sample takes precedence
-///   (IMUQ_ERR_NOT_FINITE).
-/// - acceleration of zero length (or too small to normalise): gyroscope-only integration for
-///   this sample, IMUQ_MADGWICK_FLAG_GYRO_ONLY set, returns IMUQ_OK.
-/// - magnetometer of zero length, or within about 0.6 degrees of parallel to the measured
-///   acceleration (no horizontal component): IMU update for this sample,
+///   as above with IMUQ_ERR_RANGE.
+/// - A NaN or Inf anywhere in the sample takes precedence over every RANGE case above (bad dt
+///   included): IMUQ_ERR_NOT_FINITE.
+/// - acceleration of zero length (or too small to normalise: |acc|^2 <= 1e-30, which includes
+///   subnormal components): gyroscope-only integration for this sample,
+///   IMUQ_MADGWICK_FLAG_GYRO_ONLY set, returns IMUQ_OK (before start-up nothing is integrated).
+/// - magnetometer of zero length (|mag|^2 <= 1e-30, subnormal components included), or within
+///   about 0.6 degrees of the vertical of the current estimate (no horizontal component): IMU
+///   update for this sample,
 ///   IMUQ_MADGWICK_FLAG_IMU_ONLY set, returns IMUQ_OK.
 /// No input sequence produces a NaN or a non-unit quaternion.
 #ifndef IMUQ_MADGWICK_F32_H
@@ -59,8 +63,8 @@ typedef enum imuq_madgwick_start {
 
 /// Filter configuration. Validated by imuq_madgwick_init_f32.
 typedef struct imuq_madgwick_config_f32 {
-    float beta;      ///< rad/s, >= 0: gradient-descent gain (Madgwick's beta; 0 = gyro only).
-    float zeta;      ///< rad/s^2, >= 0: gyro-bias drift gain (Madgwick's zeta; 0 = off).
+    float beta;      ///< rad/s, [0, 1e6]: gradient-descent gain (Madgwick's beta; 0 = gyro only).
+    float zeta;      ///< rad/s^2, [0, 1e6]: gyro-bias drift gain (Madgwick's zeta; 0 = off).
     float dt_max_s;  ///< s, in (0, 10]: a sample with a larger dt is rejected.
     imuq_earth_frame_t earth;    ///< Earth frame of every output and of set_quaternion.
     imuq_madgwick_start_t start; ///< Start-up behaviour (also after reset).
@@ -74,10 +78,10 @@ extern const imuq_madgwick_config_f32_t imuq_madgwick_default_config_f32;
 
 /// Flags word bits (imuq_madgwick_get_flags_f32). All but INITIALISED describe the last
 /// update call.
-#define IMUQ_MADGWICK_FLAG_INITIALISED (1u << 0) ///< An orientation has been set (start-up done).
-#define IMUQ_MADGWICK_FLAG_GYRO_ONLY (1u << 1)   ///< Last sample: acc unusable, gyro integration only.
-#define IMUQ_MADGWICK_FLAG_IMU_ONLY (1u << 2)    ///< Last MARG sample: mag unusable, IMU update.
-#define IMUQ_MADGWICK_FLAG_REJECTED (1u << 3)    ///< Last sample rejected (non-finite or bad dt).
+#define IMUQ_MADGWICK_FLAG_INITIALISED ((uint32_t)1u << 0) ///< An orientation has been set (start-up done).
+#define IMUQ_MADGWICK_FLAG_GYRO_ONLY ((uint32_t)1u << 1)   ///< Last sample: acc unusable, gyro integration only.
+#define IMUQ_MADGWICK_FLAG_IMU_ONLY ((uint32_t)1u << 2)    ///< Last MARG sample: mag unusable, IMU update.
+#define IMUQ_MADGWICK_FLAG_REJECTED ((uint32_t)1u << 3)    ///< Last sample rejected (non-finite or bad dt).
 
 /// Filter state. Caller-owned; treat the members as private (use the functions below).
 typedef struct imuq_madgwick_f32 {
@@ -95,6 +99,7 @@ typedef struct imuq_madgwick_f32 {
 } imuq_madgwick_f32_t;
 
 /// Validates cfg and initialises self (orientation per cfg->start, zero bias, counters zero).
+/// Subnormal beta or zeta are valid (they act as zero); dt_max_s = 0 is not.
 /// @return IMUQ_OK; IMUQ_ERR_NULL if self or cfg is NULL; IMUQ_ERR_CONFIG if a field is out of
 ///         range or not finite (self is then left unusable: updates return IMUQ_ERR_NOT_INIT).
 imuq_status_t imuq_madgwick_init_f32(imuq_madgwick_f32_t *self,
@@ -104,8 +109,8 @@ imuq_status_t imuq_madgwick_init_f32(imuq_madgwick_f32_t *self,
 /// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT before a successful init.
 imuq_status_t imuq_madgwick_reset_f32(imuq_madgwick_f32_t *self);
 
-/// Sets the orientation (sensor -> earth in cfg.earth; normalised here) and marks the filter
-/// initialised. Bias is kept.
+/// Sets the orientation (sensor -> earth in cfg.earth; normalised here, so any finite non-zero
+/// scale, subnormal to FLT_MAX, is accepted) and marks the filter initialised. Bias is kept.
 /// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT; IMUQ_ERR_NOT_FINITE or
 ///         IMUQ_ERR_DEGENERATE for a non-finite or zero q (state unchanged).
 imuq_status_t imuq_madgwick_set_quaternion_f32(imuq_madgwick_f32_t *self, imuq_quat_f32_t q);
@@ -128,8 +133,9 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
 /// Identity when self is NULL or not initialised.
 imuq_quat_f32_t imuq_madgwick_get_quat_f32(const imuq_madgwick_f32_t *self);
 
-/// Euler ZYX angles (rad) of the estimate in cfg.earth.
-/// @return IMUQ_OK; IMUQ_INFO_GIMBAL_LOCK (see imuq_quat_to_euler_f32); IMUQ_ERR_NULL.
+/// Euler ZYX angles (rad) of the estimate in cfg.earth (zero angles before init).
+/// @return IMUQ_OK; IMUQ_INFO_GIMBAL_LOCK (see imuq_quat_to_euler_f32); IMUQ_ERR_NULL for a
+///         NULL self (*out = zero angles) or a NULL out.
 imuq_status_t imuq_madgwick_get_euler_f32(const imuq_madgwick_f32_t *self, imuq_euler_f32_t *out);
 
 /// Unit vector of "up" (the direction the accelerometer reads at rest, opposite to the
@@ -138,7 +144,9 @@ imuq_vec3_f32_t imuq_madgwick_get_gravity_f32(const imuq_madgwick_f32_t *self);
 
 /// Linear acceleration: acc minus the gravity reading g_norm * up expected from the estimate,
 /// in the sensor frame (*sensor) and in cfg.earth (*earth). acc and g_norm in the same unit
-/// (e.g. m/s^2 and 9.80665, or g and 1). Either output pointer may be NULL.
+/// (e.g. m/s^2 and 9.80665, or g and 1). Either output pointer may be NULL. Finite components
+/// of acc and a g_norm beyond +/-1e30 saturate to +/-1e30 first, so the outputs are always
+/// finite (the float analogue of the fixed-point filter's saturation).
 /// @return IMUQ_OK; IMUQ_ERR_NULL (self NULL); IMUQ_ERR_NOT_FINITE for non-finite acc or
 ///         g_norm (outputs receive zero).
 imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self,
@@ -155,7 +163,7 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
 imuq_status_t imuq_madgwick_residual_f32(const imuq_madgwick_f32_t *self, imuq_vec3_f32_t acc,
                                          imuq_vec3_f32_t mag, float *out);
 
-/// Gyro bias estimate, rad/s, sensor frame (zero while zeta == 0). Zero for NULL.
+/// Gyro bias estimate, rad/s, sensor frame (zero while zeta == 0). Zero for NULL or before init.
 imuq_vec3_f32_t imuq_madgwick_get_bias_f32(const imuq_madgwick_f32_t *self);
 
 /// The flags word (IMUQ_MADGWICK_FLAG_* bits); 0 for NULL.

@@ -75,8 +75,12 @@ typedef struct imuq_madgwick_q30 {
     uint8_t reserved;
 } imuq_madgwick_q30_t;
 
-/// Validates cfg and initialises self (orientation per cfg->start, zero bias).
-/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_CONFIG for a field out of range (self unusable).
+/// Validates cfg and initialises self (orientation per cfg->start, zero bias). beta = 0 and
+/// zeta = 0 are valid (gyro only, no bias tracking); every dt_max > 0 up to UINT32_MAX
+/// (~1 s) is valid.
+/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_CONFIG for a field out of range: beta or zeta
+///         negative or above 16 rad/s (INT32 extremes included), dt_max = 0, gyro_lsb_q37 <= 0,
+///         an unknown earth or start (self is then unusable: updates return IMUQ_ERR_NOT_INIT).
 imuq_status_t imuq_madgwick_init_q30(imuq_madgwick_q30_t *self,
                                      const imuq_madgwick_config_q30_t *cfg);
 
@@ -85,13 +89,18 @@ imuq_status_t imuq_madgwick_init_q30(imuq_madgwick_q30_t *self,
 imuq_status_t imuq_madgwick_reset_q30(imuq_madgwick_q30_t *self);
 
 /// Sets the orientation (sensor -> earth in cfg.earth, Q1.30, normalised here) and marks the
-/// filter initialised. @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT; IMUQ_ERR_DEGENERATE
-/// for a zero q (state unchanged).
+/// filter initialised. Any non-zero scale is accepted, INT32_MIN / INT32_MAX components
+/// included. @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT; IMUQ_ERR_DEGENERATE for a zero
+/// q (state unchanged).
 imuq_status_t imuq_madgwick_set_quaternion_q30(imuq_madgwick_q30_t *self, imuq_quat_q30_t q);
 
 /// One IMU update: gyro Q6.25 rad/s, acc any scale (see the file comment), dt UQ0.32 s.
+/// Every gyro value is accepted (INT32_MIN / INT32_MAX included: the per-step half-angle is
+/// limited to 0.25 rad, the quaternion stays unit).
 /// @return IMUQ_OK (also for gyro-only samples); IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT;
-///         IMUQ_ERR_RANGE (sample rejected: bad dt or an input component beyond +/-2^30).
+///         IMUQ_ERR_RANGE (sample rejected, state unchanged except the counter and the flags:
+///         dt == 0, dt > dt_max, or an acc/mag component beyond +/-2^30, INT32_MIN and
+///         INT32_MAX included).
 imuq_status_t imuq_madgwick_update_imu_q30(imuq_madgwick_q30_t *self, imuq_vec3_q25_t gyr,
                                            imuq_vec3_q16_t acc, imuq_dt_q32_t dt);
 
@@ -101,8 +110,10 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
                                             imuq_dt_q32_t dt);
 
 /// IMU update from raw int16 sensor counts (gyro scaled by cfg.gyro_lsb_q37) and dt in
-/// microseconds (dt_us >= 1,000,000 is treated as 1 s, then checked against dt_max).
-/// NULL arrays return IMUQ_ERR_NULL. @return as update_imu.
+/// microseconds (dt_us >= 1,000,000 is treated as 1 s, then checked against dt_max, so with
+/// any dt_max below 1 s it is rejected; dt_us = 0 is rejected). Every int16 count is accepted
+/// (INT16_MIN / INT16_MAX included). NULL self or arrays return IMUQ_ERR_NULL (nothing read).
+/// @return as update_imu.
 imuq_status_t imuq_madgwick_update_imu_raw_q30(imuq_madgwick_q30_t *self, const int16_t gyr[3],
                                                const int16_t acc[3], uint32_t dt_us);
 
@@ -115,15 +126,16 @@ imuq_status_t imuq_madgwick_update_marg_raw_q30(imuq_madgwick_q30_t *self, const
 imuq_quat_q30_t imuq_madgwick_get_quat_q30(const imuq_madgwick_q30_t *self);
 
 /// Euler ZYX angles (Q2.29 rad) of the estimate in cfg.earth.
-/// @return as imuq_quat_to_euler_q30; IMUQ_ERR_NULL.
+/// @return as imuq_quat_to_euler_q30; IMUQ_ERR_NULL for a NULL self (*out = zero angles) or a
+///         NULL out.
 imuq_status_t imuq_madgwick_get_euler_q30(const imuq_madgwick_q30_t *self, imuq_euler_q29_t *out);
 
 /// Unit "up" vector (Q1.30) in the sensor frame per the estimate. (0, 0, 1) for NULL.
 imuq_vec3_q30_t imuq_madgwick_get_gravity_q30(const imuq_madgwick_q30_t *self);
 
 /// Linear acceleration acc - g_norm * up, in the sensor frame and in cfg.earth, all in one
-/// Q15.16 unit (e.g. m/s^2 with g_norm = 9.80665 in Q15.16); results saturate. Either output
-/// may be NULL. @return IMUQ_OK; IMUQ_ERR_NULL (self NULL; outputs receive zero).
+/// Q15.16 unit (e.g. m/s^2 with g_norm = 9.80665 in Q15.16); results saturate to the int32
+/// range (INT32 extremes of acc and g_norm included). Either output may be NULL. @return IMUQ_OK; IMUQ_ERR_NULL (self NULL; outputs receive zero).
 imuq_status_t imuq_madgwick_get_linear_accel_q30(const imuq_madgwick_q30_t *self,
                                                  imuq_vec3_q16_t acc, imuq_q16_t g_norm,
                                                  imuq_vec3_q16_t *sensor, imuq_vec3_q16_t *earth);

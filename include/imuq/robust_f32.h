@@ -26,10 +26,14 @@
 /// - dt <= 0 or dt > cfg.dt_max_s, or a physically impossible magnitude (|gyro| >= 1000 rad/s,
 ///   |acc| >= 1e4 m/s^2, |mag| >= 1e12 in its unit): sample rejected as above; returns
 ///   IMUQ_ERR_RANGE.
-/// - acceleration of (near) zero length, below 1e-3 m/s^2: gyroscope-only integration for
-///   this sample (the low-pass holds), IMUQ_ROBUST_FLAG_GYRO_ONLY set, returns IMUQ_OK.
-/// - magnetometer of zero length, or within about 0.6 degrees of vertical (no horizontal
-///   component): IMU update for this sample, IMUQ_ROBUST_FLAG_IMU_ONLY set, returns IMUQ_OK.
+///   A NaN or Inf anywhere in the same sample takes precedence (IMUQ_ERR_NOT_FINITE). A
+///   subnormal dt > 0 is a valid (tiny) step.
+/// - acceleration of (near) zero length, below 1e-3 m/s^2 (subnormal components included):
+///   gyroscope-only integration for this sample (the low-pass holds),
+///   IMUQ_ROBUST_FLAG_GYRO_ONLY set, returns IMUQ_OK.
+/// - magnetometer of (near) zero length (|mag|^2 <= 1e-20, subnormal components included), or
+///   within about 0.6 degrees of vertical (no horizontal component): IMU update for this
+///   sample, IMUQ_ROBUST_FLAG_IMU_ONLY set, returns IMUQ_OK.
 /// No input sequence produces a NaN or a non-unit quaternion.
 ///
 /// Field references and heading start with a growing memory: gain max(2 / (n + 1), dt / tau)
@@ -90,15 +94,15 @@ typedef struct imuq_robust_config_f32 {
 extern const imuq_robust_config_f32_t imuq_robust_default_config_f32;
 
 /// Flags word bits (imuq_robust_get_flags_f32). All but INITIALISED describe the last update.
-#define IMUQ_ROBUST_FLAG_INITIALISED (1u << 0) ///< A valid sample has set the orientation.
-#define IMUQ_ROBUST_FLAG_GYRO_ONLY (1u << 1)   ///< Acc unusable: gyro integration only.
-#define IMUQ_ROBUST_FLAG_IMU_ONLY (1u << 2)    ///< MARG call, mag unusable: IMU update.
-#define IMUQ_ROBUST_FLAG_REJECTED (1u << 3)    ///< Sample rejected (non-finite or bad dt).
-#define IMUQ_ROBUST_FLAG_AT_REST (1u << 4)     ///< Rest detected.
-#define IMUQ_ROBUST_FLAG_BIAS_LEARNING (1u << 5) ///< Bias estimate updated by this sample.
-#define IMUQ_ROBUST_FLAG_ACC_GATED (1u << 6)   ///< Jerk gate active: low-pass input paused.
-#define IMUQ_ROBUST_FLAG_MAG_REJECTED (1u << 7) ///< Field disturbed: heading weight zero.
-#define IMUQ_ROBUST_FLAG_MAG_NEW_FIELD (1u << 8) ///< This sample accepted a new field reference.
+#define IMUQ_ROBUST_FLAG_INITIALISED ((uint32_t)1u << 0) ///< A valid sample has set the orientation.
+#define IMUQ_ROBUST_FLAG_GYRO_ONLY ((uint32_t)1u << 1)   ///< Acc unusable: gyro integration only.
+#define IMUQ_ROBUST_FLAG_IMU_ONLY ((uint32_t)1u << 2)    ///< MARG call, mag unusable: IMU update.
+#define IMUQ_ROBUST_FLAG_REJECTED ((uint32_t)1u << 3)    ///< Sample rejected (non-finite or bad dt).
+#define IMUQ_ROBUST_FLAG_AT_REST ((uint32_t)1u << 4)     ///< Rest detected.
+#define IMUQ_ROBUST_FLAG_BIAS_LEARNING ((uint32_t)1u << 5) ///< Bias estimate updated by this sample.
+#define IMUQ_ROBUST_FLAG_ACC_GATED ((uint32_t)1u << 6)   ///< Jerk gate active: low-pass input paused.
+#define IMUQ_ROBUST_FLAG_MAG_REJECTED ((uint32_t)1u << 7) ///< Field disturbed: heading weight zero.
+#define IMUQ_ROBUST_FLAG_MAG_NEW_FIELD ((uint32_t)1u << 8) ///< This sample accepted a new field reference.
 
 /// Parameters derived from the config by init (private).
 typedef struct imuq_robust_params_f32 {
@@ -153,7 +157,9 @@ typedef struct imuq_robust_f32 {
     uint8_t reserved[2];
 } imuq_robust_f32_t;
 
-/// Validates cfg and initialises self (identity, zero bias, counters zero).
+/// Validates cfg and initialises self (identity, zero bias, counters zero). The ranges are
+/// those of the field comments; "> 0" fields need at least 1e-9 (a subnormal is rejected), and
+/// the fields whose range starts at 0 accept 0 and subnormals.
 /// @return IMUQ_OK; IMUQ_ERR_NULL if self or cfg is NULL; IMUQ_ERR_CONFIG if a field is out of
 ///         range or not finite (self is then left unusable: updates return IMUQ_ERR_NOT_INIT).
 imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_config_f32_t *cfg);
@@ -180,8 +186,9 @@ imuq_status_t imuq_robust_update_marg_f32(imuq_robust_f32_t *self, imuq_vec3_f32
 /// Current estimate, sensor -> earth in cfg.earth, unit. Identity for NULL or before init.
 imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self);
 
-/// Euler ZYX angles (rad) of the estimate in cfg.earth.
-/// @return IMUQ_OK; IMUQ_INFO_GIMBAL_LOCK (see imuq_quat_to_euler_f32); IMUQ_ERR_NULL.
+/// Euler ZYX angles (rad) of the estimate in cfg.earth (zero angles before init).
+/// @return IMUQ_OK; IMUQ_INFO_GIMBAL_LOCK (see imuq_quat_to_euler_f32); IMUQ_ERR_NULL for a
+///         NULL self (*out = zero angles) or a NULL out.
 imuq_status_t imuq_robust_get_euler_f32(const imuq_robust_f32_t *self, imuq_euler_f32_t *out);
 
 /// Unit "up" vector (what the accelerometer reads at rest) in the sensor frame. (0,0,1) for NULL.
@@ -211,13 +218,16 @@ typedef struct imuq_robust_lp2_f32 {
     float k_p; ///< (2 sqrt(2) C + 2 C^2) / D.
 } imuq_robust_lp2_f32_t;
 
-/// Sets the gains for time constant tau_s and period dt_s and starts at rest at y0.
+/// Sets the gains for time constant tau_s and period dt_s and starts at rest at y0. Any
+/// 0 < dt_s <= tau_s is accepted (a subnormal dt or a huge tau give gains that round to 0:
+/// the output then holds y0).
 /// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_FINITE; IMUQ_ERR_RANGE unless 0 < dt_s <= tau_s
-///         (on error the filter is zeroed and passes nothing: gains 0).
+///         and |y0| < 1e30 (on error the filter is zeroed and passes nothing: gains 0).
 imuq_status_t imuq_robust_lp2_init_f32(imuq_robust_lp2_f32_t *lp, float tau_s, float dt_s,
                                        float y0);
 
-/// One sample; returns the new output. A non-finite x is ignored (the output holds); NULL gives 0.
+/// One sample; returns the new output. A non-finite x, or |x| >= 1e30 (which could overflow the
+/// state), is ignored (the output holds), so the output is always finite; NULL gives 0.
 float imuq_robust_lp2_step_f32(imuq_robust_lp2_f32_t *lp, float x);
 
 #ifdef __cplusplus

@@ -21,8 +21,11 @@
 ///   IMUQ_ROBUST_FLAG_GYRO_ONLY, IMUQ_OK.
 /// - magnetometer of zero length or within ~0.6 degrees of vertical: IMU update,
 ///   IMUQ_ROBUST_FLAG_IMU_ONLY, IMUQ_OK.
-/// Accelerations beyond +-2048 m/s^2 saturate, and the low-pass input beyond +-128 m/s^2 (13 g;
-/// taps above that are gated anyway). The quaternion is always unit within a few LSB.
+/// - every int32 gyro, acc and mag value is accepted (INT32_MIN / INT32_MAX included):
+///   accelerations beyond +-2048 m/s^2 saturate, and the low-pass input beyond +-128 m/s^2
+///   (13 g; taps above that are gated anyway); magnetometer components are clamped to +-2048
+///   (Q15.16) for the rotation; the gyro is integrated in sub-steps up to 64 rad/s.
+/// The quaternion is always unit within a few LSB.
 ///
 /// Field references and heading start with the float filter's growing memory (gain
 /// max(2^31 / (n + 1), k_tau) in Q30).
@@ -72,15 +75,15 @@ extern const imuq_robust_config_q30_t imuq_robust_default_config_q30;
 
 #ifndef IMUQ_ROBUST_FLAG_INITIALISED
 /* The flag bits are shared with robust_f32.h (identical definitions). */
-#define IMUQ_ROBUST_FLAG_INITIALISED (1u << 0) ///< A valid sample has set the orientation.
-#define IMUQ_ROBUST_FLAG_GYRO_ONLY (1u << 1)   ///< Acc unusable: gyro integration only.
-#define IMUQ_ROBUST_FLAG_IMU_ONLY (1u << 2)    ///< MARG call, mag unusable: IMU update.
-#define IMUQ_ROBUST_FLAG_REJECTED (1u << 3)    ///< Sample rejected (bad dt).
-#define IMUQ_ROBUST_FLAG_AT_REST (1u << 4)     ///< Rest detected.
-#define IMUQ_ROBUST_FLAG_BIAS_LEARNING (1u << 5) ///< Bias estimate updated by this sample.
-#define IMUQ_ROBUST_FLAG_ACC_GATED (1u << 6)   ///< Jerk gate active: low-pass input paused.
-#define IMUQ_ROBUST_FLAG_MAG_REJECTED (1u << 7) ///< Field disturbed: heading weight zero.
-#define IMUQ_ROBUST_FLAG_MAG_NEW_FIELD (1u << 8) ///< This sample accepted a new field reference.
+#define IMUQ_ROBUST_FLAG_INITIALISED ((uint32_t)1u << 0) ///< A valid sample has set the orientation.
+#define IMUQ_ROBUST_FLAG_GYRO_ONLY ((uint32_t)1u << 1)   ///< Acc unusable: gyro integration only.
+#define IMUQ_ROBUST_FLAG_IMU_ONLY ((uint32_t)1u << 2)    ///< MARG call, mag unusable: IMU update.
+#define IMUQ_ROBUST_FLAG_REJECTED ((uint32_t)1u << 3)    ///< Sample rejected (bad dt).
+#define IMUQ_ROBUST_FLAG_AT_REST ((uint32_t)1u << 4)     ///< Rest detected.
+#define IMUQ_ROBUST_FLAG_BIAS_LEARNING ((uint32_t)1u << 5) ///< Bias estimate updated by this sample.
+#define IMUQ_ROBUST_FLAG_ACC_GATED ((uint32_t)1u << 6)   ///< Jerk gate active: low-pass input paused.
+#define IMUQ_ROBUST_FLAG_MAG_REJECTED ((uint32_t)1u << 7) ///< Field disturbed: heading weight zero.
+#define IMUQ_ROBUST_FLAG_MAG_NEW_FIELD ((uint32_t)1u << 8) ///< This sample accepted a new field reference.
 #endif
 
 /// Filter state (256 bytes). Caller-owned; members private. Formats in the comments.
@@ -127,8 +130,11 @@ typedef struct imuq_robust_q30 {
     uint8_t ready;        ///< Init marker.
 } imuq_robust_q30_t;
 
-/// Validates cfg and initialises self (identity, zero bias, counters zero).
-/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_CONFIG (self left unusable).
+/// Validates cfg and initialises self (identity, zero bias, counters zero). Ranges: the field
+/// comments ("(0, x]" fields reject 0; bias_max, rest_min, jerk_hold, latency and init accept
+/// 0); dt_max_s_q16 in [1, 65535] and tau_acc >= 2.83 dt_max.
+/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_CONFIG for a field out of range, INT32 extremes
+///         included (self left unusable: updates return IMUQ_ERR_NOT_INIT).
 imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_config_q30_t *cfg);
 
 /// Forgets orientation, bias, references, flags and counters; keeps the config.
