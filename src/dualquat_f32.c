@@ -218,6 +218,8 @@ imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualq
     imuq_status_t st;
     size_t row;
     float rmax;
+    float ss;
+    float k;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -239,6 +241,19 @@ imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualq
     }
     if (!(rmax > IMUQ_DQ_MIN_REAL)) {
         return IMUQ_ERR_DEGENERATE; /* (near-)zero R holds no rotation (Shepperd would say I) */
+    }
+    /* Shepperd's method is exact for a rotation but not for a scaled one (4 w^2 = 1 + trace):
+     * divide R by its RMS row norm, after dividing by max |R_ij| so that the squares can
+     * neither overflow nor underflow. Then s R (s > 0, e.g. a matrix with a unit scale
+     * factor) gives the quaternion of R, for huge and tiny s alike. */
+    ss = 0.0f;
+    for (row = 0U; row < 9U; ++row) {
+        r.m[row] = r.m[row] / rmax;
+        ss += r.m[row] * r.m[row];
+    }
+    k = IMUQ_SQRTF(3.0f / ss); /* ss in [1, 9]: the largest entry is now 1 */
+    for (row = 0U; row < 9U; ++row) {
+        r.m[row] *= k;
     }
     st = imuq_quat_from_mat3_f32(&r, &q);
     if (st != IMUQ_OK) {
@@ -616,10 +631,9 @@ imuq_status_t imuq_dualquat_transform_point_f32(imuq_dualquat_f32_t dq, imuq_vec
 imuq_status_t imuq_dualquat_transform_dir_f32(imuq_dualquat_f32_t dq, imuq_vec3_f32_t d,
                                               imuq_vec3_f32_t *out)
 {
-    imuq_quat_f32_t r;
-    imuq_vec3_f32_t t;
-    float k;
-    imuq_status_t st;
+    imuq_quat_f32_t r = dq.real;
+    float k = 1.0f;
+    float n2;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -627,10 +641,20 @@ imuq_status_t imuq_dualquat_transform_dir_f32(imuq_dualquat_f32_t dq, imuq_vec3_
         *out = vec_zero();
         return IMUQ_ERR_NOT_FINITE;
     }
-    st = transform_prepare(dq, &r, &k, &t);
-    if (st != IMUQ_OK) {
+    if (!imuq_dualquat_is_finite_f32(dq)) {
         *out = d;
-        return st;
+        return IMUQ_ERR_NOT_FINITE;
+    }
+    /* Only the rotation is used: the dual part (the translation) just has to be finite, so a
+     * translation beyond float range is no error here. */
+    n2 = imuq_quat_norm_sq_f32(dq.real);
+    if (n2 >= IMUQ_DQ_FAST_N2_LO && n2 <= IMUQ_DQ_FAST_N2_HI) {
+        k = 1.0f / n2;
+    } else if (imuq_quat_norm_f32(dq.real) > IMUQ_DQ_MIN_REAL) {
+        (void)imuq_quat_normalize_f32(dq.real, &r); /* cannot fail: finite, non-zero */
+    } else {
+        *out = d;
+        return IMUQ_ERR_DEGENERATE;
     }
     *out = rotate_scaled(r, k, d);
     if (!imuq_vec3_is_finite_f32(*out)) {

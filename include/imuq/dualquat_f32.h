@@ -91,7 +91,8 @@ imuq_status_t imuq_dualquat_from_translation_f32(imuq_vec3_f32_t t, imuq_dualqua
 /// Pure rotation: rot / |rot| + eps 0. Errors as imuq_dualquat_from_rot_trans_f32.
 imuq_status_t imuq_dualquat_from_rotation_f32(imuq_quat_f32_t rot, imuq_dualquat_f32_t *out);
 /// From a 3x4 [R | t] matrix; R goes through Shepperd's method (imuq_quat_from_mat3_f32), so a
-/// slightly non-orthonormal R gives the normalised estimate.
+/// slightly non-orthonormal R gives the normalised estimate. R is divided by its RMS row norm
+/// first, so a uniformly scaled rotation s R (s > 0, tiny or huge) gives the rotation of R.
 /// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE for NaN/Inf entries; IMUQ_ERR_DEGENERATE when R is
 ///         (near-)zero (every |R_ij| <= 1e-30: no rotation to extract); IMUQ_ERR_RANGE when
 ///         t overflows the dual part (as from_rot_trans); IMUQ_ERR_NULL if m (out = identity)
@@ -193,8 +194,11 @@ bool imuq_dualquat_is_finite_f32(imuq_dualquat_f32_t q);
 ///         FLT_MAX; IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_transform_point_f32(imuq_dualquat_f32_t dq, imuq_vec3_f32_t p,
                                                 imuq_vec3_f32_t *out);
-/// d' = R d: a direction (free vector) is rotated, not translated. Errors as transform_point
-/// (out = d on error; IMUQ_ERR_RANGE when |d| near FLT_MAX overflows inside the rotation).
+/// d' = R d: a direction (free vector) is rotated, not translated. Only the real part is used
+/// (the dual part just has to be finite: a translation beyond FLT_MAX is no error here).
+/// Errors as transform_point: IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE (out = d unchanged, or
+/// 0 if d itself is not finite); IMUQ_ERR_RANGE (out = d) when |d| near FLT_MAX overflows
+/// inside the rotation; IMUQ_ERR_NULL.
 imuq_status_t imuq_dualquat_transform_dir_f32(imuq_dualquat_f32_t dq, imuq_vec3_f32_t d,
                                               imuq_vec3_f32_t *out);
 
