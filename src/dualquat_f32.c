@@ -87,7 +87,7 @@ static imuq_screw_f32_t screw_identity(void)
 }
 
 /* sin(a) / a for a >= 0, accurate at 0. */
-static float sinc(float a)
+static float dq_sinc(float a)
 {
     if (a < IMUQ_DQ_SMALL_ANGLE) {
         return 1.0f - a * a * (1.0f / 6.0f);
@@ -124,6 +124,7 @@ imuq_dualquat_f32_t imuq_dualquat_identity_f32(void)
 
 imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f32_t *out)
 {
+    imuq_dualquat_f32_t v = q;
     float n;
     imuq_quat_f32_t r;
     imuq_quat_f32_t d;
@@ -135,13 +136,13 @@ imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f
         *out = imuq_dualquat_identity_f32();
         return IMUQ_ERR_NOT_FINITE;
     }
-    n = imuq_quat_norm_f32(q.real);
+    n = imuq_quat_norm_f32(v.real);
     if (!IMUQ_ISFINITE(n)) {
         /* components near FLT_MAX: |q_r| (at most 2 FLT_MAX) overflows, and q_d / Inf would
          * silently drop the translation. q / |q| does not change when q is scaled, so scale
          * by 1/4 (exact; |q_r| is then at most FLT_MAX / 2). */
-        q = dq_scale(q, 0.25f);
-        n = imuq_quat_norm_f32(q.real);
+        v = dq_scale(v, 0.25f);
+        n = imuq_quat_norm_f32(v.real);
     }
     if (!(n > IMUQ_DQ_MIN_REAL)) {
         *out = imuq_dualquat_identity_f32();
@@ -150,8 +151,8 @@ imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f
     /* q / |q| with the dual-number norm |q| = n + eps (r . d) / n:
      * (r + eps d) / (n + eps s) = r / n + eps (d / n - r s / n^2), i.e. divide both parts by n
      * and remove from d / n its component along r / n. */
-    (void)imuq_quat_normalize_f32(q.real, &r);
-    d = quat_make(q.dual.w / n, q.dual.x / n, q.dual.y / n, q.dual.z / n);
+    (void)imuq_quat_normalize_f32(v.real, &r);
+    d = quat_make(v.dual.w / n, v.dual.x / n, v.dual.y / n, v.dual.z / n);
     if (!imuq_quat_is_finite_f32(d)) {
         *out = imuq_dualquat_identity_f32(); /* dual part beyond float range after scaling */
         return IMUQ_ERR_RANGE;
@@ -717,7 +718,7 @@ imuq_status_t imuq_dualquat_sclerp_f32(imuq_dualquat_f32_t a, imuq_dualquat_f32_
      * which needs no point on the axis (that point goes to infinity as h -> 0) and whose
      * ratio sin(t h)/sin(h) = t sinc(t h)/sinc(h) tends to t: at h = 0 it is t * t_r. */
     th = t * h;
-    ratio = t * sinc(IMUQ_FABSF(th)) / sinc(h);
+    ratio = t * dq_sinc(IMUQ_FABSF(th)) / dq_sinc(h);
     d = imuq_vec3_dot_f32(tr, l);
     tp = imuq_vec3_sub_f32(tr, imuq_vec3_scale_f32(l, d));
     lxt = imuq_vec3_cross_f32(l, tr);
