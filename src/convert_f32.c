@@ -2,6 +2,7 @@
  * the quaternions between the earth frames. Conventions: see include/imuq/conventions.h. */
 #include "imuq/convert_f32.h"
 
+#include <float.h>
 #include <stddef.h>
 
 #include "imuq_math.h"
@@ -16,14 +17,21 @@
 #define IMUQ_TWO_PI_HI 6.28318548202514648438f
 #define IMUQ_TWO_PI_LO (-1.74845553146951715e-7f)
 #define IMUQ_SQRT1_2_F 0.70710678118654752440f
+/* Entries up to this magnitude keep every Shepperd sum below (1 plus three entries, or two
+ * entries added or subtracted) finite; a matrix with a larger entry is divided by its largest
+ * |entry| first. A rotation matrix has |entries| <= 1, so this only ever changes garbage. */
+#define IMUQ_MAT3_ENTRY_MAX (FLT_MAX / 4.0f)
 
 /* Wraps an angle in (-3 pi, 3 pi) into (-pi, pi]. */
-static float wrap_pi(float a)
+static float wrap_pi(float angle)
 {
+    float a = angle;
     if (a > IMUQ_PI_F) {
         a = (a - IMUQ_TWO_PI_HI) - IMUQ_TWO_PI_LO;
     } else if (a <= -IMUQ_PI_F) {
         a = (a + IMUQ_TWO_PI_HI) + IMUQ_TWO_PI_LO;
+    } else {
+        /* already in (-pi, pi] */
     }
     if (a <= -IMUQ_PI_F) {
         a = IMUQ_PI_F; /* -pi (within rounding) is reported as +pi */
@@ -31,15 +39,21 @@ static float wrap_pi(float a)
     return a;
 }
 
-static bool mat3_is_finite(const imuq_mat3_f32_t *m)
+/* Largest |entry| of m, or -1 when an entry is NaN or Inf. */
+static float mat3_max_abs(const imuq_mat3_f32_t *m)
 {
+    float mx = 0.0f;
     unsigned i;
     for (i = 0U; i < 9U; ++i) {
-        if (!IMUQ_ISFINITE(m->m[i])) {
-            return false;
+        const float a = IMUQ_FABSF(m->m[i]);
+        if (!IMUQ_ISFINITE(a)) {
+            return -1.0f;
+        }
+        if (a > mx) {
+            mx = a;
         }
     }
-    return true;
+    return mx;
 }
 
 imuq_mat3_f32_t imuq_quat_to_mat3_f32(imuq_quat_f32_t q)
@@ -93,6 +107,9 @@ imuq_vec3_f32_t imuq_mat3_mul_vec3_f32(const imuq_mat3_f32_t *m, imuq_vec3_f32_t
 
 imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t *out)
 {
+    imuq_mat3_f32_t scaled;
+    const imuq_mat3_f32_t *p = m;
+    float mx;
     float m00;
     float m11;
     float m22;
@@ -107,13 +124,21 @@ imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t 
         *out = imuq_quat_identity_f32();
         return IMUQ_ERR_NULL;
     }
-    if (!mat3_is_finite(m)) {
+    mx = mat3_max_abs(m);
+    if (mx < 0.0f) {
         *out = imuq_quat_identity_f32();
         return IMUQ_ERR_NOT_FINITE;
     }
-    m00 = m->m[0];
-    m11 = m->m[4];
-    m22 = m->m[8];
+    if (mx > IMUQ_MAT3_ENTRY_MAX) {
+        unsigned i;
+        for (i = 0U; i < 9U; ++i) {
+            scaled.m[i] = m->m[i] / mx;
+        }
+        p = &scaled;
+    }
+    m00 = p->m[0];
+    m11 = p->m[4];
+    m22 = p->m[8];
     tr = m00 + m11 + m22;
     /* Shepperd: take the square root of the largest of 4w^2, 4x^2, 4y^2, 4z^2 (each is
      * 1 + a signed sum of the diagonal) so the divisor below is never smaller than 1/2. The
@@ -121,25 +146,26 @@ imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t 
     if (tr >= m00 && tr >= m11 && tr >= m22) {
         r = IMUQ_SQRTF(1.0f + tr);
         k = 0.5f / r;
-        q = quat_make(0.5f * r, (m->m[7] - m->m[5]) * k, (m->m[2] - m->m[6]) * k,
-                      (m->m[3] - m->m[1]) * k);
+        q = quat_make(0.5f * r, (p->m[7] - p->m[5]) * k, (p->m[2] - p->m[6]) * k,
+                      (p->m[3] - p->m[1]) * k);
     } else if (m00 >= m11 && m00 >= m22) {
         r = IMUQ_SQRTF(1.0f + m00 - m11 - m22);
         k = 0.5f / r;
-        q = quat_make((m->m[7] - m->m[5]) * k, 0.5f * r, (m->m[1] + m->m[3]) * k,
-                      (m->m[2] + m->m[6]) * k);
+        q = quat_make((p->m[7] - p->m[5]) * k, 0.5f * r, (p->m[1] + p->m[3]) * k,
+                      (p->m[2] + p->m[6]) * k);
     } else if (m11 >= m22) {
         r = IMUQ_SQRTF(1.0f - m00 + m11 - m22);
         k = 0.5f / r;
-        q = quat_make((m->m[2] - m->m[6]) * k, (m->m[1] + m->m[3]) * k, 0.5f * r,
-                      (m->m[5] + m->m[7]) * k);
+        q = quat_make((p->m[2] - p->m[6]) * k, (p->m[1] + p->m[3]) * k, 0.5f * r,
+                      (p->m[5] + p->m[7]) * k);
     } else {
         r = IMUQ_SQRTF(1.0f - m00 - m11 + m22);
         k = 0.5f / r;
-        q = quat_make((m->m[3] - m->m[1]) * k, (m->m[2] + m->m[6]) * k,
-                      (m->m[5] + m->m[7]) * k, 0.5f * r);
+        q = quat_make((p->m[3] - p->m[1]) * k, (p->m[2] + p->m[6]) * k,
+                      (p->m[5] + p->m[7]) * k, 0.5f * r);
     }
-    /* A finite matrix always yields a non-zero q here (the chosen radicand is >= 1). */
+    /* A finite matrix with |entries| <= IMUQ_MAT3_ENTRY_MAX always yields a finite non-zero q
+     * here (the chosen radicand is >= 1 and no sum overflows). */
     (void)imuq_quat_normalize_f32(q, &q);
     if (q.w < 0.0f) {
         q = quat_make(-q.w, -q.x, -q.y, -q.z);

@@ -174,7 +174,8 @@ imuq_status_t imuq_quat_normalize_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
 imuq_status_t imuq_quat_inverse_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
 {
     imuq_quat_f32_t u;
-    float n;
+    float m;
+    float k;
     float n2;
     float inv_n;
     imuq_status_t st;
@@ -191,18 +192,20 @@ imuq_status_t imuq_quat_inverse_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
         *out = quat_make(q.w / n2, -q.x / n2, -q.y / n2, -q.z / n2);
         return IMUQ_OK;
     }
-    st = quat_unit(q, &u, &n);
+    st = quat_unit2(q, &u, &m, &k);
     if (st != IMUQ_OK) {
         *out = u;
         return st;
     }
-    inv_n = 1.0f / n;
+    /* 1/|q| = (1/k)/m from the two factors of |q| = m k: their product overflows for
+     * |q| > FLT_MAX, which would make the inverse exactly 0 instead of subnormal. */
+    inv_n = (1.0f / k) / m;
     if (!IMUQ_ISFINITE(inv_n)) {
         /* |q| below 1/FLT_MAX: the inverse is not representable. */
         *out = imuq_quat_identity_f32();
         return IMUQ_ERR_DEGENERATE;
     }
-    /* q^-1 = conj(u) / |q|; 1/|q| underflows gracefully to 0 for huge q. */
+    /* q^-1 = conj(u) / |q| */
     *out = imuq_quat_scale_f32(imuq_quat_conj_f32(u), inv_n);
     return IMUQ_OK;
 }

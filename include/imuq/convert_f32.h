@@ -34,12 +34,18 @@ typedef struct imuq_euler_f32 {
 /// Rotation matrix of q. q need not be unit: it is normalised first (zero or non-finite q
 /// gives the identity matrix). Orthonormal to float rounding (|M M^T - I| < 8 eps).
 imuq_mat3_f32_t imuq_quat_to_mat3_f32(imuq_quat_f32_t q);
-/// Product m v (3x3 row-major matrix times column vector). NULL m returns (0, 0, 0).
+/// Product m v (3x3 row-major matrix times column vector). NULL m returns (0, 0, 0). No
+/// status: IEEE semantics (NaN/Inf in m or v gives NaN/Inf out, a product beyond FLT_MAX
+/// overflows to Inf; finite input of moderate size never gives NaN). v may be the variable
+/// the result is assigned to (v = imuq_mat3_mul_vec3_f32(&m, v)).
 imuq_vec3_f32_t imuq_mat3_mul_vec3_f32(const imuq_mat3_f32_t *m, imuq_vec3_f32_t v);
 /// Unit quaternion (w >= 0) of rotation matrix m, accurate for every trace (Shepperd's method:
 /// the largest of 4w^2, 4x^2, 4y^2, 4z^2 is taken from the diagonal, so half turns are
 /// exact). A finite m that is not orthonormal gives the normalised Shepperd estimate (not the
-/// nearest rotation) with IMUQ_OK.
+/// nearest rotation) with IMUQ_OK: the zero matrix gives the identity; a matrix with an entry
+/// beyond FLT_MAX / 4 (where the Shepperd sums would overflow) is first divided by its
+/// largest |entry|, so FLT_MAX * R gives the rotation of R. Subnormal entries are accepted
+/// (the estimate is then the identity, as for zero).
 /// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf entries; IMUQ_ERR_NULL if
 ///         m (out = identity) or out is NULL.
 imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t *out);

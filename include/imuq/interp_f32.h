@@ -20,9 +20,12 @@ extern "C" {
 /// taken as 2 atan2(|b - a|, |b + a|) (accurate at every angle); below W = 1e-4 rad the
 /// weights fall back to (1 - t, t) (nlerp, whose error there is O(W^3), far below float
 /// rounding). t outside [0, 1] extrapolates along the same great circle. |out| = 1 to 2e-7.
+/// Subnormal and huge (up to FLT_MAX) inputs are accepted (normalised first). out may be &a
+/// or &b.
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE (out = identity) for a zero input;
-///         IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf in a, b or t; IMUQ_ERR_NULL if out
-///         is NULL.
+///         IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf in a, b or t, and when a huge |t|
+///         makes t W overflow (|t| near FLT_MAX with W > 1 rad); IMUQ_ERR_NULL if out is NULL.
+///         The inputs are checked in the order t, a, b; the first bad one sets the status.
 imuq_status_t imuq_quat_slerp_f32(imuq_quat_f32_t a, imuq_quat_f32_t b, float t,
                                   imuq_quat_f32_t *out);
 /// Normalised linear interpolation on the shortest path: normalise((1 - t) a + t b). Cheaper

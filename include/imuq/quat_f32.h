@@ -15,7 +15,9 @@
 /// Degenerate input: functions that return a status write a documented fallback (usually the
 /// identity) on error, so their output is never NaN. Plain arithmetic without a status (add,
 /// scale, mul, conj, dot, norm_sq, rotate) follows IEEE semantics: never NaN from finite
-/// input, but NaN/Inf in gives NaN/Inf out; check with imuq_quat_is_finite_f32.
+/// input of moderate size (components below ~1e19, so that no product overflows), but NaN/Inf
+/// in gives NaN/Inf out, and a result beyond FLT_MAX overflows to Inf (to NaN where overflowed
+/// terms cancel); check with imuq_quat_is_finite_f32. conj is exact for every input.
 #ifndef IMUQ_QUAT_F32_H
 #define IMUQ_QUAT_F32_H
 
@@ -67,12 +69,15 @@ imuq_status_t imuq_quat_normalize_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
 /// q^-1 = q* / |q|^2 (for unit q, the conjugate).
 /// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE (out = identity) for NaN/Inf; IMUQ_ERR_DEGENERATE
 ///         (out = identity) for q = 0 or |q| < 1/FLT_MAX (inverse not representable);
-///         IMUQ_ERR_NULL if out is NULL. For huge q the inverse may underflow towards 0.
+///         IMUQ_ERR_NULL if out is NULL. Huge q (up to FLT_MAX components) is inverted too:
+///         the result is subnormal for |q| > 1/FLT_MIN (~8.5e37) but never rounded to 0.
 imuq_status_t imuq_quat_inverse_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
 /// Rotates v by unit q: q (0, v) q* (sensor -> earth), computed as v + w t + u x t with
 /// t = 2 u x v, u = (x, y, z) (15 multiplications; equal to the sandwich product within
 /// 1e-6 |v|). q must be unit and is NOT normalised here (hot path): for q = s u with u unit
-/// the result is v + s^2 (R(u) v - v), so normalise first if |q| may have drifted.
+/// the result is v + s^2 (R(u) v - v), so normalise first if |q| may have drifted (q = 0
+/// returns v unchanged). No status: IEEE semantics (NaN/Inf in gives NaN/Inf out; a result
+/// beyond FLT_MAX overflows to Inf).
 imuq_vec3_f32_t imuq_quat_rotate_f32(imuq_quat_f32_t q, imuq_vec3_f32_t v);
 /// Rotates v by the inverse of unit q: q* (0, v) q (earth -> sensor). Same form and caveat as
 /// imuq_quat_rotate_f32.
@@ -99,7 +104,8 @@ imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
 /// returns the identity.
 imuq_quat_f32_t imuq_quat_from_rotvec_f32(imuq_vec3_f32_t rv);
 /// Rotation vector (axis * angle, angle in [0, pi]) of q (normalised first, sign made
-/// canonical); the inverse of from_rotvec. Identity, zero and non-finite q give (0, 0, 0).
+/// canonical, so any finite non-zero q from subnormal to FLT_MAX components is accepted); the
+/// inverse of from_rotvec. Identity, zero and non-finite q give (0, 0, 0).
 imuq_vec3_f32_t imuq_quat_to_rotvec_f32(imuq_quat_f32_t q);
 /// Integrates a body angular rate: out = q (x) exp((0, omega dt / 2)), renormalised. The
 /// increment is applied on the right because omega is measured in the sensor frame. Exact
@@ -108,7 +114,8 @@ imuq_vec3_f32_t imuq_quat_to_rotvec_f32(imuq_quat_f32_t q);
 ///         IMUQ_ERR_DEGENERATE / IMUQ_ERR_NOT_FINITE (out = identity) for zero or non-finite q;
 ///         IMUQ_ERR_NOT_FINITE (out = q normalised) for NaN/Inf in omega or dt;
 ///         IMUQ_ERR_RANGE (out = q normalised) for dt < 0, or when omega * dt overflows float;
-///         IMUQ_ERR_NULL if out is NULL.
+///         IMUQ_ERR_NULL if out is NULL. q is checked first (a zero or non-finite q decides
+///         the status whatever omega and dt are), then omega and dt. out may be &q.
 imuq_status_t imuq_quat_integrate_f32(imuq_quat_f32_t q, imuq_vec3_f32_t omega_rad_s, float dt_s,
                                       imuq_quat_f32_t *out);
 /// Shortest-arc unit quaternion rotating the direction of `from` onto the direction of `to`

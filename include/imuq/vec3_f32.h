@@ -5,9 +5,12 @@
 /// function touches double precision.
 ///
 /// Degenerate input: the plain arithmetic (add, sub, scale, dot, cross, norm_sq) follows IEEE
-/// float semantics: it never produces NaN from finite input, but NaN/Inf in gives NaN/Inf out
-/// and a result beyond FLT_MAX overflows to Inf. Check inputs with imuq_vec3_is_finite_f32, or
-/// use imuq_vec3_normalize_f32, which returns a status and never writes NaN.
+/// float semantics: it never produces NaN from finite input of moderate size (components
+/// below ~1e19, so that no product overflows), NaN/Inf in gives NaN/Inf out, and a result
+/// beyond FLT_MAX overflows to Inf (to NaN where two overflowed products cancel, Inf - Inf,
+/// in dot and cross). Subnormal input is computed normally (products may underflow to 0).
+/// Check inputs with imuq_vec3_is_finite_f32, or use imuq_vec3_normalize_f32, which returns a
+/// status and never writes NaN.
 #ifndef IMUQ_VEC3_F32_H
 #define IMUQ_VEC3_F32_H
 
@@ -48,7 +51,7 @@ float imuq_vec3_norm_sq_f32(imuq_vec3_f32_t a);
 /// True when all three components are finite (no NaN, no Inf).
 bool imuq_vec3_is_finite_f32(imuq_vec3_f32_t a);
 /// Unit vector along v, |out| = 1 to 2e-7, for any non-zero finite v (subnormal to FLT_MAX).
-/// @param out receives v / |v|; on error it receives (0, 0, 0). May not be NULL.
+/// @param out receives v / |v|; on error it receives (0, 0, 0). May not be NULL; may be &v.
 /// @return IMUQ_OK; IMUQ_ERR_NOT_FINITE if v holds NaN/Inf; IMUQ_ERR_DEGENERATE if v is exactly
 ///         the zero vector (+0 or -0 components); IMUQ_ERR_NULL if out is NULL.
 imuq_status_t imuq_vec3_normalize_f32(imuq_vec3_f32_t v, imuq_vec3_f32_t *out);
