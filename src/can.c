@@ -422,7 +422,7 @@ imuq_status_t imuq_can_tx_step(imuq_can_tx_t *tx, const imuq_can_values_t *value
         const imuq_can_msg_t msg = (imuq_can_msg_t)m;
         const imuq_status_t s = imuq_can_encode(&tx->cfg.addr, msg, tx->counter[m], values,
                                                 &frames[n]);
-        if (s < IMUQ_OK && s != IMUQ_ERR_NOT_FINITE) {
+        if ((s < IMUQ_OK) && (s != IMUQ_ERR_NOT_FINITE)) {
             return s; /* cannot happen after a successful init */
         }
         if (s == IMUQ_ERR_NOT_FINITE) {
