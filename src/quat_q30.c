@@ -218,10 +218,12 @@ static mat58_t mat58_of(imuq_quat_q30_t q)
  * 2^-28 relative. */
 #define NEAR_UNIT_Q58 INT64_C(0x0000100000000000) /* 2^44 */
 
-/* out = R(q/|q|) v (transpose = 0) or R^T v (transpose = 1). R in Q31 (entries of the
- * homogeneous matrix, saturated), v any Qm.n; the three products are halved so that their
- * sum stays in range, rounded once, then scaled by 1/|q|^2 ~ 2 - |q|^2. A q far from unit
- * is normalised first; a zero q leaves v unchanged. */
+/* out = R(q/|q|) v (transpose = 0) or R^T v (transpose = 1). R in Q31: the entries of the
+ * homogeneous matrix |q|^2 R scaled by 1/|q|^2 ~ 1 + d + d^2 (d = 1 - |q|^2) before they are
+ * rounded to int32 (an entry near 1 of a q slightly longer than 1 must not saturate before
+ * the correction), v any Qm.n; the three products are halved so that their sum stays in
+ * range, and rounded once. A q far from unit is normalised first; a zero q leaves v
+ * unchanged. */
 static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int transpose,
                     int32_t out[3])
 {
@@ -229,6 +231,7 @@ static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int t
     static const unsigned char k_transposed[9] = {0, 3, 6, 1, 4, 7, 2, 5, 8};
     int32_t r[9];
     int32_t delta;
+    int32_t corr;
     unsigned i;
     m = mat58_of(q);
     if (m.n2 - ONE_Q58 > NEAR_UNIT_Q58 || ONE_Q58 - m.n2 > NEAR_UNIT_Q58) {
@@ -241,20 +244,21 @@ static void rotate3(imuq_quat_q30_t q, int32_t vx, int32_t vy, int32_t vz, int t
         }
         m = mat58_of(u);
     }
-    /* 1/|q|^2 ~ 1 + delta, delta = 1 - |q|^2 in Q31 (|delta| <= 2^17 here) */
+    /* 1/|q|^2 - 1 ~ delta + delta^2 in Q31, delta = 1 - |q|^2 (|delta| <= 2^17 here, so the
+     * truncation delta^3 is below 2^-42) */
     delta = (int32_t)fx_rshr64(ONE_Q58 - m.n2, 27u);
+    corr = delta + (int32_t)fx_rshr64(fx_mul64(delta, delta), 31u);
     for (i = 0u; i < 9u; ++i) {
         const unsigned k = transpose ? k_transposed[i] : i;
-        r[i] = fx_sat32(fx_rshr64(m.m[k], 27u));
+        const int64_t h = fx_rshr64(m.m[k], 27u);          /* Q31, |h| <= 2^31 (1 + 2^-14) */
+        const int32_t hh = (int32_t)fx_asr64(h, 1u);        /* h / 2 fits int32 */
+        r[i] = fx_sat32(h + fx_rshr64(fx_mul64(hh, corr), 30u));
     }
     for (i = 0u; i < 3u; ++i) {
         const int32_t *row = &r[(size_t)3u * i];
         const int64_t acc = fx_asr64(fx_mul64(row[0], vx), 1u) +
                             fx_asr64(fx_mul64(row[1], vy), 1u) + fx_asr64(fx_mul64(row[2], vz), 1u);
-        const int64_t o = fx_rshr64(acc, 30u); /* |o| <= sqrt(3) 2^31 */
-        /* o (1 + delta): o / 2 fits int32 */
-        const int32_t oh = fx_sat32(fx_rshr64(o, 1u));
-        out[i] = fx_sat32(o + fx_rshr64(fx_mul64(oh, delta), 30u));
+        out[i] = fx_sat32(fx_rshr64(acc, 30u)); /* |R v| <= sqrt(3) 2^31: saturates */
     }
 }
 
@@ -380,6 +384,12 @@ imuq_status_t imuq_quat_integrate_q30(imuq_quat_q30_t q, imuq_vec3_q25_t omega_r
         e[1] = sq.x;
         e[2] = sq.y;
         e[3] = sq.z;
+    }
+    if (fx_uabs32(q.w) > (uint32_t)ONE_Q30 || fx_uabs32(q.x) > (uint32_t)ONE_Q30 ||
+        fx_uabs32(q.y) > (uint32_t)ONE_Q30 || fx_uabs32(q.z) > (uint32_t)ONE_Q30) {
+        /* |q| may reach 2 or more: q (x) e would saturate, so normalise q first (a q with
+         * every component <= 1 in magnitude has |q| <= 2 and |q (x) e| = |q|) */
+        (void)normalize4(q.w, q.x, q.y, q.z, &q);
     }
     qe = imuq_quat_mul_q30(q, quat(e[0], e[1], e[2], e[3]));
     return normalize4(qe.w, qe.x, qe.y, qe.z, out);

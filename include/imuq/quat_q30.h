@@ -91,7 +91,7 @@ imuq_status_t imuq_quat_normalize_q30(imuq_quat_q30_t q, imuq_quat_q30_t *out);
 /// Q31 and a first-order 1/|q|^2 correction (a q with | |q|^2 - 1 | > 2^-14 is normalised
 /// first; a zero q returns v). Error <= 4 LSB per component (measured < 2). Scaling and
 /// overflow behaviour: the product is format-agnostic, so v may be any Qm.n int32 vector
-/// (see imuq_quat_rotate_q16); components that leave the int32 range saturate. 22 products.
+/// (see imuq_quat_rotate_q16); components that leave the int32 range saturate. 29 products.
 imuq_vec3_q30_t imuq_quat_rotate_q30(imuq_quat_q30_t q, imuq_vec3_q30_t v);
 /// Rotates v by the inverse of unit q: q* (0, v) q (earth -> sensor); as imuq_quat_rotate_q30.
 imuq_vec3_q30_t imuq_quat_rotate_inv_q30(imuq_quat_q30_t q, imuq_vec3_q30_t v);
