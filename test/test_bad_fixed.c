@@ -552,6 +552,9 @@ static void test_bad_sincos_alias(void)
     TEST_ASSERT_EQUAL_INT(imuq_cos_q30(a0), c);
     b = imuq_cos_q30(b);
     TEST_ASSERT_EQUAL_INT(c, b);
+    b = a0;
+    b = imuq_sin_q30(b);
+    TEST_ASSERT_EQUAL_INT(a, b);
 }
 
 static void test_bad_sincos_null(void)
@@ -1169,6 +1172,10 @@ static void test_bad_quat_to_mat3_alias(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_to_mat3_q30(q, &b));
     assert_quat_eq(q0, q);
     TEST_ASSERT_EQUAL_MEMORY(&a, &b, sizeof a);
+    {
+        static const int32_t rx[9] = {ONE, 0, 0, 0, 0, -ONE, 0, ONE, 0};
+        assert_mat_near(rx, &a, NORM_LSB);
+    }
 }
 
 static void test_bad_quat_to_mat3_null(void)
@@ -1776,9 +1783,12 @@ static void test_bad_conv_from_huge(void)
 
 static void test_bad_conv_from_alias(void)
 {
-    /* by value: a vector converted into a fresh one leaves the input as it was */
+    /* by value: every conversion leaves its input as it was */
+    float x = 0.5f;
     imuq_vec3_f32_t v;
     imuq_vec3_q30_t a;
+    check_from(x, ONE / 2, IMUQ_Q16_ONE / 2, IMUQ_ANGLE_Q29_ONE / 2, IMUQ_RATE_Q25_ONE / 2);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.5f, x);
     v.x = 0.5f;
     v.y = -0.25f;
     v.z = NAN_F;
@@ -1905,8 +1915,24 @@ static void test_bad_conv_to_huge(void)
 
 static void test_bad_conv_to_alias(void)
 {
+    /* by value: 1.0 in each format converts to 1.0f and the input is left as it was */
+    int32_t one30 = ONE;
+    const imuq_vec3_f32_t a = imuq_vec3_q30_to_f32(v30(one30, 0, -one30));
+    const imuq_vec3_f32_t c = imuq_vec3_q25_to_f32(rate(IMUQ_RATE_Q25_ONE, 0, 0));
+    const imuq_euler_f32_t e = imuq_euler_q29_to_f32(euler(IMUQ_ANGLE_Q29_ONE, 0, 0));
     imuq_vec3_q16_t v = v16(IMUQ_Q16_ONE, -IMUQ_Q16_ONE / 2, 3);
     const imuq_vec3_f32_t f = imuq_vec3_q16_to_f32(v);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_fixed_to_f32(one30, 30u));
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_q30_to_f32(one30));
+    TEST_ASSERT_EQUAL_INT(ONE, one30);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_q16_to_f32(IMUQ_Q16_ONE));
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_angle_q29_to_f32(IMUQ_ANGLE_Q29_ONE));
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_rate_q25_to_f32(IMUQ_RATE_Q25_ONE));
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.5f, imuq_dt_q32_to_f32(2147483648u));
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, a.x);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, -1.0f, a.z);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, c.x);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, e.roll);
     TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, f.x);
     TEST_ASSERT_FLOAT_WITHIN(0.0f, -0.5f, f.y);
     TEST_ASSERT_EQUAL_INT(IMUQ_Q16_ONE, v.x);
