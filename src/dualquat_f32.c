@@ -164,7 +164,7 @@ imuq_status_t imuq_dualquat_normalize_f32(imuq_dualquat_f32_t q, imuq_dualquat_f
     for (pass = 0U; pass < IMUQ_DQ_MAX_PROJECTIONS; ++pass) {
         const float dot = imuq_quat_dot_f32(r, d);
         const float dmax = max4_abs(d);
-        if (pass >= 2U && !(IMUQ_FABSF(dot) > IMUQ_DQ_PROJ_DONE * dmax)) {
+        if ((pass >= 2U) && !(IMUQ_FABSF(dot) > (IMUQ_DQ_PROJ_DONE * dmax))) {
             break;
         }
         d = imuq_quat_add_f32(d, imuq_quat_scale_f32(r, -dot));
@@ -236,9 +236,9 @@ imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualq
     rmax = 0.0f;
     for (row = 0U; row < 3U; ++row) {
         r.m[3U * row] = m->m[4U * row];
-        r.m[3U * row + 1U] = m->m[4U * row + 1U];
-        r.m[3U * row + 2U] = m->m[4U * row + 2U];
-        rmax = max3_abs(rmax, vec_make(r.m[3U * row], r.m[3U * row + 1U], r.m[3U * row + 2U]));
+        r.m[(3U * row) + 1U] = m->m[(4U * row) + 1U];
+        r.m[(3U * row) + 2U] = m->m[(4U * row) + 2U];
+        rmax = max3_abs(rmax, vec_make(r.m[3U * row], r.m[(3U * row) + 1U], r.m[(3U * row) + 2U]));
     }
     if (!(rmax > IMUQ_DQ_MIN_REAL)) {
         return IMUQ_ERR_DEGENERATE; /* (near-)zero R holds no rotation (Shepperd would say I) */
@@ -279,9 +279,10 @@ imuq_status_t imuq_dualquat_from_mat4_f32(const imuq_mat4_f32_t *m, imuq_dualqua
             return IMUQ_ERR_NOT_FINITE;
         }
     }
-    if (IMUQ_FABSF(m->m[12]) > IMUQ_DQ_MAT4_ROW_TOL || IMUQ_FABSF(m->m[13]) > IMUQ_DQ_MAT4_ROW_TOL ||
-        IMUQ_FABSF(m->m[14]) > IMUQ_DQ_MAT4_ROW_TOL ||
-        IMUQ_FABSF(m->m[15] - 1.0f) > IMUQ_DQ_MAT4_ROW_TOL) {
+    if ((IMUQ_FABSF(m->m[12]) > IMUQ_DQ_MAT4_ROW_TOL) ||
+        (IMUQ_FABSF(m->m[13]) > IMUQ_DQ_MAT4_ROW_TOL) ||
+        (IMUQ_FABSF(m->m[14]) > IMUQ_DQ_MAT4_ROW_TOL) ||
+        (IMUQ_FABSF(m->m[15] - 1.0f) > IMUQ_DQ_MAT4_ROW_TOL)) {
         return IMUQ_ERR_RANGE; /* projective or scaled: not a rigid transform */
     }
     for (i = 0U; i < 12U; ++i) {
@@ -401,8 +402,8 @@ imuq_status_t imuq_dualquat_to_mat34_f32(imuq_dualquat_f32_t dq, imuq_mat34_f32_
     m = imuq_quat_to_mat3_f32(r);
     for (row = 0U; row < 3U; ++row) {
         out->m[4U * row] = m.m[3U * row];
-        out->m[4U * row + 1U] = m.m[3U * row + 1U];
-        out->m[4U * row + 2U] = m.m[3U * row + 2U];
+        out->m[(4U * row) + 1U] = m.m[(3U * row) + 1U];
+        out->m[(4U * row) + 2U] = m.m[(3U * row) + 2U];
     }
     out->m[3] = t.x;
     out->m[7] = t.y;
@@ -584,7 +585,7 @@ static imuq_status_t transform_prepare(imuq_dualquat_f32_t dq, imuq_quat_f32_t *
         return IMUQ_ERR_NOT_FINITE;
     }
     n2 = imuq_quat_norm_sq_f32(dq.real);
-    if (n2 >= IMUQ_DQ_FAST_N2_LO && n2 <= IMUQ_DQ_FAST_N2_HI) {
+    if ((n2 >= IMUQ_DQ_FAST_N2_LO) && (n2 <= IMUQ_DQ_FAST_N2_HI)) {
         /* For q = s u (u unit) the efficient rotate() gives v + s^2 (R v - v), and 2 q_d q_r*
          * carries s^2 too: both are corrected by 1 / |q_r|^2 below. */
         *inv_n2 = 1.0f / n2;
@@ -649,7 +650,7 @@ imuq_status_t imuq_dualquat_transform_dir_f32(imuq_dualquat_f32_t dq, imuq_vec3_
     /* Only the rotation is used: the dual part (the translation) just has to be finite, so a
      * translation beyond float range is no error here. */
     n2 = imuq_quat_norm_sq_f32(dq.real);
-    if (n2 >= IMUQ_DQ_FAST_N2_LO && n2 <= IMUQ_DQ_FAST_N2_HI) {
+    if ((n2 >= IMUQ_DQ_FAST_N2_LO) && (n2 <= IMUQ_DQ_FAST_N2_HI)) {
         k = 1.0f / n2;
     } else if (imuq_quat_norm_f32(dq.real) > IMUQ_DQ_MIN_REAL) {
         (void)imuq_quat_normalize_f32(dq.real, &r); /* cannot fail: finite, non-zero */
@@ -752,7 +753,7 @@ imuq_status_t imuq_dualquat_dlb_f32(const imuq_dualquat_f32_t *poses, const floa
     }
     /* *out is written only at the end, after the last read of poses: out may point into
      * poses (alias ok). */
-    if (poses == NULL || weights == NULL) {
+    if ((poses == NULL) || (weights == NULL)) {
         st = IMUQ_ERR_NULL;
     } else if (n == 0U) {
         st = IMUQ_ERR_RANGE;
