@@ -131,9 +131,12 @@ static bool block15(const int32_t *v, int32_t *w, int n)
                 w[i] = 0x7FFF;
             } else if (w[i] < -0x7FFF) {
                 w[i] = -0x7FFF;
+            } else {
+                /* within 15 bits */
             }
         } else {
-            w[i] = v[i] * (int32_t)(1u << (unsigned)(-sh)); /* |w| < 2^15: no overflow */
+            const uint32_t scale = (uint32_t)1u << (unsigned)(-sh);
+            w[i] = v[i] * (int32_t)scale; /* |w| < 2^15: no overflow */
         }
     }
     return true;
@@ -155,7 +158,7 @@ static bool unit15(const int32_t *v, int32_t *out, int n)
         return false;
     }
     for (i = 0; i < n; ++i) {
-        n2 += (uint32_t)(w[i] * w[i]);
+        n2 += (uint32_t)w[i] * (uint32_t)w[i];
     }
     /* n2 in [2^28, 4 2^30): scale into [2^30, 2^32) */
     if (n2 < 0x40000000u) {
@@ -180,7 +183,8 @@ static int32_t isqrt_fast(uint32_t x)
         j++;
     }
     s = ((x >> 16) * rsqrt_norm(x)) >> 15; /* sqrt(x) in [2^15, 2^16) */
-    return (int32_t)((s + (1u << j >> 1)) >> j);
+    s = (s + (((uint32_t)1u << j) >> 1)) >> j;
+    return (int32_t)s;
 }
 
 /* ---- state helpers (frame, quaternion access: madgwick_q30_internal.h) ------------------ */
@@ -292,6 +296,8 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
             t = STEP_LIMIT_Q30;
         } else if (t < -STEP_LIMIT_Q30) {
             t = -STEP_LIMIT_Q30;
+        } else {
+            /* within the step limit */
         }
         th[i] = (int32_t)t;
     }
@@ -307,12 +313,14 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         int32_t k;
         int32_t kh;
         int32_t kl;
+        uint32_t klu;
         if (k64 > STEP_LIMIT_Q30) {
             k64 = STEP_LIMIT_Q30;
         }
         k = (int32_t)k64;
         kh = asr(k, 15);
-        kl = (int32_t)((uint32_t)k & 0x7FFFu);
+        klu = (uint32_t)k & 0x7FFFu;
+        kl = (int32_t)klu;
         for (i = 0; i < 4; ++i) {
             d[i] -= kh * sh[i] + asr(kl * sh[i] + 0x4000, 15);
         }
@@ -328,7 +336,8 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         int32_t cross = 0;
         for (i = 0; i < 4; ++i) {
             const int32_t nh = asr(n[i], 15);
-            const int32_t nl = (int32_t)((uint32_t)n[i] & 0x7FFFu);
+            const uint32_t nlu = (uint32_t)n[i] & 0x7FFFu;
+            const int32_t nl = (int32_t)nlu;
             const uint32_t ah = (nh < 0) ? (uint32_t)-nh : (uint32_t)nh;
             sq += ah * ah;
             cross += asr(nh * nl + 0x2000, 14);
@@ -337,8 +346,15 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
             /* 1 / sqrt(1 + e) = 1 - delta, |e| < 2^-7: q = n - n delta */
             int32_t e2;
             int32_t delta;
-            const int32_t eps = ((sq >= 0x40000000u) ? (int32_t)(sq - 0x40000000u)
-                                       : -(int32_t)(0x40000000u - sq)) + cross;
+            int32_t eps;
+            if (sq >= 0x40000000u) {
+                const uint32_t above = sq - 0x40000000u;
+                eps = (int32_t)above;
+            } else {
+                const uint32_t below = 0x40000000u - sq;
+                eps = -(int32_t)below;
+            }
+            eps += cross;
             e2 = asr(asr(eps, 8) * asr(eps, 8), 14); /* e^2 in Q30, < 2^17 */
             /* delta = e/2 - 3 e^2/8 + 5 e^3/16 (truncation 35 e^4 / 128 < 2^-29 e) */
             delta = asr(eps, 1) - asr(3 * e2, 3) + asr(5 * mulq30s(e2, eps), 4);
@@ -522,6 +538,8 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
     int32_t hz;
     int32_t bx;
     int32_t bz;
+    int32_t hx2;
+    int32_t hy2;
     uint32_t hxy;
     bool mag_ok;
     imuq_status_t st;
@@ -558,7 +576,9 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
                   m[2] * (q2q3 - q0q1), 14);
     hz = rshr(m[0] * (q1q3 - q0q2) + m[1] * (q2q3 + q0q1) +
                   asr(m[2] * (q0q0 - q1q1 - q2q2 + q3q3), 1), 14);
-    hxy = (uint32_t)(hx * hx) + (uint32_t)(hy * hy); /* Q30 */
+    hx2 = hx * hx; /* < 2^30 each: the signed products are exact */
+    hy2 = hy * hy;
+    hxy = (uint32_t)hx2 + (uint32_t)hy2; /* Q30 */
     if (hxy < (uint32_t)MAG_HORIZ_SQ_MIN_Q30) { /* field vertical: no heading information */
         return imu_correct(self, gyr, dt, q, a,
                            IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);

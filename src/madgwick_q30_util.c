@@ -36,7 +36,7 @@ void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a1
     imuq_euler_q29_t e;
     imuq_quat_q30_t qt;
     uint32_t flags = IMUQ_MADGWICK_FLAG_INITIALISED;
-    const uint32_t yz = (uint32_t)(a15[1] * a15[1]) + (uint32_t)(a15[2] * a15[2]); /* Q30 */
+    const uint32_t yz = (uint32_t)a15[1] * (uint32_t)a15[1] + (uint32_t)a15[2] * (uint32_t)a15[2]; /* Q30 */
     e.yaw = 0;
     e.roll = imuq_atan2_q29(a15[1], a15[2]);
     e.pitch = imuq_atan2_q29(-a15[0], (int32_t)imuq_isqrt_u32(yz));

@@ -158,6 +158,8 @@ static float wrap_pi(float a)
         a -= TWO_PI_F;
     } else if (a < -IMUQ_PI_F) {
         a += TWO_PI_F;
+    } else {
+        /* within [-pi, pi] */
     }
     return a;
 }
@@ -684,6 +686,8 @@ imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self)
     } else if ((imuq_earth_frame_t)self->earth == IMUQ_EARTH_NED) {
         const float r[4] = {0.0f, SQRT_HALF_F, SQRT_HALF_F, 0.0f};
         qmul(r, q, q);
+    } else {
+        /* ENU: the internal frame */
     }
     qnormalize(q);
     out.w = q[0];

@@ -19,6 +19,20 @@
 
 #define US_PER_S 1000000u
 
+/* Powers of two as plain constants (a left shift of a signed 1 is MISRA 10.1). */
+#define P2_14 16384
+#define P2_15 32768
+#define P2_16 65536
+#define P2_24 16777216
+#define P2_26 67108864
+#define P2_27 134217728
+#define P2_20_I64 ((int64_t)1048576)
+#define P2_24_I64 ((int64_t)16777216)
+#define P2_29_I64 ((int64_t)536870912)
+#define P2_30_I64 ((int64_t)1073741824)
+#define P2_31_I64 ((int64_t)2147483648)
+#define P2_45_I64 ((int64_t)35184372088832)
+
 const imuq_robust_config_q30_t imuq_robust_default_config_q30 = {
     .tau_acc_s_q16 = 3 * 65536,
     .tau_heading_s_q16 = 10 * 65536,
@@ -108,7 +122,9 @@ static inline int32_t asr32(int32_t x, unsigned n)
 /* round(x / 2^n) (ties up) for |x| < 2^62, 1 <= n <= 62 */
 static inline int64_t rsh64(int64_t x, unsigned n)
 {
-    return asr64(x + ((int64_t)1 << (n - 1u)), n);
+    const unsigned s = n - 1u;
+    const uint64_t half = (uint64_t)1u << s;
+    return asr64(x + (int64_t)half, n);
 }
 
 /* round(a * b / 2^n), saturated to int32. Exact where the core has a 32 x 32 -> 64 multiply.
@@ -121,20 +137,25 @@ static inline int32_t mulq(int32_t a, int32_t b, unsigned n)
     if (n >= 18u && n <= 31u) {
         const int32_t ah = asr32(a, 16);
         const int32_t bh = asr32(b, 16);
-        const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu);
-        const int32_t bl = (int32_t)((uint32_t)b & 0xFFFFu);
+        const uint32_t alu = (uint32_t)a & 0xFFFFu;
+        const uint32_t blu = (uint32_t)b & 0xFFFFu;
+        const int32_t al = (int32_t)alu;
+        const int32_t bl = (int32_t)blu;
         /* a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl. The middle terms in units of 2^17:
          * each half is below 2^30 and (al bl) / 2^17 below 2^15, so the sum fits int32. */
         const int32_t mid = asr32(ah * bl, 1) + asr32(al * bh, 1) +
                             (int32_t)(((uint32_t)al * (uint32_t)bl) >> 17);
         const unsigned k = n - 17u;
-        const int32_t lo = asr32(mid, k) + (int32_t)(((uint32_t)mid >> (k - 1u)) & 1u);
+        const uint32_t rbit = ((uint32_t)mid >> (k - 1u)) & 1u; /* rounding bit */
+        const int32_t lo = asr32(mid, k) + (int32_t)rbit;
         const int32_t hh = ah * bh; /* |hh| <= 2^30 */
-        const int32_t lim = (int32_t)(0x3FFFFFFFu >> (31u - n)); /* hh 2^(32-n) within int32 */
+        const uint32_t limu = 0x3FFFFFFFu >> (31u - n); /* hh 2^(32-n) within int32 */
+        const int32_t lim = (int32_t)limu;
         if (hh > lim || hh < -lim) {
             return hh > 0 ? INT32_MAX : INT32_MIN;
         }
-        const int32_t hi = hh * (int32_t)(1u << (32u - n));
+        const uint32_t scale = (uint32_t)1u << (32u - n);
+        const int32_t hi = hh * (int32_t)scale;
         if (lo > 0 && hi > INT32_MAX - lo) {
             return INT32_MAX;
         }
@@ -155,7 +176,8 @@ static inline int32_t rsh32(int64_t x, unsigned n)
 
 static int32_t shl_sat(int32_t x, unsigned n)
 {
-    return sat32(mul64(x, (int32_t)1 << n));
+    const uint32_t p = (uint32_t)1u << n; /* n <= 5 */
+    return sat32(mul64(x, (int32_t)p));
 }
 
 static int64_t iabs64(int64_t x)
@@ -208,7 +230,7 @@ static void qnormalize(int32_t q[4])
     const int64_t n2 = (int64_t)mulq(q[0], q[0], 30) + mulq(q[1], q[1], 30) +
                        mulq(q[2], q[2], 30) + mulq(q[3], q[3], 30);
     const int64_t d = n2 - ONE_Q30;
-    if (iabs64(d) < ((int64_t)1 << 20)) {
+    if (iabs64(d) < P2_20_I64) {
         const int32_t f = (int32_t)(ONE_Q30 - asr64(d, 1));
         for (int i = 0; i < 4; ++i) {
             q[i] = mulq(q[i], f, 30);
@@ -218,6 +240,8 @@ static void qnormalize(int32_t q[4])
         q[1] = 0;
         q[2] = 0;
         q[3] = 0;
+    } else {
+        /* normalised exactly by unitize */
     }
 }
 
@@ -227,16 +251,17 @@ static void qnormalize(int32_t q[4])
  * (2^15 + 1) vl + 2^14 would overflow int32 (found by the robust_q30 fuzz target). */
 static inline int32_t mul15(int32_t q15, int32_t v)
 {
-    const int32_t lim = (int32_t)1 << 15;
+    const int32_t lim = P2_15;
     const int32_t q = q15 > lim ? lim : (q15 < -lim ? -lim : q15);
     const int32_t vh = asr32(v, 16); /* |vh| < 2^14 */
-    const int32_t vl = (int32_t)((uint32_t)v & 0xFFFFu);
+    const uint32_t vlu = (uint32_t)v & 0xFFFFu;
+    const int32_t vl = (int32_t)vlu;
     return q * vh * 2 + asr32(q * vl + 16384, 15);
 }
 
 static inline int32_t clamp27(int32_t v)
 {
-    const int32_t lim = (int32_t)1 << 27;
+    const int32_t lim = P2_27;
     return v > lim ? lim : (v < -lim ? -lim : v);
 }
 
@@ -275,11 +300,28 @@ static void qmul_coarse(const int32_t a[4], const int32_t b[4], int32_t out[4])
     const int32_t b1 = rsh32(b[1], 15);
     const int32_t b2 = rsh32(b[2], 15);
     const int32_t b3 = rsh32(b[3], 15);
-    /* |a_i b_j| <= 2^30: each product fits int32, the sum of four does not */
-    out[0] = sat32((int64_t)(a0 * b0) - (int64_t)(a1 * b1) - (int64_t)(a2 * b2) - (int64_t)(a3 * b3));
-    out[1] = sat32((int64_t)(a0 * b1) + (int64_t)(a1 * b0) + (int64_t)(a2 * b3) - (int64_t)(a3 * b2));
-    out[2] = sat32((int64_t)(a0 * b2) - (int64_t)(a1 * b3) + (int64_t)(a2 * b0) + (int64_t)(a3 * b1));
-    out[3] = sat32((int64_t)(a0 * b3) + (int64_t)(a1 * b2) - (int64_t)(a2 * b1) + (int64_t)(a3 * b0));
+    /* |a_i b_j| <= 2^30: each product fits int32 (named before widening: MISRA 10.8), the sum
+     * of four does not */
+    const int32_t p00 = a0 * b0;
+    const int32_t p01 = a0 * b1;
+    const int32_t p02 = a0 * b2;
+    const int32_t p03 = a0 * b3;
+    const int32_t p10 = a1 * b0;
+    const int32_t p11 = a1 * b1;
+    const int32_t p12 = a1 * b2;
+    const int32_t p13 = a1 * b3;
+    const int32_t p20 = a2 * b0;
+    const int32_t p21 = a2 * b1;
+    const int32_t p22 = a2 * b2;
+    const int32_t p23 = a2 * b3;
+    const int32_t p30 = a3 * b0;
+    const int32_t p31 = a3 * b1;
+    const int32_t p32 = a3 * b2;
+    const int32_t p33 = a3 * b3;
+    out[0] = sat32((int64_t)p00 - (int64_t)p11 - (int64_t)p22 - (int64_t)p33);
+    out[1] = sat32((int64_t)p01 + (int64_t)p10 + (int64_t)p23 - (int64_t)p32);
+    out[2] = sat32((int64_t)p02 - (int64_t)p13 + (int64_t)p20 + (int64_t)p31);
+    out[3] = sat32((int64_t)p03 + (int64_t)p12 - (int64_t)p21 + (int64_t)p30);
 }
 
 /* corr (x) a for a tilt correction corr = (1 + d0, c1, c2, 0) (unit, Q1.30) as
@@ -346,8 +388,11 @@ static int32_t cordic_atan2(int32_t y, int32_t x, int32_t *mag)
         xi = (int32_t)rsh64(X, (unsigned)sh);
         yi = (int32_t)rsh64(Y, (unsigned)sh);
     } else {
-        xi = (int32_t)(X * ((int64_t)1 << (unsigned)(-sh)));
-        yi = (int32_t)(Y * ((int64_t)1 << (unsigned)(-sh)));
+        /* |X|, |Y| < 2^28 here: the scaled values fit int32 */
+        const uint64_t upu = (uint64_t)1u << (unsigned)(-sh);
+        const int64_t up = (int64_t)upu;
+        xi = (int32_t)(X * up);
+        yi = (int32_t)(Y * up);
     }
     for (unsigned i = 0u; i < CORDIC_ITER; ++i) {
         const int32_t dx = asr32(yi, i);
@@ -363,7 +408,12 @@ static int32_t cordic_atan2(int32_t y, int32_t x, int32_t *mag)
         }
     }
     const int64_t r = mulq(xi, CORDIC_INV_GAIN_Q30, 30);
-    *mag = sh >= 0 ? sat32(r * ((int64_t)1 << (unsigned)sh)) : rsh32(r, (unsigned)(-sh));
+    if (sh >= 0) {
+        const uint64_t up = (uint64_t)1u << (unsigned)sh;
+        *mag = sat32(r * (int64_t)up);
+    } else {
+        *mag = rsh32(r, (unsigned)(-sh));
+    }
     const int64_t a = (int64_t)z + off;
     return a > IMUQ_ANGLE_Q29_PI ? (int32_t)(a - TWO_PI_Q29) : (int32_t)a;
 }
@@ -374,6 +424,8 @@ static int32_t wrap_q29(int64_t a)
         a -= TWO_PI_Q29;
     } else if (a < -(int64_t)IMUQ_ANGLE_Q29_PI) {
         a += TWO_PI_Q29;
+    } else {
+        /* within (-pi, pi] */
     }
     return sat32(a);
 }
@@ -399,7 +451,7 @@ static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, gains_t *g)
     const int64_t c40 = (int64_t)x40 + rsh64(mul64(x3_30, 1431655765), 32) * 1024; /* + x^3/3 */
     unsigned sh = 0u;
     int64_t cm = c40;
-    while (cm >= ((int64_t)1 << 31)) {
+    while (cm >= P2_31_I64) {
         cm = asr64(cm, 1);
         ++sh;
     }
@@ -407,7 +459,10 @@ static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, gains_t *g)
     const int32_t c2_30 = mulq(c30, c30, 30);
     const int32_t d = mulq((int32_t)SQRT2_Q30, c30, 30) + c2_30; /* D - 1, Q30 */
     int32_t r = ONE_Q30 - d + mulq(d, d, 30);                    /* 1/D to O(d^3) */
-    const int iters = d < (1 << 24) ? 1 : 3; /* d < 2^-6: d^3 is already < 4 LSB */
+    int iters = 3;
+    if (d < P2_24) {
+        iters = 1; /* d < 2^-6: d^3 is already < 4 LSB */
+    }
     for (int i = 0; i < iters; ++i) {
         const int32_t dr = mulq(ONE_Q30 + d, r, 30); /* D r, Q30 */
         r = mulq(r, sat32(2 * (int64_t)ONE_Q30 - dr), 30); /* 2 - D r ~ 1 */
@@ -472,7 +527,9 @@ static uint32_t s_q16_to_us(int32_t t)
 
 static uint32_t inv_q16(int32_t tau_q16)
 {
-    return (uint32_t)((((uint64_t)1 << 32) + (uint64_t)(tau_q16 / 2)) / (uint64_t)tau_q16);
+    const int32_t half = tau_q16 / 2; /* tau_q16 > 0 (config_valid) */
+    const uint64_t q = (((uint64_t)1u << 32) + (uint64_t)half) / (uint64_t)tau_q16;
+    return (uint32_t)q;
 }
 
 static void reset_state(imuq_robust_q30_t *s)
@@ -516,10 +573,11 @@ imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_co
     if (!config_valid(cfg)) {
         return IMUQ_ERR_CONFIG;
     }
-    /* sqrt(2)/2 / tau: Q30 / Q16 -> Q14, scaled to Q24 */
-    self->half_wc_q24 =
-        (uint32_t)((((uint64_t)SQRT_HALF_Q30 << 10) + (uint64_t)(cfg->tau_acc_s_q16 / 2)) /
-                   (uint64_t)cfg->tau_acc_s_q16);
+    /* sqrt(2)/2 / tau: Q30 / Q16 -> Q14, scaled to Q24 (every field is positive here) */
+    const int32_t tau_half = cfg->tau_acc_s_q16 / 2;
+    const uint64_t half_wc =
+        (((uint64_t)SQRT_HALF_Q30 << 10) + (uint64_t)tau_half) / (uint64_t)cfg->tau_acc_s_q16;
+    self->half_wc_q24 = (uint32_t)half_wc;
     self->inv_tau_q16[0] = inv_q16(cfg->rest_tau_s_q16);
     self->inv_tau_q16[1] = inv_q16(cfg->tau_bias_s_q16);
     self->inv_tau_q16[2] = inv_q16(cfg->tau_mag_ref_s_q16);
@@ -532,8 +590,10 @@ imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_co
     self->jerk_hold_us = s_q16_to_us(cfg->jerk_hold_s_q16);
     self->rest_min_us = s_q16_to_us(cfg->rest_min_s_q16);
     self->norm_rel = cfg->mag_norm_rel_q30;
-    self->inv_dip_q16 =
-        (int32_t)((((uint64_t)1 << 45) + (uint64_t)(cfg->mag_dip_q29 / 2)) / (uint64_t)cfg->mag_dip_q29);
+    const int32_t dip_half = cfg->mag_dip_q29 / 2;
+    const uint64_t inv_dip =
+        (((uint64_t)1u << 45) + (uint64_t)dip_half) / (uint64_t)cfg->mag_dip_q29;
+    self->inv_dip_q16 = (int32_t)inv_dip;
     self->new_field_us = s_q16_to_us(cfg->mag_new_field_s_q16);
     self->latency_q16 = cfg->mag_latency_s_q16;
     self->init_us = s_q16_to_us(cfg->init_s_q16);
@@ -566,7 +626,8 @@ static uint32_t sq_small(int64_t d, unsigned sh, int64_t lim, bool *huge)
         return 0u;
     }
     const int32_t r = (int32_t)rsh64(d, sh);
-    return (uint32_t)(r * r);
+    const int32_t r2 = r * r; /* |r| < 2^15 */
+    return (uint32_t)r2;
 }
 
 /* x + k (target - x), k in Q1.30; the difference saturates at the int32 range */
@@ -587,12 +648,12 @@ static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t 
     for (int i = 0; i < 3; ++i) {
         const int32_t gl = follow(s->gyr_lp[i], k->k1[0], g30[i]);
         s->gyr_lp[i] = gl;
-        dg2 += sq_small((int64_t)g30[i] - gl, 15, (int64_t)1 << 30, &huge);
-        dr2 += sq_small((int64_t)gl - s->bias[i], 15, (int64_t)1 << 30, &huge);
+        dg2 += sq_small((int64_t)g30[i] - gl, 15, P2_30_I64, &huge);
+        dr2 += sq_small((int64_t)gl - s->bias[i], 15, P2_30_I64, &huge);
         if (acc_ok) {
             const int32_t al = follow(s->acc_lp[i], k->k1[0], a20[i]);
             s->acc_lp[i] = al;
-            da2 += sq_small((int64_t)a20[i] - al, 10, (int64_t)1 << 24, &huge);
+            da2 += sq_small((int64_t)a20[i] - al, 10, P2_24_I64, &huge);
         }
     }
     if (acc_ok && !huge && dg2 < (uint32_t)s->rest_gyr_sq && da2 < (uint32_t)s->rest_acc_sq &&
@@ -634,7 +695,7 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
         h64[i] = rsh64(mul64su(w25[i], dt), 28); /* Q57 -> Q30 of w dt / 2 */
     }
     /* up to 32 rad per step: halve until every component is below 0.5 rad */
-    while ((iabs64(h64[0]) | iabs64(h64[1]) | iabs64(h64[2])) >= ((int64_t)1 << 29) &&
+    while ((iabs64(h64[0]) | iabs64(h64[1]) | iabs64(h64[2])) >= P2_29_I64 &&
            halvings < 16u) {
         for (int i = 0; i < 3; ++i) {
             h64[i] = rsh64(h64[i], 1);
@@ -647,7 +708,7 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
     int32_t p2;
     for (;;) {
         p2 = sat32((int64_t)mulq(h[0], h[0], 30) + mulq(h[1], h[1], 30) + mulq(h[2], h[2], 30));
-        if (p2 <= (ONE_Q30 >> 2) || halvings >= 16u) {
+        if (p2 <= (ONE_Q30 / 4) || halvings >= 16u) {
             break;
         }
         for (int i = 0; i < 3; ++i) {
@@ -675,7 +736,7 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
 static void jerk_gate(imuq_robust_q30_t *s, imuq_vec3_q16_t acc)
 {
     const int32_t a5[3] = {rsh32(acc.x, 11), rsh32(acc.y, 11), rsh32(acc.z, 11)};
-    int32_t j2 = 0;
+    uint32_t j2 = 0u; /* unsigned: a sum of squares */
     bool jerk_big = false;
     for (int i = 0; i < 3; ++i) {
         const int32_t c = a5[i] > INT16_MAX ? INT16_MAX : (a5[i] < INT16_MIN ? INT16_MIN : a5[i]);
@@ -683,11 +744,11 @@ static void jerk_gate(imuq_robust_q30_t *s, imuq_vec3_q16_t acc)
         if (d > 32767 || d < -32767) {
             jerk_big = true; /* > 1024 m/s^2 between samples */
         } else {
-            j2 += (d * d) >> 2; /* Q10 / 4: sum of three < 2^31 */
+            j2 += ((uint32_t)d * (uint32_t)d) >> 2; /* Q10 / 4: sum of three < 2^31 */
         }
         s->acc_prev[i] = (int16_t)c;
     }
-    if (s->acc_n > 0u && (jerk_big || j2 > (s->jerk_sq >> 2))) {
+    if (s->acc_n > 0u && (jerk_big || j2 > ((uint32_t)s->jerk_sq >> 2))) { /* jerk_sq >= 0 */
         s->gate_us = s->jerk_hold_us;
     }
 }
@@ -704,13 +765,14 @@ static void tilt_step(imuq_robust_q30_t *s)
      * Then the shortest arc (|v| + vz, vy, -vx, 0) is (1, vy / 2vz, -vx / 2vz, 0) to second
      * order in the angle (|v| = vz (1 + O(theta^2))), and 1/vz to 2^-14 is plenty: one 32-bit
      * division instead of a square root. Larger corrections take the exact path. */
-    if (v[2] > (1 << 14)) {
+    if (v[2] > P2_14) {
         const int32_t h15 = asr32(v[2], 15);
         const int32_t xs = asr32(v[0], 15);
         const int32_t ys = asr32(v[1], 15);
         if (h15 <= 32767 && xs * xs + ys * ys < (h15 * h15) / 16) {
             const int32_t vz8 = asr32(v[2], 8) > 0 ? asr32(v[2], 8) : 1;
-            const int32_t r = (int32_t)((1u << 30) / (uint32_t)vz8); /* 2^38 / vz, Q(38 - f) */
+            const uint32_t ru = 0x40000000u / (uint32_t)vz8; /* 2^30 / vz8 */
+            const int32_t r = (int32_t)ru; /* 2^38 / vz, Q(38 - f) */
             /* vy / (2 vz) in Q30: (vy r / 2^8) / 2 */
             corr[1] = mulq(v[1], r, 9);
             corr[2] = -mulq(v[0], r, 9);
@@ -737,8 +799,8 @@ static void tilt_step(imuq_robust_q30_t *s)
         }
     }
     if (have) {
-        if (corr[0] > (ONE_Q30 >> 1) && corr[1] < (1 << 26) && corr[1] > -(1 << 26) &&
-            corr[2] < (1 << 26) && corr[2] > -(1 << 26)) {
+        if (corr[0] > (ONE_Q30 / 2) && corr[1] < P2_26 && corr[1] > -P2_26 && corr[2] < P2_26 &&
+            corr[2] > -P2_26) {
             qcorrect(corr, s->qa, s->qa); /* every step: a small correction */
         } else {
             qmul(corr, s->qa, s->qa); /* start-up or upside down */
@@ -762,7 +824,7 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a
             s->acc_n++;
         }
         for (int i = 0; i < 3; ++i) {
-            const int64_t x40 = (int64_t)ai[i] * ((int64_t)1 << 20);
+            const int64_t x40 = (int64_t)ai[i] * P2_20_I64;
             s->lp_y[i] += (x40 - s->lp_y[i]) / (int64_t)s->acc_n;
             s->lp_p[i] = 0;
             s->lp_u[i] = ai[i];
@@ -772,8 +834,8 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a
         const unsigned ke_shift = k->ke_sh + 22u - 40u;
         for (int i = 0; i < 3; ++i) {
             const int64_t y = s->lp_y[i];
-            const int64_t e0 = (int64_t)s->lp_u[i] * ((int64_t)1 << 20) - y;
-            const int64_t e1 = (int64_t)ai[i] * ((int64_t)1 << 20) - y;
+            const int64_t e0 = (int64_t)s->lp_u[i] * P2_20_I64 - y;
+            const int64_t e1 = (int64_t)ai[i] * P2_20_I64 - y;
             const int32_t sum22 = rsh32(e0 + e1, 18);
             const int32_t p36 = rsh32(s->lp_p[i], 4);
             const int64_t dp = (int64_t)mulq(k->ke_m, sum22, ke_shift) - mulq(k->kp, p36, 26);
@@ -816,9 +878,8 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
     if (s->mag_n < UINT16_MAX) {
         s->mag_n++;
     }
-    const int32_t kn = s->mag_n < UINT16_MAX
-                           ? (int32_t)(((uint32_t)1 << 31) / ((uint32_t)s->mag_n + 1u))
-                           : 0;
+    const uint32_t knu = (s->mag_n < UINT16_MAX) ? 0x80000000u / ((uint32_t)s->mag_n + 1u) : 0u;
+    const int32_t kn = (int32_t)knu; /* <= 2^30: n + 1 >= 2 */
     const int32_t k_ref = kn > k->k1[2] ? kn : k->k1[2];
     const int32_t k_head = kn > k->k1[3] ? kn : k->k1[3];
     if (s->mag_n == 1u || s->t_us < s->init_us) {
@@ -839,7 +900,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
          * that den < 2^16; relative precision 2^-15, ample for a soft weight), then Q30. */
         int32_t nn = num;
         int32_t dd16 = den;
-        while (dd16 >= (1 << 16)) {
+        while (dd16 >= P2_16) {
             dd16 = asr32(dd16, 1);
             nn = asr32(nn, 1);
         }
@@ -860,7 +921,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
         const int32_t cden = mulq(s->norm_rel, s->cand_norm, 30);
         const int64_t cnum = (int64_t)norm - s->cand_norm;
         const int64_t cdd = mul64(sat32((int64_t)dip - s->cand_dip), s->inv_dip_q16); /* Q45 */
-        if (iabs64(cnum) < cden && iabs64(cdd) < ((int64_t)1 << 45)) {
+        if (iabs64(cnum) < cden && iabs64(cdd) < P2_45_I64) {
             s->cand_norm = follow(s->cand_norm, k_ref, norm);
             s->cand_dip = follow(s->cand_dip, k_ref, dip);
             s->reject_us += k->dt_us;
@@ -973,6 +1034,8 @@ imuq_quat_q30_t imuq_robust_get_quat_q30(const imuq_robust_q30_t *self)
     } else if (self->earth == (uint8_t)IMUQ_EARTH_NED) {
         const int32_t r[4] = {0, SQRT_HALF_Q30, SQRT_HALF_Q30, 0};
         qmul(r, q, q);
+    } else {
+        /* ENU: the internal frame */
     }
     qnormalize(q);
     out.w = q[0];
