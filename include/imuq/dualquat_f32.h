@@ -78,7 +78,9 @@ typedef struct imuq_screw_f32 {
 /// The identity transform (1, 0, 0, 0) + eps (0, 0, 0, 0).
 imuq_dualquat_f32_t imuq_dualquat_identity_f32(void);
 /// Transform "rotate by rot, then translate by t": q_r = rot / |rot|, q_d = 1/2 (0, t) q_r.
-/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE for rot = 0; IMUQ_ERR_NOT_FINITE for NaN/Inf in rot or
+/// rot is normalised as imuq_quat_normalize_f32 does: any non-zero finite rot, subnormal to
+/// FLT_MAX (it is a rotation, not a dual quaternion's real part, so no 1e-30 threshold).
+/// @return IMUQ_OK; IMUQ_ERR_DEGENERATE for rot = 0 (exactly); IMUQ_ERR_NOT_FINITE for NaN/Inf in rot or
 ///         t; IMUQ_ERR_RANGE when t/2 (x) rot overflows (|t| near FLT_MAX); IMUQ_ERR_NULL if
 ///         out is NULL. On error out = identity.
 imuq_status_t imuq_dualquat_from_rot_trans_f32(imuq_quat_f32_t rot, imuq_vec3_f32_t t,
