@@ -23,7 +23,7 @@
 #define IMUQ_MAT3_ENTRY_MAX (FLT_MAX / 4.0f)
 
 /* Wraps an angle in (-3 pi, 3 pi) into (-pi, pi]. */
-static float wrap_pi(float angle)
+static float euler_wrap_pi(float angle)
 {
     float a = angle;
     if (a > IMUQ_PI_F) {
@@ -287,16 +287,16 @@ imuq_status_t imuq_quat_to_euler_f32(imuq_quat_f32_t q, imuq_euler_f32_t *out)
     beta = IMUQ_ATAN2F(u.z + u.x, u.w - u.y);
     if (b < IMUQ_EULER_LOCK_AB) {
         out->pitch = IMUQ_HALF_PI_F;
-        out->yaw = wrap_pi(2.0f * alpha);
+        out->yaw = euler_wrap_pi(2.0f * alpha);
         return IMUQ_INFO_GIMBAL_LOCK;
     }
     if (a < IMUQ_EULER_LOCK_AB) {
         out->pitch = -IMUQ_HALF_PI_F;
-        out->yaw = wrap_pi(2.0f * beta);
+        out->yaw = euler_wrap_pi(2.0f * beta);
         return IMUQ_INFO_GIMBAL_LOCK;
     }
-    out->yaw = wrap_pi(alpha + beta);
-    out->roll = wrap_pi(beta - alpha);
+    out->yaw = euler_wrap_pi(alpha + beta);
+    out->roll = euler_wrap_pi(beta - alpha);
     return IMUQ_OK;
 }
 
@@ -330,7 +330,7 @@ imuq_status_t imuq_quat_from_gravity_f32(imuq_vec3_f32_t acc, imuq_earth_frame_t
      * e_z is the third row of R, (-sin p, cos p sin r, cos p cos r) = up * a. Adding 0.0f
      * turns -0 into +0 so a level sensor gives roll 0, not -0 or -pi. */
     e.yaw = 0.0f;
-    e.roll = wrap_pi(IMUQ_ATAN2F(up * a.y + 0.0f, up * a.z + 0.0f));
+    e.roll = euler_wrap_pi(IMUQ_ATAN2F(up * a.y + 0.0f, up * a.z + 0.0f));
     e.pitch = IMUQ_ATAN2F(-up * a.x, imuq_vec3_norm_f32(vec_make(a.y, a.z, 0.0f)));
     *out = imuq_quat_from_euler_f32(e);
     return IMUQ_OK;

@@ -84,7 +84,8 @@ imuq_vec3_f32_t imuq_quat_rotate_f32(imuq_quat_f32_t q, imuq_vec3_f32_t v);
 imuq_vec3_f32_t imuq_quat_rotate_inv_f32(imuq_quat_f32_t q, imuq_vec3_f32_t v);
 /// Angle in rad, [0, pi], of the rotation from a to b (q and -q are the same orientation),
 /// computed as 2 atan2(|v|, |w|) of a* b: accurate for tiny angles (1e-6 rad comes out within
-/// 1e-12 rad) and near pi. Inputs need not be unit; zero or non-finite input returns 0.
+/// 1e-12 rad) and near pi. Inputs need not be unit (any finite non-zero scale, subnormal to
+/// FLT_MAX, is normalised first); zero or non-finite input returns 0.
 float imuq_quat_angle_between_f32(imuq_quat_f32_t a, imuq_quat_f32_t b);
 /// The same rotation with w >= 0; when w is zero (+0 or -0), the first non-zero of x, y, z is
 /// made positive. Exact (sign changes only); NaN components are passed through.
@@ -95,7 +96,9 @@ imuq_quat_f32_t imuq_quat_canonical_f32(imuq_quat_f32_t q);
 imuq_quat_f32_t imuq_quat_exp_f32(imuq_quat_f32_t q);
 /// Quaternion logarithm: (ln|q|, u theta) with q = |q| (cos theta + u sin theta), theta in
 /// [0, pi]; exp(log(q)) = q. For a negative real q (theta = pi, axis undefined) the axis is x:
-/// out = (ln|q|, pi, 0, 0).
+/// out = (ln|q|, pi, 0, 0). Any finite non-zero q is accepted, subnormal to FLT_MAX
+/// components: ln|q| is computed from two factors of |q|, so it is finite even where |q|
+/// itself exceeds FLT_MAX. out may be &q.
 /// @return IMUQ_OK; IMUQ_ERR_DEGENERATE (out = 0) for q = 0; IMUQ_ERR_NOT_FINITE (out = 0)
 ///         for NaN/Inf; IMUQ_ERR_NULL if out is NULL.
 imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out);
@@ -119,7 +122,8 @@ imuq_vec3_f32_t imuq_quat_to_rotvec_f32(imuq_quat_f32_t q);
 imuq_status_t imuq_quat_integrate_f32(imuq_quat_f32_t q, imuq_vec3_f32_t omega_rad_s, float dt_s,
                                       imuq_quat_f32_t *out);
 /// Shortest-arc unit quaternion rotating the direction of `from` onto the direction of `to`
-/// (its axis is from x to; inputs need not be unit). Accurate up to the antiparallel case:
+/// (its axis is from x to; inputs need not be unit: any non-zero finite vectors, subnormal to
+/// FLT_MAX, are normalised first). Accurate up to the antiparallel case:
 /// exactly antiparallel vectors give a half turn (w = 0) about an axis perpendicular to
 /// `from` (in the plane of `from` and the basis axis in which `from` is smallest); parallel
 /// vectors give the identity.
