@@ -32,12 +32,10 @@ static int all_bytes(const void *p, size_t n, uint8_t v)
     return 1;
 }
 
+/* Default base, 11-bit identifiers, the given node. */
 static imuq_can_addr_t addr_node(uint8_t node)
 {
-    imuq_can_addr_t a;
-    a.base_id = IMUQ_CAN_DEFAULT_BASE_ID;
-    a.extended = false;
-    a.node_id = node;
+    const imuq_can_addr_t a = {IMUQ_CAN_DEFAULT_BASE_ID, false, node};
     return a;
 }
 
@@ -47,12 +45,19 @@ static void rx_default(imuq_can_rx_t *rx)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_init(rx, &cfg));
 }
 
+/* Encodes msg of node 0 (default base, 11-bit) into *f. */
+static imuq_status_t enc0(imuq_can_msg_t msg, uint8_t counter, const imuq_can_values_t *v,
+                          imuq_can_frame_t *f)
+{
+    const imuq_can_addr_t a = addr_node(0U);
+    return imuq_can_encode(&a, msg, counter, v, f);
+}
+
 /* A valid frame of (msg, node 0) with the given counter. */
 static imuq_can_frame_t frame_of(imuq_can_msg_t msg, uint8_t counter, const imuq_can_values_t *v)
 {
-    const imuq_can_addr_t a = addr_node(0U);
     imuq_can_frame_t f;
-    const imuq_status_t s = imuq_can_encode(&a, msg, counter, v, &f);
+    const imuq_status_t s = enc0(msg, counter, v, &f);
     TEST_ASSERT_TRUE(s == IMUQ_OK || s == IMUQ_INFO_SATURATED);
     return f;
 }
@@ -181,14 +186,13 @@ static void test_bad_can_encode_nonfinite(void)
  * the documented wraps (flags' high bits, sample_count, counter) are not reported. */
 static void test_bad_can_encode_saturate(void)
 {
-    const imuq_can_addr_t a = addr_node(0U);
     imuq_can_values_t v = imuq_can_values_zero();
     imuq_can_frame_t f;
 
     v.quat.w = 2.5f;
     v.quat.z = -1e30f;
     memset(&f, CANARY, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, imuq_can_encode(&a, IMUQ_CAN_MSG_QUAT, 0U, &v, &f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, enc0(IMUQ_CAN_MSG_QUAT, 0U, &v, &f));
     TEST_ASSERT_EQUAL_HEX(0x7FFFU, get_u16(&f, 0U)); /* +32767 */
     TEST_ASSERT_EQUAL_HEX(0x8001U, get_u16(&f, 6U)); /* -32767, never -32768 */
 
@@ -196,26 +200,26 @@ static void test_bad_can_encode_saturate(void)
     v.euler.roll = 10.0f; /* 572.96 deg */
     v.euler.pitch = -(float)FLT_MAX;
     v.euler.yaw = 0.1f;
-    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, imuq_can_encode(&a, IMUQ_CAN_MSG_EULER, 0U, &v, &f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, enc0(IMUQ_CAN_MSG_EULER, 0U, &v, &f));
     TEST_ASSERT_EQUAL_HEX(0x7FFFU, get_u16(&f, 2U));
     TEST_ASSERT_EQUAL_HEX(0x8001U, get_u16(&f, 4U));
 
     v.gyr_rad_s.x = 1e30f;
     v.gyr_rad_s.y = 32.767f; /* exactly the largest value: not saturated */
-    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, imuq_can_encode(&a, IMUQ_CAN_MSG_GYRO, 0U, &v, &f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, enc0(IMUQ_CAN_MSG_GYRO, 0U, &v, &f));
     TEST_ASSERT_EQUAL_HEX(0x7FFFU, get_u16(&f, 2U));
     v.gyr_rad_s.x = 0.0f;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_GYRO, 0U, &v, &f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, enc0(IMUQ_CAN_MSG_GYRO, 0U, &v, &f));
     TEST_ASSERT_EQUAL_HEX(0x7FFFU, get_u16(&f, 4U));
 
     v.acc_m_s2.z = -400.0f;
-    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, imuq_can_encode(&a, IMUQ_CAN_MSG_ACCEL, 0U, &v, &f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, enc0(IMUQ_CAN_MSG_ACCEL, 0U, &v, &f));
     TEST_ASSERT_EQUAL_HEX(0x8001U, get_u16(&f, 6U));
 
     v = imuq_can_values_zero();
     v.rejected_samples = 1000U;
     v.errors = UINT32_MAX;
-    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, imuq_can_encode(&a, IMUQ_CAN_MSG_STATUS, 0U, &v, &f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SATURATED, enc0(IMUQ_CAN_MSG_STATUS, 0U, &v, &f));
     TEST_ASSERT_EQUAL_UINT(255U, f.data[4]);
     TEST_ASSERT_EQUAL_UINT(255U, f.data[5]);
 
@@ -223,7 +227,7 @@ static void test_bad_can_encode_saturate(void)
     v = imuq_can_values_zero();
     v.flags = 0xABCD1234U;
     v.sample_count = 0x12345U;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_STATUS, 0x13U, &v, &f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, enc0(IMUQ_CAN_MSG_STATUS, 0x13U, &v, &f));
     TEST_ASSERT_EQUAL_HEX(0x1234U, get_u16(&f, 2U));
     TEST_ASSERT_EQUAL_HEX(0x2345U, get_u16(&f, 6U));
     TEST_ASSERT_EQUAL_HEX(0x3U, f.data[1] & 0x0FU);
@@ -472,12 +476,41 @@ static void test_bad_can_decode_sequence(void)
     TEST_ASSERT_EQUAL_UINT(99U, out.timestamp_us);
 }
 
+/* Decodes f into *out, canary-filled first, so every field checked afterwards was written. */
+static imuq_status_t decode_into(imuq_can_rx_t *rx, const imuq_can_frame_t *f,
+                                 imuq_can_values_t *out, imuq_can_rx_result_t *r)
+{
+    memset(out, CANARY, sizeof *out);
+    return imuq_can_rx_decode(rx, f, out, r);
+}
+
+static void assert_identity(imuq_quat_f32_t q)
+{
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, q.w);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, q.x);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, q.y);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, q.z);
+}
+
+/* The FD_STATE frame of v (node 0) with the float at byte pos replaced by x and the CRC made
+ * valid again: what a sender that is not imuq could put on the bus. */
+static imuq_can_frame_t fd_patched(uint8_t counter, const imuq_can_values_t *v, unsigned pos,
+                                   float x)
+{
+    imuq_can_frame_t f = frame_of(IMUQ_CAN_MSG_FD_STATE, counter, v);
+    put_float(&f, pos, x);
+    fd_reseal(&f);
+    return f;
+}
+
 /* All-zero quaternion (QUAT or FD): identity and IMUQ_ERR_DEGENERATE; a non-finite FD float:
  * 0 (the identity for a quaternion component) and IMUQ_ERR_NOT_FINITE, which takes
  * precedence; the other fields are written in both cases. */
 static void test_bad_can_decode_degenerate(void)
 {
+    const float bad[3] = {(float)NAN, (float)INFINITY, -(float)INFINITY};
     imuq_can_values_t v = imuq_can_values_zero();
+    imuq_can_values_t vz;
     imuq_can_values_t out;
     imuq_can_rx_result_t r;
     imuq_can_rx_t rx;
@@ -487,68 +520,43 @@ static void test_bad_can_decode_degenerate(void)
     memset(&f, 0, sizeof f); /* QUAT carries no CRC: an all-zero payload is a valid frame */
     f.id = imuq_can_id(IMUQ_CAN_DEFAULT_BASE_ID, IMUQ_CAN_MSG_QUAT, 0U);
     f.len = 8U;
-    memset(&out, CANARY, sizeof out);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_can_rx_decode(&rx, &f, &out, &r));
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, out.quat.w);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.x);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.y);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.z);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, decode_into(&rx, &f, &out, &r));
+    assert_identity(out.quat);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, r.quat_wire.w);
 
-    v.quat.w = 0.0f;
+    v.quat.w = 0.0f; /* sent as given: all zero */
     v.euler.pitch = 0.75f;
     v.timestamp_us = 42U;
-    f = frame_of(IMUQ_CAN_MSG_FD_STATE, 0U, &v); /* sent as given: all zero */
-    memset(&out, CANARY, sizeof out);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_can_rx_decode(&rx, &f, &out, &r));
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, out.quat.w);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.z);
+    vz = v;
+    f = frame_of(IMUQ_CAN_MSG_FD_STATE, 0U, &v);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, decode_into(&rx, &f, &out, &r));
+    assert_identity(out.quat);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.75, out.euler.pitch);
     TEST_ASSERT_EQUAL_UINT(42U, out.timestamp_us);
 
-    /* non-finite floats on the wire (a sender that is not imuq), CRC made valid */
-    {
-        const float bad[3] = {(float)NAN, (float)INFINITY, -(float)INFINITY};
-        for (unsigned k = 0U; k < 3U; k++) {
-            v = imuq_can_values_zero();
-            v.quat.w = 0.5f;
-            v.quat.x = 0.5f;
-            v.quat.y = 0.5f;
-            v.quat.z = 0.5f;
-            v.gyr_rad_s.y = 0.125f;
-            f = frame_of(IMUQ_CAN_MSG_FD_STATE, (uint8_t)(1U + 3U * k), &v);
-            put_float(&f, 28U, bad[k]); /* euler.roll */
-            fd_reseal(&f);
-            memset(&out, CANARY, sizeof out);
-            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_can_rx_decode(&rx, &f, &out, &r));
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.euler.roll);
-            TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.5, out.quat.x);
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 0.125, out.gyr_rad_s.y);
+    v.quat.w = 0.5f;
+    v.quat.x = 0.5f;
+    v.quat.y = 0.5f;
+    v.quat.z = 0.5f;
+    for (unsigned k = 0U; k < 3U; k++) {
+        const uint8_t n = (uint8_t)(3U * k);
+        f = fd_patched((uint8_t)(n + 1U), &v, 28U, bad[k]); /* euler.roll */
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, decode_into(&rx, &f, &out, &r));
+        TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.euler.roll);
+        TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.5, out.quat.x);
+        TEST_ASSERT_FLOAT_WITHIN(0.0, 0.75, out.euler.pitch);
 
-            f = frame_of(IMUQ_CAN_MSG_FD_STATE, (uint8_t)(2U + 3U * k), &v);
-            put_float(&f, 16U, bad[k]); /* quat.x: the whole quaternion becomes the identity */
-            fd_reseal(&f);
-            memset(&out, CANARY, sizeof out);
-            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_can_rx_decode(&rx, &f, &out, &r));
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, out.quat.w);
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.x);
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.y);
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, r.quat_wire.w);
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 0.125, out.gyr_rad_s.y);
+        f = fd_patched((uint8_t)(n + 2U), &v, 16U, bad[k]); /* quat.x: all of q -> identity */
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, decode_into(&rx, &f, &out, &r));
+        assert_identity(out.quat);
+        assert_identity(r.quat_wire);
+        TEST_ASSERT_EQUAL_UINT(42U, out.timestamp_us);
 
-            f = frame_of(IMUQ_CAN_MSG_FD_STATE, (uint8_t)(3U + 3U * k), &v);
-            for (unsigned pos = 12U; pos < 28U; pos += 4U) {
-                put_float(&f, pos, 0.0f); /* an all-zero quaternion ... */
-            }
-            put_float(&f, 60U, bad[k]); /* ... and a bad acc.z: not-finite takes precedence */
-            fd_reseal(&f);
-            memset(&out, CANARY, sizeof out);
-            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_can_rx_decode(&rx, &f, &out, &r));
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, out.quat.w);
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.x);
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.acc_m_s2.z);
-            TEST_ASSERT_FLOAT_WITHIN(0.0, 0.125, out.gyr_rad_s.y);
-        }
+        f = fd_patched((uint8_t)(n + 3U), &vz, 60U, bad[k]); /* zero q and a bad acc.z */
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, decode_into(&rx, &f, &out, &r));
+        assert_identity(out.quat);
+        TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.acc_m_s2.z);
+        TEST_ASSERT_FLOAT_WITHIN(0.0, 0.75, out.euler.pitch);
     }
 }
 
@@ -658,65 +666,73 @@ static void test_bad_can_init_null(void)
     TEST_ASSERT_TRUE(all_bytes(&rx, sizeof rx, CANARY));
 }
 
+/* A default scheduler after init, a byte copy of it, zero values and canary-filled frames. */
+typedef struct tx_fixture {
+    imuq_can_tx_t tx;
+    imuq_can_tx_t before;
+    imuq_can_values_t v;
+    imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT];
+    size_t count;
+} tx_fixture_t;
+
+static void tx_fixture(tx_fixture_t *t)
+{
+    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&t->tx, &cfg));
+    memcpy(&t->before, &t->tx, sizeof t->before);
+    t->v = imuq_can_values_zero();
+    memset(t->frames, CANARY, sizeof t->frames);
+    t->count = 99U;
+}
+
+/* Neither a frame nor the scheduler was written. */
+static void tx_expect_untouched(const tx_fixture_t *t)
+{
+    TEST_ASSERT_TRUE(all_bytes(t->frames, sizeof t->frames, CANARY));
+    TEST_ASSERT_EQUAL_MEMORY(&t->before, &t->tx, sizeof t->before);
+}
+
 /* Capacity smaller than the frames due: IMUQ_ERR_LENGTH, *count 0, frames and the scheduler
  * untouched; the sample is not consumed (the next call with room sends the same frames). */
 static void test_bad_can_tx_step_capacity(void)
 {
-    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
-    const imuq_can_values_t v = imuq_can_values_zero();
-    imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT];
-    imuq_can_tx_t tx;
-    imuq_can_tx_t before;
-    size_t count = 99U;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&tx, &cfg));
-    memcpy(&before, &tx, sizeof before);
-    memset(frames, CANARY, sizeof frames);
+    tx_fixture_t t;
+    tx_fixture(&t);
     /* sample 0 is due for QUAT, EULER, GYRO, ACCEL and STATUS: 5 frames */
     for (size_t cap = 0U; cap < 5U; cap++) {
-        count = 99U;
-        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_LENGTH, imuq_can_tx_step(&tx, &v, frames, cap, &count));
-        TEST_ASSERT_EQUAL_UINT(0U, count);
-        TEST_ASSERT_TRUE(all_bytes(frames, sizeof frames, CANARY));
-        TEST_ASSERT_EQUAL_MEMORY(&before, &tx, sizeof before);
+        t.count = 99U;
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_LENGTH,
+                              imuq_can_tx_step(&t.tx, &t.v, t.frames, cap, &t.count));
+        TEST_ASSERT_EQUAL_UINT(0U, t.count);
+        tx_expect_untouched(&t);
     }
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_step(&tx, &v, frames, 5U, &count));
-    TEST_ASSERT_EQUAL_UINT(5U, count);
-    TEST_ASSERT_EQUAL_UINT(1U, tx.sample_index);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_step(&t.tx, &t.v, t.frames, 5U, &t.count));
+    TEST_ASSERT_EQUAL_UINT(5U, t.count);
+    TEST_ASSERT_EQUAL_UINT(1U, t.tx.sample_index);
     TEST_ASSERT_EQUAL_HEX(imuq_can_id(IMUQ_CAN_DEFAULT_BASE_ID, IMUQ_CAN_MSG_STATUS, 0U),
-                          frames[4].id);
-    TEST_ASSERT_TRUE(all_bytes(&frames[5], sizeof frames[5], CANARY));
+                          t.frames[4].id);
+    TEST_ASSERT_TRUE(all_bytes(&t.frames[5], sizeof t.frames[5], CANARY));
 }
 
 /* NULL tx, values, frames or count: IMUQ_ERR_NULL, nothing written. Never initialised:
  * IMUQ_ERR_NOT_INIT, *count 0, frames untouched. */
 static void test_bad_can_tx_step_null_uninit(void)
 {
-    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
-    const imuq_can_values_t v = imuq_can_values_zero();
-    imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT];
-    imuq_can_tx_t tx;
-    imuq_can_tx_t before;
-    size_t count = 99U;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&tx, &cfg));
-    memcpy(&before, &tx, sizeof before);
-    memset(frames, CANARY, sizeof frames);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
-                          imuq_can_tx_step(NULL, &v, frames, IMUQ_CAN_MSG_COUNT, &count));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
-                          imuq_can_tx_step(&tx, NULL, frames, IMUQ_CAN_MSG_COUNT, &count));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
-                          imuq_can_tx_step(&tx, &v, NULL, IMUQ_CAN_MSG_COUNT, &count));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
-                          imuq_can_tx_step(&tx, &v, frames, IMUQ_CAN_MSG_COUNT, NULL));
-    TEST_ASSERT_EQUAL_UINT(99U, count);
-    TEST_ASSERT_TRUE(all_bytes(frames, sizeof frames, CANARY));
-    TEST_ASSERT_EQUAL_MEMORY(&before, &tx, sizeof before);
+    const size_t cap = IMUQ_CAN_MSG_COUNT;
+    tx_fixture_t t;
+    tx_fixture(&t);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_tx_step(NULL, &t.v, t.frames, cap, &t.count));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_tx_step(&t.tx, NULL, t.frames, cap, &t.count));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_tx_step(&t.tx, &t.v, NULL, cap, &t.count));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_tx_step(&t.tx, &t.v, t.frames, cap, NULL));
+    TEST_ASSERT_EQUAL_UINT(99U, t.count);
+    tx_expect_untouched(&t);
 
-    memset(&tx, 0, sizeof tx); /* never initialised */
+    memset(&t.tx, 0, sizeof t.tx); /* never initialised */
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT,
-                          imuq_can_tx_step(&tx, &v, frames, IMUQ_CAN_MSG_COUNT, &count));
-    TEST_ASSERT_EQUAL_UINT(0U, count);
-    TEST_ASSERT_TRUE(all_bytes(frames, sizeof frames, CANARY));
+                          imuq_can_tx_step(&t.tx, &t.v, t.frames, cap, &t.count));
+    TEST_ASSERT_EQUAL_UINT(0U, t.count);
+    TEST_ASSERT_TRUE(all_bytes(t.frames, sizeof t.frames, CANARY));
 }
 
 /* An invalid message value: name "?", length 0. */
