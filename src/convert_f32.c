@@ -143,12 +143,12 @@ imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t 
     /* Shepperd: take the square root of the largest of 4w^2, 4x^2, 4y^2, 4z^2 (each is
      * 1 + a signed sum of the diagonal) so the divisor below is never smaller than 1/2. The
      * four radicands add up to 4, so the largest is at least 1. */
-    if (tr >= m00 && tr >= m11 && tr >= m22) {
+    if ((tr >= m00) && (tr >= m11) && (tr >= m22)) {
         r = IMUQ_SQRTF(1.0f + tr);
         k = 0.5f / r;
         q = quat_make(0.5f * r, (p->m[7] - p->m[5]) * k, (p->m[2] - p->m[6]) * k,
                       (p->m[3] - p->m[1]) * k);
-    } else if (m00 >= m11 && m00 >= m22) {
+    } else if ((m00 >= m11) && (m00 >= m22)) {
         r = IMUQ_SQRTF(1.0f + m00 - m11 - m22);
         k = 0.5f / r;
         q = quat_make((p->m[7] - p->m[5]) * k, 0.5f * r, (p->m[1] + p->m[3]) * k,
@@ -210,7 +210,7 @@ imuq_status_t imuq_quat_to_axis_angle_f32(imuq_quat_f32_t q, imuq_vec3_f32_t *ax
     if (angle_rad != NULL) {
         *angle_rad = 0.0f;
     }
-    if (axis == NULL || angle_rad == NULL) {
+    if ((axis == NULL) || (angle_rad == NULL)) {
         return IMUQ_ERR_NULL;
     }
     st = imuq_quat_normalize_f32(q, &u);
@@ -360,7 +360,7 @@ imuq_status_t imuq_quat_earth_frame_f32(imuq_earth_frame_t from, imuq_earth_fram
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
-    if (f > 2U || t > 2U) {
+    if ((f > 2U) || (t > 2U)) {
         *out = imuq_quat_identity_f32();
         return IMUQ_ERR_RANGE;
     }

@@ -92,7 +92,7 @@ float imuq_quat_norm_f32(imuq_quat_f32_t q)
     float ax;
     float ay;
     float az;
-    if (n2 >= IMUQ_Q_N2_LO && n2 <= IMUQ_Q_N2_HI) {
+    if ((n2 >= IMUQ_Q_N2_LO) && (n2 <= IMUQ_Q_N2_HI)) {
         return IMUQ_SQRTF(n2);
     }
     aw = IMUQ_FABSF(q.w);
@@ -126,7 +126,7 @@ static imuq_status_t quat_unit2(imuq_quat_f32_t q, imuq_quat_f32_t *u, float *sc
         return IMUQ_ERR_NOT_FINITE;
     }
     n2 = imuq_quat_norm_sq_f32(q);
-    if (n2 >= IMUQ_Q_N2_LO && n2 <= IMUQ_Q_N2_HI) {
+    if ((n2 >= IMUQ_Q_N2_LO) && (n2 <= IMUQ_Q_N2_HI)) {
         k = IMUQ_SQRTF(n2);
         m = 1.0f;
         s = q;
@@ -187,7 +187,7 @@ imuq_status_t imuq_quat_inverse_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
         return IMUQ_ERR_NOT_FINITE;
     }
     n2 = imuq_quat_norm_sq_f32(q);
-    if (n2 >= IMUQ_Q_N2_LO && n2 <= IMUQ_Q_N2_HI) {
+    if ((n2 >= IMUQ_Q_N2_LO) && (n2 <= IMUQ_Q_N2_HI)) {
         /* q* / |q|^2 directly: one rounding per component. */
         *out = quat_make(q.w / n2, -q.x / n2, -q.y / n2, -q.z / n2);
         return IMUQ_OK;
@@ -231,7 +231,7 @@ float imuq_quat_angle_between_f32(imuq_quat_f32_t a, imuq_quat_f32_t b)
     imuq_quat_f32_t ub;
     imuq_quat_f32_t d;
     float n;
-    if (quat_unit(a, &ua, &n) != IMUQ_OK || quat_unit(b, &ub, &n) != IMUQ_OK) {
+    if ((quat_unit(a, &ua, &n) != IMUQ_OK) || (quat_unit(b, &ub, &n) != IMUQ_OK)) {
         return 0.0f;
     }
     d = imuq_quat_mul_f32(imuq_quat_conj_f32(ua), ub);
@@ -302,7 +302,7 @@ imuq_status_t imuq_quat_log_f32(imuq_quat_f32_t q, imuq_quat_f32_t *out)
     /* The axis comes from q's own vector part (normalised with its own scaling), not from u:
      * where |v| << |w| the components of u are subnormal and have lost most of their digits,
      * which matters near theta = pi (w < 0). */
-    if (s > 0.0f && imuq_vec3_normalize_f32(quat_vec(q), &axis) == IMUQ_OK) {
+    if ((s > 0.0f) && (imuq_vec3_normalize_f32(quat_vec(q), &axis) == IMUQ_OK)) {
         const float theta = IMUQ_ATAN2F(s, u.w); /* [0, pi] */
         *out = quat_make(ln, axis.x * theta, axis.y * theta, axis.z * theta);
     } else if (u.w < 0.0f) {
@@ -432,7 +432,7 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
             const float ay = IMUQ_FABSF(a.y);
             const float az = IMUQ_FABSF(a.z);
             imuq_vec3_f32_t e;
-            if (ax <= ay && ax <= az) {
+            if ((ax <= ay) && (ax <= az)) {
                 e = vec_make(1.0f, 0.0f, 0.0f);
             } else if (ay <= az) {
                 e = vec_make(0.0f, 1.0f, 0.0f);
@@ -446,6 +446,6 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
     }
     co = co / p;
     sn = cn / p;
-    w = (co >= 0.0f) ? 1.0f + co : sn * sn / (1.0f - co);
+    w = (co >= 0.0f) ? (1.0f + co) : ((sn * sn) / (1.0f - co));
     return imuq_quat_normalize_f32(quat_make(w, c.x / p, c.y / p, c.z / p), out);
 }

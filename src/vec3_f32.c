@@ -83,7 +83,7 @@ float imuq_vec3_norm_f32(imuq_vec3_f32_t a)
     float az;
     float m;
     imuq_vec3_f32_t s;
-    if (n2 >= IMUQ_V3_N2_LO && n2 <= IMUQ_V3_N2_HI) {
+    if ((n2 >= IMUQ_V3_N2_LO) && (n2 <= IMUQ_V3_N2_HI)) {
         return IMUQ_SQRTF(n2);
     }
     ax = IMUQ_FABSF(a.x);
@@ -116,7 +116,7 @@ imuq_status_t imuq_vec3_normalize_f32(imuq_vec3_f32_t v, imuq_vec3_f32_t *out)
         return IMUQ_ERR_NOT_FINITE;
     }
     n2 = imuq_vec3_norm_sq_f32(v);
-    if (n2 >= IMUQ_V3_N2_LO && n2 <= IMUQ_V3_N2_HI) {
+    if ((n2 >= IMUQ_V3_N2_LO) && (n2 <= IMUQ_V3_N2_HI)) {
         s = v;
     } else {
         const float m = max3(IMUQ_FABSF(v.x), IMUQ_FABSF(v.y), IMUQ_FABSF(v.z));
