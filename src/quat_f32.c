@@ -446,6 +446,10 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
     }
     co = co / p;
     sn = cn / p;
-    w = (co >= 0.0f) ? (1.0f + co) : ((sn * sn) / (1.0f - co));
+    if (co >= 0.0f) {
+        w = 1.0f + co;
+    } else {
+        w = (sn * sn) / (1.0f - co);
+    }
     return imuq_quat_normalize_f32(quat_make(w, c.x / p, c.y / p, c.z / p), out);
 }
