@@ -4,16 +4,14 @@
 
 #include <stddef.h>
 
-/* The filter is written for fused multiply-add: on cores with an FPU FMA (Cortex-M4F/M7) it
- * saves about 100 of the ~970 instructions of a MARG update. ISO C mode (-std=c99) turns
- * GCC's contraction off for the whole library, so it is re-enabled for this file only; the
- * results differ from an FMA-less host only at rounding level (the tests hold on both).
- * Clang contracts within expressions by default. */
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("fp-contract=fast")
-#endif
-
 #include "imuq_math.h"
+
+/* The filter is written for fused multiply-add: on cores with a single-precision FMA
+ * (Cortex-M4F/M7) it saves about 100 of the ~990 instructions of a MARG update. ISO C mode
+ * (-std=c99) turns contraction off, so the fused sites are spelled out with IMUQ_FMAF
+ * (imuq_math.h: one fused instruction where the FPU has it, a * b + c elsewhere). The results
+ * differ from an FMA-less host only at rounding level (the tests hold on both). */
+#define FMA(a, b, c) IMUQ_FMAF(a, b, c)
 
 #define DEG_F (IMUQ_PI_F / 180.0f)
 #define SQRT2_F 1.41421356237309505f
@@ -66,10 +64,10 @@ static void qmul(const float a[4], const float b[4], float out[4])
     const float b1 = b[1];
     const float b2 = b[2];
     const float b3 = b[3];
-    out[0] = a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3;
-    out[1] = a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2;
-    out[2] = a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1;
-    out[3] = a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0;
+    out[0] = FMA(-a3, b3, FMA(-a2, b2, FMA(-a1, b1, a0 * b0)));
+    out[1] = FMA(-a3, b2, FMA(a2, b3, FMA(a1, b0, a0 * b1)));
+    out[2] = FMA(a3, b1, FMA(a2, b0, FMA(-a1, b3, a0 * b2)));
+    out[3] = FMA(a3, b0, FMA(-a2, b1, FMA(a1, b2, a0 * b3)));
 }
 
 /* a (x) b for a with a[3] == 0 (the tilt correction has no vertical part) */
@@ -82,10 +80,10 @@ static void qmul_z0(const float a[4], const float b[4], float out[4])
     const float b1 = b[1];
     const float b2 = b[2];
     const float b3 = b[3];
-    out[0] = a0 * b0 - a1 * b1 - a2 * b2;
-    out[1] = a0 * b1 + a1 * b0 + a2 * b3;
-    out[2] = a0 * b2 - a1 * b3 + a2 * b0;
-    out[3] = a0 * b3 + a1 * b2 - a2 * b1;
+    out[0] = FMA(-a2, b2, FMA(-a1, b1, a0 * b0));
+    out[1] = FMA(a2, b3, FMA(a1, b0, a0 * b1));
+    out[2] = FMA(a2, b0, FMA(-a1, b3, a0 * b2));
+    out[3] = FMA(-a2, b1, FMA(a1, b2, a0 * b3));
 }
 
 /* q normalised in place; a degenerate q (cannot happen from unit inputs) becomes identity. */
@@ -95,7 +93,7 @@ static void qnormalize(float q[4])
     const float x = q[1];
     const float y = q[2];
     const float z = q[3];
-    const float n2 = w * w + x * x + y * y + z * z;
+    const float n2 = FMA(z, z, FMA(y, y, FMA(x, x, w * w)));
     if (n2 > 1e-12f && n2 < 1e12f) {
         const float inv = 1.0f / IMUQ_SQRTF(n2);
         q[0] = w * inv;
@@ -121,12 +119,12 @@ static void qrotate(const float q[4], const float v[3], float out[3])
     const float vx = v[0];
     const float vy = v[1];
     const float vz = v[2];
-    const float tx = 2.0f * (y * vz - z * vy);
-    const float ty = 2.0f * (z * vx - x * vz);
-    const float tz = 2.0f * (x * vy - y * vx);
-    out[0] = vx + w * tx + (y * tz - z * ty);
-    out[1] = vy + w * ty + (z * tx - x * tz);
-    out[2] = vz + w * tz + (x * ty - y * tx);
+    const float tx = 2.0f * FMA(y, vz, -z * vy);
+    const float ty = 2.0f * FMA(z, vx, -x * vz);
+    const float tz = 2.0f * FMA(x, vy, -y * vx);
+    out[0] = FMA(w, tx, vx) + FMA(y, tz, -z * ty);
+    out[1] = FMA(w, ty, vy) + FMA(z, tx, -x * tz);
+    out[2] = FMA(w, tz, vz) + FMA(x, ty, -y * tx);
 }
 
 /* atan2 with |error| < 1.2e-5 rad, odd in y and exact at 0, so a feedback loop driving it to
@@ -142,7 +140,7 @@ static float atan2_approx(float y, float x)
     }
     const float a = mn / mx;
     const float s = a * a;
-    float r = ((-0.0464964749f * s + 0.15931422f) * s - 0.327622764f) * s * a + a;
+    float r = FMA(FMA(FMA(-0.0464964749f, s, 0.15931422f), s, -0.327622764f) * s, a, a);
     if (ay > ax) {
         r = IMUQ_HALF_PI_F - r;
     }
@@ -173,7 +171,7 @@ static float probe3(imuq_vec3_f32_t v)
 
 static float sq3(imuq_vec3_f32_t v)
 {
-    return v.x * v.x + v.y * v.y + v.z * v.z;
+    return FMA(v.z, v.z, FMA(v.y, v.y, v.x * v.x));
 }
 
 /* 2nd-order Butterworth low-pass, bilinear transform with prewarping: w_c = sqrt(2) / tau,
@@ -187,20 +185,20 @@ static inline void lp2_gains(float half_wc, float dt, float *k_e, float *k_p)
     const float x = half_wc * dt;
     /* C = tan(x): x < 0.1 rad at any sane rate (tau >= 20 dt); the series' next term is
      * 2x^5/15 < 1.4e-6 relative */
-    const float cc = x < 0.1f ? x * (1.0f + x * x * (1.0f / 3.0f)) : IMUQ_SINF(x) / IMUQ_COSF(x);
-    const float inv_d = 1.0f / (1.0f + SQRT2_F * cc + cc * cc);
+    const float cc = x < 0.1f ? x * FMA(x * x, 1.0f / 3.0f, 1.0f) : IMUQ_SINF(x) / IMUQ_COSF(x);
+    const float inv_d = 1.0f / FMA(cc, cc, FMA(SQRT2_F, cc, 1.0f));
     *k_e = cc * cc * inv_d;
-    *k_p = (2.0f * SQRT2_F * cc + 2.0f * cc * cc) * inv_d;
+    *k_p = FMA(2.0f * SQRT2_F, cc, 2.0f * cc * cc) * inv_d;
 }
 
 static inline void lp2_step(float k_e, float k_p, float *y, float *lo, float *p, float *u, float x)
 {
     const float y0 = *y;
     const float p0 = *p;
-    const float dp = k_e * ((*u - y0) + (x - y0)) - k_p * p0;
+    const float dp = FMA(-k_p, p0, k_e * ((*u - y0) + (x - y0)));
     /* y += increment with error feedback (Fast2Sum, |y| >= |inc|): the increment is ~1e-5 of
      * y and varies slowly, so plain rounding errs the same way for thousands of samples */
-    const float inc = 2.0f * p0 + dp + *lo;
+    const float inc = FMA(2.0f, p0, dp) + *lo;
     const float yn = y0 + inc;
     *lo = inc - (yn - y0);
     *y = yn;
@@ -363,17 +361,17 @@ static uint32_t rest_step(imuq_robust_f32_t *s, float dt, const float g[3],
     float da2 = 0.0f;
     float dr2 = 0.0f;
     for (int i = 0; i < 3; ++i) {
-        const float gl = s->gyr_lp[i] + k_rest * (g[i] - s->gyr_lp[i]);
+        const float gl = FMA(k_rest, g[i] - s->gyr_lp[i], s->gyr_lp[i]);
         const float dg = g[i] - gl;
         const float dr = gl - s->bias[i];
         s->gyr_lp[i] = gl;
-        dg2 += dg * dg;
-        dr2 += dr * dr;
+        dg2 = FMA(dg, dg, dg2);
+        dr2 = FMA(dr, dr, dr2);
         if (acc_ok) {
-            const float al = s->acc_lp[i] + k_rest * (a[i] - s->acc_lp[i]);
+            const float al = FMA(k_rest, a[i] - s->acc_lp[i], s->acc_lp[i]);
             const float da = a[i] - al;
             s->acc_lp[i] = al;
-            da2 += da * da;
+            da2 = FMA(da, da, da2);
         }
     }
     if (acc_ok && dg2 < c->rest_gyr_sq && da2 < c->rest_acc_sq && dr2 < c->rest_rate_sq) {
@@ -389,8 +387,8 @@ static uint32_t rest_step(imuq_robust_f32_t *s, float dt, const float g[3],
     const float k_bias = gain1(dt, c->inv_tau_bias);
     float b2 = 0.0f;
     for (int i = 0; i < 3; ++i) {
-        s->bias[i] += k_bias * (s->gyr_lp[i] - s->bias[i]);
-        b2 += s->bias[i] * s->bias[i];
+        s->bias[i] = FMA(k_bias, s->gyr_lp[i] - s->bias[i], s->bias[i]);
+        b2 = FMA(s->bias[i], s->bias[i], b2);
     }
     if (b2 > c->bias_max * c->bias_max) {
         const float f = c->bias_max / IMUQ_SQRTF(b2);
@@ -408,12 +406,12 @@ static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
     const float hx = 0.5f * dt * w[0];
     const float hy = 0.5f * dt * w[1];
     const float hz = 0.5f * dt * w[2];
-    const float p2 = hx * hx + hy * hy + hz * hz;
+    const float p2 = FMA(hz, hz, FMA(hy, hy, hx * hx));
     float cs;
     float sc;
     if (p2 < 0.01f) {
-        cs = 1.0f - p2 * (0.5f - p2 * (1.0f / 24.0f - p2 * (1.0f / 720.0f)));
-        sc = 1.0f - p2 * (1.0f / 6.0f - p2 * (1.0f / 120.0f - p2 * (1.0f / 5040.0f)));
+        cs = FMA(-p2, FMA(-p2, FMA(-p2, 1.0f / 720.0f, 1.0f / 24.0f), 0.5f), 1.0f);
+        sc = FMA(-p2, FMA(-p2, FMA(-p2, 1.0f / 5040.0f, 1.0f / 120.0f), 1.0f / 6.0f), 1.0f);
     } else {
         const float p = IMUQ_SQRTF(p2);
         cs = IMUQ_COSF(p);
@@ -434,7 +432,7 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
     const float dx = a[0] - s->acc_prev[0];
     const float dy = a[1] - s->acc_prev[1];
     const float dz = a[2] - s->acc_prev[2];
-    const bool jerk = s->acc_n > 0u && dx * dx + dy * dy + dz * dz > c->jerk_sq;
+    const bool jerk = s->acc_n > 0u && FMA(dz, dz, FMA(dy, dy, dx * dx)) > c->jerk_sq;
     s->acc_prev[0] = a[0];
     s->acc_prev[1] = a[1];
     s->acc_prev[2] = a[2];
@@ -451,7 +449,7 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
         }
         const float kn = 1.0f / (float)s->acc_n;
         for (int i = 0; i < 3; ++i) {
-            s->lp_y[i] += kn * (ai[i] - s->lp_y[i]);
+            s->lp_y[i] = FMA(kn, ai[i] - s->lp_y[i], s->lp_y[i]);
             s->lp_lo[i] = 0.0f;
             s->lp_p[i] = 0.0f;
             s->lp_u[i] = ai[i];
@@ -468,13 +466,13 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
     /* tilt: rotate q_a so that R(q_a) y points up */
     float v[3];
     qrotate(s->qa, s->lp_y, v);
-    const float n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    const float n2 = FMA(v[2], v[2], FMA(v[1], v[1], v[0] * v[0]));
     if (n2 > ACC_MIN_SQ) {
         const float inv = 1.0f / IMUQ_SQRTF(n2);
         const float vz = v[2] * inv;
         float corr[4];
         if (vz > -0.999999f) {
-            const float w = IMUQ_SQRTF(0.5f * (1.0f + vz));
+            const float w = IMUQ_SQRTF(FMA(0.5f, vz, 0.5f));
             const float f = 0.5f * inv / w;
             corr[0] = w;
             corr[1] = v[1] * f;
@@ -500,16 +498,16 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
     float m[3] = {m_in[0], m_in[1], m_in[2]};
     if (c->latency_s > 0.0f || c->latency_s < 0.0f) {
         const float td = c->latency_s;
-        m[0] += td * (m_in[1] * w[2] - m_in[2] * w[1]);
-        m[1] += td * (m_in[2] * w[0] - m_in[0] * w[2]);
-        m[2] += td * (m_in[0] * w[1] - m_in[1] * w[0]);
+        m[0] = FMA(td, FMA(m_in[1], w[2], -m_in[2] * w[1]), m[0]);
+        m[1] = FMA(td, FMA(m_in[2], w[0], -m_in[0] * w[2]), m[1]);
+        m[2] = FMA(td, FMA(m_in[0], w[1], -m_in[1] * w[0]), m[2]);
     }
     float q6[4];
     float me[3];
     qmul(s->qa, s->qg, q6);
     qrotate(q6, m, me);
-    const float h2 = me[0] * me[0] + me[1] * me[1];
-    const float n2 = h2 + me[2] * me[2];
+    const float h2 = FMA(me[1], me[1], me[0] * me[0]);
+    const float n2 = FMA(me[2], me[2], h2);
     if (!(n2 > 1e-20f) || !(h2 > MAG_HORIZ_MIN_SQ * n2)) {
         return IMUQ_ROBUST_FLAG_IMU_ONLY;
     }
@@ -537,23 +535,23 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
     if (s->mag_n == 1u || s->t < c->init_s) {
         /* initial alignment (or the first field sample ever, e.g. after IMU-only updates):
          * nothing to compare with yet, every sample counts fully */
-        s->mag_norm += k_ref * (norm - s->mag_norm);
-        s->mag_dip += k_ref * (dip - s->mag_dip);
+        s->mag_norm = FMA(k_ref, norm - s->mag_norm, s->mag_norm);
+        s->mag_dip = FMA(k_ref, dip - s->mag_dip, s->mag_dip);
         s->cand_norm = s->mag_norm;
         s->cand_dip = s->mag_dip;
-        s->delta = wrap_pi(s->delta + k_head * err);
+        s->delta = wrap_pi(FMA(k_head, err, s->delta));
         return 0u;
     }
     const float dn = (norm - s->mag_norm) * c->inv_norm_rel / s->mag_norm;
     const float dd = (dip - s->mag_dip) * c->inv_dip;
-    const float wn = 1.0f - dn * dn;
-    const float wd = 1.0f - dd * dd;
+    const float wn = FMA(-dn, dn, 1.0f);
+    const float wd = FMA(-dd, dd, 1.0f);
     float wt = 0.0f;
     if (wn > 0.0f && wd > 0.0f) {
         wt = wn * wd;
         const float kr = k_ref * wt;
-        s->mag_norm += kr * (norm - s->mag_norm);
-        s->mag_dip += kr * (dip - s->mag_dip);
+        s->mag_norm = FMA(kr, norm - s->mag_norm, s->mag_norm);
+        s->mag_dip = FMA(kr, dip - s->mag_dip, s->mag_dip);
         s->cand_norm = norm;
         s->cand_dip = dip;
         s->reject_t = 0.0f;
@@ -563,8 +561,8 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
         const float cn = (norm - s->cand_norm) * c->inv_norm_rel / s->cand_norm;
         const float cd = (dip - s->cand_dip) * c->inv_dip;
         if (cn * cn < 1.0f && cd * cd < 1.0f) {
-            s->cand_norm += k_ref * (norm - s->cand_norm);
-            s->cand_dip += k_ref * (dip - s->cand_dip);
+            s->cand_norm = FMA(k_ref, norm - s->cand_norm, s->cand_norm);
+            s->cand_dip = FMA(k_ref, dip - s->cand_dip, s->cand_dip);
             s->reject_t += dt;
             if (s->reject_t >= c->new_field_s) {
                 s->mag_norm = s->cand_norm;
@@ -578,7 +576,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
             s->reject_t = 0.0f;
         }
     }
-    s->delta = wrap_pi(s->delta + k_head * wt * err);
+    s->delta = wrap_pi(FMA(k_head * wt, err, s->delta));
     return fl;
 }
 
@@ -719,9 +717,9 @@ imuq_vec3_f32_t imuq_robust_get_gravity_f32(const imuq_robust_f32_t *self)
     float q[4];
     quat_enu(self, q);
     /* R(q)^T (0, 0, 1): the third row of R(q) */
-    up.x = 2.0f * (q[1] * q[3] - q[0] * q[2]);
-    up.y = 2.0f * (q[2] * q[3] + q[0] * q[1]);
-    up.z = q[0] * q[0] - q[1] * q[1] - q[2] * q[2] + q[3] * q[3];
+    up.x = 2.0f * FMA(q[1], q[3], -q[0] * q[2]);
+    up.y = 2.0f * FMA(q[2], q[3], q[0] * q[1]);
+    up.z = FMA(q[3], q[3], FMA(-q[2], q[2], FMA(-q[1], q[1], q[0] * q[0])));
     return up;
 }
 
