@@ -62,24 +62,35 @@ $(IMUQ_HOST_LIB): $(IMUQ_HOST_OBJS)
 	rm -f $@
 	$(AR) rcs $@ $^
 
+# Objects depend on the compiler and flags they were built with: `make CC=clang test` in a
+# directory that gcc built rebuilds everything instead of linking gcc's objects.
+IMUQ_FLAGS_STAMP := $(BUILD)/flags.stamp
+IMUQ_FLAGS_LINE := $(CC) $(CFLAGS_ALL) $(LDFLAGS_ALL)
+$(IMUQ_FLAGS_STAMP): FORCE
+	@mkdir -p $(@D)
+	@if [ "$$(cat $@ 2>/dev/null)" != '$(IMUQ_FLAGS_LINE)' ]; then \
+	    printf '%s\n' '$(IMUQ_FLAGS_LINE)' >$@; fi
+.PHONY: FORCE
+FORCE:
+
 # host_sim/ code sees the library headers and host_sim/ itself.
-$(BUILD)/obj/host_sim/%.o: host_sim/%.c
+$(BUILD)/obj/host_sim/%.o: host_sim/%.c $(IMUQ_FLAGS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -Ihost_sim -MMD -MP -c $< -o $@
 
-$(BUILD)/obj/%.o: %.c
+$(BUILD)/obj/%.o: %.c $(IMUQ_FLAGS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -MMD -MP -c $< -o $@
 
 # A suite links the harness, its IMUQ_TEST_EXTRA_<suite> objects (set in mk/*.mk), the host
 # library when IMUQ_TEST_HOST_<suite> is set to 1, and libimuq.
-$(BUILD)/test/%: test/%.c $(HARNESS_OBJ) $$(IMUQ_TEST_EXTRA_$$*) $$(if $$(IMUQ_TEST_HOST_$$*),$(IMUQ_HOST_LIB)) $(IMUQ_LIB)
+$(BUILD)/test/%: test/%.c $(HARNESS_OBJ) $$(IMUQ_TEST_EXTRA_$$*) $$(if $$(IMUQ_TEST_HOST_$$*),$(IMUQ_HOST_LIB)) $(IMUQ_LIB) $(IMUQ_FLAGS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -Itest/harness -Itest -Ihost_sim $(LDFLAGS_ALL) -o $@ \
 	    $< $(HARNESS_OBJ) $(IMUQ_TEST_EXTRA_$*) $(if $(IMUQ_TEST_HOST_$*),$(IMUQ_HOST_LIB)) \
 	    $(IMUQ_LIB) $(LDLIBS_ALL)
 
-$(HARNESS_OBJ): test/harness/imuq_test.c test/harness/imuq_test.h
+$(HARNESS_OBJ): test/harness/imuq_test.c test/harness/imuq_test.h $(IMUQ_FLAGS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -c $< -o $@
 
@@ -87,7 +98,7 @@ test: $(IMUQ_TEST_BINS)
 	@sh test/scripts/run_suites.sh $(IMUQ_TEST_BINS)
 
 sanitize:
-	$(MAKE) BUILD=build/sanitize CC=$(SAN_CC) \
+	$(MAKE) BUILD=$(BUILD)/sanitize CC=$(SAN_CC) \
 	    SANFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
 	    test
 SAN_CC ?= $(CC)
