@@ -2019,10 +2019,13 @@ static void test_bad_conv_dt_huge(void)
 
 static void test_bad_conv_dt_alias(void)
 {
-    float dt = 0.01f;
+    /* (a float object, not the constant: with FLT_EVAL_METHOD 2 a constant keeps excess
+     * precision) */
+    const float dt0 = 0.01f;
+    float dt = dt0;
     const imuq_dt_q32_t q = imuq_dt_q32_from_f32(dt);
     TEST_ASSERT_EQUAL_UINT(42949672u, q); /* 0.01f = 21474836 2^-31 exactly */
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.01f, dt);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, dt0, dt);
 }
 
 int main(void)
