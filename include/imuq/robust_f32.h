@@ -40,7 +40,7 @@
 /// over the n field samples so far, so a start in motion (tilt still converging) cannot freeze
 /// a wrong dip reference (docs/robust-filter.md, "Start in motion").
 ///
-/// Cost (docs/robust-filter.md): 887 instructions per MARG update on a Cortex-M4F (587 IMU);
+/// Cost (docs/robust-filter.md): 890 instructions per MARG update on a Cortex-M4F (589 IMU);
 /// state 252 bytes. BROAD development trials: 1.49 deg mean total RMSE (9D), 1.59 deg (6D).
 #ifndef IMUQ_ROBUST_F32_H
 #define IMUQ_ROBUST_F32_H
