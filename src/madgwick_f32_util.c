@@ -21,18 +21,6 @@ static bool finite3(imuq_vec3_f32_t v)
     return IMUQ_ISFINITE((v.x - v.x) + (v.y - v.y) + (v.z - v.z));
 }
 
-static float sat_lin(float x)
-{
-    float r = x;
-    if (x > LIN_ACC_MAX) {
-        r = LIN_ACC_MAX;
-    } else if (x < -LIN_ACC_MAX) {
-        r = -LIN_ACC_MAX;
-    } else {
-        /* in range: unchanged */
-    }
-    return r;
-}
 
 void imuq_madgwick_first_sample_f32(imuq_madgwick_f32_t *self, imuq_vec3_f32_t a,
                                     imuq_vec3_f32_t m, bool use_mag)
@@ -127,11 +115,24 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
         }
         return st;
     }
-    a.x = sat_lin(acc.x);
-    a.y = sat_lin(acc.y);
-    a.z = sat_lin(acc.z);
-    lin = imuq_vec3_sub_f32(
-        a, imuq_vec3_scale_f32(imuq_madgwick_get_gravity_f32(self), sat_lin(g_norm)));
+    {
+        /* saturate acc and g_norm at +-LIN_ACC_MAX (one loop: the code stays small) */
+        float v[4];
+        int i;
+        v[0] = acc.x;
+        v[1] = acc.y;
+        v[2] = acc.z;
+        v[3] = g_norm;
+        for (i = 0; i < 4; ++i) {
+            if (IMUQ_FABSF(v[i]) > LIN_ACC_MAX) {
+                v[i] = (v[i] > 0.0f) ? LIN_ACC_MAX : -LIN_ACC_MAX;
+            }
+        }
+        a.x = v[0];
+        a.y = v[1];
+        a.z = v[2];
+        lin = imuq_vec3_sub_f32(a, imuq_vec3_scale_f32(imuq_madgwick_get_gravity_f32(self), v[3]));
+    }
     if (sensor != NULL) {
         *sensor = lin;
     }
