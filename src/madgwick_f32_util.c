@@ -96,7 +96,6 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
                                                  imuq_vec3_f32_t *sensor, imuq_vec3_f32_t *earth)
 {
     const imuq_vec3_f32_t zero = {0.0f, 0.0f, 0.0f};
-    imuq_vec3_f32_t a;
     imuq_vec3_f32_t lin;
     imuq_status_t st = IMUQ_OK;
     if (self == NULL) {
@@ -118,6 +117,7 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
     {
         /* saturate acc and g_norm at +-LIN_ACC_MAX (one loop: the code stays small) */
         float v[4];
+        imuq_vec3_f32_t a;
         int i;
         v[0] = acc.x;
         v[1] = acc.y;
