@@ -23,13 +23,15 @@ fixed-report: $(BUILD)/bin/imuq-fixed-report
 -include $(IMUQ_FIXED_ERR_OBJ:.o=.d)
 
 # The Cortex-M0 multiply-by-parts path of src/fixed_internal.h, tested on the host: both
-# suites rebuilt with IMUQ_FIXED_TEST_MUL_BY_PARTS (and UBSan) into build/fixed-parts.
+# suites (and test_bad_fixed) rebuilt with IMUQ_FIXED_TEST_MUL_BY_PARTS (and UBSan) into build/fixed-parts.
 .PHONY: fixed-parts-test
 fixed-parts-test:
 	$(MAKE) BUILD=$(BUILD)/fixed-parts EXTRA_CFLAGS="-DIMUQ_FIXED_TEST_MUL_BY_PARTS -fsanitize=undefined -fno-sanitize-recover=all" \
-	    EXTRA_LDFLAGS=-fsanitize=undefined $(BUILD)/fixed-parts/test/test_fixed $(BUILD)/fixed-parts/test/test_quat_q30
+	    EXTRA_LDFLAGS=-fsanitize=undefined $(BUILD)/fixed-parts/test/test_fixed $(BUILD)/fixed-parts/test/test_quat_q30 \
+	    $(BUILD)/fixed-parts/test/test_bad_fixed
 	$(BUILD)/fixed-parts/test/test_fixed
 	$(BUILD)/fixed-parts/test/test_quat_q30
+	$(BUILD)/fixed-parts/test/test_bad_fixed
 
 # Cortex-M0 instruction counts of the fixed-point operations under QEMU (micro:bit), linked
 # with the on-target support objects of mk/target.mk (issue 7) and the fixed-path sources

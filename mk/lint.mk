@@ -58,9 +58,13 @@ lint-tidy:
 	    exit 1; fi
 
 misra:
-	@mkdir -p $(LINT_DIR)
-	@$(CPPCHECK) --addon=misra --std=c99 --quiet -Iinclude -UIMUQ_CONFIG_HEADER --suppress=missingIncludeSystem \
-	    --template='{file}:{line}: {id}: {message}' src 2>$(LINT_DIR)/misra.txt || true
+	@rm -rf $(LINT_DIR)/misra-tree && mkdir -p $(LINT_DIR)/misra-tree/cache
+	@cp -R src include $(LINT_DIR)/misra-tree/
+	@# cppcheck writes .dump/.ctu-info files next to the sources it checks: a private copy of
+	@# the tree keeps concurrent runs (and the work tree) apart and makes every run complete.
+	@cd $(LINT_DIR)/misra-tree && $(CPPCHECK) --addon=misra --std=c99 --quiet -Iinclude \
+	    -UIMUQ_CONFIG_HEADER --suppress=missingIncludeSystem --cppcheck-build-dir=cache \
+	    --template='{file}:{line}: {id}: {message}' src 2>../misra.txt || true
 	@echo "MISRA C 2012 (cppcheck addon, report only): $$(grep -c 'misra-c2012' $(LINT_DIR)/misra.txt) finding(s) over src/"
 	@grep -o 'misra-c2012-[0-9.]*' $(LINT_DIR)/misra.txt | sort -t- -k3 -V | uniq -c | \
 	    awk '{printf "  rule %-6s %5d\n", substr($$2, 13), $$1}'

@@ -5,6 +5,7 @@
 #define IMUQ_INTERNAL_MADGWICK_Q30_H
 
 #include "imuq/madgwick_q30.h"
+#include "fixed_internal.h"
 
 #define READY_MARK 0xA5u
 /* 1e-4 in Q30: |h_xy|^2 below this (unit m): field parallel to the vertical */
@@ -12,14 +13,16 @@
 #define SQRT_HALF_Q30 ((int32_t)759250125)
 
 /* ---- integer helpers --------------------------------------------------------------------- */
+/* floor(x / 2^n): the one signed arithmetic shift of the fixed-point code (fixed_internal.h,
+ * where its MISRA 10.1 deviation is documented). */
 static inline int32_t asr(int32_t x, unsigned n)
 {
-    return (x >= 0) ? (x >> n) : ~(~x >> n);
+    return fx_asr32(x, n);
 }
 
 static inline int64_t asr64(int64_t x, unsigned n)
 {
-    return (x >= 0) ? (x >> n) : ~(~x >> n);
+    return fx_asr64(x, n);
 }
 
 /* round(x / 2^n), n >= 1, for |x| well inside the type (all callers: |x| < 2^62). The half

@@ -2,6 +2,7 @@
  * that of robust_f32.c step for step; docs/robust-filter.md ("Fixed point") lists the internal
  * formats. No float or double anywhere in this file. */
 #include "imuq/robust_q30.h"
+#include "fixed_internal.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -107,16 +108,16 @@ static inline int64_t mul64su(int32_t a, uint32_t b)
     return a < 0 ? -r : r;
 }
 
-/* floor(x / 2^n) without shifting a negative value (C99 leaves that implementation-defined):
- * ~x >= 0 when x < 0. gcc and clang compile this to one arithmetic shift. */
+/* floor(x / 2^n): the one signed arithmetic shift of the fixed-point code (fixed_internal.h,
+ * where its MISRA 10.1 deviation is documented). */
 static inline int64_t asr64(int64_t x, unsigned n)
 {
-    return x >= 0 ? x >> n : ~(~x >> n);
+    return fx_asr64(x, n);
 }
 
 static inline int32_t asr32(int32_t x, unsigned n)
 {
-    return x >= 0 ? x >> n : ~(~x >> n);
+    return fx_asr32(x, n);
 }
 
 /* round(x / 2^n) (ties up) for |x| < 2^62, 1 <= n <= 62 */
