@@ -81,6 +81,9 @@ if(IMUQ_BUILD_TESTS AND NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
     add_test(NAME ${_suite} COMMAND ${_suite} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(${_suite} PROPERTIES FAIL_REGULAR_EXPRESSION ": FAIL ")
   endforeach()
+  # Every cell of the bad-input matrix (docs/reliability.md) names a test of a test_bad_* suite.
+  add_test(NAME check_bad_matrix
+           COMMAND sh ${PROJECT_SOURCE_DIR}/test/scripts/check_bad_matrix.sh ${PROJECT_SOURCE_DIR})
 endif()
 
 # ---- install: headers, library, CMake package, pkg-config -----------------------------------

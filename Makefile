@@ -94,8 +94,16 @@ $(HARNESS_OBJ): test/harness/imuq_test.c test/harness/imuq_test.h $(IMUQ_FLAGS_S
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -c $< -o $@
 
-test: $(IMUQ_TEST_BINS)
-	@sh test/scripts/run_suites.sh $(IMUQ_TEST_BINS)
+# The bad-input matrix of docs/reliability.md runs as one more suite: every cell must name
+# a test of a test_bad_* suite (test/scripts/check_bad_matrix.sh).
+IMUQ_CHECK_BAD := $(BUILD)/test/check_bad_matrix
+$(IMUQ_CHECK_BAD): test/scripts/check_bad_matrix.sh
+	@mkdir -p $(@D)
+	@printf '#!/bin/sh\nexec sh "%s/test/scripts/check_bad_matrix.sh" "%s"\n' "$(CURDIR)" "$(CURDIR)" >$@
+	@chmod +x $@
+
+test: $(IMUQ_TEST_BINS) $(IMUQ_CHECK_BAD)
+	@sh test/scripts/run_suites.sh $(IMUQ_TEST_BINS) $(IMUQ_CHECK_BAD)
 
 sanitize:
 	$(MAKE) BUILD=$(BUILD)/sanitize CC=$(SAN_CC) \

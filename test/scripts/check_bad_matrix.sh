@@ -13,9 +13,15 @@
 # every RUN_TEST(test_bad_...) of a test_bad_* suite must belong to a cell (no stray tests),
 # and every table must have a key column and a suite.
 #
-# Output in the harness's format, one line per cell ("PASS cell ..." or
-# "check_bad_matrix: FAIL ..."), then "N passed, M failed"; exit status 1 on any failure.
+# Output in the harness's format: "check_bad_matrix: FAIL ..." per problem, then the summary
+# "1 passed, 0 failed" (the whole matrix is one test) or "0 passed, M failed" (M problems);
+# exit status 1 on any failure. -v also lists every cell with its test.
 # test/scripts/run_suites.sh runs it as one suite of `make test`.
+verbose=0
+if [ "${1:-}" = "-v" ]; then
+    verbose=1
+    shift
+fi
 top=${1:-.}
 doc=$top/docs/reliability.md
 if [ ! -f "$doc" ]; then
@@ -31,7 +37,7 @@ tests=$(for f in "$top"/test/test_bad_*.c; do
     sed -nE "s/^[[:space:]]*RUN_TEST\((test_bad_[A-Za-z0-9_]+)\);.*/$s run \1/p" "$f"
     sed -nE "s/^static void (test_bad_[A-Za-z0-9_]+)\(void\).*/$s def \1/p" "$f"
 done)
-printf '%s\n' "$tests" | awk -v doc="$doc" '
+printf '%s\n' "$tests" | awk -v doc="$doc" -v verbose="$verbose" '
 function trim(s) { gsub(/^[ \t]+|[ \t]+$/, "", s); return s }
 function suffix(h) {
     h = trim(h)
@@ -105,12 +111,16 @@ END {
         split(sk, p, SUBSEP)
         if (!have[p[1] SUBSEP "run" SUBSEP p[2]] || !have[p[1] SUBSEP "def" SUBSEP p[2]])
             fail(required[sk] ": no test " p[2] " (RUN_TEST and static definition) in test/" p[1] ".c")
-        else { print "PASS cell " p[1] ":" p[2]; npass++ }
+        else { if (verbose) print "cell " p[1] ":" p[2]; npass++ }
     }
     for (sk in runs) {
         split(sk, p, SUBSEP)
         if (!(sk in required)) fail("test/" p[1] ".c: " p[2] " belongs to no cell of the matrix")
     }
-    printf "%d passed, %d failed\n", npass, nfail
+    if (nfail == 0) {
+        printf "PASS check_bad_matrix: %d cells, each with its test in a test_bad_* suite\n", npass
+        print "1 passed, 0 failed"
+    } else
+        printf "0 passed, %d failed\n", nfail
     exit nfail != 0
 }'
