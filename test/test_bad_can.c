@@ -12,12 +12,12 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
+#include "bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
 
 #define CANARY 0xA5U
-#define PI_D 3.14159265358979323846
 #define RAD_TO_DEG(rad) ((double)(rad) * 180.0 / PI_D)
 
 /* 1 when every byte of p[0..n-1] is v. */
@@ -484,14 +484,6 @@ static imuq_status_t decode_into(imuq_can_rx_t *rx, const imuq_can_frame_t *f,
     return imuq_can_rx_decode(rx, f, out, r);
 }
 
-static void assert_identity(imuq_quat_f32_t q)
-{
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, q.w);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, q.x);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, q.y);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, q.z);
-}
-
 /* The FD_STATE frame of v (node 0) with the float at byte pos replaced by x and the CRC made
  * valid again: what a sender that is not imuq could put on the bus. */
 static imuq_can_frame_t fd_patched(uint8_t counter, const imuq_can_values_t *v, unsigned pos,
@@ -521,7 +513,7 @@ static void test_bad_can_decode_degenerate(void)
     f.id = imuq_can_id(IMUQ_CAN_DEFAULT_BASE_ID, IMUQ_CAN_MSG_QUAT, 0U);
     f.len = 8U;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, decode_into(&rx, &f, &out, &r));
-    assert_identity(out.quat);
+    assert_identity_f32(out.quat);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, r.quat_wire.w);
 
     v.quat.w = 0.0f; /* sent as given: all zero */
@@ -530,7 +522,7 @@ static void test_bad_can_decode_degenerate(void)
     vz = v;
     f = frame_of(IMUQ_CAN_MSG_FD_STATE, 0U, &v);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, decode_into(&rx, &f, &out, &r));
-    assert_identity(out.quat);
+    assert_identity_f32(out.quat);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.75, out.euler.pitch);
     TEST_ASSERT_EQUAL_UINT(42U, out.timestamp_us);
 
@@ -548,13 +540,13 @@ static void test_bad_can_decode_degenerate(void)
 
         f = fd_patched((uint8_t)(n + 2U), &v, 16U, bad[k]); /* quat.x: all of q -> identity */
         TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, decode_into(&rx, &f, &out, &r));
-        assert_identity(out.quat);
-        assert_identity(r.quat_wire);
+        assert_identity_f32(out.quat);
+        assert_identity_f32(r.quat_wire);
         TEST_ASSERT_EQUAL_UINT(42U, out.timestamp_us);
 
         f = fd_patched((uint8_t)(n + 3U), &vz, 60U, bad[k]); /* zero q and a bad acc.z */
         TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, decode_into(&rx, &f, &out, &r));
-        assert_identity(out.quat);
+        assert_identity_f32(out.quat);
         TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.acc_m_s2.z);
         TEST_ASSERT_FLOAT_WITHIN(0.0, 0.75, out.euler.pitch);
     }
@@ -594,59 +586,78 @@ static void test_bad_can_decode_null_uninit(void)
 
 /* ---- init, scheduler, helpers ------------------------------------------------------------ */
 
-/* tx_init: node_id > 15 or a block past 11 / 29 bits; rx_init: a block past the range:
- * IMUQ_ERR_CONFIG, and the object is marked not initialised (step / decode: NOT_INIT). */
-static void test_bad_can_init_config(void)
+/* A working tx (init with good), then init with bad: IMUQ_ERR_CONFIG, marked not initialised,
+ * and tx_step answers IMUQ_ERR_NOT_INIT without writing a frame. */
+static void expect_tx_config(const imuq_can_tx_config_t *good, const imuq_can_tx_config_t *bad)
 {
     const imuq_can_values_t v = imuq_can_values_zero();
     imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT];
     size_t count = 99U;
     imuq_can_tx_t tx;
-    imuq_can_tx_config_t tc = imuq_can_tx_default_config();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&tx, &tc)); /* a working tx first */
-
-    tc.addr.node_id = 16U;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_tx_init(&tx, &tc));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&tx, good));
+    TEST_ASSERT_TRUE(tx.initialised);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_tx_init(&tx, bad));
     TEST_ASSERT_FALSE(tx.initialised);
     memset(frames, CANARY, sizeof frames);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT,
                           imuq_can_tx_step(&tx, &v, frames, IMUQ_CAN_MSG_COUNT, &count));
     TEST_ASSERT_EQUAL_UINT(0U, count);
     TEST_ASSERT_TRUE(all_bytes(frames, sizeof frames, CANARY));
+}
+
+/* The same for rx: a working receiver, then a bad config: CONFIG, not initialised, decode
+ * answers IMUQ_ERR_NOT_INIT and writes no values. */
+static void expect_rx_config(const imuq_can_rx_config_t *bad)
+{
+    const imuq_can_values_t v = imuq_can_values_zero();
+    const imuq_can_frame_t f = frame_of(IMUQ_CAN_MSG_GYRO, 0U, &v);
+    imuq_can_rx_t rx;
+    imuq_can_values_t out;
+    imuq_can_rx_result_t r;
+    rx_default(&rx);
+    TEST_ASSERT_TRUE(rx.initialised);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_rx_init(&rx, bad));
+    TEST_ASSERT_FALSE(rx.initialised);
+    memset(&out, CANARY, sizeof out);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_TRUE(all_bytes(&out, sizeof out, CANARY));
+}
+
+/* tx_init: node_id > 15 or a block past 11 / 29 bits; rx_init: a block past the range:
+ * IMUQ_ERR_CONFIG, and the object is marked not initialised (step / decode: NOT_INIT). Each bad
+ * config is applied to an object freshly initialised with a good one. */
+static void test_bad_can_init_config(void)
+{
+    const imuq_can_tx_config_t good = imuq_can_tx_default_config();
+    imuq_can_tx_config_t tc = good;
+    imuq_can_tx_t tx;
+    imuq_can_rx_t rx;
+    imuq_can_rx_config_t rc = imuq_can_rx_default_config();
+
+    tc.addr.node_id = 16U;
+    expect_tx_config(&good, &tc);
     tc.addr.node_id = 0U;
     tc.addr.base_id = 0x7A1U; /* 0x7A1 + 0x5F = 0x800 */
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_tx_init(&tx, &tc));
+    expect_tx_config(&good, &tc);
     tc.addr.extended = true;
     tc.addr.base_id = 0x1FFFFFA1U;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_tx_init(&tx, &tc));
+    expect_tx_config(&good, &tc);
     tc.addr.base_id = 0xFFFFFFFFU;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_tx_init(&tx, &tc));
-    TEST_ASSERT_FALSE(tx.initialised);
+    expect_tx_config(&good, &tc);
     tc.addr.base_id = 0x1FFFFFA0U; /* the last block that fits */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&tx, &tc));
+    TEST_ASSERT_TRUE(tx.initialised);
 
-    {
-        imuq_can_rx_t rx;
-        imuq_can_rx_config_t rc = imuq_can_rx_default_config();
-        imuq_can_values_t out;
-        imuq_can_rx_result_t r;
-        const imuq_can_frame_t f = frame_of(IMUQ_CAN_MSG_GYRO, 0U, &v);
-        rx_default(&rx);
-        rc.base_id = 0x7A1U;
-        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_rx_init(&rx, &rc));
-        TEST_ASSERT_FALSE(rx.initialised);
-        memset(&out, CANARY, sizeof out);
-        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_can_rx_decode(&rx, &f, &out, &r));
-        TEST_ASSERT_TRUE(all_bytes(&out, sizeof out, CANARY));
-        rc.extended = true;
-        rc.base_id = 0x1FFFFFA1U;
-        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_rx_init(&rx, &rc));
-        rc.base_id = 0xFFFFFFFFU;
-        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_can_rx_init(&rx, &rc));
-        TEST_ASSERT_FALSE(rx.initialised);
-        rc.base_id = 0x1FFFFFA0U;
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_init(&rx, &rc));
-    }
+    rc.base_id = 0x7A1U;
+    expect_rx_config(&rc);
+    rc.extended = true;
+    rc.base_id = 0x1FFFFFA1U;
+    expect_rx_config(&rc);
+    rc.base_id = 0xFFFFFFFFU;
+    expect_rx_config(&rc);
+    rc.base_id = 0x1FFFFFA0U;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_init(&rx, &rc));
+    TEST_ASSERT_TRUE(rx.initialised);
 }
 
 /* tx_init / rx_init with a NULL object or configuration: IMUQ_ERR_NULL, object untouched. */
@@ -762,6 +773,7 @@ static void test_bad_can_crc_null(void)
     TEST_ASSERT_EQUAL_HEX(0x00000000U, imuq_crc32_autosar(NULL, SIZE_MAX));
     /* a real byte still counts */
     TEST_ASSERT_TRUE(imuq_crc8_sae_j1850(&one, 1U) != 0x00U);
+    TEST_ASSERT_TRUE(imuq_crc32_autosar(&one, 1U) != 0x00000000U);
 }
 
 int main(void)

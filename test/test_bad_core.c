@@ -13,64 +13,23 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
+#include "bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
 
-#define DEN 1.0e-40f  /* subnormal (FLT_MIN is 1.18e-38) */
-#define HUGE_F 1.0e30f
 #define SQRT1_2_F 0.70710678118654752440f
-#define PI_D 3.14159265358979323846
 #define HALF_PI_D 1.57079632679489661923
 /* |out| = 1 to 2e-7 is what the headers promise for unit results. */
 #define UNIT_TOL 2e-7
-/* a value that no function writes: shows an output was overwritten */
-#define JUNK 7.0f
 
 /* ---- helpers ----------------------------------------------------------------------------- */
-static imuq_vec3_f32_t v3(float x, float y, float z)
-{
-    imuq_vec3_f32_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-
-static imuq_quat_f32_t q4(float w, float x, float y, float z)
-{
-    imuq_quat_f32_t q;
-    q.w = w;
-    q.x = x;
-    q.y = y;
-    q.z = z;
-    return q;
-}
-
-static imuq_quat_f32_t junk_q(void) { return q4(JUNK, JUNK, JUNK, JUNK); }
-static imuq_vec3_f32_t junk_v(void) { return v3(JUNK, JUNK, JUNK); }
-
 /* 90 deg about z, and the same rotation scaled */
 static imuq_quat_f32_t rz90(void) { return q4(SQRT1_2_F, 0.0f, 0.0f, SQRT1_2_F); }
 
 static int fin(float x) { return isfinite(x) ? 1 : 0; }
-static int v_fin(imuq_vec3_f32_t v) { return fin(v.x) && fin(v.y) && fin(v.z); }
-static int q_fin(imuq_quat_f32_t q) { return fin(q.w) && fin(q.x) && fin(q.y) && fin(q.z); }
-static int v_nan(imuq_vec3_f32_t v) { return isnan(v.x) || isnan(v.y) || isnan(v.z); }
-static int q_nan(imuq_quat_f32_t q) { return isnan(q.w) || isnan(q.x) || isnan(q.y) || isnan(q.z); }
 static int pinf(float x) { return isinf(x) && x > 0.0f; }
 static int minf(float x) { return isinf(x) && x < 0.0f; }
-
-static double qnorm_d(imuq_quat_f32_t q)
-{
-    return sqrt((double)q.w * (double)q.w + (double)q.x * (double)q.x +
-                (double)q.y * (double)q.y + (double)q.z * (double)q.z);
-}
-
-static double vnorm_d(imuq_vec3_f32_t v)
-{
-    return sqrt((double)v.x * (double)v.x + (double)v.y * (double)v.y + (double)v.z * (double)v.z);
-}
 
 static void assert_q_exact(float w, float x, float y, float z, imuq_quat_f32_t q)
 {
@@ -102,7 +61,6 @@ static void assert_v_near(double tol, double x, double y, double z, imuq_vec3_f3
     TEST_ASSERT_FLOAT_WITHIN(tol, z, v.z);
 }
 
-static void assert_identity(imuq_quat_f32_t q) { assert_q_exact(1.0f, 0.0f, 0.0f, 0.0f, q); }
 static void assert_zero_q(imuq_quat_f32_t q) { assert_q_exact(0.0f, 0.0f, 0.0f, 0.0f, q); }
 static void assert_zero_v(imuq_vec3_f32_t v) { assert_v_exact(0.0f, 0.0f, 0.0f, v); }
 
@@ -217,14 +175,14 @@ static void test_bad_vec3_arith_zero(void)
 
 static void test_bad_vec3_arith_denormal(void)
 {
-    const imuq_vec3_f32_t d = v3(DEN, -DEN, 2.0f * DEN);
+    const imuq_vec3_f32_t d = v3(DENORM, -DENORM, 2.0f * DENORM);
     const imuq_vec3_f32_t b = v3(1.0f, 2.0f, 3.0f);
-    const double dd = (double)DEN;
+    const double dd = (double)DENORM;
     imuq_vec3_f32_t r;
     /* doubling and negation of subnormals are exact */
-    assert_v_exact(2.0f * DEN, -2.0f * DEN, 4.0f * DEN, imuq_vec3_add_f32(d, d));
+    assert_v_exact(2.0f * DENORM, -2.0f * DENORM, 4.0f * DENORM, imuq_vec3_add_f32(d, d));
     assert_zero_v(imuq_vec3_sub_f32(d, d));
-    assert_v_exact(2.0f * DEN, -2.0f * DEN, 4.0f * DEN, imuq_vec3_scale_f32(d, 2.0f));
+    assert_v_exact(2.0f * DENORM, -2.0f * DENORM, 4.0f * DENORM, imuq_vec3_scale_f32(d, 2.0f));
     /* products with normal numbers round to the subnormal grid (2^-149 = 1.4e-45) */
     TEST_ASSERT_FLOAT_WITHIN(1e-44, 5.0 * dd, imuq_vec3_dot_f32(d, b));
     r = imuq_vec3_cross_f32(d, b);
@@ -295,13 +253,13 @@ static void test_bad_vec3_norm_zero(void)
 
 static void test_bad_vec3_norm_denormal(void)
 {
-    const imuq_vec3_f32_t v = v3(3.0f * DEN, 4.0f * DEN, 0.0f);
+    const imuq_vec3_f32_t v = v3(3.0f * DENORM, 4.0f * DENORM, 0.0f);
     const double e = vnorm_d(v);
     const float n = imuq_vec3_norm_f32(v);
     /* no underflow to 0: within 2 ulps of the subnormal result (ulp 2^-149) */
     TEST_ASSERT_TRUE(n > 0.0f);
     TEST_ASSERT_FLOAT_WITHIN(3e-45, e, n);
-    TEST_ASSERT_TRUE(imuq_vec3_norm_f32(v3(0.0f, 0.0f, -DEN)) > 0.0f);
+    TEST_ASSERT_TRUE(imuq_vec3_norm_f32(v3(0.0f, 0.0f, -DENORM)) > 0.0f);
 }
 
 static void test_bad_vec3_norm_huge(void)
@@ -339,7 +297,7 @@ static void test_bad_vec3_is_finite_zero(void)
 
 static void test_bad_vec3_is_finite_denormal(void)
 {
-    TEST_ASSERT_TRUE(imuq_vec3_is_finite_f32(v3(DEN, -DEN, 1.4e-45f)));
+    TEST_ASSERT_TRUE(imuq_vec3_is_finite_f32(v3(DENORM, -DENORM, 1.4e-45f)));
 }
 
 static void test_bad_vec3_is_finite_huge(void)
@@ -382,7 +340,7 @@ static void test_bad_vec3_normalize_zero(void)
 
 static void test_bad_vec3_normalize_denormal(void)
 {
-    const imuq_vec3_f32_t v = v3(3.0f * DEN, -4.0f * DEN, 0.0f);
+    const imuq_vec3_f32_t v = v3(3.0f * DENORM, -4.0f * DENORM, 0.0f);
     const double n = vnorm_d(v);
     imuq_vec3_f32_t out = junk_v();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_vec3_normalize_f32(v, &out));
@@ -445,7 +403,7 @@ static void test_bad_quat_conj_zero(void)
 
 static void test_bad_quat_conj_denormal(void)
 {
-    assert_q_exact(DEN, -DEN, DEN, -1.4e-45f, imuq_quat_conj_f32(q4(DEN, DEN, -DEN, 1.4e-45f)));
+    assert_q_exact(DENORM, -DENORM, DENORM, -1.4e-45f, imuq_quat_conj_f32(q4(DENORM, DENORM, -DENORM, 1.4e-45f)));
 }
 
 static void test_bad_quat_conj_huge(void)
@@ -527,16 +485,16 @@ static void test_bad_quat_arith_zero(void)
 
 static void test_bad_quat_arith_denormal(void)
 {
-    const imuq_quat_f32_t d = q4(DEN, DEN, 0.0f, 0.0f);
+    const imuq_quat_f32_t d = q4(DENORM, DENORM, 0.0f, 0.0f);
     const imuq_quat_f32_t b = q4(1.0f, 2.0f, 3.0f, 4.0f);
     const imuq_quat_f32_t dd = imuq_quat_mul_f32(d, d);
-    assert_q_exact(2.0f * DEN, 2.0f * DEN, 0.0f, 0.0f, imuq_quat_add_f32(d, d));
-    assert_q_exact(2.0f * DEN, 2.0f * DEN, 0.0f, 0.0f, imuq_quat_scale_f32(d, 2.0f));
-    assert_q_exact(DEN, DEN, 0.0f, 0.0f, imuq_quat_mul_f32(d, imuq_quat_identity_f32()));
+    assert_q_exact(2.0f * DENORM, 2.0f * DENORM, 0.0f, 0.0f, imuq_quat_add_f32(d, d));
+    assert_q_exact(2.0f * DENORM, 2.0f * DENORM, 0.0f, 0.0f, imuq_quat_scale_f32(d, 2.0f));
+    assert_q_exact(DENORM, DENORM, 0.0f, 0.0f, imuq_quat_mul_f32(d, imuq_quat_identity_f32()));
     /* products of two subnormals underflow to 0, never NaN */
     TEST_ASSERT_TRUE(q_fin(dd));
     assert_zero_q(dd);
-    TEST_ASSERT_FLOAT_WITHIN(1e-44, 3.0 * (double)DEN, imuq_quat_dot_f32(d, b));
+    TEST_ASSERT_FLOAT_WITHIN(1e-44, 3.0 * (double)DENORM, imuq_quat_dot_f32(d, b));
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, imuq_quat_norm_sq_f32(d));
 }
 
@@ -605,7 +563,7 @@ static void test_bad_quat_norm_zero(void)
 
 static void test_bad_quat_norm_denormal(void)
 {
-    const imuq_quat_f32_t q = q4(3.0f * DEN, 0.0f, 4.0f * DEN, 0.0f);
+    const imuq_quat_f32_t q = q4(3.0f * DENORM, 0.0f, 4.0f * DENORM, 0.0f);
     const float n = imuq_quat_norm_f32(q);
     TEST_ASSERT_TRUE(n > 0.0f);
     TEST_ASSERT_FLOAT_WITHIN(3e-45, qnorm_d(q), n);
@@ -650,7 +608,7 @@ static void test_bad_quat_is_finite_zero(void)
 
 static void test_bad_quat_is_finite_denormal(void)
 {
-    TEST_ASSERT_TRUE(imuq_quat_is_finite_f32(q4(DEN, -DEN, 1.4e-45f, 0.0f)));
+    TEST_ASSERT_TRUE(imuq_quat_is_finite_f32(q4(DENORM, -DENORM, 1.4e-45f, 0.0f)));
 }
 
 static void test_bad_quat_is_finite_huge(void)
@@ -668,11 +626,11 @@ static void test_bad_quat_normalize_nan(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_normalize_f32(q4(NAN, 1.0f, 0.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_normalize_f32(q4(1.0f, 0.0f, 0.0f, NAN), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_normalize_inf(void)
@@ -680,11 +638,11 @@ static void test_bad_quat_normalize_inf(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_normalize_f32(q4(INFINITY, 0.0f, 0.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_normalize_f32(q4(1.0f, 0.0f, -INFINITY, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_normalize_zero(void)
@@ -692,17 +650,17 @@ static void test_bad_quat_normalize_zero(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
                           imuq_quat_normalize_f32(q4(0.0f, 0.0f, 0.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
                           imuq_quat_normalize_f32(q4(-0.0f, 0.0f, -0.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_normalize_denormal(void)
 {
     imuq_quat_f32_t out = junk_q();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_normalize_f32(q4(DEN, 0.0f, 0.0f, DEN), &out));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_normalize_f32(q4(DENORM, 0.0f, 0.0f, DENORM), &out));
     assert_rot(1e-6, rz90(), out);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_normalize_f32(q4(0.0f, 1.4e-45f, 0.0f, 0.0f), &out));
     assert_q_exact(0.0f, 1.0f, 0.0f, 0.0f, out);
@@ -734,7 +692,7 @@ static void test_bad_quat_normalize_alias(void)
     assert_q_near(1.2e-7, 0.0, 0.0, -0.6, 0.8, q);
     q = q4(NAN, 0.0f, 0.0f, 0.0f);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_quat_normalize_f32(q, &q));
-    assert_identity(q);
+    assert_identity_f32(q);
 }
 
 static void test_bad_quat_normalize_null(void)
@@ -748,7 +706,7 @@ static void test_bad_quat_inverse_nan(void)
 {
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_quat_inverse_f32(q4(1.0f, NAN, 0.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_inverse_inf(void)
@@ -756,7 +714,7 @@ static void test_bad_quat_inverse_inf(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_inverse_f32(q4(-INFINITY, 0.0f, 0.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_inverse_zero(void)
@@ -764,7 +722,7 @@ static void test_bad_quat_inverse_zero(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
                           imuq_quat_inverse_f32(q4(0.0f, 0.0f, 0.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 /* |q| below 1/FLT_MAX (~2.9e-39): DEGENERATE, identity; a subnormal q above it is inverted. */
@@ -772,8 +730,8 @@ static void test_bad_quat_inverse_denormal(void)
 {
     const imuq_quat_f32_t q = q4(0.0f, 5.0e-39f, 0.0f, 0.0f);
     imuq_quat_f32_t out = junk_q();
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_quat_inverse_f32(q4(DEN, DEN, 0.0f, 0.0f), &out));
-    assert_identity(out);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_quat_inverse_f32(q4(DENORM, DENORM, 0.0f, 0.0f), &out));
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_inverse_f32(q, &out));
     TEST_ASSERT_TRUE(q_fin(out));
@@ -814,7 +772,7 @@ static void test_bad_quat_inverse_alias(void)
     assert_q_exact(0.0f, 0.0f, -0.5f, 0.0f, q);
     q = q4(0.0f, 0.0f, 0.0f, 0.0f);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_quat_inverse_f32(q, &q));
-    assert_identity(q);
+    assert_identity_f32(q);
 }
 
 static void test_bad_quat_inverse_null(void)
@@ -863,13 +821,13 @@ static void test_bad_quat_rotate_zero(void)
 
 static void test_bad_quat_rotate_denormal(void)
 {
-    const double d = (double)DEN;
-    assert_v_near(1e-44, 0.0, d, 0.0, imuq_quat_rotate_f32(rz90(), v3(DEN, 0.0f, 0.0f)));
-    assert_v_near(1e-44, 0.0, -d, 0.0, imuq_quat_rotate_inv_f32(rz90(), v3(DEN, 0.0f, 0.0f)));
+    const double d = (double)DENORM;
+    assert_v_near(1e-44, 0.0, d, 0.0, imuq_quat_rotate_f32(rz90(), v3(DENORM, 0.0f, 0.0f)));
+    assert_v_near(1e-44, 0.0, -d, 0.0, imuq_quat_rotate_inv_f32(rz90(), v3(DENORM, 0.0f, 0.0f)));
     /* a subnormal (non-unit) q: v + |q|^2 (R v - v) = v to float precision */
-    assert_v_exact(1.0f, 2.0f, 3.0f, imuq_quat_rotate_f32(q4(DEN, 0.0f, 0.0f, DEN), v3(1.0f, 2.0f, 3.0f)));
+    assert_v_exact(1.0f, 2.0f, 3.0f, imuq_quat_rotate_f32(q4(DENORM, 0.0f, 0.0f, DENORM), v3(1.0f, 2.0f, 3.0f)));
     assert_v_exact(1.0f, 2.0f, 3.0f,
-                   imuq_quat_rotate_inv_f32(q4(DEN, 0.0f, 0.0f, DEN), v3(1.0f, 2.0f, 3.0f)));
+                   imuq_quat_rotate_inv_f32(q4(DENORM, 0.0f, 0.0f, DENORM), v3(1.0f, 2.0f, 3.0f)));
 }
 
 static void test_bad_quat_rotate_huge(void)
@@ -928,8 +886,8 @@ static void test_bad_quat_angle_between_zero(void)
 static void test_bad_quat_angle_between_denormal(void)
 {
     TEST_ASSERT_FLOAT_WITHIN(1e-6, HALF_PI_D,
-                             imuq_quat_angle_between_f32(q4(DEN, 0.0f, 0.0f, 0.0f),
-                                                         q4(DEN, 0.0f, 0.0f, DEN)));
+                             imuq_quat_angle_between_f32(q4(DENORM, 0.0f, 0.0f, 0.0f),
+                                                         q4(DENORM, 0.0f, 0.0f, DENORM)));
 }
 
 static void test_bad_quat_angle_between_huge(void)
@@ -981,8 +939,8 @@ static void test_bad_quat_canonical_zero(void)
 
 static void test_bad_quat_canonical_denormal(void)
 {
-    assert_q_exact(DEN, -1.0f, 0.0f, 0.0f, imuq_quat_canonical_f32(q4(-DEN, 1.0f, 0.0f, 0.0f)));
-    assert_q_exact(0.0f, DEN, -1.0f, 0.0f, imuq_quat_canonical_f32(q4(0.0f, -DEN, 1.0f, 0.0f)));
+    assert_q_exact(DENORM, -1.0f, 0.0f, 0.0f, imuq_quat_canonical_f32(q4(-DENORM, 1.0f, 0.0f, 0.0f)));
+    assert_q_exact(0.0f, DENORM, -1.0f, 0.0f, imuq_quat_canonical_f32(q4(0.0f, -DENORM, 1.0f, 0.0f)));
 }
 
 static void test_bad_quat_canonical_huge(void)
@@ -1006,25 +964,25 @@ static void test_bad_quat_canonical_alias(void)
 
 static void test_bad_quat_exp_nan(void)
 {
-    assert_identity(imuq_quat_exp_f32(q4(NAN, 0.0f, 0.0f, 0.0f)));
-    assert_identity(imuq_quat_exp_f32(q4(0.0f, NAN, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_exp_f32(q4(NAN, 0.0f, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_exp_f32(q4(0.0f, NAN, 0.0f, 0.0f)));
 }
 
 static void test_bad_quat_exp_inf(void)
 {
-    assert_identity(imuq_quat_exp_f32(q4(INFINITY, 0.0f, 0.0f, 0.0f)));
-    assert_identity(imuq_quat_exp_f32(q4(0.0f, 0.0f, -INFINITY, 0.0f)));
+    assert_identity_f32(imuq_quat_exp_f32(q4(INFINITY, 0.0f, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_exp_f32(q4(0.0f, 0.0f, -INFINITY, 0.0f)));
 }
 
 static void test_bad_quat_exp_zero(void)
 {
-    assert_identity(imuq_quat_exp_f32(q4(0.0f, 0.0f, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_exp_f32(q4(0.0f, 0.0f, 0.0f, 0.0f)));
 }
 
 static void test_bad_quat_exp_denormal(void)
 {
-    assert_q_exact(1.0f, DEN, 0.0f, 0.0f, imuq_quat_exp_f32(q4(0.0f, DEN, 0.0f, 0.0f)));
-    assert_identity(imuq_quat_exp_f32(q4(DEN, 0.0f, 0.0f, 0.0f)));
+    assert_q_exact(1.0f, DENORM, 0.0f, 0.0f, imuq_quat_exp_f32(q4(0.0f, DENORM, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_exp_f32(q4(DENORM, 0.0f, 0.0f, 0.0f)));
 }
 
 static void test_bad_quat_exp_huge(void)
@@ -1041,7 +999,7 @@ static void test_bad_quat_exp_huge(void)
     TEST_ASSERT_TRUE(q_fin(e));
     TEST_ASSERT_FLOAT_WITHIN(1e-6, 1.0, qnorm_d(e));
     /* |v| beyond FLT_MAX: identity */
-    assert_identity(imuq_quat_exp_f32(q4(0.0f, FLT_MAX, FLT_MAX, 0.0f)));
+    assert_identity_f32(imuq_quat_exp_f32(q4(0.0f, FLT_MAX, FLT_MAX, 0.0f)));
     /* e^w underflows to 0 for w = -1e30: the zero quaternion, finite */
     e = imuq_quat_exp_f32(q4(-HUGE_F, 1.0f, 0.0f, 0.0f));
     TEST_ASSERT_TRUE(q_fin(e));
@@ -1094,10 +1052,10 @@ static void test_bad_quat_log_zero(void)
 static void test_bad_quat_log_denormal(void)
 {
     imuq_quat_f32_t out = junk_q();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_log_f32(q4(DEN, 0.0f, 0.0f, 0.0f), &out));
-    assert_q_near(1e-5, log((double)DEN), 0.0, 0.0, 0.0, out);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_log_f32(q4(0.0f, DEN, 0.0f, 0.0f), &out));
-    assert_q_near(1e-5, log((double)DEN), HALF_PI_D, 0.0, 0.0, out);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_log_f32(q4(DENORM, 0.0f, 0.0f, 0.0f), &out));
+    assert_q_near(1e-5, log((double)DENORM), 0.0, 0.0, 0.0, out);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_log_f32(q4(0.0f, DENORM, 0.0f, 0.0f), &out));
+    assert_q_near(1e-5, log((double)DENORM), HALF_PI_D, 0.0, 0.0, out);
 }
 
 static void test_bad_quat_log_huge(void)
@@ -1142,28 +1100,28 @@ static void test_bad_quat_log_null(void)
 
 static void test_bad_quat_from_rotvec_nan(void)
 {
-    assert_identity(imuq_quat_from_rotvec_f32(v3(NAN, 0.0f, 0.0f)));
-    assert_identity(imuq_quat_from_rotvec_f32(v3(1.0f, 0.0f, NAN)));
+    assert_identity_f32(imuq_quat_from_rotvec_f32(v3(NAN, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_from_rotvec_f32(v3(1.0f, 0.0f, NAN)));
 }
 
 static void test_bad_quat_from_rotvec_inf(void)
 {
-    assert_identity(imuq_quat_from_rotvec_f32(v3(INFINITY, 0.0f, 0.0f)));
-    assert_identity(imuq_quat_from_rotvec_f32(v3(0.0f, -INFINITY, 0.0f)));
+    assert_identity_f32(imuq_quat_from_rotvec_f32(v3(INFINITY, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_from_rotvec_f32(v3(0.0f, -INFINITY, 0.0f)));
 }
 
 static void test_bad_quat_from_rotvec_zero(void)
 {
-    assert_identity(imuq_quat_from_rotvec_f32(v3(0.0f, 0.0f, 0.0f)));
-    assert_identity(imuq_quat_from_rotvec_f32(v3(-0.0f, 0.0f, -0.0f)));
+    assert_identity_f32(imuq_quat_from_rotvec_f32(v3(0.0f, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_from_rotvec_f32(v3(-0.0f, 0.0f, -0.0f)));
 }
 
 static void test_bad_quat_from_rotvec_denormal(void)
 {
-    const imuq_quat_f32_t q = imuq_quat_from_rotvec_f32(v3(DEN, 0.0f, 0.0f));
+    const imuq_quat_f32_t q = imuq_quat_from_rotvec_f32(v3(DENORM, 0.0f, 0.0f));
     assert_unit(q);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, q.w);
-    TEST_ASSERT_FLOAT_WITHIN(3e-45, 0.5 * (double)DEN, q.x);
+    TEST_ASSERT_FLOAT_WITHIN(3e-45, 0.5 * (double)DENORM, q.x);
 }
 
 static void test_bad_quat_from_rotvec_huge(void)
@@ -1171,7 +1129,7 @@ static void test_bad_quat_from_rotvec_huge(void)
     assert_unit(imuq_quat_from_rotvec_f32(v3(HUGE_F, 0.0f, 0.0f)));
     assert_unit(imuq_quat_from_rotvec_f32(v3(0.0f, 0.0f, FLT_MAX)));
     /* |rv| beyond FLT_MAX: identity */
-    assert_identity(imuq_quat_from_rotvec_f32(v3(FLT_MAX, FLT_MAX, 0.0f)));
+    assert_identity_f32(imuq_quat_from_rotvec_f32(v3(FLT_MAX, FLT_MAX, 0.0f)));
 }
 
 static void test_bad_quat_to_rotvec_nan(void)
@@ -1196,7 +1154,7 @@ static void test_bad_quat_to_rotvec_zero(void)
 
 static void test_bad_quat_to_rotvec_denormal(void)
 {
-    assert_v_near(1e-6, HALF_PI_D, 0.0, 0.0, imuq_quat_to_rotvec_f32(q4(DEN, DEN, 0.0f, 0.0f)));
+    assert_v_near(1e-6, HALF_PI_D, 0.0, 0.0, imuq_quat_to_rotvec_f32(q4(DENORM, DENORM, 0.0f, 0.0f)));
 }
 
 static void test_bad_quat_to_rotvec_huge(void)
@@ -1221,7 +1179,7 @@ static void test_bad_quat_integrate_nan(void)
     /* NaN in q: identity */
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_integrate_f32(q4(NAN, 0.0f, 0.0f, 0.0f), w, 0.01f, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     /* NaN in omega or dt: q normalised */
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
@@ -1235,7 +1193,7 @@ static void test_bad_quat_integrate_nan(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
                           imuq_quat_integrate_f32(q4(0.0f, 0.0f, 0.0f, 0.0f), v3(NAN, 0.0f, 0.0f),
                                                   0.01f, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_integrate_inf(void)
@@ -1245,7 +1203,7 @@ static void test_bad_quat_integrate_inf(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_integrate_f32(q4(1.0f, INFINITY, 0.0f, 0.0f), w, 0.01f, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_integrate_f32(q, v3(0.0f, -INFINITY, 0.0f), 0.01f, &out));
@@ -1263,7 +1221,7 @@ static void test_bad_quat_integrate_zero(void)
     /* q = 0: DEGENERATE, identity */
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
                           imuq_quat_integrate_f32(q4(0.0f, 0.0f, 0.0f, 0.0f), w, 0.01f, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     /* dt = 0 or omega = 0: q normalised, OK */
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_f32(q, w, 0.0f, &out));
@@ -1281,13 +1239,13 @@ static void test_bad_quat_integrate_denormal(void)
 {
     imuq_quat_f32_t out = junk_q();
     /* subnormal q: normalised, then rotated by 0.5 rad about z */
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_f32(q4(DEN, 0.0f, 0.0f, 0.0f),
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_f32(q4(DENORM, 0.0f, 0.0f, 0.0f),
                                                            v3(0.0f, 0.0f, 1.0f), 0.5f, &out));
     assert_rot(1e-6, q4((float)cos(0.25), 0.0f, 0.0f, (float)sin(0.25)), out);
     /* subnormal rate or dt: no rotation */
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_f32(rz90(), v3(DEN, 0.0f, 0.0f), 1.0f, &out));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_f32(rz90(), v3(DENORM, 0.0f, 0.0f), 1.0f, &out));
     assert_rot(1e-6, rz90(), out);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_f32(rz90(), v3(1.0f, 0.0f, 0.0f), DEN, &out));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_f32(rz90(), v3(1.0f, 0.0f, 0.0f), DENORM, &out));
     assert_rot(1e-6, rz90(), out);
 }
 
@@ -1339,11 +1297,11 @@ static void test_bad_quat_from_two_vectors_nan(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_from_two_vectors_f32(v3(NAN, 0.0f, 0.0f), v3(0.0f, 1.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_from_two_vectors_f32(v3(1.0f, 0.0f, 0.0f), v3(0.0f, NAN, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_two_vectors_inf(void)
@@ -1352,12 +1310,12 @@ static void test_bad_quat_from_two_vectors_inf(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_from_two_vectors_f32(v3(INFINITY, 0.0f, 0.0f), v3(0.0f, 1.0f, 0.0f),
                                                          &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_from_two_vectors_f32(v3(1.0f, 0.0f, 0.0f), v3(0.0f, 0.0f, -INFINITY),
                                                          &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_two_vectors_zero(void)
@@ -1366,18 +1324,18 @@ static void test_bad_quat_from_two_vectors_zero(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
                           imuq_quat_from_two_vectors_f32(z, v3(0.0f, 1.0f, 0.0f), &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
                           imuq_quat_from_two_vectors_f32(v3(1.0f, 0.0f, 0.0f), z, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_two_vectors_denormal(void)
 {
     imuq_quat_f32_t out = junk_q();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_two_vectors_f32(v3(DEN, 0.0f, 0.0f),
-                                                                  v3(0.0f, DEN, 0.0f), &out));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_two_vectors_f32(v3(DENORM, 0.0f, 0.0f),
+                                                                  v3(0.0f, DENORM, 0.0f), &out));
     assert_rot(1e-6, rz90(), out);
 }
 
@@ -1398,7 +1356,7 @@ static void test_bad_quat_from_two_vectors_alias(void)
     const imuq_vec3_f32_t v = v3(1.0f, -2.0f, 3.0f);
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_two_vectors_f32(v, v, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_two_vectors_null(void)
@@ -1435,7 +1393,7 @@ static void test_bad_quat_to_mat3_zero(void)
 
 static void test_bad_quat_to_mat3_denormal(void)
 {
-    const imuq_mat3_f32_t m = imuq_quat_to_mat3_f32(q4(DEN, 0.0f, 0.0f, DEN));
+    const imuq_mat3_f32_t m = imuq_quat_to_mat3_f32(q4(DENORM, 0.0f, 0.0f, DENORM));
     assert_rz90_mat(1e-6, &m);
 }
 
@@ -1491,9 +1449,9 @@ static void test_bad_mat3_mul_vec3_zero(void)
 static void test_bad_mat3_mul_vec3_denormal(void)
 {
     const imuq_mat3_f32_t id = mat9(1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
-    const imuq_mat3_f32_t dm = mat_scaled_rz90(DEN);
-    assert_v_exact(DEN, -DEN, 2.0f * DEN, imuq_mat3_mul_vec3_f32(&id, v3(DEN, -DEN, 2.0f * DEN)));
-    assert_v_exact(-DEN, DEN, DEN, imuq_mat3_mul_vec3_f32(&dm, v3(1.0f, 1.0f, 1.0f)));
+    const imuq_mat3_f32_t dm = mat_scaled_rz90(DENORM);
+    assert_v_exact(DENORM, -DENORM, 2.0f * DENORM, imuq_mat3_mul_vec3_f32(&id, v3(DENORM, -DENORM, 2.0f * DENORM)));
+    assert_v_exact(-DENORM, DENORM, DENORM, imuq_mat3_mul_vec3_f32(&dm, v3(1.0f, 1.0f, 1.0f)));
 }
 
 static void test_bad_mat3_mul_vec3_huge(void)
@@ -1531,7 +1489,7 @@ static void test_bad_quat_from_mat3_nan(void)
     imuq_quat_f32_t out = junk_q();
     m.m[5] = NAN;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_quat_from_mat3_f32(&m, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_mat3_inf(void)
@@ -1540,7 +1498,7 @@ static void test_bad_quat_from_mat3_inf(void)
     imuq_quat_f32_t out = junk_q();
     m.m[8] = -INFINITY;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_quat_from_mat3_f32(&m, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 /* The zero matrix is a finite non-rotation: its Shepperd estimate is exactly the identity. */
@@ -1549,13 +1507,13 @@ static void test_bad_quat_from_mat3_zero(void)
     const imuq_mat3_f32_t z = mat9(0.0f, -0.0f, 0.0f, 0.0f, 0.0f, -0.0f, 0.0f, 0.0f, 0.0f);
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_mat3_f32(&z, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_mat3_denormal(void)
 {
-    const imuq_mat3_f32_t dm = mat_scaled_rz90(DEN);
-    const imuq_mat3_f32_t rz = mat9(DEN, -1.0f, 0.0f, 1.0f, -DEN, DEN, 0.0f, 0.0f, 1.0f);
+    const imuq_mat3_f32_t dm = mat_scaled_rz90(DENORM);
+    const imuq_mat3_f32_t rz = mat9(DENORM, -1.0f, 0.0f, 1.0f, -DENORM, DENORM, 0.0f, 0.0f, 1.0f);
     imuq_quat_f32_t out = junk_q();
     /* all entries subnormal: unit, the identity to float precision (as for zero) */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_mat3_f32(&dm, &out));
@@ -1592,7 +1550,7 @@ static void test_bad_quat_from_mat3_null(void)
     const imuq_mat3_f32_t rz = mat_scaled_rz90(1.0f);
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_quat_from_mat3_f32(NULL, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_quat_from_mat3_f32(&rz, NULL));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_quat_from_mat3_f32(NULL, NULL));
 }
@@ -1602,11 +1560,11 @@ static void test_bad_quat_from_axis_angle_nan(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_from_axis_angle_f32(v3(0.0f, NAN, 1.0f), 1.0f, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_from_axis_angle_f32(v3(0.0f, 0.0f, 1.0f), NAN, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_axis_angle_inf(void)
@@ -1614,11 +1572,11 @@ static void test_bad_quat_from_axis_angle_inf(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_from_axis_angle_f32(v3(INFINITY, 0.0f, 0.0f), 1.0f, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_from_axis_angle_f32(v3(0.0f, 0.0f, 1.0f), -INFINITY, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_axis_angle_zero(void)
@@ -1627,19 +1585,19 @@ static void test_bad_quat_from_axis_angle_zero(void)
     /* zero axis: DEGENERATE, identity; zero angle: the identity, OK */
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
                           imuq_quat_from_axis_angle_f32(v3(0.0f, 0.0f, 0.0f), 1.0f, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_axis_angle_f32(v3(0.0f, 0.0f, 1.0f), 0.0f, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_from_axis_angle_denormal(void)
 {
     imuq_quat_f32_t out = junk_q();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_axis_angle_f32(v3(0.0f, 0.0f, DEN),
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_axis_angle_f32(v3(0.0f, 0.0f, DENORM),
                                                                  (float)HALF_PI_D, &out));
     assert_rot(1e-6, rz90(), out);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_axis_angle_f32(v3(0.0f, 0.0f, 1.0f), DEN, &out));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_axis_angle_f32(v3(0.0f, 0.0f, 1.0f), DENORM, &out));
     assert_rot(1e-6, imuq_quat_identity_f32(), out);
 }
 
@@ -1702,7 +1660,7 @@ static void test_bad_quat_to_axis_angle_zero(void)
 
 static void test_bad_quat_to_axis_angle_denormal(void)
 {
-    check_axis_angle_rz90(q4(DEN, 0.0f, 0.0f, DEN));
+    check_axis_angle_rz90(q4(DENORM, 0.0f, 0.0f, DENORM));
 }
 
 static void test_bad_quat_to_axis_angle_huge(void)
@@ -1745,26 +1703,26 @@ static imuq_euler_f32_t eul(float roll, float pitch, float yaw)
 
 static void test_bad_quat_from_euler_nan(void)
 {
-    assert_identity(imuq_quat_from_euler_f32(eul(NAN, 0.1f, 0.2f)));
-    assert_identity(imuq_quat_from_euler_f32(eul(0.1f, NAN, 0.2f)));
-    assert_identity(imuq_quat_from_euler_f32(eul(0.1f, 0.2f, NAN)));
+    assert_identity_f32(imuq_quat_from_euler_f32(eul(NAN, 0.1f, 0.2f)));
+    assert_identity_f32(imuq_quat_from_euler_f32(eul(0.1f, NAN, 0.2f)));
+    assert_identity_f32(imuq_quat_from_euler_f32(eul(0.1f, 0.2f, NAN)));
 }
 
 static void test_bad_quat_from_euler_inf(void)
 {
-    assert_identity(imuq_quat_from_euler_f32(eul(INFINITY, 0.0f, 0.0f)));
-    assert_identity(imuq_quat_from_euler_f32(eul(0.0f, -INFINITY, 0.0f)));
-    assert_identity(imuq_quat_from_euler_f32(eul(0.0f, 0.0f, INFINITY)));
+    assert_identity_f32(imuq_quat_from_euler_f32(eul(INFINITY, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_from_euler_f32(eul(0.0f, -INFINITY, 0.0f)));
+    assert_identity_f32(imuq_quat_from_euler_f32(eul(0.0f, 0.0f, INFINITY)));
 }
 
 static void test_bad_quat_from_euler_zero(void)
 {
-    assert_identity(imuq_quat_from_euler_f32(eul(0.0f, 0.0f, 0.0f)));
+    assert_identity_f32(imuq_quat_from_euler_f32(eul(0.0f, 0.0f, 0.0f)));
 }
 
 static void test_bad_quat_from_euler_denormal(void)
 {
-    const imuq_quat_f32_t q = imuq_quat_from_euler_f32(eul(DEN, -DEN, DEN));
+    const imuq_quat_f32_t q = imuq_quat_from_euler_f32(eul(DENORM, -DENORM, DENORM));
     assert_rot(1e-6, imuq_quat_identity_f32(), q);
 }
 
@@ -1813,7 +1771,7 @@ static void test_bad_quat_to_euler_zero(void)
 
 static void test_bad_quat_to_euler_denormal(void)
 {
-    check_euler_yaw90(q4(DEN, 0.0f, 0.0f, DEN));
+    check_euler_yaw90(q4(DENORM, 0.0f, 0.0f, DENORM));
 }
 
 static void test_bad_quat_to_euler_huge(void)
@@ -1837,7 +1795,7 @@ static void check_gravity_fallback(imuq_status_t expect, imuq_vec3_f32_t acc, im
 {
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(expect, imuq_quat_from_gravity_f32(acc, fr, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 /* acc along sensor +y read as "up" in ENU: a roll of +90 deg maps it onto +z */
@@ -1869,7 +1827,7 @@ static void test_bad_quat_from_gravity_zero(void)
 
 static void test_bad_quat_from_gravity_denormal(void)
 {
-    check_gravity_y_up(v3(0.0f, DEN, 0.0f));
+    check_gravity_y_up(v3(0.0f, DENORM, 0.0f));
 }
 
 /* huge acc: direction only; a frame value outside imuq_earth_frame_t: RANGE, identity */
@@ -1895,14 +1853,14 @@ static void test_bad_quat_earth_frame_huge(void)
     imuq_quat_f32_t out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE,
                           imuq_quat_earth_frame_f32((imuq_earth_frame_t)3, IMUQ_EARTH_ENU, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE,
                           imuq_quat_earth_frame_f32(IMUQ_EARTH_NED, (imuq_earth_frame_t)100, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_earth_frame_f32(IMUQ_EARTH_NWU, IMUQ_EARTH_NWU, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_earth_frame_null(void)
@@ -1924,7 +1882,7 @@ static void check_interp_fallback(imuq_status_t expect, imuq_quat_f32_t a, imuq_
     for (i = 0; i < 2; ++i) {
         imuq_quat_f32_t out = junk_q();
         TEST_ASSERT_EQUAL_INT(expect, fns[i](a, b, t, &out));
-        assert_identity(out);
+        assert_identity_f32(out);
     }
 }
 
@@ -1966,11 +1924,11 @@ static void test_bad_quat_slerp_zero(void)
 static void test_bad_quat_slerp_denormal(void)
 {
     imuq_quat_f32_t out = junk_q();
-    check_interp_mid45(q4(DEN, 0.0f, 0.0f, 0.0f), q4(DEN, 0.0f, 0.0f, DEN));
+    check_interp_mid45(q4(DENORM, 0.0f, 0.0f, 0.0f), q4(DENORM, 0.0f, 0.0f, DENORM));
     /* a subnormal t: the start */
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_slerp_f32(imuq_quat_identity_f32(), rz90(), DEN, &out));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_slerp_f32(imuq_quat_identity_f32(), rz90(), DENORM, &out));
     assert_rot(1e-6, imuq_quat_identity_f32(), out);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_nlerp_f32(imuq_quat_identity_f32(), rz90(), DEN, &out));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_nlerp_f32(imuq_quat_identity_f32(), rz90(), DENORM, &out));
     assert_rot(1e-6, imuq_quat_identity_f32(), out);
 }
 
@@ -1990,13 +1948,13 @@ static void test_bad_quat_slerp_huge(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_slerp_f32(a, q4((float)cos(1.5), (float)sin(1.5), 0.0f, 0.0f),
                                               FLT_MAX, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
     /* nlerp: (1 - t) a + t b overflows */
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE,
                           imuq_quat_nlerp_f32(q4(0.6f, -0.8f, 0.0f, 0.0f), q4(0.6f, 0.8f, 0.0f, 0.0f),
                                               FLT_MAX, &out));
-    assert_identity(out);
+    assert_identity_f32(out);
 }
 
 static void test_bad_quat_slerp_nonunit(void)

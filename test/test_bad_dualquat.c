@@ -14,36 +14,16 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
+#include "bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
 
 #define C45 0.70710678f  /* cos(pi/4) = sin(pi/4) */
-#define DENORM 1.0e-40f  /* subnormal (FLT_MIN is 1.18e-38) */
-#define JUNK 7.0f        /* pre-filled into outputs */
 #define TOL 1e-6         /* unit-scale results */
 #define SUB_TOL 1e-44    /* subnormal results: a few subnormal ulps (1.4e-45) */
 
 /* ---- constructors and reference values ----------------------------------------------------- */
-
-static imuq_quat_f32_t q4(float w, float x, float y, float z)
-{
-    imuq_quat_f32_t q;
-    q.w = w;
-    q.x = x;
-    q.y = y;
-    q.z = z;
-    return q;
-}
-
-static imuq_vec3_f32_t v3(float x, float y, float z)
-{
-    imuq_vec3_f32_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
 
 static imuq_dualquat_f32_t dq8(imuq_quat_f32_t r, imuq_quat_f32_t d)
 {
@@ -99,13 +79,13 @@ static imuq_dualquat_f32_t pose_s(void)
 }
 static imuq_dualquat_f32_t dq_junk(void)
 {
-    return dq8(q4(JUNK, JUNK, JUNK, JUNK), q4(JUNK, JUNK, JUNK, JUNK));
+    return dq8(junk_q(), junk_q());
 }
 static imuq_screw_f32_t screw_junk(void)
 {
     imuq_screw_f32_t s;
-    s.axis = v3(JUNK, JUNK, JUNK);
-    s.moment = v3(JUNK, JUNK, JUNK);
+    s.axis = junk_v();
+    s.moment = junk_v();
     s.angle_rad = JUNK;
     s.disp = JUNK;
     return s;
@@ -248,7 +228,9 @@ static void assert_m4_of_p(const imuq_mat4_f32_t *m, double tol)
     for (i = 0; i < 12; ++i) {
         TEST_ASSERT_FLOAT_WITHIN(tol, p.m[i], m->m[i]);
     }
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, (double)m->m[12] + (double)m->m[13] + (double)m->m[14]);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, m->m[12]);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, m->m[13]);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, m->m[14]);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, m->m[15]);
 }
 
@@ -538,18 +520,25 @@ static void test_bad_dualquat_from_mat_huge(void)
     imuq_dualquat_f32_t o = dq_junk();
     int row;
     int col;
-    /* R scaled by 1e30: the rotation of R (scaled rotations are exact) */
-    for (row = 0; row < 3; ++row) {
-        for (col = 0; col < 3; ++col) {
-            m.m[4 * row + col] *= 1e30f;
+    /* R scaled by 1e30 and by FLT_MAX (entries 0 and +-FLT_MAX): the rotation of R (scaled
+     * rotations are exact; the largest entry is divided out first, so nothing overflows) */
+    static const float scale[2] = {1e30f, FLT_MAX};
+    int k;
+    for (k = 0; k < 2; ++k) {
+        m = mat34_p();
+        for (row = 0; row < 3; ++row) {
+            for (col = 0; col < 3; ++col) {
+                m.m[4 * row + col] *= scale[k];
+            }
         }
+        o = dq_junk();
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_dualquat_from_mat34_f32(&m, &o));
+        assert_dq_near(pose_p(), o, TOL);
+        h = mat4_of(&m);
+        o = dq_junk();
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_dualquat_from_mat4_f32(&h, &o));
+        assert_dq_near(pose_p(), o, TOL);
     }
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_dualquat_from_mat34_f32(&m, &o));
-    assert_dq_near(pose_p(), o, TOL);
-    h = mat4_of(&m);
-    o = dq_junk();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_dualquat_from_mat4_f32(&h, &o));
-    assert_dq_near(pose_p(), o, TOL);
     /* t near FLT_MAX: the dual part overflows -> RG, identity */
     m = mat34_p();
     m.m[3] = FLT_MAX;
@@ -757,7 +746,8 @@ static void test_bad_screw_from_point_pitch_zero(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_screw_from_point_pitch_f32(v3(0.0f, 0.0f, 1.0f), v3(0.0f, 0.0f, 0.0f), 0.0f, 0.0f, &s));
     assert_v_exact(v3(0.0f, 0.0f, 1.0f), s.axis);
     assert_v_exact(v3(0.0f, 0.0f, 0.0f), s.moment);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, (double)s.angle_rad + (double)s.disp);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, s.angle_rad);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, s.disp);
 }
 
 static void test_bad_screw_from_point_pitch_denormal(void)
@@ -1141,11 +1131,20 @@ static void test_bad_dualquat_to_screw_null(void)
 
 /* ==== mul, conj_quat, conj_dual, conj_full (IEEE, no status) ================================================ */
 
-/* mul(P, P) worked out in double: rotation 180 deg about z, t = R t + t = (-2 + 1, 1 + 2, 6) */
+/* mul(P, P) as computed by the library (float) */
 static imuq_dualquat_f32_t mul_pp(void)
 {
     const imuq_dualquat_f32_t p = pose_p();
     return imuq_dualquat_mul_f32(p, p);
+}
+
+/* mul(P, P) worked out by hand (exact in double, c^2 = 1/2): rotation 180 deg about z,
+ * real part (c, 0, 0, c) (x) (c, 0, 0, c) = (0, 0, 0, 1); dual part
+ * q_r (x) q_d + q_d (x) q_r = (-1.5, 0.5, 1, 0) + (-1.5, 1, -0.5, 0) = (-3, 1.5, 0.5, 0);
+ * translation 2 q_d (x) conj(q_r) = R t + t = (-2 + 1, 1 + 2, 6) = (-1, 3, 6). */
+static imuq_dualquat_f32_t pp_hand(void)
+{
+    return dq8(q4(0.0f, 0.0f, 0.0f, 1.0f), q4(-3.0f, 1.5f, 0.5f, 0.0f));
 }
 
 static void test_bad_dualquat_mul_conj_nan(void)
@@ -1159,6 +1158,7 @@ static void test_bad_dualquat_mul_conj_nan(void)
     TEST_ASSERT_TRUE(dnan(imuq_dualquat_conj_full_f32(bad)));
     /* finite moderate input: finite output (and the right one) */
     TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(mul_pp()));
+    assert_dq_near(pp_hand(), mul_pp(), TOL);
     t = imuq_dualquat_translation_f32(mul_pp());
     assert_v_near(v3(-1.0f, 3.0f, 6.0f), t, 1e-5);
 }
@@ -1218,7 +1218,7 @@ static void test_bad_dualquat_mul_conj_huge(void)
 static void test_bad_dualquat_mul_conj_nonunit(void)
 {
     /* ok: plain algebra, mul(2 P, 3 P) = 6 mul(P, P), conj(2 P) = 2 conj(P) */
-    assert_dq_near(dqscale(mul_pp(), 6.0f), imuq_dualquat_mul_f32(dqscale(pose_p(), 2.0f), dqscale(pose_p(), 3.0f)), 1e-5);
+    assert_dq_near(dqscale(pp_hand(), 6.0f), imuq_dualquat_mul_f32(dqscale(pose_p(), 2.0f), dqscale(pose_p(), 3.0f)), 1e-5);
     assert_dq_near(dqscale(imuq_dualquat_conj_quat_f32(pose_p()), 2.0f), imuq_dualquat_conj_quat_f32(dqscale(pose_p(), 2.0f)), 0.0);
     assert_dq_near(dqscale(imuq_dualquat_conj_dual_f32(pose_p()), 2.0f), imuq_dualquat_conj_dual_f32(dqscale(pose_p(), 2.0f)), 0.0);
     assert_dq_near(dqscale(imuq_dualquat_conj_full_f32(pose_p()), 2.0f), imuq_dualquat_conj_full_f32(dqscale(pose_p(), 2.0f)), 0.0);
@@ -1230,7 +1230,8 @@ static void test_bad_dualquat_mul_conj_alias(void)
     const imuq_dualquat_f32_t pp = mul_pp();
     imuq_dualquat_f32_t q = pose_p();
     q = imuq_dualquat_mul_f32(q, q);
-    assert_dq_near(pp, q, 0.0);
+    assert_dq_near(pp, q, 0.0);      /* same as with two copies */
+    assert_dq_near(pp_hand(), q, TOL); /* and the right answer */
     q = pose_p();
     q = imuq_dualquat_conj_quat_f32(q);
     assert_dq_near(dq8(q4(C45, -0.0f, -0.0f, -C45), q4(-1.5f * C45, -1.5f * C45, -0.5f * C45, -1.5f * C45)), q, 0.0);

@@ -11,43 +11,12 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
+#include "bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
 
-#define DT 0.01f
-#define DENORM 1.0e-40f
-#define HUGE_F 1.0e30f
-
-static const imuq_vec3_f32_t k_gyr = {0.01f, -0.02f, 0.03f};
-static const imuq_vec3_f32_t k_acc = {0.3f, -0.2f, 9.7f};
-static const imuq_vec3_f32_t k_mag = {20.0f, 5.0f, -40.0f};
-static const imuq_vec3_f32_t k_zero = {0.0f, 0.0f, 0.0f};
-
 /* ---- float helpers ----------------------------------------------------------------------- */
-static imuq_vec3_f32_t v3(float x, float y, float z)
-{
-    imuq_vec3_f32_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-
-static bool finite_v(imuq_vec3_f32_t v)
-{
-    return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
-}
-
-/* The estimate is finite and unit (| |q| - 1 | <= 1e-5, the fuzz target's bound). */
-static void assert_unit_f(imuq_quat_f32_t q)
-{
-    const double n = sqrt((double)q.w * (double)q.w + (double)q.x * (double)q.x +
-                          (double)q.y * (double)q.y + (double)q.z * (double)q.z);
-    TEST_ASSERT_TRUE(isfinite(q.w) && isfinite(q.x) && isfinite(q.y) && isfinite(q.z));
-    TEST_ASSERT_DOUBLE_WITHIN(1e-5, 1.0, n);
-}
-
 /* A filter with default config after a few MARG updates (initialised, moving). */
 static void ready_f(imuq_madgwick_f32_t *f)
 {
@@ -158,7 +127,7 @@ static void test_bad_madgwick_init_denormal(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_f32(&f, k_gyr, k_acc, k_mag, DT));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_f32(&f, k_gyr, k_acc, k_mag, DT));
     assert_unit_f(imuq_madgwick_get_quat_f32(&f));
-    TEST_ASSERT_TRUE(finite_v(imuq_madgwick_get_bias_f32(&f)));
+    TEST_ASSERT_TRUE(v_fin(imuq_madgwick_get_bias_f32(&f)));
 }
 
 static void test_bad_madgwick_init_huge(void)
@@ -364,16 +333,6 @@ static void expect_setq_f(imuq_quat_f32_t q, imuq_status_t want)
     TEST_ASSERT_EQUAL_MEMORY(&before, &f, sizeof f);
 }
 
-static imuq_quat_f32_t qf(float w, float x, float y, float z)
-{
-    imuq_quat_f32_t q;
-    q.w = w;
-    q.x = x;
-    q.y = y;
-    q.z = z;
-    return q;
-}
-
 /* set q (any scale) and read back its normalised value */
 static void expect_setq_ok_f(imuq_quat_f32_t q, imuq_quat_f32_t expected)
 {
@@ -387,38 +346,38 @@ static void expect_setq_ok_f(imuq_quat_f32_t q, imuq_quat_f32_t expected)
 
 static void test_bad_madgwick_set_quaternion_nan(void)
 {
-    expect_setq_f(qf(NAN, 0.0f, 0.0f, 0.0f), IMUQ_ERR_NOT_FINITE);
-    expect_setq_f(qf(1.0f, 0.0f, 0.0f, NAN), IMUQ_ERR_NOT_FINITE);
+    expect_setq_f(q4(NAN, 0.0f, 0.0f, 0.0f), IMUQ_ERR_NOT_FINITE);
+    expect_setq_f(q4(1.0f, 0.0f, 0.0f, NAN), IMUQ_ERR_NOT_FINITE);
 }
 
 static void test_bad_madgwick_set_quaternion_inf(void)
 {
-    expect_setq_f(qf(INFINITY, 0.0f, 0.0f, 0.0f), IMUQ_ERR_NOT_FINITE);
-    expect_setq_f(qf(1.0f, -INFINITY, 0.0f, 0.0f), IMUQ_ERR_NOT_FINITE);
+    expect_setq_f(q4(INFINITY, 0.0f, 0.0f, 0.0f), IMUQ_ERR_NOT_FINITE);
+    expect_setq_f(q4(1.0f, -INFINITY, 0.0f, 0.0f), IMUQ_ERR_NOT_FINITE);
 }
 
 static void test_bad_madgwick_set_quaternion_zero(void)
 {
-    expect_setq_f(qf(0.0f, 0.0f, 0.0f, 0.0f), IMUQ_ERR_DEGENERATE);
-    expect_setq_f(qf(-0.0f, 0.0f, -0.0f, 0.0f), IMUQ_ERR_DEGENERATE);
+    expect_setq_f(q4(0.0f, 0.0f, 0.0f, 0.0f), IMUQ_ERR_DEGENERATE);
+    expect_setq_f(q4(-0.0f, 0.0f, -0.0f, 0.0f), IMUQ_ERR_DEGENERATE);
 }
 
 static void test_bad_madgwick_set_quaternion_denormal(void)
 {
-    expect_setq_ok_f(qf(0.0f, DENORM, 0.0f, 0.0f), qf(0.0f, 1.0f, 0.0f, 0.0f));
+    expect_setq_ok_f(q4(0.0f, DENORM, 0.0f, 0.0f), q4(0.0f, 1.0f, 0.0f, 0.0f));
 }
 
 static void test_bad_madgwick_set_quaternion_huge(void)
 {
-    expect_setq_ok_f(qf(FLT_MAX, 0.0f, 0.0f, FLT_MAX),
-                     qf(0.70710678f, 0.0f, 0.0f, 0.70710678f));
-    expect_setq_ok_f(qf(HUGE_F, 0.0f, 0.0f, 0.0f), qf(1.0f, 0.0f, 0.0f, 0.0f));
+    expect_setq_ok_f(q4(FLT_MAX, 0.0f, 0.0f, FLT_MAX),
+                     q4(0.70710678f, 0.0f, 0.0f, 0.70710678f));
+    expect_setq_ok_f(q4(HUGE_F, 0.0f, 0.0f, 0.0f), q4(1.0f, 0.0f, 0.0f, 0.0f));
 }
 
 static void test_bad_madgwick_set_quaternion_nonunit(void)
 {
-    expect_setq_ok_f(qf(2.0f, 0.0f, 2.0f, 0.0f), qf(0.70710678f, 0.0f, 0.70710678f, 0.0f));
-    expect_setq_ok_f(qf(0.001f, 0.0f, 0.0f, 0.0f), qf(1.0f, 0.0f, 0.0f, 0.0f));
+    expect_setq_ok_f(q4(2.0f, 0.0f, 2.0f, 0.0f), q4(0.70710678f, 0.0f, 0.70710678f, 0.0f));
+    expect_setq_ok_f(q4(0.001f, 0.0f, 0.0f, 0.0f), q4(1.0f, 0.0f, 0.0f, 0.0f));
 }
 
 static void test_bad_madgwick_set_quaternion_alias(void)
@@ -499,8 +458,9 @@ static void expect_lin_ok(imuq_vec3_f32_t acc, float g, double tol)
     ready_f(&f);
     up = imuq_madgwick_get_gravity_f32(&f);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_linear_accel_f32(&f, acc, g, &s, &e));
-    TEST_ASSERT_TRUE(finite_v(s) && finite_v(e));
+    TEST_ASSERT_TRUE(v_fin(s) && v_fin(e));
     TEST_ASSERT_DOUBLE_WITHIN(tol, (double)acc.x - (double)g * (double)up.x, s.x);
+    TEST_ASSERT_DOUBLE_WITHIN(tol, (double)acc.y - (double)g * (double)up.y, s.y);
     TEST_ASSERT_DOUBLE_WITHIN(tol, (double)acc.z - (double)g * (double)up.z, s.z);
     TEST_ASSERT_DOUBLE_WITHIN(tol * 4.0, (double)imuq_vec3_norm_f32(s), imuq_vec3_norm_f32(e));
 }
@@ -525,7 +485,9 @@ static void test_bad_madgwick_linear_accel_zero(void)
 
 static void test_bad_madgwick_linear_accel_denormal(void)
 {
-    expect_lin_ok(v3(DENORM, DENORM, DENORM), DENORM, 1e-30);
+    /* results ~1e-40: a few subnormal ulps (1.4e-45 each), so a flushed-to-zero or
+     * wrongly scaled result fails */
+    expect_lin_ok(v3(DENORM, DENORM, DENORM), DENORM, 1e-44);
 }
 
 static void test_bad_madgwick_linear_accel_huge(void)
@@ -538,11 +500,11 @@ static void test_bad_madgwick_linear_accel_huge(void)
     ready_f(&f);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_linear_accel_f32(
                                        &f, v3(FLT_MAX, -FLT_MAX, FLT_MAX), FLT_MAX, &s, &e));
-    TEST_ASSERT_TRUE(finite_v(s) && finite_v(e));
+    TEST_ASSERT_TRUE(v_fin(s) && v_fin(e));
     TEST_ASSERT_TRUE(fabsf(s.x) <= 2.0e30f && fabsf(s.x) >= 1.0e29f);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_linear_accel_f32(
                                        &f, v3(-FLT_MAX, 0.0f, 0.0f), -FLT_MAX, &s, &e));
-    TEST_ASSERT_TRUE(finite_v(s) && finite_v(e));
+    TEST_ASSERT_TRUE(v_fin(s) && v_fin(e));
 }
 
 static void test_bad_madgwick_linear_accel_alias(void)
@@ -656,34 +618,11 @@ static void test_bad_madgwick_residual_null(void)
 }
 
 /* ======================= madgwick_q30.h ======================================================== */
-#define DT_Q32 ((imuq_dt_q32_t)42949673u) /* 0.01 s */
 #define DT_US 10000u
 
-static const imuq_vec3_q25_t k_gyr_q = {335544, -671089, 1006633}; /* 0.01, -0.02, 0.03 rad/s */
-static const imuq_vec3_q16_t k_acc_q = {19661, -13107, 635699};    /* 0.3, -0.2, 9.7 m/s^2 */
-static const imuq_vec3_q16_t k_mag_q = {1310720, 327680, -2621440}; /* 20, 5, -40 uT */
-static const imuq_vec3_q16_t k_zero_q = {0, 0, 0};
 static const int16_t k_gyr_raw[3] = {10, -20, 30};
 static const int16_t k_acc_raw[3] = {500, -300, 16000};
 static const int16_t k_mag_raw[3] = {300, 80, -600};
-
-static imuq_vec3_q16_t v16(int32_t x, int32_t y, int32_t z)
-{
-    imuq_vec3_q16_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-
-/* | |q| - 1 | <= 8 LSB of Q1.30 */
-static void assert_unit_q(imuq_quat_q30_t q)
-{
-    const double s = 1.0 / 1073741824.0;
-    const double n = sqrt((double)q.w * (double)q.w + (double)q.x * (double)q.x +
-                          (double)q.y * (double)q.y + (double)q.z * (double)q.z) * s;
-    TEST_ASSERT_DOUBLE_WITHIN(8.0 * s, 1.0, n);
-}
 
 static void ready_q(imuq_madgwick_q30_t *f, const imuq_madgwick_config_q30_t *c)
 {
@@ -1100,16 +1039,29 @@ static void test_bad_madgwick_q30_linear_accel_null(void)
     imuq_madgwick_q30_t f;
     imuq_vec3_q16_t s = {1, 1, 1};
     imuq_vec3_q16_t e = {1, 1, 1};
+    imuq_vec3_q16_t s_ref;
+    imuq_vec3_q16_t e_ref;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
                           imuq_madgwick_get_linear_accel_q30(NULL, k_acc_q, 642682, &s, &e));
     TEST_ASSERT_EQUAL_INT(0, s.x | s.y | s.z | e.x | e.y | e.z);
     ready_q(&f, &imuq_madgwick_default_config_q30);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK,
                           imuq_madgwick_get_linear_accel_q30(&f, k_acc_q, 642682, NULL, NULL));
+    /* reference: both outputs in one call */
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK,
+                          imuq_madgwick_get_linear_accel_q30(&f, k_acc_q, 642682, &s_ref, &e_ref));
+    s = v16(1, 1, 1);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK,
                           imuq_madgwick_get_linear_accel_q30(&f, k_acc_q, 642682, &s, NULL));
+    TEST_ASSERT_EQUAL_INT(s_ref.x, s.x);
+    TEST_ASSERT_EQUAL_INT(s_ref.y, s.y);
+    TEST_ASSERT_EQUAL_INT(s_ref.z, s.z);
+    e = v16(1, 1, 1);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK,
                           imuq_madgwick_get_linear_accel_q30(&f, k_acc_q, 642682, NULL, &e));
+    TEST_ASSERT_EQUAL_INT(e_ref.x, e.x);
+    TEST_ASSERT_EQUAL_INT(e_ref.y, e.y);
+    TEST_ASSERT_EQUAL_INT(e_ref.z, e.z);
 }
 
 int main(void)

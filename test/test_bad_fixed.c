@@ -16,6 +16,7 @@
 #include "imuq/fixed_conv.h"
 #include "imuq/imuq.h"
 #include "imuq_test.h"
+#include "bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -24,7 +25,6 @@ void tearDown(void) {}
 #define MIN32 INT32_MIN
 #define MAX32 INT32_MAX
 #define CANARY ((int32_t)0x5A5A5A5A)
-#define PI_D 3.14159265358979323846
 #define LSB30 (1.0 / 1073741824.0) /* 2^-30 */
 #define LSB29 (1.0 / 536870912.0)  /* 2^-29 */
 /* Documented bounds (fixed.h, quat_q30.h). */
@@ -48,15 +48,6 @@ static imuq_quat_q30_t q30(int32_t w, int32_t x, int32_t y, int32_t z)
 static imuq_vec3_q30_t v30(int32_t x, int32_t y, int32_t z)
 {
     imuq_vec3_q30_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-
-static imuq_vec3_q16_t v16(int32_t x, int32_t y, int32_t z)
-{
-    imuq_vec3_q16_t v;
     v.x = x;
     v.y = y;
     v.z = z;
@@ -870,6 +861,8 @@ static void test_bad_quat_arith_alias(void)
     int32_t d;
     q = imuq_quat_mul_q30(q, q);
     assert_quat_eq(imuq_quat_mul_q30(q0, q30(q0.w, q0.x, q0.y, q0.z)), q);
+    /* by hand: q0 (x) q0 = (w^2 - |v|^2, 2 w v) = (1/4 - 3/8, 1/2, 1/4, -1/4), exact in Q1.30 */
+    assert_quat_eq(q30(-ONE / 8, ONE / 2, ONE / 4, -ONE / 4), q);
     q = q0;
     q = imuq_quat_add_q30(q, q);
     assert_quat_eq(q30(ONE, ONE, ONE / 2, -ONE / 2), q);
@@ -1091,9 +1084,14 @@ static void test_bad_quat_integrate_alias(void)
     const imuq_dt_q32_t dt = imuq_dt_from_us_q32(10000u);
     imuq_quat_q30_t sep = canary_quat();
     imuq_quat_q30_t q = q0;
+    double r[4];
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_q30(q0, w, dt, &sep));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_integrate_q30(q, w, dt, &q));
     assert_quat_eq(sep, q);
+    /* and both are the right answer (double reference) */
+    assert_unit(q);
+    ref_integrate(q0, w, dt, r);
+    assert_rot_within(2e-8, r, q);
 }
 
 static void test_bad_quat_integrate_null(void)
@@ -1537,7 +1535,11 @@ static void test_bad_quat_nlerp_alias(void)
     imuq_quat_q30_t sep = canary_quat();
     imuq_quat_q30_t a = a0;
     imuq_quat_q30_t b = b0;
+    double r[4];
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_nlerp_q30(a0, b0, ONE / 4, &sep));
+    ref_nlerp(a0, b0, ONE / 4, r);
+    assert_unit(sep);
+    assert_rot_within(2e-8, r, sep);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_nlerp_q30(a, b, ONE / 4, &a));
     assert_quat_eq(sep, a);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_nlerp_q30(a0, b, ONE / 4, &b));
@@ -1603,7 +1605,11 @@ static void test_bad_quat_slerp_alias(void)
     imuq_quat_q30_t sep = canary_quat();
     imuq_quat_q30_t a = a0;
     imuq_quat_q30_t b = b0;
+    /* 180 deg about x, a third of the way: (cos(pi/6), sin(pi/6), 0, 0) */
+    const double e[4] = {cos(PI_D / 6.0), sin(PI_D / 6.0), 0.0, 0.0};
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_slerp_q30(a0, b0, ONE / 3, &sep));
+    assert_unit(sep);
+    assert_rot_within(2e-7, e, sep); /* documented slerp error */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_slerp_q30(a, b, ONE / 3, &a));
     assert_quat_eq(sep, a);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_slerp_q30(a0, b, ONE / 3, &b));
@@ -1682,7 +1688,6 @@ static void test_bad_quat_from_two_vectors_null(void)
 
 #define NAN_F ((float)NAN)
 #define INF_F ((float)INFINITY)
-#define DENORM_F 1.0e-40f
 #define TINY_F 1.4e-45f /* the smallest denormal */
 
 /* Every scalar float -> fixed conversion of x, against `expect` for each format, via the
@@ -1753,11 +1758,11 @@ static void test_bad_conv_from_zero(void)
 
 static void test_bad_conv_from_denormal(void)
 {
-    check_from(DENORM_F, 0, 0, 0, 0);
-    check_from(-DENORM_F, 0, 0, 0, 0);
+    check_from(DENORM, 0, 0, 0, 0);
+    check_from(-DENORM, 0, 0, 0, 0);
     check_from(TINY_F, 0, 0, 0, 0);
-    TEST_ASSERT_EQUAL_INT(0, imuq_fixed_from_f32(DENORM_F, 62u)); /* 4.6e-22 LSB */
-    TEST_ASSERT_EQUAL_INT(0, imuq_fixed_from_f32(-DENORM_F, 1000u));
+    TEST_ASSERT_EQUAL_INT(0, imuq_fixed_from_f32(DENORM, 62u)); /* 4.6e-22 LSB */
+    TEST_ASSERT_EQUAL_INT(0, imuq_fixed_from_f32(-DENORM, 1000u));
 }
 
 static void test_bad_conv_from_huge(void)
@@ -1803,57 +1808,47 @@ static void test_bad_conv_from_alias(void)
 
 /* ---- quat_q30_from_f32 (`conv_quat_from`) ---- */
 
-static imuq_quat_f32_t qf(float w, float x, float y, float z)
-{
-    imuq_quat_f32_t q;
-    q.w = w;
-    q.x = x;
-    q.y = y;
-    q.z = z;
-    return q;
-}
-
 static void test_bad_conv_quat_from_nan(void)
 {
     /* the NaN component becomes 0, the others are converted (no normalisation) */
-    assert_quat_eq(q30(0, ONE / 2, 0, 0), imuq_quat_q30_from_f32(qf(NAN_F, 0.5f, 0.0f, 0.0f)));
-    assert_quat_eq(q30(0, 0, 0, 0), imuq_quat_q30_from_f32(qf(NAN_F, NAN_F, NAN_F, NAN_F)));
+    assert_quat_eq(q30(0, ONE / 2, 0, 0), imuq_quat_q30_from_f32(q4(NAN_F, 0.5f, 0.0f, 0.0f)));
+    assert_quat_eq(q30(0, 0, 0, 0), imuq_quat_q30_from_f32(q4(NAN_F, NAN_F, NAN_F, NAN_F)));
 }
 
 static void test_bad_conv_quat_from_inf(void)
 {
     assert_quat_eq(q30(MAX32, MIN32, ONE, 0),
-                   imuq_quat_q30_from_f32(qf(INF_F, -INF_F, 1.0f, 0.0f)));
+                   imuq_quat_q30_from_f32(q4(INF_F, -INF_F, 1.0f, 0.0f)));
 }
 
 static void test_bad_conv_quat_from_zero(void)
 {
-    assert_quat_eq(q30(0, 0, 0, 0), imuq_quat_q30_from_f32(qf(0.0f, -0.0f, 0.0f, -0.0f)));
+    assert_quat_eq(q30(0, 0, 0, 0), imuq_quat_q30_from_f32(q4(0.0f, -0.0f, 0.0f, -0.0f)));
 }
 
 static void test_bad_conv_quat_from_denormal(void)
 {
     assert_quat_eq(q30(ONE, 0, 0, 0),
-                   imuq_quat_q30_from_f32(qf(1.0f, DENORM_F, -DENORM_F, TINY_F)));
+                   imuq_quat_q30_from_f32(q4(1.0f, DENORM, -DENORM, TINY_F)));
 }
 
 static void test_bad_conv_quat_from_huge(void)
 {
     assert_quat_eq(q30(MAX32, MIN32, MAX32, MIN32),
-                   imuq_quat_q30_from_f32(qf(FLT_MAX, -FLT_MAX, 2.0f, -2.0f)));
+                   imuq_quat_q30_from_f32(q4(FLT_MAX, -FLT_MAX, 2.0f, -2.0f)));
 }
 
 static void test_bad_conv_quat_from_nonunit(void)
 {
     /* component-wise, no normalisation */
-    assert_quat_eq(q30(ONE / 2, ONE / 2, 0, 0), imuq_quat_q30_from_f32(qf(0.5f, 0.5f, 0.0f, 0.0f)));
+    assert_quat_eq(q30(ONE / 2, ONE / 2, 0, 0), imuq_quat_q30_from_f32(q4(0.5f, 0.5f, 0.0f, 0.0f)));
     assert_quat_eq(q30(ONE + ONE / 2, ONE + ONE / 2, -ONE - ONE / 2, ONE + ONE / 2),
-                   imuq_quat_q30_from_f32(qf(1.5f, 1.5f, -1.5f, 1.5f)));
+                   imuq_quat_q30_from_f32(q4(1.5f, 1.5f, -1.5f, 1.5f)));
 }
 
 static void test_bad_conv_quat_from_alias(void)
 {
-    imuq_quat_f32_t q = qf(0.5f, -0.5f, 0.25f, NAN_F);
+    imuq_quat_f32_t q = q4(0.5f, -0.5f, 0.25f, NAN_F);
     const imuq_quat_q30_t r = imuq_quat_q30_from_f32(q);
     assert_quat_eq(q30(ONE / 2, -ONE / 2, ONE / 4, 0), r);
     TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.5f, q.w);
@@ -2001,9 +1996,9 @@ static void test_bad_conv_dt_zero(void)
 
 static void test_bad_conv_dt_denormal(void)
 {
-    TEST_ASSERT_EQUAL_UINT(0u, imuq_dt_q32_from_f32(DENORM_F)); /* 4.3e-31 LSB */
+    TEST_ASSERT_EQUAL_UINT(0u, imuq_dt_q32_from_f32(DENORM)); /* 4.3e-31 LSB */
     TEST_ASSERT_EQUAL_UINT(0u, imuq_dt_q32_from_f32(TINY_F));
-    TEST_ASSERT_EQUAL_UINT(0u, imuq_dt_q32_from_f32(-DENORM_F));
+    TEST_ASSERT_EQUAL_UINT(0u, imuq_dt_q32_from_f32(-DENORM));
 }
 
 static void test_bad_conv_dt_huge(void)

@@ -11,34 +11,10 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
+#include "bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
-
-#define DT 0.01f
-#define DENORM 1.0e-40f
-
-static const imuq_vec3_f32_t k_gyr = {0.01f, -0.02f, 0.03f};
-static const imuq_vec3_f32_t k_acc = {0.3f, -0.2f, 9.7f};
-static const imuq_vec3_f32_t k_mag = {20.0f, 5.0f, -40.0f};
-static const imuq_vec3_f32_t k_zero = {0.0f, 0.0f, 0.0f};
-
-static imuq_vec3_f32_t v3(float x, float y, float z)
-{
-    imuq_vec3_f32_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-
-static void assert_unit_f(imuq_quat_f32_t q)
-{
-    const double n = sqrt((double)q.w * (double)q.w + (double)q.x * (double)q.x +
-                          (double)q.y * (double)q.y + (double)q.z * (double)q.z);
-    TEST_ASSERT_TRUE(isfinite(q.w) && isfinite(q.x) && isfinite(q.y) && isfinite(q.z));
-    TEST_ASSERT_DOUBLE_WITHIN(1e-5, 1.0, n);
-}
 
 /* Default config, after 2 s of MARG samples (past the 1 s initial alignment). */
 static void ready_f(imuq_robust_f32_t *f)
@@ -516,29 +492,7 @@ static void test_bad_robust_lp2_step_null(void)
 }
 
 /* ======================= robust_q30.h ========================================================== */
-#define DT_Q32 ((imuq_dt_q32_t)42949673u) /* 0.01 s */
 
-static const imuq_vec3_q25_t k_gyr_q = {335544, -671089, 1006633};  /* 0.01, -0.02, 0.03 rad/s */
-static const imuq_vec3_q16_t k_acc_q = {19661, -13107, 635699};     /* 0.3, -0.2, 9.7 m/s^2 */
-static const imuq_vec3_q16_t k_mag_q = {1310720, 327680, -2621440}; /* 20, 5, -40 uT */
-static const imuq_vec3_q16_t k_zero_q = {0, 0, 0};
-
-static imuq_vec3_q16_t v16(int32_t x, int32_t y, int32_t z)
-{
-    imuq_vec3_q16_t v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-
-static void assert_unit_q(imuq_quat_q30_t q)
-{
-    const double s = 1.0 / 1073741824.0;
-    const double n = sqrt((double)q.w * (double)q.w + (double)q.x * (double)q.x +
-                          (double)q.y * (double)q.y + (double)q.z * (double)q.z) * s;
-    TEST_ASSERT_DOUBLE_WITHIN(8.0 * s, 1.0, n);
-}
 
 static void ready_q(imuq_robust_q30_t *f)
 {
