@@ -151,10 +151,10 @@ typedef struct imuq_can_addr {
 /// design and are not reported. Rounding is to nearest, ties away from zero. Non-finite
 /// input: a NaN or Inf component is sent as 0 (a quaternion with any non-finite component is
 /// sent as the identity); the frame is still valid. The quaternion is sent as given (not
-/// renormalised).
+/// renormalised). Both are informational results (positive): the frame is to be sent.
 ///
 /// @return IMUQ_OK; IMUQ_INFO_SATURATED when a value was saturated (frame written);
-///         IMUQ_ERR_NOT_FINITE when a value was replaced (frame written; takes precedence);
+///         IMUQ_INFO_REPLACED when a value was replaced (frame written; takes precedence);
 ///         IMUQ_ERR_NULL when addr, values or out is NULL (checked first; *out untouched);
 ///         IMUQ_ERR_RANGE for an invalid msg, node_id > 15 or an identifier past 0x7FF /
 ///         0x1FFFFFFF (*out untouched).
@@ -183,7 +183,7 @@ typedef struct imuq_can_tx {
 /// Defaults: base 0x100, 11-bit, node 0; dividers QUAT 1, EULER 2, GYRO 2, ACCEL 2,
 /// STATUS 20, FD_STATE 0 (off). At 200 Hz: quaternion 200 Hz, Euler/rate/acc 100 Hz,
 /// heartbeat 10 Hz.
-imuq_can_tx_config_t imuq_can_tx_default_config(void);
+extern const imuq_can_tx_config_t imuq_can_tx_default_config;
 
 /// Validates cfg (node_id <= 15; base_id + 0x5F within the 11- or 29-bit range) and resets
 /// tx: sample_index 0, every counter 0, statistics 0.
@@ -196,7 +196,7 @@ imuq_status_t imuq_can_tx_init(imuq_can_tx_t *tx, const imuq_can_tx_config_t *cf
 /// frames are written to frames[0..*count-1] in message order (lowest ID first); each
 /// message's counter then advances. sample_index always advances on success.
 /// capacity >= IMUQ_CAN_MSG_COUNT is always enough.
-/// @return IMUQ_OK; IMUQ_INFO_SATURATED / IMUQ_ERR_NOT_FINITE as imuq_can_encode (frames
+/// @return IMUQ_OK; IMUQ_INFO_SATURATED / IMUQ_INFO_REPLACED as imuq_can_encode (frames
 ///         written, counted in tx->saturated / tx->not_finite); IMUQ_ERR_NULL (nothing
 ///         written); IMUQ_ERR_NOT_INIT (*count = 0, frames untouched); IMUQ_ERR_LENGTH when
 ///         capacity is smaller than the number of frames due (frames and *tx untouched,
@@ -226,14 +226,15 @@ typedef struct imuq_can_rx_result {
     imuq_can_msg_t msg;   ///< message (valid unless IMUQ_ERR_UNKNOWN_ID).
     uint8_t node_id;      ///< sender node (valid unless IMUQ_ERR_UNKNOWN_ID).
     uint8_t counter;      ///< received rolling counter (0 for IMUQ_QUAT).
-    uint32_t lost;        ///< IMUQ_ERR_SEQUENCE: frames missing before this one (0: repeated).
-    bool repeated;        ///< IMUQ_ERR_SEQUENCE: same counter as the previous frame.
+    uint32_t lost;        ///< Counter jump: frames missing before this one (0: none or repeated).
+    bool repeated;        ///< Same counter as the previous frame of this node and message.
+    bool decoded;         ///< true when *values was written (ID, length and CRC passed).
     imuq_quat_f32_t quat_wire; ///< QUAT / FD: quaternion as sent (raw * scale), before
                                ///< renormalisation (for comparison with DBC tools).
 } imuq_can_rx_result_t;
 
 /// Defaults: base 0x100, 11-bit, every node.
-imuq_can_rx_config_t imuq_can_rx_default_config(void);
+extern const imuq_can_rx_config_t imuq_can_rx_default_config;
 
 /// Validates cfg (base_id + 0x5F within range) and forgets every counter.
 /// @return IMUQ_OK; IMUQ_ERR_NULL (*rx untouched); IMUQ_ERR_CONFIG (rx marked not
@@ -244,20 +245,22 @@ imuq_status_t imuq_can_rx_init(imuq_can_rx_t *rx, const imuq_can_rx_config_t *cf
 /// format or node not in node_mask: IMUQ_ERR_UNKNOWN_ID); FD flag and length (classic
 /// messages need fd == false and len == 8, FD_STATE fd == true and len == 64, and len <= 64
 /// always: IMUQ_ERR_LENGTH); CRC (IMUQ_ERR_CRC); counter against the last valid frame of the
-/// same node and message (IMUQ_ERR_SEQUENCE with result->lost = (counter - last - 1) mod 16,
-/// or mod 256 for FD; a repeated counter gives lost 0 and repeated true). The first frame of
-/// a (node, message) is accepted with any counter. Bytes past frame->len are never read.
+/// same node and message: a jump or a repeat is IMUQ_INFO_SEQUENCE (informational: the frame
+/// is valid and decoded) with result->lost = (counter - last - 1) mod 16, or mod 256 for FD;
+/// a repeated counter gives lost 0 and repeated true. The first frame of a (node, message)
+/// is accepted with any counter. Bytes past frame->len are never read.
 ///
-/// On IMUQ_OK and IMUQ_ERR_SEQUENCE the message's fields of *values are written (the frame
-/// itself is valid; the counter state follows it); on the other errors *values and the
-/// counter state are untouched. The quaternion is renormalised; an all-zero quaternion
-/// gives the identity and IMUQ_ERR_DEGENERATE, a non-finite FD float gives 0 (identity for
-/// the quaternion) and IMUQ_ERR_NOT_FINITE (the other fields are still written).
-/// Reserved bits are ignored (they are covered by the CRC). Precedence of the returned
-/// status when several apply: IMUQ_ERR_SEQUENCE, then IMUQ_ERR_NOT_FINITE, then
-/// IMUQ_ERR_DEGENERATE; result->lost and result->repeated are set on every decoded frame.
+/// Once ID, length and CRC have passed, result->decoded is true, the message's fields of
+/// *values are written and the counter state follows the frame; on the errors before that
+/// (UNKNOWN_ID, LENGTH, CRC) *values and the counter state are untouched and decoded is
+/// false. The quaternion is renormalised; an all-zero quaternion gives the identity and
+/// IMUQ_ERR_DEGENERATE, a non-finite FD float gives 0 (identity for the quaternion) and
+/// IMUQ_ERR_NOT_FINITE (the other fields are still written): these are failures with a
+/// documented fallback, so they outrank IMUQ_INFO_SEQUENCE (NOT_FINITE, then DEGENERATE,
+/// then INFO_SEQUENCE); result->lost and result->repeated are set on every decoded frame
+/// whatever the status. Reserved bits are ignored (they are covered by the CRC).
 /// @return as above; IMUQ_ERR_NULL (nothing written); IMUQ_ERR_NOT_INIT (*values untouched,
-///         *result reset: msg IMUQ_CAN_MSG_COUNT, node 0, counter 0, lost 0).
+///         *result reset: msg IMUQ_CAN_MSG_COUNT, node 0, counter 0, lost 0, decoded false).
 imuq_status_t imuq_can_rx_decode(imuq_can_rx_t *rx, const imuq_can_frame_t *frame,
                                  imuq_can_values_t *values, imuq_can_rx_result_t *result);
 

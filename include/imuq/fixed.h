@@ -60,6 +60,9 @@ typedef int32_t imuq_q16_t;
 typedef int32_t imuq_angle_q29_t;
 /// Q6.25 angular rate in rad/s, [-64, 64).
 typedef int32_t imuq_rate_q25_t;
+/// Q6.25 angular acceleration in rad/s^2 (a bias drift gain such as the Madgwick zeta): same
+/// format and range as imuq_rate_q25_t, 1.0 rad/s^2 == IMUQ_RATE_Q25_ONE.
+typedef int32_t imuq_ang_accel_q25_t;
 /// UQ0.32 time step in seconds, [0, 1): seconds * 2^32.
 typedef uint32_t imuq_dt_q32_t;
 

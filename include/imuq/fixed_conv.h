@@ -1,7 +1,7 @@
 /// @file fixed_conv.h
 /// @brief float32 <-> fixed-point conversions, for host code, tests and tools.
 ///
-/// These use float arithmetic, so they live in src/fixed_conv.c, outside the integer-only
+/// These use float arithmetic, so they live in src/math/fixed_conv.c, outside the integer-only
 /// path: a Cortex-M0 build of the fixed-point filter need not link them. Formats: fixed.h.
 ///
 /// Float -> fixed conversions round to nearest (ties away from zero), saturate values outside

@@ -16,11 +16,18 @@
 #include "imuq/fixed.h"
 #include "imuq/quat_q30.h"
 
+#include "imuq/filter_common.h"
 #include "imuq/madgwick_f32.h"
 #include "imuq/madgwick_q30.h"
 #include "imuq/robust_f32.h"
 #include "imuq/robust_q30.h"
 
 #include "imuq/can.h"
+#include "imuq/align.h"
+#include "imuq/calib.h"
+#include "imuq/magcal.h"
+#include "imuq/dronecan.h"
+#include "imuq/canopen.h"
+#include "imuq/can_q30.h"
 
 #endif /* IMUQ_IMUQ_H */

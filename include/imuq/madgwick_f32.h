@@ -41,6 +41,7 @@
 
 #include "imuq/conventions.h"
 #include "imuq/convert_f32.h"
+#include "imuq/filter_common.h"
 #include "imuq/quat_f32.h"
 #include "imuq/status.h"
 #include "imuq/vec3_f32.h"
@@ -49,24 +50,16 @@
 extern "C" {
 #endif
 
-/// How the filter obtains its first orientation.
-typedef enum imuq_madgwick_start {
-    /// The first valid sample sets the orientation directly: tilt from the accelerometer and,
-    /// in a MARG update with a usable magnetometer, heading from the magnetometer (so there is
-    /// no slow convergence from the identity). Until then the filter reports the identity and
-    /// IMUQ_MADGWICK_FLAG_INITIALISED is clear.
-    IMUQ_MADGWICK_START_FIRST_SAMPLE = 0,
-    /// Start at the identity and converge from there (Madgwick's original behaviour).
-    IMUQ_MADGWICK_START_IDENTITY = 1
-} imuq_madgwick_start_t;
-/// To start from a known orientation, call imuq_madgwick_set_quaternion_f32 after init.
+/// Start-up modes: imuq_madgwick_start_t (IMUQ_MADGWICK_START_FIRST_SAMPLE, _IDENTITY) of
+/// filter_common.h.
+/// To start from a known orientation, call imuq_madgwick_set_quat_f32 after init.
 
 /// Filter configuration. Validated by imuq_madgwick_init_f32.
 typedef struct imuq_madgwick_config_f32 {
     float beta;      ///< rad/s, [0, 1e6]: gradient-descent gain (Madgwick's beta; 0 = gyro only).
     float zeta;      ///< rad/s^2, [0, 1e6]: gyro-bias drift gain (Madgwick's zeta; 0 = off).
     float dt_max_s;  ///< s, in (0, 10]: a sample with a larger dt is rejected.
-    imuq_earth_frame_t earth;    ///< Earth frame of every output and of set_quaternion.
+    imuq_earth_frame_t earth;    ///< Earth frame of every output and of set_quat.
     imuq_madgwick_start_t start; ///< Start-up behaviour (also after reset).
 } imuq_madgwick_config_f32_t;
 
@@ -76,12 +69,9 @@ typedef struct imuq_madgwick_config_f32 {
 /// drifts (see docs/filter.md).
 extern const imuq_madgwick_config_f32_t imuq_madgwick_default_config_f32;
 
-/// Flags word bits (imuq_madgwick_get_flags_f32). All but INITIALISED describe the last
+/// Flags word bits (imuq_madgwick_get_flags_f32): IMUQ_MADGWICK_FLAG_INITIALISED, _GYRO_ONLY,
+/// _IMU_ONLY, _REJECTED of filter_common.h (bits 0-3). All but INITIALISED describe the last
 /// update call.
-#define IMUQ_MADGWICK_FLAG_INITIALISED ((uint32_t)1u << 0) ///< An orientation has been set (start-up done).
-#define IMUQ_MADGWICK_FLAG_GYRO_ONLY ((uint32_t)1u << 1)   ///< Last sample: acc unusable, gyro integration only.
-#define IMUQ_MADGWICK_FLAG_IMU_ONLY ((uint32_t)1u << 2)    ///< Last MARG sample: mag unusable, IMU update.
-#define IMUQ_MADGWICK_FLAG_REJECTED ((uint32_t)1u << 3)    ///< Last sample rejected (non-finite or bad dt).
 
 /// Filter state. Caller-owned; treat the members as private (use the functions below).
 typedef struct imuq_madgwick_f32 {
@@ -94,8 +84,12 @@ typedef struct imuq_madgwick_f32 {
     uint32_t rejected; ///< Number of rejected samples since init/reset (saturates).
     uint8_t earth;   ///< imuq_earth_frame_t.
     uint8_t start;   ///< imuq_madgwick_start_t.
-    uint8_t ready;   ///< Init marker (set by a successful init).
+    uint8_t ready;   ///< Init marker: 1u after a successful init.
     uint8_t reserved;
+    /// Start-up from the first sample (set by init for START_FIRST_SAMPLE, else NULL): called
+    /// through this pointer so that the update functions do not reference it and a firmware
+    /// links the start-up code only through init.
+    void (*startup)(struct imuq_madgwick_f32 *self, const float am[6], uint8_t use_mag);
 } imuq_madgwick_f32_t;
 
 /// Validates cfg and initialises self (orientation per cfg->start, zero bias, counters zero).
@@ -113,7 +107,7 @@ imuq_status_t imuq_madgwick_reset_f32(imuq_madgwick_f32_t *self);
 /// scale, subnormal to FLT_MAX, is accepted) and marks the filter initialised. Bias is kept.
 /// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT; IMUQ_ERR_NOT_FINITE or
 ///         IMUQ_ERR_DEGENERATE for a non-finite or zero q (state unchanged).
-imuq_status_t imuq_madgwick_set_quaternion_f32(imuq_madgwick_f32_t *self, imuq_quat_f32_t q);
+imuq_status_t imuq_madgwick_set_quat_f32(imuq_madgwick_f32_t *self, imuq_quat_f32_t q);
 
 /// One IMU (6-axis) update: gyro rad/s, acc any unit, dt s. Bad input: see the file comment.
 /// Cost: O(1), one square root per normalisation (no divisions besides 1/sqrt).
@@ -160,7 +154,7 @@ imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self
 /// classic C code it would be ~0.5. A diagnostic: how well the measurements fit the estimate.
 /// @return IMUQ_OK; IMUQ_ERR_NULL (self or out NULL); IMUQ_ERR_NOT_FINITE; IMUQ_ERR_DEGENERATE
 ///         for a zero acc or mag (*out = 0 on error).
-imuq_status_t imuq_madgwick_residual_f32(const imuq_madgwick_f32_t *self, imuq_vec3_f32_t acc,
+imuq_status_t imuq_madgwick_get_residual_f32(const imuq_madgwick_f32_t *self, imuq_vec3_f32_t acc,
                                          imuq_vec3_f32_t mag, float *out);
 
 /// Gyro bias estimate, rad/s, sensor frame (zero while zeta == 0). Zero for NULL or before init.

@@ -5,7 +5,7 @@
 /// Conventions (conventions.h): quaternion components (w, x, y, z), Hamilton product; the
 /// estimate maps sensor to earth, v_E = q (0, v_S) q*, in the earth frame of the config.
 /// The start-up modes (imuq_madgwick_start_t) and the flags bits (IMUQ_MADGWICK_FLAG_*) are
-/// those of madgwick_f32.h, which this header includes for them (no float code is involved).
+/// the shared ones of filter_common.h, the same as madgwick_f32.h (no float header involved).
 ///
 /// Formats (fixed.h):
 /// - state and output quaternion: Q1.30 (imuq_quat_q30_t), unit;
@@ -35,8 +35,8 @@
 #include <stdint.h>
 
 #include "imuq/conventions.h"
+#include "imuq/filter_common.h"
 #include "imuq/fixed.h"
-#include "imuq/madgwick_f32.h"
 #include "imuq/quat_q30.h"
 #include "imuq/status.h"
 
@@ -46,12 +46,13 @@ extern "C" {
 
 /// Fixed-point filter configuration. Validated by imuq_madgwick_init_q30.
 typedef struct imuq_madgwick_config_q30 {
-    imuq_rate_q25_t beta;     ///< rad/s, Q6.25, in [0, 16]: gradient-descent gain.
-    int32_t zeta;             ///< rad/s^2, Q6.25, in [0, 16]: gyro-bias drift gain (0 = off).
-    imuq_dt_q32_t dt_max;     ///< s, UQ0.32, > 0: a sample with a larger dt is rejected.
+    imuq_rate_q25_t beta_rad_s_q25;    ///< rad/s, Q6.25, in [0, 16]: gradient-descent gain.
+    imuq_ang_accel_q25_t zeta_rad_s2_q25; ///< rad/s^2, Q6.25, in [0, 16]: gyro-bias drift
+                                          ///< gain (0 = off).
+    imuq_dt_q32_t dt_max_s_uq32;       ///< s, UQ0.32, > 0: a sample with a larger dt is rejected.
     int32_t gyro_lsb_q37;     ///< rad/s per raw gyro count, times 2^37 (> 0; _raw updates only).
                               ///< Example: +/-2000 deg/s on 16 bits: 1.0653e-3 * 2^37 = 146410000.
-    imuq_earth_frame_t earth; ///< Earth frame of every output and of set_quaternion.
+    imuq_earth_frame_t earth; ///< Earth frame of every output and of set_quat.
     imuq_madgwick_start_t start; ///< Start-up behaviour (also after reset).
 } imuq_madgwick_config_q30_t;
 
@@ -92,7 +93,7 @@ imuq_status_t imuq_madgwick_reset_q30(imuq_madgwick_q30_t *self);
 /// filter initialised. Any non-zero scale is accepted, INT32_MIN / INT32_MAX components
 /// included. @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT; IMUQ_ERR_DEGENERATE for a zero
 /// q (state unchanged).
-imuq_status_t imuq_madgwick_set_quaternion_q30(imuq_madgwick_q30_t *self, imuq_quat_q30_t q);
+imuq_status_t imuq_madgwick_set_quat_q30(imuq_madgwick_q30_t *self, imuq_quat_q30_t q);
 
 /// One IMU update: gyro Q6.25 rad/s, acc any scale (see the file comment), dt UQ0.32 s.
 /// Every gyro value is accepted (INT32_MIN / INT32_MAX included: the per-step half-angle is
@@ -121,6 +122,15 @@ imuq_status_t imuq_madgwick_update_imu_raw_q30(imuq_madgwick_q30_t *self, const 
 imuq_status_t imuq_madgwick_update_marg_raw_q30(imuq_madgwick_q30_t *self, const int16_t gyr[3],
                                                 const int16_t acc[3], const int16_t mag[3],
                                                 uint32_t dt_us);
+
+/// Residual of Madgwick's MARG objective at the current estimate, as
+/// imuq_madgwick_get_residual_f32: |f| with f = (R^T (0,0,1) - acc/|acc|, R^T b - mag/|mag|),
+/// b = (sqrt(h_x^2 + h_y^2), 0, h_z) from h = R mag/|mag|. acc and mag in any one Q15.16 scale
+/// (directions only). *out in Q15.16, [0, 4.9]; 0 for an exact fit of noise-free data.
+/// @return IMUQ_OK; IMUQ_ERR_NULL (self or out NULL); IMUQ_ERR_NOT_INIT; IMUQ_ERR_DEGENERATE
+///         for a zero acc or mag (*out = 0 on every error).
+imuq_status_t imuq_madgwick_get_residual_q30(const imuq_madgwick_q30_t *self, imuq_vec3_q16_t acc,
+                                             imuq_vec3_q16_t mag, imuq_q16_t *out);
 
 /// Current estimate, sensor -> earth in cfg.earth, Q1.30. Identity for NULL or uninitialised.
 imuq_quat_q30_t imuq_madgwick_get_quat_q30(const imuq_madgwick_q30_t *self);

@@ -1,7 +1,9 @@
 /// @file robust_f32.h
-/// @brief imuq's robust orientation filter (6D and 9D), float32: rest detection and gyro
-///        bias, low-passed accelerometer in a quasi-inertial frame, tap gating, horizontal-only
-///        magnetic heading with disturbance rejection.
+/// @brief imuq's robust orientation filter (6D and 9D), float32: gyro bias estimated at rest
+///        and in motion (a Kalman filter fed by the tilt and heading corrections), low-passed
+///        accelerometer in a quasi-inertial frame, tap gating, horizontal-only magnetic heading
+///        with disturbance rejection and re-acceptance, gyro clipping recovery. Every gain,
+///        threshold and hold is in continuous time (one configuration from 25 Hz to 1 kHz).
 ///
 /// Conventions (conventions.h): quaternion components (w, x, y, z), Hamilton product; the
 /// estimate q maps sensor to earth, v_E = q (0, v_S) q*, in the earth frame chosen in the
@@ -38,10 +40,12 @@
 ///
 /// Field references and heading start with a growing memory: gain max(2 / (n + 1), dt / tau)
 /// over the n field samples so far, so a start in motion (tilt still converging) cannot freeze
-/// a wrong dip reference (docs/robust-filter.md, "Start in motion").
+/// a wrong dip reference (docs/robust-filter.md, "Start in motion"). A rejected field comes
+/// back: a consistent candidate is accepted on evidence from time and rotation, and after
+/// mag_reject_max_s of rejection the field is used with a reduced weight.
 ///
-/// Cost (docs/robust-filter.md): 890 instructions per MARG update on a Cortex-M4F (589 IMU);
-/// state 252 bytes. BROAD development trials: 1.49 deg mean total RMSE (9D), 1.59 deg (6D).
+/// Cost and accuracy: the generated tables of docs/performance.md (make bench-target) and
+/// docs/robust-filter.md (make accuracy, with the stress matrix beside VQF).
 #ifndef IMUQ_ROBUST_F32_H
 #define IMUQ_ROBUST_F32_H
 
@@ -49,6 +53,7 @@
 
 #include "imuq/conventions.h"
 #include "imuq/convert_f32.h"
+#include "imuq/filter_common.h"
 #include "imuq/quat_f32.h"
 #include "imuq/status.h"
 #include "imuq/vec3_f32.h"
@@ -58,7 +63,8 @@ extern "C" {
 #endif
 
 /// Filter configuration. Validated by imuq_robust_init_f32 (every field finite; ranges below).
-/// Times are in seconds, rates in rad/s, accelerations in m/s^2.
+/// Times are in seconds, rates in rad/s, accelerations in m/s^2. Every gain, threshold and hold
+/// is defined in continuous time, so one configuration behaves the same from 25 Hz to 1 kHz.
 typedef struct imuq_robust_config_f32 {
     float tau_acc_s;          ///< s, [0.05, 100]: accelerometer low-pass time constant; the
                               ///< 2nd-order Butterworth has f_c = sqrt(2) / (2 pi tau).
@@ -69,92 +75,125 @@ typedef struct imuq_robust_config_f32 {
     float rest_gyr_rad_s;     ///< rad/s, > 0: max |gyro - its low-pass| at rest.
     float rest_acc_m_s2;      ///< m/s^2, > 0: max |acc - its low-pass| at rest.
     float rest_rate_rad_s;    ///< rad/s, > 0: max |low-passed gyro - bias| at rest.
-    float tau_bias_s;         ///< s, [0.01, 1000]: bias follows the low-passed gyro at rest.
-    float bias_max_rad_s;     ///< rad/s, [0, 1]: bias estimate clipped to this norm (0: off).
-    float jerk_m_s2;          ///< m/s^2, > 0: |acc - previous acc| above this starts the gate.
-    float jerk_hold_s;        ///< s, [0, 10]: low-pass input paused this long after a jerk.
+    float bias_sigma_init_rad_s;   ///< rad/s, [0, 1]: bias uncertainty at start-up (and the
+                                   ///< cap of its growth while nothing observes it).
+    float bias_sigma_motion_rad_s; ///< rad/s, [0, 1]: bias uncertainty that continuous motion
+                                   ///< updates (tilt correction) settle at; 0: no bias
+                                   ///< estimation in motion.
+    float bias_sigma_rest_rad_s;   ///< rad/s, [1e-6, 1]: bias uncertainty after a rest.
+    float bias_forget_s;      ///< s, [1, 1e5]: time in which an unobserved bias may drift by
+                              ///< bias_sigma_motion (random-walk intensity).
+    float tau_bias_s;         ///< s, [0.01, 1000]: at rest the bias is the mean of the low-passed
+                              ///< gyro since the rest began, then follows it with this time
+                              ///< constant.
+    float bias_max_rad_s;     ///< rad/s, [0, 1]: bias estimate clipped to this per axis (0: off).
+    float bias_acc_m_s2;      ///< m/s^2, [0, 1000]: linear acceleration (deviation of the acc from
+                              ///< its rest low-pass) at which a motion update counts half (0: off).
+    float jerk_m_s3;          ///< m/s^3, [1, 1e9]: jerk |d acc / dt| above this is a tap or an
+                              ///< impact (a derivative, not a sample difference).
+    float jerk_hold_s;        ///< s, [0, 10]: low-pass input paused this long after a tap.
     float tau_mag_ref_s;      ///< s, [0.1, 10000]: learning of the field norm/dip references
                               ///< (from t = 2 tau on, or after 65535 field samples).
     float mag_norm_rel;       ///< 1, (0, 1]: relative norm deviation where the weight is 0.
-    float mag_dip_rad;        ///< rad, (0, 1.5]: dip deviation where the weight is 0.
-    float mag_new_field_s;    ///< s, [0.1, 10000]: continuous rejection after which the
-                              ///< current field is accepted as the new reference.
+    float mag_dip_rad;        ///< rad, (0, 1.5]: dip deviation where the weight is 0; also the
+                              ///< largest disagreement between a candidate field's north and the
+                              ///< heading estimate for the candidate to gather evidence.
+    float mag_new_field_s;    ///< s, [0.1, 10000]: a rejected field that stays consistent with
+                              ///< itself for this long is accepted as the new reference ...
+    float mag_new_field_rad;  ///< rad, [0.01, 10000]: ... or as soon as the sensor has turned
+                              ///< through this angle meanwhile (the two add up; a less steady
+                              ///< candidate gathers evidence more slowly).
+    float mag_reject_max_s;   ///< s, [0.1, 10000]: after this much continuous rejection the
+                              ///< field is used again with a reduced weight (the heading is
+                              ///< never frozen while a field is present).
     float mag_latency_s;      ///< s, [-0.1, 0.1]: magnetometer latency compensation
                               ///< m += tau (m x omega) (0: off; see docs).
+    float gyro_range_rad_s;   ///< rad/s, [0, 1000]: gyro full scale (0: unknown). A sample
+                              ///< with any axis at or beyond 98 % of it is flagged clipped.
+    float clip_recover_s;     ///< s, [0, 100]: after clipping, the tilt follows the quiet
+                              ///< accelerometer 10x faster for this long.
     float init_s;             ///< s, [0, 10]: initial alignment window (acc running mean;
                               ///< field samples are not tested for disturbance).
     float dt_max_s;           ///< s, (0, 10]: a sample with a larger dt is rejected.
-    imuq_earth_frame_t earth; ///< Earth frame of every output and of set_quaternion.
+    imuq_earth_frame_t earth; ///< Earth frame of every output and of set_quat.
 } imuq_robust_config_f32_t;
 
-/// Recommended defaults (see docs/robust-filter.md for the table and the reasons): tau_acc 3 s,
-/// tau_heading 10 s, rest: tau 0.5 s, 1.5 s, 2 deg/s, 0.5 m/s^2, 4 deg/s; tau_bias 3 s,
-/// bias_max 2 deg/s; jerk gate 10 m/s^2, 30 ms; tau_mag_ref 20 s, norm 6 %, dip 0.2 rad, new
-/// field after 60 s; latency 0; init 1 s; dt_max 0.5 s; ENU.
+/// Recommended defaults (docs/robust-filter.md has the table and the reasons).
 extern const imuq_robust_config_f32_t imuq_robust_default_config_f32;
 
-/// Flags word bits (imuq_robust_get_flags_f32). All but INITIALISED describe the last update.
-#define IMUQ_ROBUST_FLAG_INITIALISED ((uint32_t)1u << 0) ///< A valid sample has set the orientation.
-#define IMUQ_ROBUST_FLAG_GYRO_ONLY ((uint32_t)1u << 1)   ///< Acc unusable: gyro integration only.
-#define IMUQ_ROBUST_FLAG_IMU_ONLY ((uint32_t)1u << 2)    ///< MARG call, mag unusable: IMU update.
-#define IMUQ_ROBUST_FLAG_REJECTED ((uint32_t)1u << 3)    ///< Sample rejected (non-finite or bad dt).
-#define IMUQ_ROBUST_FLAG_AT_REST ((uint32_t)1u << 4)     ///< Rest detected.
-#define IMUQ_ROBUST_FLAG_BIAS_LEARNING ((uint32_t)1u << 5) ///< Bias estimate updated by this sample.
-#define IMUQ_ROBUST_FLAG_ACC_GATED ((uint32_t)1u << 6)   ///< Jerk gate active: low-pass input paused.
-#define IMUQ_ROBUST_FLAG_MAG_REJECTED ((uint32_t)1u << 7) ///< Field disturbed: heading weight zero.
-#define IMUQ_ROBUST_FLAG_MAG_NEW_FIELD ((uint32_t)1u << 8) ///< This sample accepted a new field reference.
+/// Flags word bits (imuq_robust_get_flags_f32): IMUQ_ROBUST_FLAG_* of filter_common.h
+/// (INITIALISED, GYRO_ONLY, IMU_ONLY, REJECTED, AT_REST, BIAS_LEARNING, ACC_GATED,
+/// MAG_REJECTED, MAG_NEW_FIELD, GYRO_CLIPPED, CLIP_RECOVERY: bits 0-10). All but INITIALISED
+/// describe the last update.
 
 /// Parameters derived from the config by init (private).
 typedef struct imuq_robust_params_f32 {
     float half_wc;       ///< rad/s: w_c / 2 = sqrt(2) / (2 tau_acc).
     float inv_tau_rest;  ///< 1/s.
-    float inv_tau_bias;  ///< 1/s.
     float inv_tau_ref;   ///< 1/s.
     float inv_tau_head;  ///< 1/s.
     float rest_min_s;    ///< s.
     float rest_gyr_sq;   ///< (rad/s)^2.
     float rest_acc_sq;   ///< (m/s^2)^2.
     float rest_rate_sq;  ///< (rad/s)^2.
+    float bias_p0;       ///< (rad/s)^2: initial / largest bias variance.
+    float bias_q;        ///< (rad/s)^2 / s: random-walk intensity.
+    float bias_r_motion; ///< (rad/s)^2 s: motion measurement noise density (0: off).
+    float bias_r_head;   ///< (rad/s)^2 s: heading-correction measurement noise density.
+    float bias_p_rest;   ///< (rad/s)^2: bias variance reached at rest.
+    float tau_bias_s;    ///< s.
     float bias_max;      ///< rad/s.
-    float jerk_sq;       ///< (m/s^2)^2.
+    float inv_bias_acc_sq; ///< 1 / bias_acc_m_s2^2 (0: off).
+    float jerk_m_s3;     ///< m/s^3.
     float jerk_hold_s;   ///< s.
     float inv_norm_rel;  ///< 1 / mag_norm_rel.
     float inv_dip;       ///< 1/rad.
-    float new_field_s;   ///< s.
+    float inv_new_field_s;   ///< 1/s.
+    float inv_new_field_rad; ///< 1/rad.
+    float reject_max_s;  ///< s.
     float latency_s;     ///< s.
+    float clip_rad_s;    ///< rad/s: clipping threshold (0: off).
+    float clip_recover_s; ///< s.
     float init_s;        ///< s.
+    float settle_s;      ///< s: init_s + tau_acc: the tilt low-pass has settled.
     float dt_max_s;      ///< s.
 } imuq_robust_params_f32_t;
 
-/// Filter state (252 bytes). Caller-owned; treat the members as private (use the functions below).
+/// Filter state. Caller-owned; treat the members as private (use the functions below).
 typedef struct imuq_robust_f32 {
-    float qg[4];      ///< Gyro strapdown quaternion (w, x, y, z).
-    float qa[4];      ///< Tilt correction (earth-frame rotation applied after qg).
+    imuq_quat_f32_t qg; ///< Gyro strapdown quaternion.
+    imuq_quat_f32_t qa; ///< Tilt correction (earth-frame rotation applied after qg).
     float delta;      ///< rad: heading correction about the vertical.
     float bias[3];    ///< rad/s: gyro bias estimate.
+    float bias_p[6];  ///< (rad/s)^2: bias covariance, upper triangle 00 01 02 11 12 22.
     float gyr_lp[3];  ///< rad/s: rest-detection low-pass of the gyro.
     float acc_lp[3];  ///< m/s^2: rest-detection low-pass of the acc.
     float lp_y[3];    ///< m/s^2: acc low-pass output, quasi-inertial frame.
-    float lp_lo[3];   ///< m/s^2: rounding residue of lp_y (error feedback).
     float lp_p[3];    ///< m/s^2: acc low-pass rate state (h * dy/dt, h = dt/2).
-    float lp_u[3];    ///< m/s^2: previous low-pass input.
-    float acc_prev[3]; ///< m/s^2: previous acc (jerk gate).
+    float lp_u[3];    ///< m/s^2: previous low-pass input (quasi-inertial acc; also the jerk).
+    float theta_prev[3]; ///< rad: previous rotation vector (coning correction).
+    float rl_y[6];    ///< Low-passed rows 0, 1 of R(qa qg) (bias measurement rows).
+    float rl_p[6];    ///< Their rate states.
     float mag_norm;   ///< Field norm reference (mag unit).
     float mag_dip;    ///< rad: dip reference.
     float cand_norm;  ///< New-field candidate norm.
     float cand_dip;   ///< rad: new-field candidate dip.
-    float rest_t;     ///< s: time the rest conditions have held (saturates at rest_min_s).
-    float gate_t;     ///< s: remaining jerk-gate time.
+    float rest_t;     ///< s: time the rest conditions have held (saturates at rest_min_s + tau_bias_s).
+    float gate_t;     ///< s: remaining tap-gate time.
     float reject_t;   ///< s: continuous magnetic rejection time.
-    float t;          ///< s: time since start-up (saturates at init_s).
+    float cand_t;     ///< Evidence for the candidate field, 0..1 (accepted at 1).
+    float ref_e;      ///< Evidence for the reference field, 0..1.
+    float clip_t;     ///< s: remaining clip-recovery time.
+    float t;          ///< s: time since start-up (saturates at init_s + tau_acc_s).
     imuq_robust_params_f32_t par; ///< From the validated config.
     uint32_t flags;   ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t rejected; ///< Samples rejected since init/reset (saturates).
     uint16_t acc_n;   ///< Samples in the initial low-pass mean (saturates).
     uint16_t mag_n;   ///< Field samples in the growing memory (saturates at UINT16_MAX).
     uint8_t earth;    ///< imuq_earth_frame_t of the outputs.
-    uint8_t ready;    ///< Init marker.
-    uint8_t reserved[2];
+    uint8_t ready;    ///< Init marker (1u after a successful init).
+    uint8_t rl_ok;    ///< 1u once the R low-passes run.
+    uint8_t reserved;
 } imuq_robust_f32_t;
 
 /// Validates cfg and initialises self (identity, zero bias, counters zero). The ranges are
@@ -183,8 +222,17 @@ imuq_status_t imuq_robust_update_marg_f32(imuq_robust_f32_t *self, imuq_vec3_f32
                                           imuq_vec3_f32_t acc_m_s2, imuq_vec3_f32_t mag,
                                           float dt_s);
 
-/// Current estimate, sensor -> earth in cfg.earth, unit. Identity for NULL or before init.
+/// Current estimate, sensor -> earth in cfg.earth, unit. Identity (in every earth frame) for
+/// NULL, before init, and before the first sample that sets the orientation.
 imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self);
+
+/// Sets the orientation (sensor -> earth in cfg.earth; normalised here, so any finite non-zero
+/// scale, subnormal to FLT_MAX, is accepted) and marks the filter initialised. The tilt
+/// low-pass restarts at that orientation's gravity and the heading memory restarts, so the
+/// estimate continues from q; bias and field references are kept.
+/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT; IMUQ_ERR_NOT_FINITE or
+///         IMUQ_ERR_DEGENERATE for a non-finite or zero q (state unchanged).
+imuq_status_t imuq_robust_set_quat_f32(imuq_robust_f32_t *self, imuq_quat_f32_t q);
 
 /// Euler ZYX angles (rad) of the estimate in cfg.earth (zero angles before init).
 /// @return IMUQ_OK; IMUQ_INFO_GIMBAL_LOCK (see imuq_quat_to_euler_f32); IMUQ_ERR_NULL for a
@@ -196,6 +244,16 @@ imuq_vec3_f32_t imuq_robust_get_gravity_f32(const imuq_robust_f32_t *self);
 
 /// Gyro bias estimate, rad/s, sensor frame. Zero for NULL.
 imuq_vec3_f32_t imuq_robust_get_bias_f32(const imuq_robust_f32_t *self);
+
+/// Linear acceleration: acc minus the gravity reading g_norm * up expected from the estimate,
+/// in the sensor frame (*sensor) and in cfg.earth (*earth); acc and g_norm in one unit (m/s^2
+/// and 9.80665, or g and 1). Either output may be NULL. Components beyond +/-1e30 saturate
+/// first, so the outputs are always finite. Before the first sample "up" is (0, 0, 1).
+/// @return IMUQ_OK; IMUQ_ERR_NULL (self NULL); IMUQ_ERR_NOT_FINITE for non-finite acc or
+///         g_norm (outputs receive zero).
+imuq_status_t imuq_robust_get_linear_accel_f32(const imuq_robust_f32_t *self, imuq_vec3_f32_t acc,
+                                               float g_norm, imuq_vec3_f32_t *sensor,
+                                               imuq_vec3_f32_t *earth);
 
 /// The flags word (IMUQ_ROBUST_FLAG_* bits); 0 for NULL.
 uint32_t imuq_robust_get_flags_f32(const imuq_robust_f32_t *self);

@@ -11,11 +11,11 @@
 /// checks the Cortex-M0 object). Every product is formed in int64_t; values that cannot fit
 /// saturate.
 ///
-/// State lives in a caller-owned imuq_robust_q30_t (256 bytes; no globals, no allocation).
+/// State lives in a caller-owned imuq_robust_q30_t (440 bytes; no globals, no allocation).
 ///
 /// Bad-input contract (every int32 is a number, so there is no NaN case):
 /// - NULL self: IMUQ_ERR_NULL. Before a successful init: IMUQ_ERR_NOT_INIT.
-/// - dt == 0 or dt > cfg.dt_max_s_q16: sample rejected, state unchanged except the rejection
+/// - dt == 0 or dt > cfg.dt_max_s_uq32: sample rejected, state unchanged except the rejection
 ///   counter and IMUQ_ROBUST_FLAG_REJECTED; returns IMUQ_ERR_RANGE.
 /// - acceleration of (near) zero length (below 1/256 m/s^2): gyroscope-only integration,
 ///   IMUQ_ROBUST_FLAG_GYRO_ONLY, IMUQ_OK.
@@ -28,16 +28,22 @@
 /// The quaternion is always unit within a few LSB.
 ///
 /// Field references and heading start with the float filter's growing memory (gain
-/// max(2^31 / (n + 1), k_tau) in Q30).
+/// max(2^31 / (n + 1), k_tau) in Q30). Second generation (as robust_f32.h): Kalman filter of
+/// the gyro bias (covariance at a scale 2^-pf chosen by init), two-interval coning correction,
+/// jerk gate in m/s^3, new-field evidence from rotation and time, fallback weight after long
+/// rejection, gyro clipping and fast clip recovery. The tilt loop rotates the low-pass at the
+/// full Q1.30 precision (its correction rate is a bias measurement).
 ///
-/// Cost (docs/robust-filter.md): 9,471 instructions per MARG update on a Cortex-M0 (6,978 IMU),
-/// 4,507 on a Cortex-M4; agreement with the float filter within 0.006 deg on BROAD.
+/// Cost and agreement with the float filter: the generated tables of docs/performance.md
+/// (make bench-target) and docs/filter.md / docs/robust-filter.md (make accuracy, which fails
+/// when fixed and float differ by more than 0.1 deg on any trial or stress cell).
 #ifndef IMUQ_ROBUST_Q30_H
 #define IMUQ_ROBUST_Q30_H
 
 #include <stdint.h>
 
 #include "imuq/conventions.h"
+#include "imuq/filter_common.h"
 #include "imuq/fixed.h"
 #include "imuq/quat_q30.h"
 #include "imuq/status.h"
@@ -46,93 +52,125 @@
 extern "C" {
 #endif
 
-/// Configuration, the same parameters as imuq_robust_config_f32_t in fixed point. Times are
-/// Q15.16 seconds, rates Q6.25 rad/s, accelerations Q15.16 m/s^2. Validated by init.
+/// Configuration, the same parameters as imuq_robust_config_f32_t field for field, in fixed
+/// point: each name carries its unit and then its format (_q16: Q15.16, _q25: Q6.25 rad/s,
+/// _q29: Q2.29 rad, _q30: Q1.30, _q8: Q23.8, _uq32: UQ0.32). Validated by init; the ranges
+/// are those of the float config except where the format is narrower (noted).
 typedef struct imuq_robust_config_q30 {
-    int32_t tau_acc_s_q16;      ///< s, [0.05, 100]; also tau_acc >= 2.83 dt_max (x <= 0.25).
-    int32_t tau_heading_s_q16;  ///< s, [0.05, 1000].
-    int32_t rest_tau_s_q16;     ///< s, [0.01, 10].
-    int32_t rest_min_s_q16;     ///< s, [0, 100].
-    int32_t rest_gyr_q25;       ///< rad/s, (0, 1].
-    int32_t rest_acc_q16;       ///< m/s^2, (0, 10].
-    int32_t rest_rate_q25;      ///< rad/s, (0, 1].
-    int32_t tau_bias_s_q16;     ///< s, [0.01, 1000].
-    int32_t bias_max_q25;       ///< rad/s, [0, 1].
-    int32_t jerk_q16;           ///< m/s^2, [0.1, 100].
-    int32_t jerk_hold_s_q16;    ///< s, [0, 10].
-    int32_t tau_mag_ref_s_q16;  ///< s, [0.1, 10000].
-    int32_t mag_norm_rel_q30;   ///< 1, [0.001, 1].
-    int32_t mag_dip_q29;        ///< rad, [0.001, 1.5].
-    int32_t mag_new_field_s_q16; ///< s, [0.1, 10000].
-    int32_t mag_latency_s_q16;  ///< s, [-0.1, 0.1].
-    int32_t init_s_q16;         ///< s, [0, 10].
-    int32_t dt_max_s_q16;       ///< s, (0, 1).
-    imuq_earth_frame_t earth;   ///< Earth frame of the outputs.
+    int32_t tau_acc_s_q16;        ///< s, [0.05, 100]; also tau_acc >= 2.83 dt_max (x <= 0.25).
+    int32_t tau_heading_s_q16;    ///< s, [0.05, 1000].
+    int32_t rest_tau_s_q16;       ///< s, [0.01, 10].
+    int32_t rest_min_s_q16;       ///< s, [0, 100].
+    int32_t rest_gyr_rad_s_q25;   ///< rad/s, (0, 1] (format: float allows 10).
+    int32_t rest_acc_m_s2_q16;    ///< m/s^2, (0, 10] (float: 100).
+    int32_t rest_rate_rad_s_q25;  ///< rad/s, (0, 1] (float: 10).
+    int32_t bias_sigma_init_rad_s_q25;   ///< rad/s, [0, 1].
+    int32_t bias_sigma_motion_rad_s_q25; ///< rad/s, [0, 1] (0: no bias estimation in motion).
+    int32_t bias_sigma_rest_rad_s_q25;   ///< rad/s, [1e-6, 1] (34 LSB and up).
+    int32_t bias_forget_s_q16;    ///< s, [1, 32767] (float: 1e5).
+    int32_t tau_bias_s_q16;       ///< s, [0.01, 1000].
+    int32_t bias_max_rad_s_q25;   ///< rad/s, [0, 1].
+    int32_t bias_acc_m_s2_q16;    ///< m/s^2, [0, 1000] (0: off).
+    int32_t jerk_m_s3_q8;         ///< m/s^3, [1, 8e6] (float: 1e9).
+    int32_t jerk_hold_s_q16;      ///< s, [0, 10].
+    int32_t tau_mag_ref_s_q16;    ///< s, [0.1, 10000].
+    int32_t mag_norm_rel_q30;     ///< 1, [0.001, 1].
+    int32_t mag_dip_rad_q29;      ///< rad, [0.001, 1.5].
+    int32_t mag_new_field_s_q16;  ///< s, [0.1, 10000].
+    int32_t mag_new_field_rad_q16; ///< rad, [0.01, 10000].
+    int32_t mag_reject_max_s_q16; ///< s, [0.1, 10000].
+    int32_t mag_latency_s_q16;    ///< s, [-0.1, 0.1].
+    int32_t gyro_range_rad_s_q25; ///< rad/s, [0, 64) (the Q6.25 input range; 0: unknown).
+    int32_t clip_recover_s_q16;   ///< s, [0, 100].
+    int32_t init_s_q16;           ///< s, [0, 10].
+    uint32_t dt_max_s_uq32;       ///< s, (0, 1): UQ0.32, at least 1 LSB.
+    imuq_earth_frame_t earth;     ///< Earth frame of every output and of set_quat.
 } imuq_robust_config_q30_t;
 
 /// The float defaults (imuq_robust_default_config_f32) rounded to these formats.
 extern const imuq_robust_config_q30_t imuq_robust_default_config_q30;
 
-#ifndef IMUQ_ROBUST_FLAG_INITIALISED
-/* The flag bits are shared with robust_f32.h (identical definitions). */
-#define IMUQ_ROBUST_FLAG_INITIALISED ((uint32_t)1u << 0) ///< A valid sample has set the orientation.
-#define IMUQ_ROBUST_FLAG_GYRO_ONLY ((uint32_t)1u << 1)   ///< Acc unusable: gyro integration only.
-#define IMUQ_ROBUST_FLAG_IMU_ONLY ((uint32_t)1u << 2)    ///< MARG call, mag unusable: IMU update.
-#define IMUQ_ROBUST_FLAG_REJECTED ((uint32_t)1u << 3)    ///< Sample rejected (bad dt).
-#define IMUQ_ROBUST_FLAG_AT_REST ((uint32_t)1u << 4)     ///< Rest detected.
-#define IMUQ_ROBUST_FLAG_BIAS_LEARNING ((uint32_t)1u << 5) ///< Bias estimate updated by this sample.
-#define IMUQ_ROBUST_FLAG_ACC_GATED ((uint32_t)1u << 6)   ///< Jerk gate active: low-pass input paused.
-#define IMUQ_ROBUST_FLAG_MAG_REJECTED ((uint32_t)1u << 7) ///< Field disturbed: heading weight zero.
-#define IMUQ_ROBUST_FLAG_MAG_NEW_FIELD ((uint32_t)1u << 8) ///< This sample accepted a new field reference.
-#endif
+/// Flags word bits (imuq_robust_get_flags_q30): IMUQ_ROBUST_FLAG_* of filter_common.h, the
+/// same bits as the float filter.
 
-/// Filter state (256 bytes). Caller-owned; members private. Formats in the comments.
+/// Parameters derived from the config by init (private). Times Q12.20 s (uint32) unless noted.
+typedef struct imuq_robust_params_q30 {
+    uint64_t bias_r_motion; ///< 2^-pf (rad/s)^2 s: motion measurement noise density (0: off).
+    uint64_t bias_r_head;   ///< 2^-pf (rad/s)^2 s: heading-rate noise density.
+    uint32_t half_wc_q24;   ///< Q8.24 rad/s: sqrt(2) / (2 tau_acc).
+    uint32_t inv_tau_q16[4]; ///< Q16.16 1/s: rest, bias, mag reference, heading.
+    uint32_t rest_min;      ///< s.
+    uint32_t rest_hold;     ///< s: rest_min + tau_bias (rest timer saturation).
+    uint32_t tau_bias;      ///< s.
+    uint32_t rest_gyr_sq;   ///< Q2.30 (rad/s)^2.
+    uint32_t rest_rate_sq;  ///< Q2.30 (rad/s)^2.
+    uint32_t rest_acc_sq;   ///< Q12.20 (m/s^2)^2.
+    int32_t bias_p0;        ///< bias variance cap, 2^-pf (rad/s)^2.
+    int32_t bias_p_rest;    ///< variance reached at rest, 2^-pf (rad/s)^2.
+    uint32_t bias_q_m;      ///< random walk: q dt = bias_q_m dt 2^-bias_q_sh (2^-pf (rad/s)^2).
+    int32_t bias_max;       ///< Q1.30 rad/s.
+    uint32_t inv_bias_acc_sq; ///< Q16.16 (m/s^2)^-2 (0: off).
+    uint32_t jerk_q8;       ///< Q23.8 m/s^3.
+    uint32_t jerk_hold;     ///< s.
+    int32_t norm_rel;       ///< Q1.30.
+    int32_t inv_dip_q16;    ///< Q15.16 1/rad.
+    uint32_t inv_nf_s_q16;  ///< Q16.16 1/s.
+    uint32_t inv_nf_rad_q16; ///< Q16.16 1/rad.
+    uint32_t reject_max;    ///< Q16.16 s.
+    int32_t latency_q16;    ///< Q15.16 s.
+    int32_t clip_q25;       ///< Q6.25 rad/s: clipping threshold (0: off).
+    uint32_t clip_recover;  ///< s.
+    uint32_t init;          ///< s.
+    uint32_t settle;        ///< s: init + tau_acc.
+    uint32_t dt_max;        ///< UQ0.32 s.
+    uint8_t pf;             ///< fraction bits of the bias covariance (30 + exponent).
+    uint8_t bias_q_sh;
+    uint8_t reserved[2];
+} imuq_robust_params_q30_t;
+
+/// Filter state. Caller-owned; members private. Formats in the comments.
 typedef struct imuq_robust_q30 {
     int32_t qg[4];        ///< Q1.30 gyro strapdown quaternion.
     int32_t qa[4];        ///< Q1.30 tilt correction.
     int32_t delta;        ///< Q2.29 rad heading correction.
     int32_t bias[3];      ///< Q1.30 rad/s gyro bias.
+    int32_t bias_p[6];    ///< 2^-pf (rad/s)^2: bias covariance, upper triangle 00 01 02 11 12 22.
     int32_t gyr_lp[3];    ///< Q1.30 rad/s rest low-pass (saturates at +-2 rad/s).
     int32_t acc_lp[3];    ///< Q11.20 m/s^2 rest low-pass.
-    int64_t lp_y[3];      ///< Q23.40 m/s^2 acc low-pass output.
+    int64_t lp_y[3];      ///< Q23.40 m/s^2 acc low-pass output, quasi-inertial frame.
     int64_t lp_p[3];      ///< Q23.40 m/s^2 low-pass rate state.
-    int32_t lp_u[3];      ///< Q11.20 m/s^2 previous low-pass input.
+    int32_t lp_u[3];      ///< Q11.20 m/s^2 previous low-pass input (also the jerk).
+    int32_t theta_prev[3]; ///< Q6.25 rad previous rotation vector (coning correction).
+    int32_t rl_y[6];      ///< Q1.30 low-passed rows 0, 1 of R(qa qg) (bias measurement rows).
+    int32_t rl_p[6];      ///< Q34 their rate states ((dt / 2) dy/dt).
     int32_t mag_norm;     ///< Q15.16 field norm reference.
     int32_t mag_dip;      ///< Q2.29 rad dip reference.
     int32_t cand_norm;    ///< Q15.16 candidate norm.
     int32_t cand_dip;     ///< Q2.29 rad candidate dip.
-    uint32_t rest_us;     ///< us the rest conditions have held (saturates at rest_min).
-    uint32_t gate_us;     ///< us of jerk gate left.
-    uint32_t reject_us;   ///< us of continuous magnetic rejection.
-    uint32_t t_us;        ///< us since start-up (saturates at init).
-    /* parameters derived from the config */
-    uint32_t half_wc_q24; ///< Q8.24 rad/s: sqrt(2) / (2 tau_acc).
-    uint32_t inv_tau_q16[4]; ///< Q16.16 1/s: rest, bias, mag reference, heading.
-    int32_t rest_gyr_sq;  ///< Q1.30 (rad/s)^2.
-    int32_t rest_rate_sq; ///< Q1.30 (rad/s)^2.
-    int32_t rest_acc_sq;  ///< Q11.20 (m/s^2)^2.
-    int32_t bias_max;     ///< Q1.30 rad/s.
-    int32_t jerk_sq;      ///< Q21.10 (m/s^2)^2 (compared with Q5 differences).
-    uint32_t jerk_hold_us;
-    uint32_t rest_min_us;
-    int32_t norm_rel;     ///< Q1.30.
-    int32_t inv_dip_q16;  ///< Q15.16 1/rad.
-    uint32_t new_field_us;
-    int32_t latency_q16;  ///< Q15.16 s.
-    uint32_t init_us;
-    uint32_t dt_max_q32;  ///< UQ0.32 s.
+    uint32_t rest_t;      ///< Q12.20 s the rest conditions have held (saturates).
+    uint32_t gate_t;      ///< Q12.20 s of tap gate left.
+    uint32_t reject_t;    ///< Q16.16 s of continuous magnetic rejection.
+    int32_t cand_t;       ///< Q1.30 evidence for the candidate field (accepted at 1).
+    int32_t ref_e;        ///< Q1.30 evidence for the reference field.
+    uint32_t clip_t;      ///< Q12.20 s of clip recovery left.
+    uint32_t t;           ///< Q12.20 s since start-up (saturates at init + tau_acc).
     uint32_t flags;       ///< IMUQ_ROBUST_FLAG_* bits.
+    uint32_t lp_dt;       ///< UQ0.32 s: the dt of the cached low-pass gains (0: none).
+    int32_t lp_kp;        ///< Cached low-pass gain k_p, Q1.30.
+    imuq_robust_params_q30_t par; ///< From the validated config.
     uint32_t rejected;    ///< Rejected samples (saturates).
+    int32_t lp_ke_m;      ///< Cached k_e = lp_ke_m 2^-lp_ke_sh.
     uint16_t acc_n;       ///< Samples in the initial low-pass mean.
     uint16_t mag_n;       ///< Field samples in the growing memory (saturates).
-    int16_t acc_prev[3];  ///< Q10.5 m/s^2 previous acc (jerk gate).
     uint8_t earth;        ///< imuq_earth_frame_t.
-    uint8_t ready;        ///< Init marker.
+    uint8_t ready;        ///< Init marker (1u after a successful init).
+    uint8_t rl_ok;        ///< 1u once the R low-passes run.
+    uint8_t lp_ke_sh;     ///< Cached k_e exponent (no padding anywhere in the struct).
 } imuq_robust_q30_t;
 
 /// Validates cfg and initialises self (identity, zero bias, counters zero). Ranges: the field
-/// comments ("(0, x]" fields reject 0; bias_max, rest_min, jerk_hold, latency and init accept
-/// 0); dt_max_s_q16 in [1, 65535] and tau_acc >= 2.83 dt_max.
+/// comments ("(0, x]" fields reject 0; the fields whose range starts at 0 accept it);
+/// dt_max_s_uq32 >= 1 and tau_acc >= 2.83 dt_max.
 /// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_CONFIG for a field out of range, INT32 extremes
 ///         included (self left unusable: updates return IMUQ_ERR_NOT_INIT).
 imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_config_q30_t *cfg);
@@ -152,9 +190,36 @@ imuq_status_t imuq_robust_update_marg_q30(imuq_robust_q30_t *self, imuq_vec3_q25
                                           imuq_vec3_q16_t acc, imuq_vec3_q16_t mag,
                                           imuq_dt_q32_t dt);
 
-/// Current estimate (Q1.30), sensor -> earth in cfg.earth, unit within a few LSB.
-/// Identity for NULL or before init.
+/// Current estimate (Q1.30), sensor -> earth in cfg.earth, unit within a few LSB. Identity
+/// (in every earth frame) for NULL, before init, and before the first sample that sets the
+/// orientation.
 imuq_quat_q30_t imuq_robust_get_quat_q30(const imuq_robust_q30_t *self);
+
+/// Sets the orientation (Q1.30, sensor -> earth in cfg.earth; normalised here). The tilt
+/// low-pass restarts at that orientation's gravity and the heading memory restarts; bias and
+/// references are kept (as imuq_robust_set_quat_f32).
+/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT; IMUQ_ERR_RANGE for |q|^2 <= 2^-40 (about
+///         1e-12, the float bound; every int32 quadruple is otherwise accepted): state unchanged.
+imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t q);
+
+/// Euler ZYX angles (Q2.29 rad) of the estimate in cfg.earth (zero angles before the first
+/// orientation-setting sample).
+/// @return as imuq_quat_to_euler_q30; IMUQ_ERR_NULL for a NULL self (*out = zero angles) or a
+///         NULL out.
+imuq_status_t imuq_robust_get_euler_q30(const imuq_robust_q30_t *self, imuq_euler_q29_t *out);
+
+/// Unit "up" vector (what the accelerometer reads at rest), Q1.30, sensor frame. (0, 0, 1) for
+/// NULL or before init.
+imuq_vec3_q30_t imuq_robust_get_gravity_q30(const imuq_robust_q30_t *self);
+
+/// Linear acceleration acc - g_norm * up, in the sensor frame and in cfg.earth, all in one
+/// Q15.16 unit (e.g. m/s^2 with g_norm = 9.80665 in Q15.16), as the Madgwick Q1.30 filter;
+/// results saturate to the int32 range (INT32 extremes of acc and g_norm included). Either
+/// output may be NULL.
+/// @return IMUQ_OK; IMUQ_ERR_NULL (self NULL; outputs receive zero).
+imuq_status_t imuq_robust_get_linear_accel_q30(const imuq_robust_q30_t *self, imuq_vec3_q16_t acc,
+                                               imuq_q16_t g_norm, imuq_vec3_q16_t *sensor,
+                                               imuq_vec3_q16_t *earth);
 
 /// Gyro bias estimate, Q6.25 rad/s. Zero for NULL.
 imuq_vec3_q25_t imuq_robust_get_bias_q30(const imuq_robust_q30_t *self);

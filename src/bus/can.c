@@ -3,8 +3,8 @@
  * not depend on the host's byte order; float bits are read with IMUQ_MEMCPY into a uint32_t. */
 #include "imuq/can.h"
 
-#include "imuq_math.h"
-#include "imuq_mem.h"
+#include "../math/imuq_math.h"
+#include "../math/imuq_mem.h"
 
 /* Byte positions shared by the protected classic messages. */
 #define POS_CRC 0U
@@ -145,7 +145,7 @@ static uint32_t sat_count(uint32_t v, unsigned *problems)
 static imuq_status_t problems_status(unsigned problems)
 {
     if ((problems & ENC_NOT_FINITE) != 0U) {
-        return IMUQ_ERR_NOT_FINITE;
+        return IMUQ_INFO_REPLACED;
     }
     if ((problems & ENC_SATURATED) != 0U) {
         return IMUQ_INFO_SATURATED;
@@ -357,20 +357,14 @@ imuq_status_t imuq_can_encode(const imuq_can_addr_t *addr, imuq_can_msg_t msg, u
 
 /* ---- scheduler --------------------------------------------------------------------------- */
 
-imuq_can_tx_config_t imuq_can_tx_default_config(void)
-{
-    imuq_can_tx_config_t c;
-    c.addr.base_id = IMUQ_CAN_DEFAULT_BASE_ID;
-    c.addr.extended = false;
-    c.addr.node_id = 0U;
-    c.divider[IMUQ_CAN_MSG_QUAT] = 1U;
-    c.divider[IMUQ_CAN_MSG_EULER] = 2U;
-    c.divider[IMUQ_CAN_MSG_GYRO] = 2U;
-    c.divider[IMUQ_CAN_MSG_ACCEL] = 2U;
-    c.divider[IMUQ_CAN_MSG_STATUS] = 20U;
-    c.divider[IMUQ_CAN_MSG_FD_STATE] = 0U;
-    return c;
-}
+const imuq_can_tx_config_t imuq_can_tx_default_config = {
+    {IMUQ_CAN_DEFAULT_BASE_ID, false, 0U},
+    {[IMUQ_CAN_MSG_QUAT] = 1U,
+     [IMUQ_CAN_MSG_EULER] = 2U,
+     [IMUQ_CAN_MSG_GYRO] = 2U,
+     [IMUQ_CAN_MSG_ACCEL] = 2U,
+     [IMUQ_CAN_MSG_STATUS] = 20U,
+     [IMUQ_CAN_MSG_FD_STATE] = 0U}};
 
 imuq_status_t imuq_can_tx_init(imuq_can_tx_t *tx, const imuq_can_tx_config_t *cfg)
 {
@@ -422,12 +416,12 @@ imuq_status_t imuq_can_tx_step(imuq_can_tx_t *tx, const imuq_can_values_t *value
         const imuq_can_msg_t msg = (imuq_can_msg_t)m;
         const imuq_status_t s = imuq_can_encode(&tx->cfg.addr, msg, tx->counter[m], values,
                                                 &frames[n]);
-        if ((s < IMUQ_OK) && (s != IMUQ_ERR_NOT_FINITE)) {
+        if (s < IMUQ_OK) {
             return s; /* cannot happen after a successful init */
         }
-        if (s == IMUQ_ERR_NOT_FINITE) {
+        if (s == IMUQ_INFO_REPLACED) {
             tx->not_finite++;
-            worst = IMUQ_ERR_NOT_FINITE;
+            worst = IMUQ_INFO_REPLACED;
         } else if (s == IMUQ_INFO_SATURATED) {
             tx->saturated++;
             if (worst == IMUQ_OK) {
@@ -447,14 +441,8 @@ imuq_status_t imuq_can_tx_step(imuq_can_tx_t *tx, const imuq_can_values_t *value
 
 /* ---- decoder ----------------------------------------------------------------------------- */
 
-imuq_can_rx_config_t imuq_can_rx_default_config(void)
-{
-    imuq_can_rx_config_t c;
-    c.base_id = IMUQ_CAN_DEFAULT_BASE_ID;
-    c.extended = false;
-    c.node_mask = 0xFFFFU;
-    return c;
-}
+const imuq_can_rx_config_t imuq_can_rx_default_config = {IMUQ_CAN_DEFAULT_BASE_ID, false,
+                                                          0xFFFFU};
 
 imuq_status_t imuq_can_rx_init(imuq_can_rx_t *rx, const imuq_can_rx_config_t *cfg)
 {
@@ -672,6 +660,7 @@ imuq_status_t imuq_can_rx_decode(imuq_can_rx_t *rx, const imuq_can_frame_t *fram
     result->counter = 0U;
     result->lost = 0U;
     result->repeated = false;
+    result->decoded = false;
     result->quat_wire = quat_identity();
     if (!rx->initialised) {
         return IMUQ_ERR_NOT_INIT;
@@ -697,5 +686,9 @@ imuq_status_t imuq_can_rx_decode(imuq_can_rx_t *rx, const imuq_can_frame_t *fram
 
     const bool seq_ok = rx_sequence_ok(rx, msg, node, counter, result);
     const imuq_status_t vs = decode_values(msg, frame->data, values, result);
-    return seq_ok ? vs : IMUQ_ERR_SEQUENCE;
+    result->decoded = true;
+    if (vs != IMUQ_OK) {
+        return vs; /* a fallback value was written: that failure outranks the counter */
+    }
+    return seq_ok ? IMUQ_OK : IMUQ_INFO_SEQUENCE;
 }

@@ -1,35 +1,56 @@
 /* Madgwick's gradient-descent orientation filter, float32 (see madgwick_f32.h and
- * docs/filter.md): init, the update path and the small getters. The update runs in
- * Madgwick's native earth frame, NWU (gravity reference (0, 0, 1), magnetic reference
- * (b_x, 0, b_z)); outputs are rotated into the configured frame. The objective is invariant
- * under a constant rotation of the earth frame about the vertical (ENU) and equivariant under
- * a half turn about north (NED), so the filter behaves the same in every frame. The update is
- * written out by hand for speed: the usual sample (initialised, dt and norms in range) is
- * recognised by integer compares of the float bits and runs straight through; everything
- * else (start-up, gyro-only, IMU-only, rejection) takes the out-of-line full path. The rarely
- * used API (start-up from the first sample, set_quaternion, Euler, gravity, linear
- * acceleration, residual) is in madgwick_f32_util.c, so an application links only what it
- * uses. */
+ * docs/filter.md). The update runs in Madgwick's native earth frame, NWU (gravity reference
+ * (0, 0, 1), magnetic reference (b_x, 0, b_z)); outputs are rotated into the configured
+ * frame. The objective is invariant under a constant rotation of the earth frame about the
+ * vertical (ENU) and equivariant under a half turn about north (NED), so the filter behaves
+ * the same in every frame. The update is written out by hand for speed: the usual sample
+ * (initialised, dt and norms in range) is recognised by integer compares of the float bits
+ * and runs straight through; everything else (start-up, gyro-only, IMU-only, rejection) takes
+ * the out-of-line full path. Every function is its own section (-ffunction-sections), so a
+ * firmware linked with --gc-sections keeps only what it calls: the rarely used API
+ * (set_quat, Euler, gravity, linear acceleration, residual) costs nothing unless called, and
+ * the start-up from the first sample is a small closed-form function (no trigonometry).
+ *
+ * Cost on the dependency chain (docs/performance.md counts them per update): IMU 3 square
+ * roots and 1 division, MARG 4 square roots and 2 divisions. The gradient enters the step only
+ * as a direction, so the vectors are not normalised: acc is used at its own scale |a| and
+ * the magnetometer terms, quadratic in m, are weighted by |a| / |m|^2 (one division); the
+ * step's norm |(r, u)| multiplies the gyro part instead of dividing the gradient, and the
+ * final quaternion takes one 1/sqrt. */
 #include "imuq/madgwick_f32.h"
 
 #include <stddef.h>
 
-#include "imuq_math.h"
-#include "imuq_mem.h"
-#include "madgwick_f32_internal.h"
+#include "../math/imuq_math.h"
+#include "../math/imuq_mem.h"
 
-#define READY_MARK IMUQ_MADGWICK_READY_MARK
-#define NORM_SQ_MIN IMUQ_MADGWICK_NORM_SQ_MIN
-#define NORM_SQ_MAX IMUQ_MADGWICK_NORM_SQ_MAX
-#define MAG_HORIZ_SQ_MIN IMUQ_MADGWICK_MAG_HORIZ_SQ_MIN
+#define READY_MARK 1u
+/* |v|^2 bounds (in the caller's unit squared) for acc and mag: below MIN a vector is "zero",
+ * above MAX (or non-finite) the sample is rejected, so that squaring cannot overflow. */
+#define NORM_SQ_MIN 1e-30f
+#define NORM_SQ_MAX 1e30f
+/* The MARG step weights the magnetometer terms by |a| / |m|^2: |m|^2 in (MARG_MN_MIN,
+ * MARG_MN_MAX) keeps that weight within 1e-35..1e35 (no overflow); a magnetometer outside
+ * (components below 1e-10 or above 1e10 in the caller's unit) is normalised first. */
+#define MARG_MN_MIN 1e-20f
+#define MARG_MN_MAX 1e20f
+/* (sin 0.57 deg)^2: a magnetometer with a smaller horizontal part is "parallel to gravity". */
+#define MAG_HORIZ_SQ_MIN 1e-4f
+#define SQRT_HALF_F 0.70710678118654752f
 /* The same bounds as IEEE-754 binary32 bit patterns, for unsigned compares (positive floats
- * order like their bits; NaN and negative values lie above +Inf's bits): 1e-30f, 1e30f. The
- * |q|^2 range accepted after integration, 1e-6f and 1e6f (anything else means a non-finite
- * or overflowed input). test_madgwick_f32 pins the bounds through the contract. */
+ * order like their bits; NaN and negative values lie above +Inf's bits): 1e-30f, 1e30f,
+ * 1e-20f, 1e20f. The step accepts |p|^2 in (1e-6, 1e6) for the increment p of unit q
+ * (anything else means a non-finite or overflowed input), tested as 1 / |p| in (1e-3, 1e3):
+ * 1e-3f, 1e3f. test_madgwick_f32 pins the bounds through the contract. */
 #define BITS_NORM_SQ_MIN 0x0DA24260u
 #define BITS_NORM_SQ_MAX 0x7149F2CAu
-#define BITS_QNORM_SQ_MIN 0x358637BDu
-#define BITS_QNORM_SQ_MAX 0x49742400u
+#define BITS_MARG_MN_MIN 0x1E3CE508u
+#define BITS_MARG_MN_MAX 0x60AD78ECu
+#define BITS_RP_MIN 0x3A83126Fu
+#define BITS_RP_MAX 0x447A0000u
+#define BITS_MAG_HORIZ_SQ_MIN 0x38D1B717u /* 1e-4f */
+#define BITS_EXP_MASK 0x7F800000u
+#define BITS_SIGN 0x80000000u
 /* Added to |(r, u)|^2 so that a zero gradient needs no branch (see step). */
 #define GRAD_SQ_EPS 1e-37f
 
@@ -48,6 +69,35 @@
 #define COLD
 #endif
 
+/* c with q_frame = c (x) q_NWU, indexed by imuq_earth_frame_t (earth is validated by init):
+ * ENU +90 deg about up (north (x) -> y), NED half turn about north, NWU identity. */
+static const imuq_quat_f32_t frame_c[3] = {{SQRT_HALF_F, 0.0f, 0.0f, SQRT_HALF_F},
+                                           {0.0f, 1.0f, 0.0f, 0.0f},
+                                           {1.0f, 0.0f, 0.0f, 0.0f}};
+
+static imuq_quat_f32_t frame_from_nwu(uint8_t earth)
+{
+    return frame_c[earth <= (uint8_t)IMUQ_EARTH_NWU ? earth : (uint8_t)IMUQ_EARTH_NWU];
+}
+
+static imuq_quat_f32_t nwu_quat(const imuq_madgwick_f32_t *self)
+{
+    imuq_quat_f32_t q;
+    q.w = self->q[0];
+    q.x = self->q[1];
+    q.y = self->q[2];
+    q.z = self->q[3];
+    return q;
+}
+
+static void store_quat(imuq_madgwick_f32_t *self, imuq_quat_f32_t q)
+{
+    self->q[0] = q.w;
+    self->q[1] = q.x;
+    self->q[2] = q.y;
+    self->q[3] = q.z;
+}
+
 const imuq_madgwick_config_f32_t imuq_madgwick_default_config_f32 = {
     0.1f, 0.0f, 0.5f, IMUQ_EARTH_ENU, IMUQ_MADGWICK_START_FIRST_SAMPLE};
 
@@ -65,16 +115,32 @@ static bool bits_between(uint32_t u, uint32_t lo, uint32_t hi)
     return u - lo - 1u < hi - lo - 1u;
 }
 
+/* isfinite by the bits (integer only: no float compare helper on a soft-float target) */
+static bool finite_bits(float x)
+{
+    return (f32_bits(x) & BITS_EXP_MASK) != BITS_EXP_MASK;
+}
+
 static bool is_ready(const imuq_madgwick_f32_t *self)
 {
-    return imuq_madgwick_is_ready(self);
+    return self->ready == READY_MARK;
+}
+
+static void first_sample(imuq_madgwick_f32_t *self, const float am[6], uint8_t use_mag);
+
+#define BITS_GAIN_MAX 0x49742400u /* 1e6f */
+#define BITS_TEN 0x41200000u      /* 10.0f */
+
+static bool gain_in_range(float g)
+{
+    const uint32_t u = f32_bits(g);
+    return u <= BITS_GAIN_MAX || u == BITS_SIGN; /* [+0, 1e6], or -0 */
 }
 
 static void restart(imuq_madgwick_f32_t *self)
 {
     /* the identity in the configured frame: q_NWU = c* */
-    imuq_madgwick_store_quat(self,
-                             imuq_quat_conj_f32(imuq_madgwick_frame_from_nwu(self->earth)));
+    store_quat(self, imuq_quat_conj_f32(frame_from_nwu(self->earth)));
     self->bias[0] = 0.0f;
     self->bias[1] = 0.0f;
     self->bias[2] = 0.0f;
@@ -92,9 +158,10 @@ imuq_status_t imuq_madgwick_init_f32(imuq_madgwick_f32_t *self,
     }
     self->ready = 0u;
     self->reserved = 0u;
-    /* Written as !(in range) so that NaN fails every check. */
-    if (!(cfg->beta >= 0.0f && cfg->beta <= 1e6f) || !(cfg->zeta >= 0.0f && cfg->zeta <= 1e6f) ||
-        !(cfg->dt_max_s > 0.0f && cfg->dt_max_s <= 10.0f)) {
+    /* On the bits (no float compare helper on a soft-float target): +-0 <= gain <= 1e6 and
+     * 0 < dt_max_s <= 10; NaN and negative values fail. */
+    if (!gain_in_range(cfg->beta) || !gain_in_range(cfg->zeta) ||
+        !(f32_bits(cfg->dt_max_s) - 1u < BITS_TEN)) {
         return IMUQ_ERR_CONFIG;
     }
     if (cfg->earth != IMUQ_EARTH_ENU && cfg->earth != IMUQ_EARTH_NED &&
@@ -110,6 +177,7 @@ imuq_status_t imuq_madgwick_init_f32(imuq_madgwick_f32_t *self,
     self->dt_max_s = cfg->dt_max_s;
     self->earth = (uint8_t)cfg->earth;
     self->start = (uint8_t)cfg->start;
+    self->startup = (cfg->start == IMUQ_MADGWICK_START_FIRST_SAMPLE) ? first_sample : NULL;
     restart(self);
     self->ready = READY_MARK;
     return IMUQ_OK;
@@ -143,8 +211,8 @@ static imuq_status_t reject(imuq_madgwick_f32_t *self, imuq_status_t st)
 static COLD imuq_status_t reject_step(imuq_madgwick_f32_t *self, float gx, float gy, float gz)
 {
     /* x - x is 0 for finite x and NaN for +-Inf and NaN */
-    return reject(self, IMUQ_ISFINITE((gx - gx) + (gy - gy) + (gz - gz)) ? IMUQ_ERR_RANGE
-                                                                          : IMUQ_ERR_NOT_FINITE);
+    return reject(self, finite_bits((gx - gx) + (gy - gy) + (gz - gz)) ? IMUQ_ERR_RANGE
+                                                                        : IMUQ_ERR_NOT_FINITE);
 }
 
 /* The step shared by every update. Madgwick's update q' = q + dt (q (x) (0, w - b) / 2 -
@@ -153,14 +221,17 @@ static COLD imuq_status_t reject_step(imuq_madgwick_f32_t *self, float gx, float
  * measured direction of reference d) and r the radial part J q . f / 2 that his polynomial
  * objective adds (the identity is checked numerically in test_madgwick_f32.c). So
  * q' = q (x) p with p = (1 - k r, (w - b) dt / 2 - k u), k = beta dt / |(r, u)|, and the bias
- * rate of his eq. (47) is w_e = 2 q* (x) s_hat = 2 u / |(r, u)|. Commits q and the bias when
- * the result is usable, else rejects the sample with the state untouched (reject_step).
- * (r, u) may carry any positive common factor (imu_step passes |acc| (r, u)).
- * r = u = 0 (gyro only, or an exact fit): |(r, u)| is taken of r^2 + |u|^2 + GRAD_SQ_EPS, so
- * k stays finite (<= 1e26) and the correction k (r, u) vanishes, without a branch.
- * GRAD_SQ_EPS = 1e-37 is negligible against any resolved gradient: |acc| (r, u) with
- * |acc|^2 >= 1e-30 and a residual of 1e-3 rad already gives 1e-36, and realistic units give
- * >= 1e-20 (k changes by < 1e-16 relative). */
+ * rate of his eq. (47) is w_e = 2 q* (x) s_hat = 2 u / |(r, u)|. q' is normalised, so p may
+ * carry any positive factor: the step uses |(r, u)| p = (g - beta dt r, g (w - b) dt / 2 -
+ * beta dt u), g = |(r, u)|, one square root and no division (bias tracking adds one), then
+ * one 1/sqrt for q'. Commits q and the bias when the result is usable, else rejects the
+ * sample with the state untouched (reject_step). (r, u) may carry any positive common factor
+ * (the updates pass |acc| (r, u)).
+ * r = u = 0 (gyro only, or an exact fit): g is taken of r^2 + |u|^2 + GRAD_SQ_EPS, so it stays
+ * positive and the correction vanishes, without a branch. GRAD_SQ_EPS = 1e-37 is negligible
+ * against any resolved gradient: |acc| (r, u) with |acc|^2 >= 1e-30 and a residual of 1e-3
+ * rad already gives 1e-36, and realistic units give >= 1e-20 (g changes by < 1e-16
+ * relative). Usable: |p|^2 in (1e-6, 1e6), tested as g / |g p| in (1e-3, 1e3). */
 static HOT_INLINE imuq_status_t step(imuq_madgwick_f32_t *self, float gx, float gy, float gz,
                                      float dt, float r, float ux, float uy, float uz,
                                      uint32_t flags)
@@ -170,10 +241,9 @@ static HOT_INLINE imuq_status_t step(imuq_madgwick_f32_t *self, float gx, float 
     const float q2 = self->q[2];
     const float q3 = self->q[3];
     const float gg = FMA(uz, uz, FMA(uy, uy, FMA(ux, ux, FMA(r, r, GRAD_SQ_EPS))));
-    const float rg = 1.0f / IMUQ_SQRTF(gg);
+    const float g = IMUQ_SQRTF(gg);
     const float bdt = self->beta * dt;
-    const float k = bdt * rg;
-    const float hdt = 0.5f * dt;
+    const float hdt = 0.5f * dt * g;
     float bx = self->bias[0];
     float by = self->bias[1];
     float bz = self->bias[2];
@@ -185,29 +255,27 @@ static HOT_INLINE imuq_status_t step(imuq_madgwick_f32_t *self, float gx, float 
     float n1;
     float n2;
     float n3;
-    float nn;
     float rn;
     if (f32_bits(self->zeta) != 0u) { /* zeta >= 0 (init): any set bit means bias tracking */
-        const float kz = 2.0f * self->zeta * dt * rg;
+        const float kz = 2.0f * self->zeta * dt / g;
         bx = FMA(kz, ux, bx);
         by = FMA(kz, uy, by);
         bz = FMA(kz, uz, bz);
     }
-    p0 = FMA(-k, r, 1.0f);
-    p1 = FMA(-k, ux, (gx - bx) * hdt);
-    p2 = FMA(-k, uy, (gy - by) * hdt);
-    p3 = FMA(-k, uz, (gz - bz) * hdt);
+    p0 = FMA(-bdt, r, g);
+    p1 = FMA(-bdt, ux, (gx - bx) * hdt);
+    p2 = FMA(-bdt, uy, (gy - by) * hdt);
+    p3 = FMA(-bdt, uz, (gz - bz) * hdt);
     n0 = FMA(-q3, p3, FMA(-q2, p2, FMA(-q1, p1, q0 * p0)));
     n1 = FMA(-q3, p2, FMA(q2, p3, FMA(q1, p0, q0 * p1)));
     n2 = FMA(q3, p1, FMA(q2, p0, FMA(-q1, p3, q0 * p2)));
     n3 = FMA(q3, p0, FMA(-q2, p1, FMA(q1, p2, q0 * p3)));
-    nn = FMA(n3, n3, FMA(n2, n2, FMA(n1, n1, n0 * n0)));
+    rn = 1.0f / IMUQ_SQRTF(FMA(n3, n3, FMA(n2, n2, FMA(n1, n1, n0 * n0))));
     /* catches every NaN/Inf that reached the arithmetic, and overflow of huge finite input:
-     * QNORM_SQ_MIN < nn < QNORM_SQ_MAX as one unsigned compare of the bits */
-    if (!bits_between(f32_bits(nn), BITS_QNORM_SQ_MIN, BITS_QNORM_SQ_MAX)) {
+     * 1e-3 < g rn < 1e3 as one unsigned compare of the bits */
+    if (!bits_between(f32_bits(g * rn), BITS_RP_MIN, BITS_RP_MAX)) {
         return reject_step(self, gx, gy, gz);
     }
-    rn = 1.0f / IMUQ_SQRTF(nn);
     self->q[0] = n0 * rn;
     self->q[1] = n1 * rn;
     self->q[2] = n2 * rn;
@@ -252,11 +320,15 @@ static bool usual_sample(const imuq_madgwick_f32_t *self, float an, float dt)
 }
 #endif
 
-/* MARG correction with unit acc a and unit mag m (Madgwick's polynomial R(q)). Falls back to
- * the IMU correction (IMU_ONLY) when the field is (nearly) vertical. */
+/* MARG correction with acc a of length la and mag m with rmn = 1 / |m|^2 (both in any unit;
+ * Madgwick's polynomial R(q)). With unit vectors â = a / la, m^ = m / |m|, the gradient is
+ * (r, u) = (r_a, u_a)(â) + (r_m, u_m)(m^); the acc part is linear in â and the mag part
+ * quadratic in m^, so la (r, u) = (r_a, u_a)(a) + la rmn (r_m, u_m)(m) (see imu_step for
+ * the la in r_a): one division (rmn) instead of two normalisations. Falls back to the IMU
+ * correction (IMU_ONLY) when the field is (nearly) vertical. */
 static HOT_INLINE imuq_status_t marg_step(imuq_madgwick_f32_t *self, float gx, float gy,
-                                          float gz, float ax, float ay, float az, float mx,
-                                          float my, float mz, float dt)
+                                          float gz, float ax, float ay, float az, float la,
+                                          float mx, float my, float mz, float rmn, float dt)
 {
     const float q0 = self->q[0];
     const float q1 = self->q[1];
@@ -289,14 +361,15 @@ static HOT_INLINE imuq_status_t marg_step(imuq_madgwick_f32_t *self, float gx, f
     const float hy = FMA(r12, mz, FMA(r11, my, r10 * mx));
     const float hz = FMA(r22, mz, FMA(r21, my, r20 * mx));
     const float hxy = FMA(hy, hy, hx * hx);
+    float w;
     float bx;
     float bz;
     float v0;
     float v1;
     float v2;
-    float r;
-    if (hxy < MAG_HORIZ_SQ_MIN) { /* field (nearly) vertical: no heading information */
-        return imu_step(self, gx, gy, gz, ax, ay, az, 1.0f, dt,
+    float rm;
+    if (f32_bits(hxy * rmn) < BITS_MAG_HORIZ_SQ_MIN) { /* field (nearly) vertical: no heading information */
+        return imu_step(self, gx, gy, gz, ax, ay, az, la, dt,
                         IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
     }
     /* The reference b = (b_x, 0, b_z), b_x = sqrt(h_x^2 + h_y^2), b_z = h_z (the classic C
@@ -306,44 +379,141 @@ static HOT_INLINE imuq_status_t marg_step(imuq_madgwick_f32_t *self, float gx, f
     v0 = FMA(bz, r20, bx * r00);
     v1 = FMA(bz, r21, bx * r01);
     v2 = FMA(bz, r22, bx * r02);
-    /* r = (1 - g.a - (g_z - a_z)) + (|b|^2 - v.m - b_x (v_x - m_x) - b_z (v_z - m_z)),
-     * g = (r20, r21, r22) the predicted gravity; u = g x a + v x m */
-    r = 1.0f - FMA(r22, az, FMA(r21, ay, r20 * ax)) - r22 + az + FMA(hz, hz, hxy) -
-        FMA(v2, mz, FMA(v1, my, v0 * mx)) - FMA(bz, v2 - mz, bx * (v0 - mx));
-    return step(self, gx, gy, gz, dt, r, FMA(-v2, my, FMA(v1, mz, FMA(-r22, ay, r21 * az))),
-                FMA(-v0, mz, FMA(v2, mx, FMA(-r20, az, r22 * ax))),
-                FMA(-v1, mx, FMA(v0, my, FMA(-r21, ax, r20 * ay))), IMUQ_MADGWICK_FLAG_INITIALISED);
+    /* r = (|a| (1 - g_z) - g.a + a_z) + w (|b|^2 - v.m - b_x (v_x - m_x) - b_z (v_z - m_z)),
+     * g = (r20, r21, r22) the predicted gravity, w = |a| / |m|^2; u = g x a + w v x m */
+    w = la * rmn;
+    rm = FMA(hz, hz, hxy) - FMA(v2, mz, FMA(v1, my, v0 * mx)) - FMA(bz, v2 - mz, bx * (v0 - mx));
+    return step(self, gx, gy, gz, dt,
+                FMA(w, rm, FMA(-la, r22, la) - FMA(r22, az, FMA(r21, ay, r20 * ax)) + az),
+                FMA(w, FMA(-v2, my, v1 * mz), FMA(-r22, ay, r21 * az)),
+                FMA(w, FMA(-v0, mz, v2 * mx), FMA(-r20, az, r22 * ax)),
+                FMA(w, FMA(-v1, mx, v0 * my), FMA(-r21, ax, r20 * ay)),
+                IMUQ_MADGWICK_FLAG_INITIALISED);
+}
+
+/* Start-up from the first valid sample (acc a usable, finite; m finite): the orientation
+ * that maps a to up and, when use_mag and the field has a horizontal part, the horizontal
+ * field to north, in closed form (no trigonometry): tilt as imuq_quat_from_gravity_f32 (yaw
+ * 0: q = qy(pitch) (x) qx(roll)), then a turn about up by minus the heading. Each half-angle
+ * rotation (cos t/2, sin t/2) comes from len (cos t, sin t) = (c, s) as the direction of
+ * (len + c, s) or, when c < 0, of (s, len - c) (the same or the opposite pair: the same
+ * rotation), so no vanishing norm is divided by. */
+static COLD void half_angle(float c, float s, float len, float *hc, float *hs)
+{
+    const bool c_neg = (f32_bits(c) & BITS_SIGN) != 0u;
+    float x = c_neg ? s : len + c;
+    float y = c_neg ? len - c : s;
+    const float n2 = FMA(y, y, x * x);
+    float k;
+    if (f32_bits(n2) <= BITS_NORM_SQ_MIN) { /* len = 0: angle 0 */
+        x = 1.0f;
+        y = 0.0f;
+        k = 1.0f;
+    } else {
+        k = 1.0f / IMUQ_SQRTF(n2);
+    }
+    *hc = x * k;
+    *hs = y * k;
+}
+
+/* Sets the quaternion and the flags (INITIALISED, plus IMU_ONLY when mag was requested but
+ * unusable). Called through self->startup, which init sets for START_FIRST_SAMPLE: the
+ * updates do not reference it, so a firmware links it only through init (measured in
+ * docs/performance.md: "MARG update only" versus "init + both updates + get_quat"). */
+static void first_sample(imuq_madgwick_f32_t *self, const float am[6], uint8_t use_mag)
+{
+    const float ax = am[0];
+    const float ay = am[1];
+    const float az = am[2];
+    const float mx = am[3];
+    const float my = am[4];
+    const float mz = am[5];
+    const float ra = 1.0f / IMUQ_SQRTF(FMA(az, az, FMA(ay, ay, ax * ax)));
+    const float ux = ax * ra;
+    const float uy = ay * ra;
+    const float uz = az * ra;
+    const float ryz = IMUQ_SQRTF(FMA(uz, uz, uy * uy));
+    uint32_t flags = IMUQ_MADGWICK_FLAG_INITIALISED;
+    float cr;
+    float sr;
+    float cp;
+    float sp;
+    float q0;
+    float q1;
+    float q2;
+    float q3;
+    /* roll = atan2(a_y, a_z), pitch = atan2(-a_x, |(a_y, a_z)|) in [-pi/2, pi/2] */
+    half_angle(uz, uy, ryz, &cr, &sr);
+    half_angle(ryz, -ux, 1.0f, &cp, &sp);
+    q0 = cp * cr;
+    q1 = cp * sr;
+    q2 = sp * cr;
+    q3 = -sp * sr;
+    if (use_mag) {
+        /* h = q m q* (horizontal part only): t = 2 v x m, h = m + q0 t + v x t, v = (q1, q2, q3) */
+        const float tx = 2.0f * (q2 * mz - q3 * my);
+        const float ty = 2.0f * (q3 * mx - q1 * mz);
+        const float tz = 2.0f * (q1 * my - q2 * mx);
+        const float hx = FMA(q0, tx, mx) + (q2 * tz - q3 * ty);
+        const float hy = FMA(q0, ty, my) + (q3 * tx - q1 * tz);
+        const float hxy = FMA(hy, hy, hx * hx);
+        const float m2 = FMA(mz, mz, FMA(my, my, mx * mx));
+        if (f32_bits(hxy) > f32_bits(MAG_HORIZ_SQ_MIN * m2) && f32_bits(m2) > BITS_NORM_SQ_MIN) {
+            /* turn about up by -heading, heading = atan2(h_y, h_x): qz = (c, 0, 0, s) */
+            const float w0 = q0;
+            const float w1 = q1;
+            const float w2 = q2;
+            const float w3 = q3;
+            float c;
+            float s;
+            half_angle(hx, -hy, IMUQ_SQRTF(hxy), &c, &s);
+            q0 = c * w0 - s * w3;
+            q1 = c * w1 - s * w2;
+            q2 = c * w2 + s * w1;
+            q3 = c * w3 + s * w0;
+        } else {
+            flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
+        }
+    }
+    {
+        const float rn = 1.0f / IMUQ_SQRTF(FMA(q3, q3, FMA(q2, q2, FMA(q1, q1, q0 * q0))));
+        self->q[0] = q0 * rn;
+        self->q[1] = q1 * rn;
+        self->q[2] = q2 * rn;
+        self->q[3] = q3 * rn;
+    }
+    self->flags = flags;
 }
 
 /* The full path of both updates (IMU: use_mag false, and mag is a copy of acc), for every
  * sample that is not the usual one: not initialised, dt out of range, start-up, gyro-only,
- * IMU-only, non-finite or out-of-range input. The arguments are scalars: the hot paths then
- * keep them in registers instead of spilling the vectors for this call. Finiteness is tested
- * with x - x, which is 0 for finite x and NaN for +-Inf and NaN, summed over the inputs. */
+ * IMU-only, non-finite or out-of-range input, a magnetometer of extreme scale. The arguments
+ * are scalars: the hot paths then keep them in registers instead of spilling the vectors for
+ * this call. Finiteness is tested with x - x, which is 0 for finite x and NaN for +-Inf and
+ * NaN, summed over the inputs. */
+// NOLINTNEXTLINE(readability-function-cognitive-complexity): the first-sample and degenerate-input paths of one update, kept together so the fast path stays branch-free
 static COLD imuq_status_t update_slow(imuq_madgwick_f32_t *self, float gx, float gy, float gz,
                                       float ax, float ay, float az, float mx, float my, float mz,
                                       float dt_s, bool use_mag)
 {
-    const bool g_finite = IMUQ_ISFINITE((gx - gx) + (gy - gy) + (gz - gz));
-    const bool m_finite = IMUQ_ISFINITE((mx - mx) + (my - my) + (mz - mz));
+    const bool g_finite = finite_bits((gx - gx) + (gy - gy) + (gz - gz));
+    const bool m_finite = finite_bits((mx - mx) + (my - my) + (mz - mz));
     /* for a rejection after the norm tests: non-finite input, else overflow */
     const imuq_status_t bad =
-        (g_finite && m_finite && IMUQ_ISFINITE((ax - ax) + (ay - ay) + (az - az) + (dt_s - dt_s)))
+        (g_finite && m_finite && finite_bits((ax - ax) + (ay - ay) + (az - az) + (dt_s - dt_s)))
             ? IMUQ_ERR_RANGE
             : IMUQ_ERR_NOT_FINITE;
     float an;
     float mn;
-    float ra;
-    float rm;
     if (!is_ready(self)) {
         return IMUQ_ERR_NOT_INIT;
     }
-    if (!(dt_s > 0.0f && dt_s <= self->dt_max_s)) {
+    if (!(f32_bits(dt_s) - 1u < f32_bits(self->dt_max_s))) { /* 0 < dt <= dt_max */
         return reject(self, bad); /* a non-finite input anywhere takes precedence over RANGE */
     }
     an = FMA(az, az, FMA(ay, ay, ax * ax));
-    if (!(an > NORM_SQ_MIN && an < NORM_SQ_MAX)) {
-        if (!(an <= NORM_SQ_MIN && m_finite)) {
+    if (!bits_between(f32_bits(an), BITS_NORM_SQ_MIN, BITS_NORM_SQ_MAX)) {
+        if (!(f32_bits(an) <= BITS_NORM_SQ_MIN && m_finite)) {
             return reject(self, bad);
         }
         /* acc of zero length: gyro only; before start-up there is nothing to integrate */
@@ -358,28 +528,33 @@ static COLD imuq_status_t update_slow(imuq_madgwick_f32_t *self, float gx, float
                     IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_GYRO_ONLY);
     }
     mn = FMA(mz, mz, FMA(my, my, mx * mx));
-    if (!(mn < NORM_SQ_MAX)) { /* Inf, NaN or huge */
+    if (!(f32_bits(mn) < BITS_NORM_SQ_MAX)) { /* Inf, NaN or huge */
         return reject(self, bad);
     }
     if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) == 0u) {
         /* start-up sample (acc usable, finite): sets the orientation directly */
-        const imuq_vec3_f32_t acc = {ax, ay, az};
-        const imuq_vec3_f32_t mag = {mx, my, mz};
         if (!g_finite) {
             return reject(self, IMUQ_ERR_NOT_FINITE);
         }
-        imuq_madgwick_first_sample_f32(self, acc, mag, use_mag);
+        if (self->startup != NULL) {
+            const float am[6] = {ax, ay, az, mx, my, mz};
+            self->startup(self, am, use_mag ? 1u : 0u);
+        }
         return IMUQ_OK;
     }
-    if (!use_mag || !(mn > NORM_SQ_MIN)) {
+    if (!use_mag || !(f32_bits(mn) > BITS_NORM_SQ_MIN)) {
         return imu_step(self, gx, gy, gz, ax, ay, az, IMUQ_SQRTF(an), dt_s,
                         use_mag ? IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY
                                 : IMUQ_MADGWICK_FLAG_INITIALISED);
     }
-    ra = 1.0f / IMUQ_SQRTF(an);
-    rm = 1.0f / IMUQ_SQRTF(mn);
-    return marg_step(self, gx, gy, gz, ax * ra, ay * ra, az * ra, mx * rm, my * rm, mz * rm,
-                     dt_s);
+    if (!bits_between(f32_bits(mn), BITS_MARG_MN_MIN, BITS_MARG_MN_MAX)) { /* extreme scale: use the unit field */
+        const float rm = 1.0f / IMUQ_SQRTF(mn);
+        mx *= rm;
+        my *= rm;
+        mz *= rm;
+        mn = 1.0f;
+    }
+    return marg_step(self, gx, gy, gz, ax, ay, az, IMUQ_SQRTF(an), mx, my, mz, 1.0f / mn, dt_s);
 }
 
 /* The usual sample is recognised and run inline (FAST_PATH); -Os builds leave it out and take
@@ -421,11 +596,9 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
         const float an = FMA(acc.z, acc.z, FMA(acc.y, acc.y, acc.x * acc.x));
         const float mn = FMA(mag.z, mag.z, FMA(mag.y, mag.y, mag.x * mag.x));
         if (usual_sample(self, an, dt_s) &&
-            bits_between(f32_bits(mn), BITS_NORM_SQ_MIN, BITS_NORM_SQ_MAX)) {
-            const float ra = 1.0f / IMUQ_SQRTF(an);
-            const float rm = 1.0f / IMUQ_SQRTF(mn);
-            return marg_step(self, gyr_rad_s.x, gyr_rad_s.y, gyr_rad_s.z, acc.x * ra,
-                             acc.y * ra, acc.z * ra, mag.x * rm, mag.y * rm, mag.z * rm, dt_s);
+            bits_between(f32_bits(mn), BITS_MARG_MN_MIN, BITS_MARG_MN_MAX)) {
+            return marg_step(self, gyr_rad_s.x, gyr_rad_s.y, gyr_rad_s.z, acc.x, acc.y, acc.z,
+                             IMUQ_SQRTF(an), mag.x, mag.y, mag.z, 1.0f / mn, dt_s);
         }
     }
 #endif
@@ -438,8 +611,7 @@ imuq_quat_f32_t imuq_madgwick_get_quat_f32(const imuq_madgwick_f32_t *self)
     if (self == NULL || !is_ready(self)) {
         return imuq_quat_identity_f32();
     }
-    return imuq_quat_mul_f32(imuq_madgwick_frame_from_nwu(self->earth),
-                             imuq_madgwick_nwu_quat(self));
+    return imuq_quat_mul_f32(frame_from_nwu(self->earth), nwu_quat(self));
 }
 
 imuq_vec3_f32_t imuq_madgwick_get_bias_f32(const imuq_madgwick_f32_t *self)
@@ -462,3 +634,159 @@ uint32_t imuq_madgwick_get_rejected_f32(const imuq_madgwick_f32_t *self)
 {
     return (self == NULL) ? 0u : self->rejected;
 }
+
+/* ---- the rarely used API (each function its own section) ---- */
+
+/* Saturation bound of the linear-acceleration inputs: far above any sensor, and low enough that
+ * acc - g_norm up and its rotation cannot overflow. */
+#define LIN_ACC_MAX 1e30f
+
+/* x - x is 0 for finite x and NaN for +-Inf and NaN. */
+static bool finite3(imuq_vec3_f32_t v)
+{
+    return IMUQ_ISFINITE((v.x - v.x) + (v.y - v.y) + (v.z - v.z));
+}
+
+imuq_status_t imuq_madgwick_set_quat_f32(imuq_madgwick_f32_t *self, imuq_quat_f32_t q)
+{
+    imuq_quat_f32_t n;
+    imuq_status_t st;
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    st = imuq_quat_normalize_f32(q, &n);
+    if (st != IMUQ_OK) {
+        return st;
+    }
+    store_quat(self, imuq_quat_mul_f32(imuq_quat_conj_f32(frame_from_nwu(self->earth)), n));
+    self->flags |= IMUQ_MADGWICK_FLAG_INITIALISED;
+    return IMUQ_OK;
+}
+
+imuq_status_t imuq_madgwick_get_euler_f32(const imuq_madgwick_f32_t *self, imuq_euler_f32_t *out)
+{
+    if (self == NULL || out == NULL) {
+        if (out != NULL) {
+            out->roll = 0.0f;
+            out->pitch = 0.0f;
+            out->yaw = 0.0f;
+        }
+        return IMUQ_ERR_NULL;
+    }
+    return imuq_quat_to_euler_f32(imuq_madgwick_get_quat_f32(self), out);
+}
+
+imuq_vec3_f32_t imuq_madgwick_get_gravity_f32(const imuq_madgwick_f32_t *self)
+{
+    const imuq_vec3_f32_t up = {0.0f, 0.0f, 1.0f};
+    if (self == NULL || !is_ready(self)) {
+        return up;
+    }
+    return imuq_quat_rotate_inv_f32(nwu_quat(self), up);
+}
+
+imuq_status_t imuq_madgwick_get_linear_accel_f32(const imuq_madgwick_f32_t *self,
+                                                 imuq_vec3_f32_t acc, float g_norm,
+                                                 imuq_vec3_f32_t *sensor, imuq_vec3_f32_t *earth)
+{
+    const imuq_vec3_f32_t zero = {0.0f, 0.0f, 0.0f};
+    imuq_vec3_f32_t lin;
+    imuq_status_t st = IMUQ_OK;
+    if (self == NULL) {
+        st = IMUQ_ERR_NULL;
+    } else if (!finite3(acc) || !IMUQ_ISFINITE(g_norm)) {
+        st = IMUQ_ERR_NOT_FINITE;
+    } else {
+        /* valid input: st stays IMUQ_OK */
+    }
+    if (st != IMUQ_OK) {
+        if (sensor != NULL) {
+            *sensor = zero;
+        }
+        if (earth != NULL) {
+            *earth = zero;
+        }
+        return st;
+    }
+    {
+        /* saturate acc and g_norm at +-LIN_ACC_MAX (one loop: the code stays small) */
+        float v[4];
+        imuq_vec3_f32_t a;
+        int i;
+        v[0] = acc.x;
+        v[1] = acc.y;
+        v[2] = acc.z;
+        v[3] = g_norm;
+        for (i = 0; i < 4; ++i) {
+            if (IMUQ_FABSF(v[i]) > LIN_ACC_MAX) {
+                v[i] = (v[i] > 0.0f) ? LIN_ACC_MAX : -LIN_ACC_MAX;
+            }
+        }
+        a.x = v[0];
+        a.y = v[1];
+        a.z = v[2];
+        lin = imuq_vec3_sub_f32(a, imuq_vec3_scale_f32(imuq_madgwick_get_gravity_f32(self), v[3]));
+    }
+    if (sensor != NULL) {
+        *sensor = lin;
+    }
+    if (earth != NULL) {
+        *earth = imuq_quat_rotate_f32(imuq_madgwick_get_quat_f32(self), lin);
+    }
+    return IMUQ_OK;
+}
+
+imuq_status_t imuq_madgwick_get_residual_f32(const imuq_madgwick_f32_t *self, imuq_vec3_f32_t acc,
+                                         imuq_vec3_f32_t mag, float *out)
+{
+    imuq_vec3_f32_t a;
+    imuq_vec3_f32_t m;
+    imuq_vec3_f32_t h;
+    imuq_vec3_f32_t b;
+    imuq_vec3_f32_t up;
+    imuq_vec3_f32_t v;
+    imuq_quat_f32_t q;
+    imuq_status_t st;
+    float fx;
+    float fy;
+    float fz;
+    float gx;
+    float gy;
+    float gz;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    *out = 0.0f;
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    st = imuq_vec3_normalize_f32(acc, &a);
+    if (st == IMUQ_OK) {
+        st = imuq_vec3_normalize_f32(mag, &m);
+    }
+    if (st != IMUQ_OK) {
+        return st;
+    }
+    q = nwu_quat(self);
+    h = imuq_quat_rotate_f32(q, m);
+    b.x = IMUQ_SQRTF(h.x * h.x + h.y * h.y);
+    b.y = 0.0f;
+    b.z = h.z;
+    up.x = 0.0f;
+    up.y = 0.0f;
+    up.z = 1.0f;
+    v = imuq_quat_rotate_inv_f32(q, up);
+    fx = v.x - a.x;
+    fy = v.y - a.y;
+    fz = v.z - a.z;
+    v = imuq_quat_rotate_inv_f32(q, b);
+    gx = v.x - m.x;
+    gy = v.y - m.y;
+    gz = v.z - m.z;
+    *out = IMUQ_SQRTF(fx * fx + fy * fy + fz * fz + gx * gx + gy * gy + gz * gz);
+    return IMUQ_OK;
+}
+

@@ -1,6 +1,6 @@
 /* Madgwick's filter in integer-only fixed point (see madgwick_q30.h and docs/filter.md).
  *
- * Same algorithm as src/madgwick_f32.c (Madgwick's gradient with the corrected magnetic
+ * Same algorithm as src/filter/madgwick_f32.c (Madgwick's gradient with the corrected magnetic
  * reference, NWU internally), with these number formats:
  * - state q: Q1.30, integrated with exact 64-bit products (the only place where the small
  *   per-step increments must not lose bits);
@@ -14,7 +14,7 @@
  *   (the filter case), else the general imuq_quat_normalize_q30.
  * No float, no double, no division. Right shifts of signed values go through asr(), which is
  * defined for negative values (complement trick) and compiles to one arithmetic shift.
- * The rarely used API (start-up from the first sample, set_quaternion, the raw-count updates,
+ * The rarely used API (start-up from the first sample, set_quat, the raw-count updates,
  * Euler, gravity, linear acceleration) is in madgwick_q30_util.c, so an application links
  * only what it uses. */
 #include "imuq/madgwick_q30.h"
@@ -209,21 +209,17 @@ imuq_status_t imuq_madgwick_init_q30(imuq_madgwick_q30_t *self,
     }
     self->ready = 0u;
     self->reserved = 0u;
-    if (cfg->beta < 0 || cfg->beta > 16 * IMUQ_RATE_Q25_ONE || cfg->zeta < 0 ||
-        cfg->zeta > 16 * IMUQ_RATE_Q25_ONE || cfg->dt_max == 0u || cfg->gyro_lsb_q37 <= 0) {
+    if (cfg->beta_rad_s_q25 < 0 || cfg->beta_rad_s_q25 > 16 * IMUQ_RATE_Q25_ONE ||
+        cfg->zeta_rad_s2_q25 < 0 || cfg->zeta_rad_s2_q25 > 16 * IMUQ_RATE_Q25_ONE ||
+        cfg->dt_max_s_uq32 == 0u || cfg->gyro_lsb_q37 <= 0) {
         return IMUQ_ERR_CONFIG;
     }
-    if (cfg->earth != IMUQ_EARTH_ENU && cfg->earth != IMUQ_EARTH_NED &&
-        cfg->earth != IMUQ_EARTH_NWU) {
+    if (!imuq_filter_earth_valid((int)cfg->earth) || !imuq_filter_start_valid((int)cfg->start)) {
         return IMUQ_ERR_CONFIG;
     }
-    if (cfg->start != IMUQ_MADGWICK_START_FIRST_SAMPLE &&
-        cfg->start != IMUQ_MADGWICK_START_IDENTITY) {
-        return IMUQ_ERR_CONFIG;
-    }
-    self->beta = cfg->beta;
-    self->zeta = cfg->zeta;
-    self->dt_max = cfg->dt_max;
+    self->beta = cfg->beta_rad_s_q25;
+    self->zeta = cfg->zeta_rad_s2_q25;
+    self->dt_max = cfg->dt_max_s_uq32;
     self->gyro_lsb_q37 = cfg->gyro_lsb_q37;
     self->earth = (uint8_t)cfg->earth;
     self->start = (uint8_t)cfg->start;

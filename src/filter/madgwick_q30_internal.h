@@ -1,13 +1,15 @@
-/* Internal: what src/madgwick_q30.c (init and the update path) and src/madgwick_q30_util.c
+/* Internal: what src/filter/madgwick_q30.c (init and the update path) and src/filter/madgwick_q30_util.c
  * (start-up from the first sample, set_quaternion, raw-count updates, Euler, gravity, linear
  * acceleration) share: integer helpers and state access. Integer-only. Not installed. */
 #ifndef IMUQ_INTERNAL_MADGWICK_Q30_H
 #define IMUQ_INTERNAL_MADGWICK_Q30_H
 
-#include "imuq/madgwick_q30.h"
-#include "fixed_internal.h"
+#include <stdbool.h>
 
-#define READY_MARK 0xA5u
+#include "imuq/madgwick_q30.h"
+#include "../math/fixed_internal.h"
+
+#define READY_MARK 1u /* the one init marker of the filters: ready == 1u */
 /* 1e-4 in Q30: |h_xy|^2 below this (unit m): field parallel to the vertical */
 #define MAG_HORIZ_SQ_MIN_Q30 107374
 #define SQRT_HALF_Q30 ((int32_t)759250125)

@@ -1,13 +1,13 @@
 /* Madgwick filter, integer-only fixed point: the rarely used part of the API (see
  * madgwick_q30.c for init and the update path): start-up from the first sample,
- * set_quaternion, the raw-count updates, Euler, gravity and linear acceleration. A separate
+ * set_quat, the residual, the raw-count updates, Euler, gravity and linear acceleration. A separate
  * object, so that an application links only what it calls. No float, no division. */
 #include <stddef.h>
 
 #include "imuq/madgwick_q30.h"
 #include "madgwick_q30_internal.h"
 
-imuq_status_t imuq_madgwick_set_quaternion_q30(imuq_madgwick_q30_t *self, imuq_quat_q30_t q)
+imuq_status_t imuq_madgwick_set_quat_q30(imuq_madgwick_q30_t *self, imuq_quat_q30_t q)
 {
     imuq_quat_q30_t n;
     imuq_status_t st;
@@ -157,5 +157,57 @@ imuq_status_t imuq_madgwick_get_linear_accel_q30(const imuq_madgwick_q30_t *self
     if (earth != NULL) {
         *earth = imuq_quat_rotate_q16(imuq_madgwick_get_quat_q30(self), lin);
     }
+    return IMUQ_OK;
+}
+
+/* |a - b|^2 in Q60 for Q1.30 vectors (|a|, |b| <= 1 + a few LSB: no overflow) */
+static uint64_t sq_dist_q60(imuq_vec3_q30_t a, imuq_vec3_q30_t b)
+{
+    const int64_t dx = (int64_t)a.x - (int64_t)b.x;
+    const int64_t dy = (int64_t)a.y - (int64_t)b.y;
+    const int64_t dz = (int64_t)a.z - (int64_t)b.z;
+    return (uint64_t)(dx * dx) + (uint64_t)(dy * dy) + (uint64_t)(dz * dz);
+}
+
+imuq_status_t imuq_madgwick_get_residual_q30(const imuq_madgwick_q30_t *self, imuq_vec3_q16_t acc,
+                                             imuq_vec3_q16_t mag, imuq_q16_t *out)
+{
+    const imuq_vec3_q30_t up = {0, 0, IMUQ_Q30_ONE};
+    imuq_vec3_q30_t a;
+    imuq_vec3_q30_t m;
+    imuq_vec3_q30_t h;
+    imuq_vec3_q30_t b;
+    imuq_quat_q30_t q;
+    imuq_status_t st;
+    uint64_t s;
+    if (out == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    *out = 0;
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (!is_ready(self)) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    st = imuq_vec3_direction_q16(acc, &a);
+    if (st == IMUQ_OK) {
+        st = imuq_vec3_direction_q16(mag, &m);
+    }
+    if (st != IMUQ_OK) {
+        return st;
+    }
+    q = nwu_quat(self);
+    /* the filter's own reference: b = (|h_xy|, 0, h_z) of h = R m (NWU) */
+    h = imuq_quat_rotate_q30(q, m);
+    b.x = (int32_t)imuq_isqrt_u64((uint64_t)((int64_t)h.x * h.x) + (uint64_t)((int64_t)h.y * h.y));
+    b.y = 0;
+    b.z = h.z;
+    /* |f|^2 / 2 in Q60: each of the two three-term sums is below 3 * 2^62, halved so that
+     * their sum fits uint64: s = |f|^2 2^59 */
+    s = (sq_dist_q60(imuq_quat_rotate_inv_q30(q, up), a) >> 1) +
+        (sq_dist_q60(imuq_quat_rotate_inv_q30(q, b), m) >> 1);
+    /* |f| in Q16 = sqrt(|f|^2 2^32) = sqrt(s / 2^27) */
+    *out = (imuq_q16_t)imuq_isqrt_u64(s >> 27);
     return IMUQ_OK;
 }

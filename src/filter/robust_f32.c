@@ -4,7 +4,7 @@
 
 #include <stddef.h>
 
-#include "imuq_math.h"
+#include "../math/imuq_math.h"
 
 /* The filter is written for fused multiply-add: on cores with a single-precision FMA
  * (Cortex-M4F/M7) it saves about 100 of the ~990 instructions of a MARG update. ISO C mode
@@ -39,92 +39,96 @@ const imuq_robust_config_f32_t imuq_robust_default_config_f32 = {
     .rest_gyr_rad_s = 2.0f * DEG_F,
     .rest_acc_m_s2 = 0.5f,
     .rest_rate_rad_s = 4.0f * DEG_F,
+    .bias_sigma_init_rad_s = 1.0f * DEG_F,
+    .bias_sigma_motion_rad_s = 0.1f * DEG_F,
+    .bias_sigma_rest_rad_s = 0.03f * DEG_F,
+    .bias_forget_s = 50.0f,
     .tau_bias_s = 3.0f,
     .bias_max_rad_s = 2.0f * DEG_F,
-    .jerk_m_s2 = 10.0f,
+    .bias_acc_m_s2 = 2.0f,
+    .jerk_m_s3 = 8000.0f,
     .jerk_hold_s = 0.03f,
     .tau_mag_ref_s = 20.0f,
     .mag_norm_rel = 0.06f,
     .mag_dip_rad = 0.2f,
-    .mag_new_field_s = 60.0f,
+    .mag_new_field_s = 20.0f,
+    .mag_new_field_rad = IMUQ_PI_F,
+    .mag_reject_max_s = 20.0f,
     .mag_latency_s = 0.0f,
+    .gyro_range_rad_s = 0.0f,
+    .clip_recover_s = 2.0f,
     .init_s = 1.0f,
     .dt_max_s = 0.5f,
     .earth = IMUQ_EARTH_ENU,
 };
 
-/* ---- small private helpers (float[4] quaternions w, x, y, z) ----------------------------- */
-static void qmul(const float a[4], const float b[4], float out[4])
+/* ---- small private helpers (quaternions w, x, y, z) ------------------------------------- */
+static imuq_quat_f32_t qmul(imuq_quat_f32_t a, imuq_quat_f32_t b)
 {
-    const float a0 = a[0];
-    const float a1 = a[1];
-    const float a2 = a[2];
-    const float a3 = a[3];
-    const float b0 = b[0];
-    const float b1 = b[1];
-    const float b2 = b[2];
-    const float b3 = b[3];
-    out[0] = FMA(-a3, b3, FMA(-a2, b2, FMA(-a1, b1, a0 * b0)));
-    out[1] = FMA(-a3, b2, FMA(a2, b3, FMA(a1, b0, a0 * b1)));
-    out[2] = FMA(a3, b1, FMA(a2, b0, FMA(-a1, b3, a0 * b2)));
-    out[3] = FMA(a3, b0, FMA(-a2, b1, FMA(a1, b2, a0 * b3)));
+    imuq_quat_f32_t o;
+    o.w = FMA(-a.z, b.z, FMA(-a.y, b.y, FMA(-a.x, b.x, a.w * b.w)));
+    o.x = FMA(-a.z, b.y, FMA(a.y, b.z, FMA(a.x, b.w, a.w * b.x)));
+    o.y = FMA(a.z, b.x, FMA(a.y, b.w, FMA(-a.x, b.z, a.w * b.y)));
+    o.z = FMA(a.z, b.w, FMA(-a.y, b.x, FMA(a.x, b.y, a.w * b.z)));
+    return o;
 }
 
-/* a (x) b for a with a[3] == 0 (the tilt correction has no vertical part) */
-static void qmul_z0(const float a[4], const float b[4], float out[4])
+/* a (x) b for a with a.z == 0 (the tilt correction has no vertical part) */
+static imuq_quat_f32_t qmul_z0(imuq_quat_f32_t a, imuq_quat_f32_t b)
 {
-    const float a0 = a[0];
-    const float a1 = a[1];
-    const float a2 = a[2];
-    const float b0 = b[0];
-    const float b1 = b[1];
-    const float b2 = b[2];
-    const float b3 = b[3];
-    out[0] = FMA(-a2, b2, FMA(-a1, b1, a0 * b0));
-    out[1] = FMA(a2, b3, FMA(a1, b0, a0 * b1));
-    out[2] = FMA(a2, b0, FMA(-a1, b3, a0 * b2));
-    out[3] = FMA(-a2, b1, FMA(a1, b2, a0 * b3));
+    imuq_quat_f32_t o;
+    o.w = FMA(-a.y, b.y, FMA(-a.x, b.x, a.w * b.w));
+    o.x = FMA(a.y, b.z, FMA(a.x, b.w, a.w * b.x));
+    o.y = FMA(a.y, b.w, FMA(-a.x, b.z, a.w * b.y));
+    o.z = FMA(-a.y, b.x, FMA(a.x, b.y, a.w * b.z));
+    return o;
 }
 
-/* q normalised in place; a degenerate q (cannot happen from unit inputs) becomes identity. */
-static void qnormalize(float q[4])
+/* q normalised; a degenerate q (cannot happen from unit inputs) becomes identity. */
+static imuq_quat_f32_t qnormalize(imuq_quat_f32_t q)
 {
-    const float w = q[0];
-    const float x = q[1];
-    const float y = q[2];
-    const float z = q[3];
-    const float n2 = FMA(z, z, FMA(y, y, FMA(x, x, w * w)));
+    const float n2 = FMA(q.z, q.z, FMA(q.y, q.y, FMA(q.x, q.x, q.w * q.w)));
+    imuq_quat_f32_t o = {1.0f, 0.0f, 0.0f, 0.0f};
     if (n2 > 1e-12f && n2 < 1e12f) {
         const float inv = 1.0f / IMUQ_SQRTF(n2);
-        q[0] = w * inv;
-        q[1] = x * inv;
-        q[2] = y * inv;
-        q[3] = z * inv;
-    } else {
-        q[0] = 1.0f;
-        q[1] = 0.0f;
-        q[2] = 0.0f;
-        q[3] = 0.0f;
+        o.w = q.w * inv;
+        o.x = q.x * inv;
+        o.y = q.y * inv;
+        o.z = q.z * inv;
     }
+    return o;
 }
 
-/* out = R(q) v for unit q: v + 2w (u x v) + 2 u x (u x v). Inputs are read into locals
- * first (out may alias v, and the compiler need not reload after each store). */
-static void qrotate(const float q[4], const float v[3], float out[3])
+/* q renormalised after a product of unit quaternions: |q|^2 = 1 + e with |e| ~ 1e-7, so one
+ * Newton step of 1/sqrt, (3 - |q|^2) / 2, is exact to ~e^2 and needs no square root or
+ * division. Anything further from unit (cannot happen from unit inputs) takes the exact path. */
+static imuq_quat_f32_t qrenorm(imuq_quat_f32_t q)
 {
-    const float w = q[0];
-    const float x = q[1];
-    const float y = q[2];
-    const float z = q[3];
+    const float n2 = FMA(q.z, q.z, FMA(q.y, q.y, FMA(q.x, q.x, q.w * q.w)));
+    if (!(IMUQ_FABSF(n2 - 1.0f) < 1e-3f)) {
+        return qnormalize(q);
+    }
+    const float f = FMA(-0.5f, n2, 1.5f);
+    imuq_quat_f32_t o;
+    o.w = q.w * f;
+    o.x = q.x * f;
+    o.y = q.y * f;
+    o.z = q.z * f;
+    return o;
+}
+
+/* out = R(q) v for unit q: v + 2w (u x v) + 2 u x (u x v); out may alias v. */
+static void qrotate(imuq_quat_f32_t q, const float v[3], float out[3])
+{
     const float vx = v[0];
     const float vy = v[1];
     const float vz = v[2];
-    const float tx = 2.0f * FMA(y, vz, -z * vy);
-    const float ty = 2.0f * FMA(z, vx, -x * vz);
-    const float tz = 2.0f * FMA(x, vy, -y * vx);
-    out[0] = FMA(w, tx, vx) + FMA(y, tz, -z * ty);
-    out[1] = FMA(w, ty, vy) + FMA(z, tx, -x * tz);
-    out[2] = FMA(w, tz, vz) + FMA(x, ty, -y * tx);
+    const float tx = 2.0f * FMA(q.y, vz, -q.z * vy);
+    const float ty = 2.0f * FMA(q.z, vx, -q.x * vz);
+    const float tz = 2.0f * FMA(q.x, vy, -q.y * vx);
+    out[0] = FMA(q.w, tx, vx) + FMA(q.y, tz, -q.z * ty);
+    out[1] = FMA(q.w, ty, vy) + FMA(q.z, tx, -q.x * tz);
+    out[2] = FMA(q.w, tz, vz) + FMA(q.x, ty, -q.y * tx);
 }
 
 /* atan2 with |error| < 1.2e-5 rad, odd in y and exact at 0, so a feedback loop driving it to
@@ -174,6 +178,11 @@ static float sq3(imuq_vec3_f32_t v)
     return FMA(v.z, v.z, FMA(v.y, v.y, v.x * v.x));
 }
 
+static float clampf(float v, float lim)
+{
+    return v > lim ? lim : (v < -lim ? -lim : v);
+}
+
 /* 2nd-order Butterworth low-pass, bilinear transform with prewarping: w_c = sqrt(2) / tau,
  * C = tan(w_c dt / 2), D = 1 + sqrt(2) C + C^2 (the textbook biquad b0 = C^2 / D, ...).
  * Increment form of the same system (trapezoidal rule on y' = v, v' = w^2 (x - y) - sqrt(2) w v
@@ -183,8 +192,8 @@ static float sq3(imuq_vec3_f32_t v)
 static inline void lp2_gains(float half_wc, float dt, float *k_e, float *k_p)
 {
     const float x = half_wc * dt;
-    /* C = tan(x): x < 0.1 rad at any sane rate (tau >= 20 dt); the series' next term is
-     * 2x^5/15 < 1.4e-6 relative */
+    /* C = tan(x): x < 0.1 rad at any sane rate (tau >= 20 dt); the series' next term,
+     * 2x^5/15, is below 1.4e-5 of x there */
     const float cc = x < 0.1f ? x * FMA(x * x, 1.0f / 3.0f, 1.0f) : IMUQ_SINF(x) / IMUQ_COSF(x);
     const float inv_d = 1.0f / FMA(cc, cc, FMA(SQRT2_F, cc, 1.0f));
     *k_e = cc * cc * inv_d;
@@ -204,6 +213,29 @@ static inline void lp2_step(float k_e, float k_p, float *y, float *lo, float *p,
     *y = yn;
     *p = p0 + dp;
     *u = x;
+}
+
+/* The filter's own channels of the same low-pass: the accelerometer keeps the trapezoidal
+ * input (previous input u), the rotation-matrix channels of the bias estimator use the current
+ * input twice (half a sample of extra delay against a group delay of tau: negligible), and
+ * neither carries the rounding residue (a few 1e-7 of a unit vector). */
+static inline void lp2_step_u(float k_e, float k_p, float *y, float *p, float *u, float x)
+{
+    const float y0 = *y;
+    const float p0 = *p;
+    const float dp = FMA(-k_p, p0, k_e * ((*u - y0) + (x - y0)));
+    *y = y0 + FMA(2.0f, p0, dp);
+    *p = p0 + dp;
+    *u = x;
+}
+
+static inline void lp2_step_x(float k_e, float k_p, float *y, float *p, float x)
+{
+    const float y0 = *y;
+    const float p0 = *p;
+    const float dp = FMA(-k_p, p0, 2.0f * k_e * (x - y0));
+    *y = y0 + FMA(2.0f, p0, dp);
+    *p = p0 + dp;
 }
 
 imuq_status_t imuq_robust_lp2_init_f32(imuq_robust_lp2_f32_t *lp, float tau_s, float dt_s, float y0)
@@ -260,34 +292,48 @@ static bool config_valid(const imuq_robust_config_f32_t *c)
     return in_range(c->tau_acc_s, 0.05f, 100.0f) && in_range(c->tau_heading_s, 0.05f, 1000.0f) &&
            in_range(c->rest_tau_s, 0.01f, 10.0f) && in_range(c->rest_min_s, 0.0f, 100.0f) &&
            in_range(c->rest_gyr_rad_s, 1e-9f, 10.0f) && in_range(c->rest_acc_m_s2, 1e-9f, 100.0f) &&
-           in_range(c->rest_rate_rad_s, 1e-9f, 10.0f) && in_range(c->tau_bias_s, 0.01f, 1000.0f) &&
-           in_range(c->bias_max_rad_s, 0.0f, 1.0f) && in_range(c->jerk_m_s2, 1e-9f, 1e6f) &&
+           in_range(c->rest_rate_rad_s, 1e-9f, 10.0f) &&
+           in_range(c->bias_sigma_init_rad_s, 0.0f, 1.0f) &&
+           in_range(c->bias_sigma_motion_rad_s, 0.0f, 1.0f) &&
+           in_range(c->bias_sigma_rest_rad_s, 1e-6f, 1.0f) &&
+           in_range(c->bias_forget_s, 1.0f, 1e5f) && in_range(c->tau_bias_s, 0.01f, 1000.0f) &&
+           in_range(c->bias_max_rad_s, 0.0f, 1.0f) && in_range(c->bias_acc_m_s2, 0.0f, 1000.0f) && in_range(c->jerk_m_s3, 1.0f, 1e9f) &&
            in_range(c->jerk_hold_s, 0.0f, 10.0f) && in_range(c->tau_mag_ref_s, 0.1f, 10000.0f) &&
            in_range(c->mag_norm_rel, 1e-6f, 1.0f) && in_range(c->mag_dip_rad, 1e-6f, 1.5f) &&
            in_range(c->mag_new_field_s, 0.1f, 10000.0f) &&
-           in_range(c->mag_latency_s, -0.1f, 0.1f) && in_range(c->init_s, 0.0f, 10.0f) &&
+           in_range(c->mag_new_field_rad, 0.01f, 10000.0f) &&
+           in_range(c->mag_reject_max_s, 0.1f, 10000.0f) &&
+           in_range(c->mag_latency_s, -0.1f, 0.1f) && in_range(c->gyro_range_rad_s, 0.0f, 1000.0f) &&
+           in_range(c->clip_recover_s, 0.0f, 100.0f) && in_range(c->init_s, 0.0f, 10.0f) &&
            in_range(c->dt_max_s, 1e-6f, 10.0f) &&
            (c->earth == IMUQ_EARTH_ENU || c->earth == IMUQ_EARTH_NED || c->earth == IMUQ_EARTH_NWU);
 }
 
 static void reset_state(imuq_robust_f32_t *s)
 {
+    const imuq_quat_f32_t id = {1.0f, 0.0f, 0.0f, 0.0f};
     for (int i = 0; i < 3; ++i) {
         s->bias[i] = 0.0f;
         s->gyr_lp[i] = 0.0f;
         s->acc_lp[i] = 0.0f;
         s->lp_y[i] = 0.0f;
-        s->lp_lo[i] = 0.0f;
         s->lp_p[i] = 0.0f;
         s->lp_u[i] = 0.0f;
-        s->acc_prev[i] = 0.0f;
+        s->theta_prev[i] = 0.0f;
     }
-    s->qg[0] = 1.0f;
-    s->qa[0] = 1.0f;
-    for (int i = 1; i < 4; ++i) {
-        s->qg[i] = 0.0f;
-        s->qa[i] = 0.0f;
+    for (int i = 0; i < 6; ++i) {
+        s->rl_y[i] = 0.0f;
+        s->rl_p[i] = 0.0f;
     }
+    /* P0 = sigma_init^2 I */
+    s->bias_p[0] = s->par.bias_p0;
+    s->bias_p[1] = 0.0f;
+    s->bias_p[2] = 0.0f;
+    s->bias_p[3] = s->par.bias_p0;
+    s->bias_p[4] = 0.0f;
+    s->bias_p[5] = s->par.bias_p0;
+    s->qg = id;
+    s->qa = id;
     s->delta = 0.0f;
     s->mag_norm = 0.0f;
     s->mag_dip = 0.0f;
@@ -296,9 +342,13 @@ static void reset_state(imuq_robust_f32_t *s)
     s->rest_t = 0.0f;
     s->gate_t = 0.0f;
     s->reject_t = 0.0f;
+    s->cand_t = 0.0f;
+    s->ref_e = 0.0f;
+    s->clip_t = 0.0f;
     s->t = 0.0f;
     s->acc_n = 0u;
     s->mag_n = 0u;
+    s->rl_ok = 0u;
     s->flags = 0u;
     s->rejected = 0u;
 }
@@ -313,27 +363,46 @@ imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_co
         return IMUQ_ERR_CONFIG;
     }
     imuq_robust_params_f32_t *p = &self->par;
+    const float s_m2 = cfg->bias_sigma_motion_rad_s * cfg->bias_sigma_motion_rad_s;
+    const float s_r2 = cfg->bias_sigma_rest_rad_s * cfg->bias_sigma_rest_rad_s;
     p->half_wc = SQRT_HALF_F / cfg->tau_acc_s;
     p->inv_tau_rest = 1.0f / cfg->rest_tau_s;
-    p->inv_tau_bias = 1.0f / cfg->tau_bias_s;
     p->inv_tau_ref = 1.0f / cfg->tau_mag_ref_s;
     p->inv_tau_head = 1.0f / cfg->tau_heading_s;
     p->rest_min_s = cfg->rest_min_s;
     p->rest_gyr_sq = cfg->rest_gyr_rad_s * cfg->rest_gyr_rad_s;
     p->rest_acc_sq = cfg->rest_acc_m_s2 * cfg->rest_acc_m_s2;
     p->rest_rate_sq = cfg->rest_rate_rad_s * cfg->rest_rate_rad_s;
+    /* Continuous-time Kalman filter of the bias: random walk of intensity q (the motion sigma
+     * is reached after bias_forget_s without observation), measurements of noise density r.
+     * Under continuous observation P settles at sqrt(q r); r = sigma^4 / q makes that sigma^2.
+     * Per sample: P += q dt, measurement variance r / dt, so the information gathered per
+     * second is the same at every sample rate. */
+    p->bias_p0 = cfg->bias_sigma_init_rad_s * cfg->bias_sigma_init_rad_s;
+    p->bias_q = (s_m2 > 0.0f ? s_m2 : s_r2) / cfg->bias_forget_s;
+    p->bias_r_motion = s_m2 > 0.0f ? s_m2 * s_m2 / p->bias_q : 0.0f;
+    p->bias_p_rest = s_r2;
+    p->tau_bias_s = cfg->tau_bias_s;
+    /* the heading correction lags a drift by tau_heading, the tilt correction by tau_acc: its
+     * rate is a proportionally less direct measurement */
+    p->bias_r_head = p->bias_r_motion * (cfg->tau_heading_s / cfg->tau_acc_s);
     p->bias_max = cfg->bias_max_rad_s;
-    p->jerk_sq = cfg->jerk_m_s2 * cfg->jerk_m_s2;
+    p->inv_bias_acc_sq = cfg->bias_acc_m_s2 > 0.0f ? 1.0f / (cfg->bias_acc_m_s2 * cfg->bias_acc_m_s2) : 0.0f;
+    p->jerk_m_s3 = cfg->jerk_m_s3;
     p->jerk_hold_s = cfg->jerk_hold_s;
     p->inv_norm_rel = 1.0f / cfg->mag_norm_rel;
     p->inv_dip = 1.0f / cfg->mag_dip_rad;
-    p->new_field_s = cfg->mag_new_field_s;
+    p->inv_new_field_s = 1.0f / cfg->mag_new_field_s;
+    p->inv_new_field_rad = 1.0f / cfg->mag_new_field_rad;
+    p->reject_max_s = cfg->mag_reject_max_s;
     p->latency_s = cfg->mag_latency_s;
+    p->clip_rad_s = 0.98f * cfg->gyro_range_rad_s;
+    p->clip_recover_s = cfg->clip_recover_s;
     p->init_s = cfg->init_s;
+    p->settle_s = cfg->init_s + 2.0f * cfg->tau_acc_s;
     p->dt_max_s = cfg->dt_max_s;
     self->earth = (uint8_t)cfg->earth;
-    self->reserved[0] = 0u;
-    self->reserved[1] = 0u;
+    self->reserved = 0u;
     reset_state(self);
     self->ready = 1u;
     return IMUQ_OK;
@@ -351,9 +420,75 @@ imuq_status_t imuq_robust_reset_f32(imuq_robust_f32_t *self)
     return IMUQ_OK;
 }
 
-/* Rest detection and bias learning; returns the flags it sets. */
+/* ---- bias: a Kalman filter on the three components --------------------------------------- */
+
+/* P += q dt on the diagonal, capped at P0 (nothing observed: the uncertainty grows back to
+ * the start-up value, not beyond). */
+static void bias_predict(imuq_robust_f32_t *s, float dt)
+{
+    const float q = s->par.bias_q * dt;
+    const float cap = s->par.bias_p0;
+    static const int diag[3] = {0, 3, 5};
+    for (int i = 0; i < 3; ++i) {
+        const float v = s->bias_p[diag[i]] + q;
+        s->bias_p[diag[i]] = v < cap ? v : cap;
+    }
+}
+
+/* P h for a measurement row h (3) */
+static void sym_mul(const float p[6], const float h[3], float out[3])
+{
+    out[0] = FMA(p[2], h[2], FMA(p[1], h[1], p[0] * h[0]));
+    out[1] = FMA(p[4], h[2], FMA(p[3], h[1], p[1] * h[0]));
+    out[2] = FMA(p[5], h[2], FMA(p[4], h[1], p[2] * h[0]));
+}
+
+/* One scalar measurement y = h . b + noise of variance r (sequential updates with a diagonal
+ * measurement covariance equal the joint update). The innovation is clipped to the bias
+ * clip, so one wild sample cannot throw the estimate. */
+static void bias_update1(imuq_robust_f32_t *s, const float h[3], float innov, float r)
+{
+    float ph[3];
+    sym_mul(s->bias_p, h, ph);
+    const float sv = FMA(ph[2], h[2], FMA(ph[1], h[1], FMA(ph[0], h[0], r)));
+    if (!(sv > 0.0f)) {
+        return;
+    }
+    const float inv = 1.0f / sv;
+    const float k0 = ph[0] * inv;
+    const float k1 = ph[1] * inv;
+    const float k2 = ph[2] * inv;
+    const float e = s->par.bias_max > 0.0f ? clampf(innov, s->par.bias_max) : innov;
+    s->bias[0] = FMA(k0, e, s->bias[0]);
+    s->bias[1] = FMA(k1, e, s->bias[1]);
+    s->bias[2] = FMA(k2, e, s->bias[2]);
+    /* P -= k (P h)^T, symmetric */
+    s->bias_p[0] = FMA(-k0, ph[0], s->bias_p[0]);
+    s->bias_p[1] = FMA(-k0, ph[1], s->bias_p[1]);
+    s->bias_p[2] = FMA(-k0, ph[2], s->bias_p[2]);
+    s->bias_p[3] = FMA(-k1, ph[1], s->bias_p[3]);
+    s->bias_p[4] = FMA(-k1, ph[2], s->bias_p[4]);
+    s->bias_p[5] = FMA(-k2, ph[2], s->bias_p[5]);
+}
+
+/* After a sample's updates: the bias within its clip, the covariance diagonal not rounded
+ * below zero. */
+static void bias_clip(imuq_robust_f32_t *s)
+{
+    const float m = s->par.bias_max;
+    if (m > 0.0f) { /* 0: no clip */
+        for (int i = 0; i < 3; ++i) {
+            s->bias[i] = clampf(s->bias[i], m);
+        }
+    }
+    s->bias_p[0] = s->bias_p[0] > 0.0f ? s->bias_p[0] : 0.0f;
+    s->bias_p[3] = s->bias_p[3] > 0.0f ? s->bias_p[3] : 0.0f;
+    s->bias_p[5] = s->bias_p[5] > 0.0f ? s->bias_p[5] : 0.0f;
+}
+
+/* Rest detection and the rest bias update; returns the flags it sets. */
 static uint32_t rest_step(imuq_robust_f32_t *s, float dt, const float g[3],
-                          const float a[3], bool acc_ok)
+                          const float a[3], bool acc_ok, float *dev_a2)
 {
     const imuq_robust_params_f32_t *c = &s->par;
     const float k_rest = gain1(dt, c->inv_tau_rest);
@@ -368,14 +503,14 @@ static uint32_t rest_step(imuq_robust_f32_t *s, float dt, const float g[3],
         dg2 = FMA(dg, dg, dg2);
         dr2 = FMA(dr, dr, dr2);
         if (acc_ok) {
-            const float al = FMA(k_rest, a[i] - s->acc_lp[i], s->acc_lp[i]);
-            const float da = a[i] - al;
-            s->acc_lp[i] = al;
+            const float da = a[i] - s->acc_lp[i];
+            s->acc_lp[i] = FMA(k_rest, da, s->acc_lp[i]);
             da2 = FMA(da, da, da2);
         }
     }
+    *dev_a2 = da2;
     if (acc_ok && dg2 < c->rest_gyr_sq && da2 < c->rest_acc_sq && dr2 < c->rest_rate_sq) {
-        if (s->rest_t < c->rest_min_s) {
+        if (s->rest_t < c->rest_min_s + c->tau_bias_s) {
             s->rest_t += dt;
         }
     } else {
@@ -384,18 +519,21 @@ static uint32_t rest_step(imuq_robust_f32_t *s, float dt, const float g[3],
     if (!(s->rest_t >= c->rest_min_s)) {
         return 0u;
     }
-    const float k_bias = gain1(dt, c->inv_tau_bias);
-    float b2 = 0.0f;
+    /* at rest the low-passed gyro measures the bias directly, one axis at a time */
+/* At rest the low-passed gyro measures the bias directly. Its gain is that of a time-weighted
+     * mean over the rest so far (growing memory: a short rest already counts fully) until that is
+     * slower than tau_bias; the bias covariance moves towards sigma_rest^2 at the same rate. */
+    const float t_learn = s->rest_t - c->rest_min_s + dt;
+    const float k = dt / (t_learn < c->tau_bias_s ? t_learn : c->tau_bias_s);
+    const float kb = k < 1.0f ? k : 1.0f;
     for (int i = 0; i < 3; ++i) {
-        s->bias[i] = FMA(k_bias, s->gyr_lp[i] - s->bias[i], s->bias[i]);
-        b2 = FMA(s->bias[i], s->bias[i], b2);
+        s->bias[i] = FMA(kb, s->gyr_lp[i] - s->bias[i], s->bias[i]);
     }
-    if (b2 > c->bias_max * c->bias_max) {
-        const float f = c->bias_max / IMUQ_SQRTF(b2);
-        for (int i = 0; i < 3; ++i) {
-            s->bias[i] *= f;
-        }
+    for (int i = 0; i < 6; ++i) {
+        const float target = (i == 0 || i == 3 || i == 5) ? c->bias_p_rest : 0.0f;
+        s->bias_p[i] = FMA(kb, target - s->bias_p[i], s->bias_p[i]);
     }
+    bias_clip(s);
     return IMUQ_ROBUST_FLAG_AT_REST | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
 }
 
@@ -403,9 +541,20 @@ static uint32_t rest_step(imuq_robust_f32_t *s, float dt, const float g[3],
  * where its truncation error is below 3e-13). */
 static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
 {
-    const float hx = 0.5f * dt * w[0];
-    const float hy = 0.5f * dt * w[1];
-    const float hz = 0.5f * dt * w[2];
+    /* rotation vector of this interval with the two-interval coning correction
+     * theta = a_k + (1/12) a_(k-1) x a_k (Bortz; Miller 1983): a sample is the mean rate over
+     * its interval, and the correction restores most of the non-commutativity of a rotation
+     * whose axis turns during the interval (fast rotation at a low sample rate). */
+    const float ax = dt * w[0];
+    const float ay = dt * w[1];
+    const float az = dt * w[2];
+    const float *pa = s->theta_prev;
+    const float hx = 0.5f * FMA(1.0f / 12.0f, FMA(pa[1], az, -pa[2] * ay), ax);
+    const float hy = 0.5f * FMA(1.0f / 12.0f, FMA(pa[2], ax, -pa[0] * az), ay);
+    const float hz = 0.5f * FMA(1.0f / 12.0f, FMA(pa[0], ay, -pa[1] * ax), az);
+    s->theta_prev[0] = ax;
+    s->theta_prev[1] = ay;
+    s->theta_prev[2] = az;
     const float p2 = FMA(hz, hz, FMA(hy, hy, hx * hx));
     float cs;
     float sc;
@@ -417,31 +566,56 @@ static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
         cs = IMUQ_COSF(p);
         sc = IMUQ_SINF(p) / p;
     }
-    const float dq[4] = {cs, sc * hx, sc * hy, sc * hz};
-    qmul(s->qg, dq, s->qg);
-    qnormalize(s->qg);
+    const imuq_quat_f32_t dq = {cs, sc * hx, sc * hy, sc * hz};
+    s->qg = qrenorm(qmul(s->qg, dq));
 }
 
-/* Accelerometer: jerk gate, low-pass in the quasi-inertial frame, tilt correction of q_a. */
-static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
+/* Rows 0 and 1 of R(q) (earth x and y components of the sensor axes). */
+static void rot_rows01(imuq_quat_f32_t q, float r[6])
+{
+    const float xx = q.x * q.x;
+    const float yy = q.y * q.y;
+    const float zz = q.z * q.z;
+    r[0] = 1.0f - 2.0f * (yy + zz);
+    r[1] = 2.0f * FMA(q.x, q.y, -q.w * q.z);
+    r[2] = 2.0f * FMA(q.x, q.z, q.w * q.y);
+    r[3] = 2.0f * FMA(q.x, q.y, q.w * q.z);
+    r[4] = 1.0f - 2.0f * (xx + zz);
+    r[5] = 2.0f * FMA(q.y, q.z, -q.w * q.x);
+}
+
+/* Accelerometer: tap gate, low-pass in the quasi-inertial frame, tilt correction of q_a, and
+ * the bias update in motion from that correction. */
+// NOLINTNEXTLINE(readability-function-cognitive-complexity): one accelerometer step of the filter (tap gate, initial mean, low-pass, tilt, bias update): splitting it would pass half the state through arguments
+static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float dev_a2,
+                         bool at_rest, imuq_quat_f32_t *q6_out)
 {
     const imuq_robust_params_f32_t *c = &s->par;
     uint32_t fl = 0u;
     float ai[3];
+    float k_e = 0.0f;
+    float k_p = 0.0f;
+    bool lp_ran = false;
     qrotate(s->qg, a, ai);
-    const float dx = a[0] - s->acc_prev[0];
-    const float dy = a[1] - s->acc_prev[1];
-    const float dz = a[2] - s->acc_prev[2];
-    const bool jerk = s->acc_n > 0u && FMA(dz, dz, FMA(dy, dy, dx * dx)) > c->jerk_sq;
-    s->acc_prev[0] = a[0];
-    s->acc_prev[1] = a[1];
-    s->acc_prev[2] = a[2];
-    if (jerk) {
+    /* a tap: jerk |da/dt| (a derivative in m/s^3, not a difference of samples, so the
+     * threshold means the same at every rate; at low rates the sensor's own averaging leaves
+     * less of a tap, and the gate fires less, as it should). Taken in the quasi-inertial frame,
+     * where gravity stands still however fast the sensor turns; lp_u holds the previous
+     * sample there. */
+    const float dx = ai[0] - s->lp_u[0];
+    const float dy = ai[1] - s->lp_u[1];
+    const float dz = ai[2] - s->lp_u[2];
+    const float jdt = c->jerk_m_s3 * dt;
+    const bool tap = s->acc_n > 0u && FMA(dz, dz, FMA(dy, dy, dx * dx)) > jdt * jdt;
+    if (tap) {
         s->gate_t = c->jerk_hold_s;
     }
     if (s->gate_t > 0.0f) {
         s->gate_t -= dt;
         fl |= IMUQ_ROBUST_FLAG_ACC_GATED;
+        for (int i = 0; i < 3; ++i) {
+            s->lp_u[i] = ai[i];
+        }
     } else if (s->t < c->init_s || s->acc_n == 0u) {
         /* initial alignment: running mean, rate state zero */
         if (s->acc_n < UINT16_MAX) {
@@ -450,49 +624,106 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt)
         const float kn = 1.0f / (float)s->acc_n;
         for (int i = 0; i < 3; ++i) {
             s->lp_y[i] = FMA(kn, ai[i] - s->lp_y[i], s->lp_y[i]);
-            s->lp_lo[i] = 0.0f;
             s->lp_p[i] = 0.0f;
             s->lp_u[i] = ai[i];
         }
     } else {
-        /* Butterworth in increment form (lp2_step): float32 holds its accuracy */
-        float k_e;
-        float k_p;
-        lp2_gains(c->half_wc, dt, &k_e, &k_p);
+        /* after clipping, while the accelerometer is quiet, the tilt follows it 10x faster:
+         * the strapdown lost track during the clipped burst, and the error would otherwise
+         * decay with tau_acc */
+        const bool fast = s->clip_t > 0.0f && dev_a2 < 16.0f * c->rest_acc_sq;
+        lp2_gains(fast ? 10.0f * c->half_wc : c->half_wc, dt, &k_e, &k_p);
         for (int i = 0; i < 3; ++i) {
-            lp2_step(k_e, k_p, &s->lp_y[i], &s->lp_lo[i], &s->lp_p[i], &s->lp_u[i], ai[i]);
+            lp2_step_u(k_e, k_p, &s->lp_y[i], &s->lp_p[i], &s->lp_u[i], ai[i]);
+        }
+        lp_ran = !fast;
+        if (fast) {
+            fl |= IMUQ_ROBUST_FLAG_CLIP_RECOVERY;
         }
     }
     /* tilt: rotate q_a so that R(q_a) y points up */
     float v[3];
+    float cx = 0.0f;
+    float cy = 0.0f;
     qrotate(s->qa, s->lp_y, v);
     const float n2 = FMA(v[2], v[2], FMA(v[1], v[1], v[0] * v[0]));
     if (n2 > ACC_MIN_SQ) {
         const float inv = 1.0f / IMUQ_SQRTF(n2);
         const float vz = v[2] * inv;
-        float corr[4];
+        imuq_quat_f32_t corr = {0.0f, 1.0f, 0.0f, 0.0f};
         if (vz > -0.999999f) {
             const float w = IMUQ_SQRTF(FMA(0.5f, vz, 0.5f));
             const float f = 0.5f * inv / w;
-            corr[0] = w;
-            corr[1] = v[1] * f;
-            corr[2] = -v[0] * f;
-            corr[3] = 0.0f;
-        } else {
-            corr[0] = 0.0f;
-            corr[1] = 1.0f;
-            corr[2] = 0.0f;
-            corr[3] = 0.0f;
+            corr.w = w;
+            corr.x = v[1] * f;
+            corr.y = -v[0] * f;
         }
-        qmul_z0(corr, s->qa, s->qa);
-        qnormalize(s->qa);
+        cx = 2.0f * corr.x;
+        cy = 2.0f * corr.y;
+        s->qa = qrenorm(qmul_z0(corr, s->qa));
     }
-    return fl;
+    /* Bias in motion. The tilt correction turns the estimate at the rate c (earth frame,
+     * horizontal); a residual bias b - b^ drifts the quasi-inertial frame at R (b - b^), seen
+     * through the same low-pass as gravity: c = LP[R] (b - b^) (b^ changes slowly against
+     * tau_acc, so LP[R b^] = LP[R] b^). The rows of LP[R] are the measurement rows and -c the
+     * innovation (VQF, Laidig & Seel 2023, uses the same model; the filter here is our own:
+     * continuous-time noise, sequential scalar updates). */
+    const imuq_quat_f32_t q6 = qmul(s->qa, s->qg);
+    *q6_out = q6;
+    if (!lp_ran) {
+        s->rl_ok = 0u; /* restart the rotation low-passes with the tilt low-pass */
+        return fl;
+    }
+    float r6[6];
+    rot_rows01(q6, r6);
+    if (s->rl_ok == 0u) {
+        for (int i = 0; i < 6; ++i) {
+            s->rl_y[i] = r6[i];
+            s->rl_p[i] = 0.0f;
+        }
+        s->rl_ok = 1u;
+        return fl;
+    }
+    for (int i = 0; i < 6; ++i) {
+        lp2_step_x(k_e, k_p, &s->rl_y[i], &s->rl_p[i], r6[i]);
+    }
+    /* no motion updates while the tilt low-pass still settles from its start (a start in
+     * motion leaves a tilt error that decays with tau_acc: it would read as bias) */
+    if (at_rest || !(c->bias_r_motion > 0.0f) || s->clip_t > 0.0f || s->t < c->settle_s) {
+        return fl;
+    }
+    const float inv_dt = 1.0f / dt;
+    /* noise-aware: the correction rate is the noisier the more linear acceleration the
+     * accelerometer carries (its deviation from the rest low-pass, a band-limited measure) */
+    const float r = c->bias_r_motion * inv_dt * FMA(dev_a2, c->inv_bias_acc_sq, 1.0f);
+    /* a drift R (b - b^) about earth x is undone by a correction of the opposite sign */
+    bias_update1(s, &s->rl_y[0], -cx * inv_dt, r);
+    bias_update1(s, &s->rl_y[3], -cy * inv_dt, r);
+    bias_clip(s);
+    return fl | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
 }
 
-/* Magnetometer: disturbance weighting, reference learning, heading. Returns flags. */
-static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
-                         const float w[3], float dt)
+/* Rows 2 of R(q) (earth z components of the sensor axes). */
+static void rot_row2(imuq_quat_f32_t q, float r[3])
+{
+    r[0] = 2.0f * FMA(q.x, q.z, -q.w * q.y);
+    r[1] = 2.0f * FMA(q.y, q.z, q.w * q.x);
+    r[2] = 1.0f - 2.0f * FMA(q.x, q.x, q.y * q.y);
+}
+
+/* Evidence a field sample adds while consistent: time, and the angle turned (a homogeneous
+ * field keeps norm and dip while the sensor turns). */
+static float evidence(const float w[3], float dt, const imuq_robust_params_f32_t *c)
+{
+    const float wr = IMUQ_SQRTF(FMA(w[2], w[2], FMA(w[1], w[1], w[0] * w[0])));
+    return dt * FMA(wr, c->inv_new_field_rad, c->inv_new_field_s);
+}
+
+/* Magnetometer: disturbance weighting, reference learning, new fields, heading, and the
+ * vertical bias component from the heading correction. Returns flags. */
+// NOLINTNEXTLINE(readability-function-cognitive-complexity): one magnetometer step (references, candidate evidence, fallback weight, heading, bias): the branches are the documented cases of docs/robust-filter.md
+static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float w[3], float dt,
+                         bool bias_ok, imuq_quat_f32_t q6)
 {
     const imuq_robust_params_f32_t *c = &s->par;
     float m[3] = {m_in[0], m_in[1], m_in[2]};
@@ -502,9 +733,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
         m[1] = FMA(td, FMA(m_in[2], w[0], -m_in[0] * w[2]), m[1]);
         m[2] = FMA(td, FMA(m_in[0], w[1], -m_in[1] * w[0]), m[2]);
     }
-    float q6[4];
     float me[3];
-    qmul(s->qa, s->qg, q6);
     qrotate(q6, m, me);
     const float h2 = FMA(me[1], me[1], me[0] * me[0]);
     const float n2 = FMA(me[2], me[2], h2);
@@ -518,23 +747,18 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
     uint32_t fl = 0u;
     /* Growing memory: the references and the heading are means of everything seen, weighted
      * in proportion to time (gain 2 / (n + 1): sample i of n weighs i), until that is slower
-     * than their configured time constants, i.e. while the elapsed time is below twice the time
-     * constant. None of them is frozen by the first second: after a start in motion the tilt,
-     * hence the measured dip and heading, is still converging then (tau_acc), and a dip
-     * reference fixed from it would reject the true field for mag_new_field_s; the later, better
-     * samples weigh more. At rest from the start this is as exact as a plain mean. */
+     * than their configured time constants (docs/robust-filter.md, "Start in motion"). */
     if (s->mag_n < UINT16_MAX) {
         s->mag_n++;
     }
-    /* n saturated (65535 samples): the configured time constants alone, however long */
     const float kn = s->mag_n < UINT16_MAX ? 2.0f / ((float)s->mag_n + 1.0f) : 0.0f;
     const float kt = dt * c->inv_tau_ref;
     const float k_ref = kn > kt ? kn : kt;
     const float kh = gain1(dt, c->inv_tau_head);
     const float k_head = kn > kh ? kn : kh;
-    if (s->mag_n == 1u || s->t < c->init_s) {
-        /* initial alignment (or the first field sample ever, e.g. after IMU-only updates):
-         * nothing to compare with yet, every sample counts fully */
+    if (s->mag_n == 1u) {
+        /* the first field sample ever: nothing to compare with yet */
+        s->ref_e = 0.0f;
         s->mag_norm = FMA(k_ref, norm - s->mag_norm, s->mag_norm);
         s->mag_dip = FMA(k_ref, dip - s->mag_dip, s->mag_dip);
         s->cand_norm = s->mag_norm;
@@ -555,31 +779,75 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3],
         s->cand_norm = norm;
         s->cand_dip = dip;
         s->reject_t = 0.0f;
+        s->cand_t = 0.0f;
+        if (s->ref_e < 1.0f) {
+            s->ref_e = FMA(wt, evidence(w, dt, c), s->ref_e);
+        }
     } else {
         fl |= IMUQ_ROBUST_FLAG_MAG_REJECTED;
-        /* a new field is a candidate while it stays within the thresholds of itself */
+        if (s->reject_t < c->reject_max_s) {
+            s->reject_t += dt;
+        }
+        /* A new field is a candidate while it stays within the thresholds of itself; the time
+         * it needs grows as it is less steady (a clean new field: mag_new_field_s). */
         const float cn = (norm - s->cand_norm) * c->inv_norm_rel / s->cand_norm;
         const float cd = (dip - s->cand_dip) * c->inv_dip;
-        if (cn * cn < 1.0f && cd * cd < 1.0f) {
-            s->cand_norm = FMA(k_ref, norm - s->cand_norm, s->cand_norm);
-            s->cand_dip = FMA(k_ref, dip - s->cand_dip, s->cand_dip);
-            s->reject_t += dt;
-            if (s->reject_t >= c->new_field_s) {
+        const float cs = FMA(cd, cd, cn * cn);
+        /* Against an established reference, a candidate must also point where the heading
+         * estimate says north is: the Earth's field keeps its horizontal direction from one
+         * place to the next, a magnet or a steel part turns it. (A young reference, as at a
+         * start next to a magnet, has no heading worth defending.) */
+        const bool agrees = s->ref_e < 1.0f || IMUQ_FABSF(err) * c->inv_dip < 1.0f;
+        if (cs < 1.0f && !agrees) {
+            s->cand_norm = FMA(gain1(dt, c->inv_tau_rest), norm - s->cand_norm, s->cand_norm);
+            s->cand_dip = FMA(gain1(dt, c->inv_tau_rest), dip - s->cand_dip, s->cand_dip);
+        } else if (cs < 1.0f) {
+            const float kc = gain1(dt, c->inv_tau_rest);
+            s->cand_norm = FMA(kc, norm - s->cand_norm, s->cand_norm);
+            s->cand_dip = FMA(kc, dip - s->cand_dip, s->cand_dip);
+            /* evidence: time, and above all rotation, during which the candidate stayed
+             * consistent. A homogeneous field keeps its norm and dip while the sensor turns;
+             * the field near a magnet or a steel part changes as the sensor moves. */
+            s->cand_t = FMA(1.0f - cs, evidence(w, dt, c), s->cand_t);
+            /* A reference with little evidence of its own (a start next to a magnet, a field
+             * seen only briefly) gives way as soon as the candidate has more. */
+            if (s->cand_t >= 1.0f || s->cand_t > s->ref_e) {
                 s->mag_norm = s->cand_norm;
                 s->mag_dip = s->cand_dip;
+                s->ref_e = s->cand_t < 1.0f ? s->cand_t : 1.0f;
                 s->reject_t = 0.0f;
+                s->cand_t = 0.0f;
+                /* the heading was built on the old field: learn it afresh, fast */
+                s->mag_n = 1u;
                 fl |= IMUQ_ROBUST_FLAG_MAG_NEW_FIELD;
             }
         } else {
             s->cand_norm = norm;
             s->cand_dip = dip;
-            s->reject_t = 0.0f;
+            s->cand_t = 0.0f;
+        }
+        if (s->reject_t >= c->reject_max_s) {
+            /* rejected for long: a field that is merely noisy is still the best heading
+             * reference there is, so it keeps a small weight that falls with its deviation */
+            wt = 0.5f / (1.0f + FMA(dd, dd, dn * dn));
         }
     }
-    s->delta = wrap_pi(FMA(k_head * wt, err, s->delta));
+    const float corr = k_head * wt * err;
+    s->delta = wrap_pi(s->delta + corr);
+    /* only once the heading loop runs at its own time constant: while the growing memory
+     * (start-up, a new field) still pulls the heading in, the correction is that initial
+     * error, not a drift */
+    if (bias_ok && c->bias_r_motion > 0.0f && wt > 0.0f && kn <= kh) {
+        /* the heading correction rate corr / dt undoes a vertical drift R_z (b - b^) */
+        float h[3];
+        rot_row2(q6, h);
+        bias_update1(s, h, -corr / dt, c->bias_r_head / (dt * wt));
+        bias_clip(s);
+    }
     return fl;
 }
 
+// NOLINTNEXTLINE(readability-function-cognitive-complexity): the bad-input contract of both updates in one place (docs/reliability.md)
 static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_vec3_f32_t acc,
                             const imuq_vec3_f32_t *mag, float dt)
 {
@@ -619,24 +887,40 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
             self->acc_lp[i] = a[i];
         }
     }
-    fl |= rest_step(self, dt, g, a, acc_ok);
+    const float clip = self->par.clip_rad_s;
+    if (clip > 0.0f && (IMUQ_FABSF(g[0]) >= clip || IMUQ_FABSF(g[1]) >= clip ||
+                        IMUQ_FABSF(g[2]) >= clip)) {
+        fl |= IMUQ_ROBUST_FLAG_GYRO_CLIPPED;
+        self->clip_t = self->par.clip_recover_s;
+    } else if (self->clip_t > 0.0f) {
+        self->clip_t -= dt;
+    } else {
+        /* no clipping */
+    }
+    bias_predict(self, dt);
+    float dev_a2 = 0.0f;
+    const uint32_t rest_fl = rest_step(self, dt, g, a, acc_ok, &dev_a2);
+    fl |= rest_fl;
     const float w[3] = {g[0] - self->bias[0], g[1] - self->bias[1], g[2] - self->bias[2]};
     strapdown(self, w, dt);
+    imuq_quat_f32_t q6;
     if (acc_ok) {
-        fl |= acc_step(self, a, dt);
+        fl |= acc_step(self, a, dt, dev_a2, rest_fl != 0u, &q6);
         fl |= IMUQ_ROBUST_FLAG_INITIALISED;
     } else {
         fl |= IMUQ_ROBUST_FLAG_GYRO_ONLY;
+        q6 = qmul(self->qa, self->qg);
     }
     if (mag != NULL) {
         const float m[3] = {mag->x, mag->y, mag->z};
         if (self->acc_n > 0u) {
-            fl |= mag_step(self, m, w, dt);
+            fl |= mag_step(self, m, w, dt,
+                           rest_fl == 0u && self->clip_t <= 0.0f && self->t >= self->par.init_s, q6);
         } else {
             fl |= IMUQ_ROBUST_FLAG_IMU_ONLY;
         }
     }
-    if (self->t < self->par.init_s) {
+    if (self->t < self->par.settle_s) {
         self->t += dt;
     }
     if (self->t <= 0.0f) {
@@ -659,40 +943,87 @@ imuq_status_t imuq_robust_update_marg_f32(imuq_robust_f32_t *self, imuq_vec3_f32
     return update(self, gyr_rad_s, acc_m_s2, &mag, dt_s);
 }
 
-/* Estimate in ENU as float[4]. */
-static void quat_enu(const imuq_robust_f32_t *s, float q[4])
+/* ENU <-> output frame: q_out = r (x) q_enu */
+static imuq_quat_f32_t frame_rot(uint8_t earth)
+{
+    imuq_quat_f32_t r = {1.0f, 0.0f, 0.0f, 0.0f};
+    if ((imuq_earth_frame_t)earth == IMUQ_EARTH_NWU) {
+        r.w = SQRT_HALF_F;
+        r.z = -SQRT_HALF_F;
+    } else if ((imuq_earth_frame_t)earth == IMUQ_EARTH_NED) {
+        r.w = 0.0f;
+        r.x = SQRT_HALF_F;
+        r.y = SQRT_HALF_F;
+    } else {
+        /* ENU: the internal frame */
+    }
+    return r;
+}
+
+/* Estimate in ENU. */
+static imuq_quat_f32_t quat_enu(const imuq_robust_f32_t *s)
 {
     const float h = 0.5f * s->delta;
-    const float qz[4] = {IMUQ_COSF(h), 0.0f, 0.0f, IMUQ_SINF(h)};
-    float t[4];
-    qmul(s->qa, s->qg, t);
-    qmul(qz, t, q);
-    qnormalize(q);
+    const imuq_quat_f32_t qz = {IMUQ_COSF(h), 0.0f, 0.0f, IMUQ_SINF(h)};
+    return qnormalize(qmul(qz, qmul(s->qa, s->qg)));
 }
 
 imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self)
 {
     imuq_quat_f32_t out = {1.0f, 0.0f, 0.0f, 0.0f};
-    if (self == NULL || self->ready != 1u) {
+    if (self == NULL || self->ready != 1u || (self->flags & IMUQ_ROBUST_FLAG_INITIALISED) == 0u) {
+        /* before init and before the first sample sets the orientation: identity in every
+         * earth frame (as the Madgwick filters) */
         return out;
     }
-    float q[4];
-    quat_enu(self, q);
-    if ((imuq_earth_frame_t)self->earth == IMUQ_EARTH_NWU) {
-        const float r[4] = {SQRT_HALF_F, 0.0f, 0.0f, -SQRT_HALF_F};
-        qmul(r, q, q);
-    } else if ((imuq_earth_frame_t)self->earth == IMUQ_EARTH_NED) {
-        const float r[4] = {0.0f, SQRT_HALF_F, SQRT_HALF_F, 0.0f};
-        qmul(r, q, q);
-    } else {
-        /* ENU: the internal frame */
+    return qnormalize(qmul(frame_rot(self->earth), quat_enu(self)));
+}
+
+imuq_status_t imuq_robust_set_quat_f32(imuq_robust_f32_t *self, imuq_quat_f32_t q)
+{
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
     }
-    qnormalize(q);
-    out.w = q[0];
-    out.x = q[1];
-    out.y = q[2];
-    out.z = q[3];
-    return out;
+    if (self->ready != 1u) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    imuq_quat_f32_t qn;
+    const imuq_status_t st = imuq_quat_normalize_f32(q, &qn); /* any non-zero finite scale */
+    if (st != IMUQ_OK) {
+        return st;
+    }
+    /* q_enu = r* (x) q; held as q_g with no tilt or heading correction on top. The tilt
+     * low-pass restarts at the orientation's gravity (the estimate does not jump back), the
+     * heading memory restarts (the field is compared with the new heading). */
+    imuq_quat_f32_t rc = frame_rot(self->earth);
+    rc.x = -rc.x;
+    rc.y = -rc.y;
+    rc.z = -rc.z;
+    const imuq_quat_f32_t id = {1.0f, 0.0f, 0.0f, 0.0f};
+    self->qg = qnormalize(qmul(rc, qn));
+    self->qa = id;
+    self->delta = 0.0f;
+    /* R(q_g) a_S of a sensor at rest in that orientation is "up" times g */
+    const float lp_norm2 = FMA(self->lp_y[2], self->lp_y[2],
+                               FMA(self->lp_y[1], self->lp_y[1], self->lp_y[0] * self->lp_y[0]));
+    const float gref = lp_norm2 > 1.0f ? IMUQ_SQRTF(lp_norm2) : 9.81f;
+    for (int i = 0; i < 3; ++i) {
+        self->lp_y[i] = 0.0f;
+        self->lp_p[i] = 0.0f;
+        self->lp_u[i] = 0.0f;
+    }
+    self->lp_y[2] = gref;
+    self->lp_u[2] = gref;
+    if (self->acc_n == 0u) {
+        self->acc_n = 1u;
+    }
+    if (self->t < self->par.init_s) {
+        self->t = self->par.init_s; /* an orientation is given: no initial alignment */
+    }
+    self->rl_ok = 0u;
+    self->mag_n = 0u;
+    self->flags |= IMUQ_ROBUST_FLAG_INITIALISED;
+    return IMUQ_OK;
 }
 
 imuq_status_t imuq_robust_get_euler_f32(const imuq_robust_f32_t *self, imuq_euler_f32_t *out)
@@ -714,12 +1045,12 @@ imuq_vec3_f32_t imuq_robust_get_gravity_f32(const imuq_robust_f32_t *self)
     if (self == NULL || self->ready != 1u) {
         return up;
     }
-    float q[4];
-    quat_enu(self, q);
-    /* R(q)^T (0, 0, 1): the third row of R(q) */
-    up.x = 2.0f * FMA(q[1], q[3], -q[0] * q[2]);
-    up.y = 2.0f * FMA(q[2], q[3], q[0] * q[1]);
-    up.z = FMA(q[3], q[3], FMA(-q[2], q[2], FMA(-q[1], q[1], q[0] * q[0])));
+    /* R(q)^T (0, 0, 1): the third row of R(q), as the bias update's heading row */
+    float r[3];
+    rot_row2(quat_enu(self), r);
+    up.x = r[0];
+    up.y = r[1];
+    up.z = r[2];
     return up;
 }
 
@@ -732,6 +1063,53 @@ imuq_vec3_f32_t imuq_robust_get_bias_f32(const imuq_robust_f32_t *self)
         b.z = self->bias[2];
     }
     return b;
+}
+
+/* |components| beyond this saturate in get_linear_accel, so the outputs stay finite */
+#define LIN_ACC_MAX 1e30f
+
+imuq_status_t imuq_robust_get_linear_accel_f32(const imuq_robust_f32_t *self, imuq_vec3_f32_t acc,
+                                               float g_norm, imuq_vec3_f32_t *sensor,
+                                               imuq_vec3_f32_t *earth)
+{
+    const imuq_vec3_f32_t zero = {0.0f, 0.0f, 0.0f};
+    imuq_status_t st = IMUQ_OK;
+    if (self == NULL) {
+        st = IMUQ_ERR_NULL;
+    } else if (!(probe3(acc) + (g_norm - g_norm) >= 0.0f)) {
+        st = IMUQ_ERR_NOT_FINITE;
+    } else {
+        /* valid input */
+    }
+    if (st != IMUQ_OK) {
+        if (sensor != NULL) {
+            *sensor = zero;
+        }
+        if (earth != NULL) {
+            *earth = zero;
+        }
+        return st;
+    }
+    float v[4] = {acc.x, acc.y, acc.z, g_norm};
+    for (int i = 0; i < 4; ++i) {
+        v[i] = clampf(v[i], LIN_ACC_MAX);
+    }
+    const imuq_vec3_f32_t up = imuq_robust_get_gravity_f32(self);
+    imuq_vec3_f32_t lin;
+    lin.x = FMA(-v[3], up.x, v[0]);
+    lin.y = FMA(-v[3], up.y, v[1]);
+    lin.z = FMA(-v[3], up.z, v[2]);
+    if (sensor != NULL) {
+        *sensor = lin;
+    }
+    if (earth != NULL) {
+        float le[3] = {lin.x, lin.y, lin.z};
+        qrotate(imuq_robust_get_quat_f32(self), le, le);
+        earth->x = le[0];
+        earth->y = le[1];
+        earth->z = le[2];
+    }
+    return IMUQ_OK;
 }
 
 uint32_t imuq_robust_get_flags_f32(const imuq_robust_f32_t *self)

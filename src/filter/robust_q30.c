@@ -2,7 +2,7 @@
  * that of robust_f32.c step for step; docs/robust-filter.md ("Fixed point") lists the internal
  * formats. No float or double anywhere in this file. */
 #include "imuq/robust_q30.h"
-#include "fixed_internal.h"
+#include "../math/fixed_internal.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -18,7 +18,6 @@
 /* vz (Q30) at or below -0.999999: upside down, turn about x */
 #define VZ_FLIP_Q30 (-1073740750)
 
-#define US_PER_S 1000000u
 
 /* Powers of two as plain constants (a left shift of a signed 1 is MISRA 10.1). */
 #define P2_14 16384
@@ -32,27 +31,35 @@
 #define P2_29_I64 ((int64_t)536870912)
 #define P2_30_I64 ((int64_t)1073741824)
 #define P2_31_I64 ((int64_t)2147483648)
-#define P2_45_I64 ((int64_t)35184372088832)
 
 const imuq_robust_config_q30_t imuq_robust_default_config_q30 = {
     .tau_acc_s_q16 = 3 * 65536,
     .tau_heading_s_q16 = 10 * 65536,
     .rest_tau_s_q16 = 32768,
     .rest_min_s_q16 = 98304,
-    .rest_gyr_q25 = 1171271,  /* 2 deg/s */
-    .rest_acc_q16 = 32768,    /* 0.5 m/s^2 */
-    .rest_rate_q25 = 2342541, /* 4 deg/s */
+    .rest_gyr_rad_s_q25 = 1171271,  /* 2 deg/s */
+    .rest_acc_m_s2_q16 = 32768,     /* 0.5 m/s^2 */
+    .rest_rate_rad_s_q25 = 2342541, /* 4 deg/s */
+    .bias_sigma_init_rad_s_q25 = 585636,  /* 1 deg/s */
+    .bias_sigma_motion_rad_s_q25 = 58564, /* 0.1 deg/s */
+    .bias_sigma_rest_rad_s_q25 = 17569,   /* 0.03 deg/s */
+    .bias_forget_s_q16 = 50 * 65536,
     .tau_bias_s_q16 = 3 * 65536,
-    .bias_max_q25 = 1171271, /* 2 deg/s */
-    .jerk_q16 = 10 * 65536,
+    .bias_max_rad_s_q25 = 1171271, /* 2 deg/s */
+    .bias_acc_m_s2_q16 = 2 * 65536,
+    .jerk_m_s3_q8 = (int32_t)8000 * 256, /* 16-bit int targets: the product in 32 bits */
     .jerk_hold_s_q16 = 1966, /* 0.03 s */
     .tau_mag_ref_s_q16 = 20 * 65536,
     .mag_norm_rel_q30 = 64424509, /* 0.06 */
-    .mag_dip_q29 = 107374182,     /* 0.2 rad */
-    .mag_new_field_s_q16 = 60 * 65536,
+    .mag_dip_rad_q29 = 107374182, /* 0.2 rad */
+    .mag_new_field_s_q16 = 20 * 65536,
+    .mag_new_field_rad_q16 = 205887, /* pi */
+    .mag_reject_max_s_q16 = 20 * 65536,
     .mag_latency_s_q16 = 0,
+    .gyro_range_rad_s_q25 = 0,
+    .clip_recover_s_q16 = 2 * 65536,
     .init_s_q16 = 65536,
-    .dt_max_s_q16 = 32768,
+    .dt_max_s_uq32 = 0x80000000u, /* 0.5 s */
     .earth = IMUQ_EARTH_ENU,
 };
 
@@ -431,21 +438,123 @@ static int32_t wrap_q29(int64_t a)
     return sat32(a);
 }
 
+
+static int32_t clamp_abs(int32_t v, int32_t lim)
+{
+    return v > lim ? lim : (v < -lim ? -lim : v);
+}
+
+/* floor(sqrt(n)) for a uint64 (bit by bit) */
+static uint32_t isqrt64(uint64_t n)
+{
+    uint64_t rem = n;
+    uint64_t root = 0u;
+    uint64_t bit = (uint64_t)1u << 62;
+    while (bit > rem) {
+        bit >>= 2;
+    }
+    while (bit != 0u) {
+        if (rem >= root + bit) {
+            rem -= root + bit;
+            root = (root >> 1) + bit;
+        } else {
+            root >>= 1;
+        }
+        bit >>= 2;
+    }
+    return (uint32_t)root;
+}
+
+/* a * b * 2^sh (sh may be negative), saturated at 2^62; a is reduced to 32 bits first
+ * (relative precision 2^-31, for the noise densities) */
+static uint64_t mul_pow2_sat(uint64_t a, uint32_t b, int sh)
+{
+    int e = sh;
+    uint64_t x = a;
+    while (x > (uint64_t)UINT32_MAX) {
+        x >>= 1;
+        ++e;
+    }
+    uint64_t p = umul64((uint32_t)x, b);
+    const uint64_t lim = (uint64_t)1u << 62;
+    if (p == 0u) {
+        return 0u;
+    }
+    while (e > 0) {
+        if (p >= lim) {
+            return lim;
+        }
+        p <<= 1;
+        --e;
+    }
+    if (e < 0) {
+        const unsigned r = (unsigned)(-e);
+        p = r >= 64u ? 0u : ((p >> (r - 1u)) + 1u) >> 1;
+    }
+    return p < lim ? p : lim;
+}
+
+/* 1/x ~ m 2^-e for x > 0: x normalised to 16 bits and one 32-bit division (relative
+ * precision ~2^-15, ample for a Kalman gain). */
+static uint32_t recip(uint64_t x, int *e)
+{
+    int sh = 0;
+    uint64_t n = x;
+    while (n >= 65536u) {
+        n >>= 1;
+        ++sh;
+    }
+    while (n < 32768u) {
+        n <<= 1;
+        --sh;
+    }
+    *e = 32 + sh;
+    return UINT32_MAX / (uint32_t)n;
+}
+
+/* x 2^-n for a signed 64-bit x, n possibly <= 0 (then a saturated left shift), to int32 */
+static int32_t shift_sat32(int64_t x, int n)
+{
+    if (n > 62) {
+        return 0;
+    }
+    if (n > 0) {
+        return rsh32(x, (unsigned)n);
+    }
+    int64_t v = x;
+    for (int i = 0; i < -n; ++i) {
+        if (iabs64(v) > INT32_MAX) {
+            break;
+        }
+        v *= 2;
+    }
+    return sat32(v);
+}
+
 /* ---- gains -------------------------------------------------------------------------------- */
 typedef struct {
     int32_t ke_m;     /* k_e = ke_m 2^-ke_sh */
     unsigned ke_sh;
     int32_t kp;       /* Q1.30 */
-    int32_t k1[4];    /* Q1.30 first-order gains: rest, bias, ref, heading */
-    uint32_t dt_us;
+} lp_gains_t;
+
+typedef struct {
+    int32_t k1[4];    /* Q1.30 first-order gains dt / tau: rest, bias (<= 1), ref (<= 2), heading (<= 1) */
+    uint32_t dt_t;    /* Q12.20 s (the timers) */
+    uint32_t dt_t16;  /* Q16.16 s (the rejection timer) */
 } gains_t;
 
 /* Butterworth gains as in robust_f32.c: x = w_c dt / 2, C = tan x ~ x (1 + x^2 / 3),
  * D = 1 + sqrt(2) C + C^2, k_e = C^2 / D, k_p = (2 sqrt(2) C + 2 C^2) / D, 1/D by Newton.
- * Config validation keeps x <= 0.25. */
-static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, gains_t *g)
+ * x is limited to 0.25 (config validation keeps the normal gains there; the 10x faster clip
+ * recovery is clamped to it). */
+static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, lp_gains_t *g)
 {
-    const uint64_t x40 = umul64(half_wc_q24, dt) >> 16; /* Q56 -> Q40, < 2^38 */
+    uint64_t x40 = umul64(half_wc_q24, dt) >> 16; /* Q56 -> Q40 */
+    const uint64_t xmax = (uint64_t)1u << 38;   /* 0.25 */
+    if (x40 > xmax) {
+        x40 = xmax;
+    }
     const int32_t x30 = (int32_t)(x40 >> 10);
     const int32_t x2_30 = mulq(x30, x30, 30);
     const int32_t x3_30 = mulq(x2_30, x30, 30);
@@ -476,14 +585,15 @@ static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, gains_t *g)
     g->kp = mulq(kp0, r, 30);
 }
 
-static void make_gains(const imuq_robust_q30_t *s, imuq_dt_q32_t dt, gains_t *g)
+static void make_gains(const imuq_robust_params_q30_t *p, imuq_dt_q32_t dt, gains_t *g)
 {
-    lp_gains(s->half_wc_q24, dt, g);
     for (int i = 0; i < 4; ++i) {
-        const uint64_t k = umul64(dt, s->inv_tau_q16[i]) >> 18; /* Q48 -> Q30 */
-        g->k1[i] = k > (uint64_t)ONE_Q30 ? ONE_Q30 : (int32_t)k;
+        const uint64_t k = umul64(dt, p->inv_tau_q16[i]) >> 18; /* Q48 -> Q30 */
+        const uint64_t lim = i == 2 ? (uint64_t)INT32_MAX : (uint64_t)ONE_Q30;
+        g->k1[i] = k > lim ? (int32_t)lim : (int32_t)k;
     }
-    g->dt_us = (uint32_t)((umul64(dt, US_PER_S) + 0x80000000u) >> 32);
+    g->dt_t = (uint32_t)(((uint64_t)dt + 2048u) >> 12);
+    g->dt_t16 = (uint32_t)(((uint64_t)dt + 32768u) >> 16);
 }
 
 /* ---- config -------------------------------------------------------------------------------- */
@@ -500,37 +610,49 @@ static bool config_valid(const imuq_robust_config_q30_t *c)
           in_range(c->tau_heading_s_q16, 3277, S_Q16(1000)) &&
           in_range(c->rest_tau_s_q16, 655, S_Q16(10)) &&
           in_range(c->rest_min_s_q16, 0, S_Q16(100)) &&
-          in_range(c->rest_gyr_q25, 1, IMUQ_RATE_Q25_ONE) &&
-          in_range(c->rest_acc_q16, 1, S_Q16(10)) &&
-          in_range(c->rest_rate_q25, 1, IMUQ_RATE_Q25_ONE) &&
+          in_range(c->rest_gyr_rad_s_q25, 1, IMUQ_RATE_Q25_ONE) &&
+          in_range(c->rest_acc_m_s2_q16, 1, S_Q16(10)) &&
+          in_range(c->rest_rate_rad_s_q25, 1, IMUQ_RATE_Q25_ONE) &&
+          in_range(c->bias_sigma_init_rad_s_q25, 0, IMUQ_RATE_Q25_ONE) &&
+          in_range(c->bias_sigma_motion_rad_s_q25, 0, IMUQ_RATE_Q25_ONE) &&
+          in_range(c->bias_sigma_rest_rad_s_q25, 34, IMUQ_RATE_Q25_ONE) &&
+          in_range(c->bias_forget_s_q16, S_Q16(1), S_Q16(32767)) &&
           in_range(c->tau_bias_s_q16, 655, S_Q16(1000)) &&
-          in_range(c->bias_max_q25, 0, IMUQ_RATE_Q25_ONE) &&
-          in_range(c->jerk_q16, 6554, S_Q16(100)) &&
+          in_range(c->bias_max_rad_s_q25, 0, IMUQ_RATE_Q25_ONE) &&
+          in_range(c->bias_acc_m_s2_q16, 0, S_Q16(1000)) &&
+          in_range(c->jerk_m_s3_q8, 256, 2048000000) &&
           in_range(c->jerk_hold_s_q16, 0, S_Q16(10)) &&
           in_range(c->tau_mag_ref_s_q16, 6554, S_Q16(10000)) &&
           in_range(c->mag_norm_rel_q30, 1073742, ONE_Q30) &&
-          in_range(c->mag_dip_q29, 536871, 805306368) &&
+          in_range(c->mag_dip_rad_q29, 536871, 805306368) &&
           in_range(c->mag_new_field_s_q16, 6554, S_Q16(10000)) &&
-          in_range(c->mag_latency_s_q16, -6554, 6554) && in_range(c->init_s_q16, 0, S_Q16(10)) &&
-          in_range(c->dt_max_s_q16, 1, 65535) &&
+          in_range(c->mag_new_field_rad_q16, 655, S_Q16(10000)) &&
+          in_range(c->mag_reject_max_s_q16, 6554, S_Q16(10000)) &&
+          in_range(c->mag_latency_s_q16, -6554, 6554) &&
+          in_range(c->gyro_range_rad_s_q25, 0, INT32_MAX) &&
+          in_range(c->clip_recover_s_q16, 0, S_Q16(100)) &&
+          in_range(c->init_s_q16, 0, S_Q16(10)) && c->dt_max_s_uq32 > 0u &&
           (c->earth == IMUQ_EARTH_ENU || c->earth == IMUQ_EARTH_NED ||
            c->earth == IMUQ_EARTH_NWU))) {
         return false;
     }
-    /* low-pass step x = dt_max sqrt(2) / (2 tau_acc) <= 0.25 (the gain formulas' range) */
-    return (int64_t)c->dt_max_s_q16 * 2 * SQRT2_Q30 <= (int64_t)c->tau_acc_s_q16 * ONE_Q30;
-}
-
-static uint32_t s_q16_to_us(int32_t t)
-{
-    return (uint32_t)(((uint64_t)(uint32_t)t * US_PER_S + 32768u) >> 16);
+    /* low-pass step x = dt_max sqrt(2) / (2 tau_acc) <= 0.25 (the gain formulas' range):
+     * dt sqrt(2) (Q62, >> 16: Q46) <= tau / 2 (Q16 << 29: Q46) */
+    return (umul64(c->dt_max_s_uq32, (uint32_t)SQRT2_Q30) >> 16) <=
+           ((uint64_t)(uint32_t)c->tau_acc_s_q16 << 29);
 }
 
 static uint32_t inv_q16(int32_t tau_q16)
 {
     const int32_t half = tau_q16 / 2; /* tau_q16 > 0 (config_valid) */
     const uint64_t q = (((uint64_t)1u << 32) + (uint64_t)half) / (uint64_t)tau_q16;
-    return (uint32_t)q;
+    return q > UINT32_MAX ? UINT32_MAX : (uint32_t)q;
+}
+
+/* a variance in Q50 (rad/s)^2 to the covariance scale 2^-pf */
+static uint64_t var_to_pf(uint64_t v_q50, unsigned pf)
+{
+    return mul_pow2_sat(v_q50, 1u, (int)pf - 50);
 }
 
 static void reset_state(imuq_robust_q30_t *s)
@@ -542,8 +664,18 @@ static void reset_state(imuq_robust_q30_t *s)
         s->lp_y[i] = 0;
         s->lp_p[i] = 0;
         s->lp_u[i] = 0;
-        s->acc_prev[i] = 0;
+        s->theta_prev[i] = 0;
     }
+    for (int i = 0; i < 6; ++i) {
+        s->rl_y[i] = 0;
+        s->rl_p[i] = 0;
+    }
+    s->bias_p[0] = s->par.bias_p0;
+    s->bias_p[1] = 0;
+    s->bias_p[2] = 0;
+    s->bias_p[3] = s->par.bias_p0;
+    s->bias_p[4] = 0;
+    s->bias_p[5] = s->par.bias_p0;
     s->qg[0] = ONE_Q30;
     s->qa[0] = ONE_Q30;
     for (int i = 1; i < 4; ++i) {
@@ -555,14 +687,113 @@ static void reset_state(imuq_robust_q30_t *s)
     s->mag_dip = 0;
     s->cand_norm = 0;
     s->cand_dip = 0;
-    s->rest_us = 0u;
-    s->gate_us = 0u;
-    s->reject_us = 0u;
-    s->t_us = 0u;
+    s->rest_t = 0u;
+    s->gate_t = 0u;
+    s->reject_t = 0u;
+    s->cand_t = 0;
+    s->ref_e = 0;
+    s->clip_t = 0u;
+    s->t = 0u;
     s->acc_n = 0u;
     s->mag_n = 0u;
+    s->rl_ok = 0u;
     s->flags = 0u;
     s->rejected = 0u;
+    s->lp_dt = 0u;
+    s->lp_kp = 0;
+    s->lp_ke_m = 0;
+    s->lp_ke_sh = 0u;
+}
+
+static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q30_t *cfg)
+{
+    /* sqrt(2)/2 / tau: Q30 / Q16 -> Q14, scaled to Q24 (every field is positive here) */
+    const int32_t tau_half = cfg->tau_acc_s_q16 / 2;
+    const uint64_t half_wc =
+        (((uint64_t)SQRT_HALF_Q30 << 10) + (uint64_t)tau_half) / (uint64_t)cfg->tau_acc_s_q16;
+    p->half_wc_q24 = (uint32_t)half_wc;
+    p->inv_tau_q16[0] = inv_q16(cfg->rest_tau_s_q16);
+    p->inv_tau_q16[1] = inv_q16(cfg->tau_bias_s_q16);
+    p->inv_tau_q16[2] = inv_q16(cfg->tau_mag_ref_s_q16);
+    p->inv_tau_q16[3] = inv_q16(cfg->tau_heading_s_q16);
+    p->rest_min = (uint32_t)cfg->rest_min_s_q16 << 4;
+    p->tau_bias = (uint32_t)cfg->tau_bias_s_q16 << 4;
+    p->rest_hold = p->rest_min + p->tau_bias;
+    p->rest_gyr_sq = (uint32_t)rsh32((int64_t)cfg->rest_gyr_rad_s_q25 * cfg->rest_gyr_rad_s_q25, 20);
+    p->rest_rate_sq = (uint32_t)rsh32((int64_t)cfg->rest_rate_rad_s_q25 * cfg->rest_rate_rad_s_q25, 20);
+    p->rest_acc_sq = (uint32_t)rsh32((int64_t)cfg->rest_acc_m_s2_q16 * cfg->rest_acc_m_s2_q16, 12);
+    /* bias Kalman filter (robust_f32.c): variances in Q50 (rad/s)^2, stored at the scale 2^-pf
+     * chosen so that the largest variance, max(P0, P_rest), is at most 2^28 LSB */
+    const uint64_t si2 = umul64((uint32_t)cfg->bias_sigma_init_rad_s_q25, (uint32_t)cfg->bias_sigma_init_rad_s_q25);
+    const uint64_t sm2 = umul64((uint32_t)cfg->bias_sigma_motion_rad_s_q25, (uint32_t)cfg->bias_sigma_motion_rad_s_q25);
+    const uint64_t sr2 = umul64((uint32_t)cfg->bias_sigma_rest_rad_s_q25, (uint32_t)cfg->bias_sigma_rest_rad_s_q25);
+    const uint64_t vmax = si2 > sr2 ? si2 : sr2;
+    unsigned pf = 28u;
+    while (pf < 77u && vmax <= ((uint64_t)1u << (77u - pf))) {
+        ++pf; /* vmax 2^(pf - 50) <= 2^28 still holds one step further */
+    }
+    p->pf = (uint8_t)pf;
+    p->bias_p0 = (int32_t)var_to_pf(si2, pf);
+    p->bias_p_rest = (int32_t)var_to_pf(sr2, pf);
+    /* q = s^2 / forget per second; q dt = bias_q_m dt 2^-bias_q_sh */
+    {
+        const uint64_t s2 = sm2 > 0u ? sm2 : sr2;
+        int ex = (int)pf - 50 + 16; /* s2 (Q50) / forget (Q16) in 2^-pf per s */
+        uint64_t num = s2;
+        while (num < ((uint64_t)1u << 61)) {
+            num <<= 1;
+            --ex;
+        }
+        uint64_t qt = num / (uint64_t)(uint32_t)cfg->bias_forget_s_q16;
+        while (qt > (uint64_t)UINT32_MAX) {
+            qt >>= 1;
+            ++ex;
+        }
+        const int sh = 32 - ex;
+        if (sh < 0) {
+            p->bias_q_m = UINT32_MAX;
+            p->bias_q_sh = 0u;
+        } else if (sh > 63) {
+            p->bias_q_m = 0u;
+            p->bias_q_sh = 0u;
+        } else {
+            p->bias_q_m = (uint32_t)qt;
+            p->bias_q_sh = (uint8_t)sh;
+        }
+    }
+    /* r = s_m^4 / q = s_m^2 forget ((rad/s)^2 s); heading: times tau_heading / tau_acc */
+    p->bias_r_motion = sm2 > 0u ? mul_pow2_sat(var_to_pf(sm2, pf), (uint32_t)cfg->bias_forget_s_q16, -16) : 0u;
+    {
+        const uint64_t ratio = ((uint64_t)(uint32_t)cfg->tau_heading_s_q16 << 16) / (uint64_t)(uint32_t)cfg->tau_acc_s_q16;
+        p->bias_r_head = mul_pow2_sat(p->bias_r_motion, (uint32_t)ratio, -16);
+    }
+    p->bias_max = shl_sat(cfg->bias_max_rad_s_q25, 5);
+    if (cfg->bias_acc_m_s2_q16 > 0) {
+        const uint64_t b2 = umul64((uint32_t)cfg->bias_acc_m_s2_q16, (uint32_t)cfg->bias_acc_m_s2_q16); /* Q32 */
+        const uint64_t inv = ((uint64_t)1u << 48) / b2;
+        p->inv_bias_acc_sq = inv > UINT32_MAX ? UINT32_MAX : (uint32_t)inv;
+    } else {
+        p->inv_bias_acc_sq = 0u;
+    }
+    p->jerk_q8 = (uint32_t)cfg->jerk_m_s3_q8;
+    p->jerk_hold = (uint32_t)cfg->jerk_hold_s_q16 << 4;
+    p->norm_rel = cfg->mag_norm_rel_q30;
+    const int32_t dip_half = cfg->mag_dip_rad_q29 / 2;
+    const uint64_t inv_dip =
+        (((uint64_t)1u << 45) + (uint64_t)dip_half) / (uint64_t)cfg->mag_dip_rad_q29;
+    p->inv_dip_q16 = (int32_t)inv_dip;
+    p->inv_nf_s_q16 = inv_q16(cfg->mag_new_field_s_q16);
+    p->inv_nf_rad_q16 = inv_q16(cfg->mag_new_field_rad_q16);
+    p->reject_max = (uint32_t)cfg->mag_reject_max_s_q16;
+    p->latency_q16 = cfg->mag_latency_s_q16;
+    /* 0.98 gyro_range, rounded */
+    p->clip_q25 = (int32_t)((umul64((uint32_t)cfg->gyro_range_rad_s_q25, 1052266988u) + 0x20000000u) >> 30);
+    p->clip_recover = (uint32_t)cfg->clip_recover_s_q16 << 4;
+    p->init = (uint32_t)cfg->init_s_q16 << 4;
+    p->settle = p->init + ((uint32_t)cfg->tau_acc_s_q16 << 5); /* init + 2 tau_acc, 2^-20 s */
+    p->dt_max = cfg->dt_max_s_uq32;
+    p->reserved[0] = 0u;
+    p->reserved[1] = 0u;
 }
 
 imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_config_q30_t *cfg)
@@ -574,32 +805,9 @@ imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_co
     if (!config_valid(cfg)) {
         return IMUQ_ERR_CONFIG;
     }
-    /* sqrt(2)/2 / tau: Q30 / Q16 -> Q14, scaled to Q24 (every field is positive here) */
-    const int32_t tau_half = cfg->tau_acc_s_q16 / 2;
-    const uint64_t half_wc =
-        (((uint64_t)SQRT_HALF_Q30 << 10) + (uint64_t)tau_half) / (uint64_t)cfg->tau_acc_s_q16;
-    self->half_wc_q24 = (uint32_t)half_wc;
-    self->inv_tau_q16[0] = inv_q16(cfg->rest_tau_s_q16);
-    self->inv_tau_q16[1] = inv_q16(cfg->tau_bias_s_q16);
-    self->inv_tau_q16[2] = inv_q16(cfg->tau_mag_ref_s_q16);
-    self->inv_tau_q16[3] = inv_q16(cfg->tau_heading_s_q16);
-    self->rest_gyr_sq = rsh32((int64_t)cfg->rest_gyr_q25 * cfg->rest_gyr_q25, 20);
-    self->rest_rate_sq = rsh32((int64_t)cfg->rest_rate_q25 * cfg->rest_rate_q25, 20);
-    self->rest_acc_sq = rsh32((int64_t)cfg->rest_acc_q16 * cfg->rest_acc_q16, 12); /* Q20 */
-    self->bias_max = shl_sat(cfg->bias_max_q25, 5);
-    self->jerk_sq = rsh32((int64_t)cfg->jerk_q16 * cfg->jerk_q16, 22);
-    self->jerk_hold_us = s_q16_to_us(cfg->jerk_hold_s_q16);
-    self->rest_min_us = s_q16_to_us(cfg->rest_min_s_q16);
-    self->norm_rel = cfg->mag_norm_rel_q30;
-    const int32_t dip_half = cfg->mag_dip_q29 / 2;
-    const uint64_t inv_dip =
-        (((uint64_t)1u << 45) + (uint64_t)dip_half) / (uint64_t)cfg->mag_dip_q29;
-    self->inv_dip_q16 = (int32_t)inv_dip;
-    self->new_field_us = s_q16_to_us(cfg->mag_new_field_s_q16);
-    self->latency_q16 = cfg->mag_latency_s_q16;
-    self->init_us = s_q16_to_us(cfg->init_s_q16);
-    self->dt_max_q32 = (uint32_t)cfg->dt_max_s_q16 << 16;
+    init_params(&self->par, cfg);
     self->earth = (uint8_t)cfg->earth;
+
     reset_state(self);
     self->ready = 1u;
     return IMUQ_OK;
@@ -615,6 +823,67 @@ imuq_status_t imuq_robust_reset_q30(imuq_robust_q30_t *self)
     }
     reset_state(self);
     return IMUQ_OK;
+}
+
+/* ---- bias: a Kalman filter on the three components (robust_f32.c) -------------------------- */
+static void bias_predict(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
+{
+    const imuq_robust_params_q30_t *c = &s->par;
+    const uint64_t qd = umul64(c->bias_q_m, dt) >> c->bias_q_sh;
+    const int64_t q = qd > (uint64_t)INT32_MAX ? INT32_MAX : (int64_t)qd;
+    static const int diag[3] = {0, 3, 5};
+    for (int i = 0; i < 3; ++i) {
+        const int64_t v = (int64_t)s->bias_p[diag[i]] + q;
+        s->bias_p[diag[i]] = v < c->bias_p0 ? (int32_t)v : c->bias_p0;
+    }
+}
+
+static void bias_clip(imuq_robust_q30_t *s)
+{
+    if (s->par.bias_max <= 0) {
+        return; /* 0: no clip */
+    }
+    for (int i = 0; i < 3; ++i) {
+        s->bias[i] = clamp_abs(s->bias[i], s->par.bias_max);
+    }
+}
+
+/* One scalar measurement in "integrated" form: with the noise variance r / dtw of the float
+ * filter (dtw = dt, or dt w for the heading), the gain k = P h / (h P h + r / dtw) is
+ * (P h dtw) / (h P h dtw + r), and k e = P h (e dtw) / (h P h dtw + r). h Q1.30, e_dtw Q1.30 rad
+ * (the clipped innovation times dtw), dtw UQ0.32 s, r at the covariance scale. */
+static void bias_update1(imuq_robust_q30_t *s, const int32_t h[3], int32_t e_dtw, uint32_t dtw,
+                         uint64_t r)
+{
+    const int32_t *p = s->bias_p;
+    /* P h and h P h with h rounded to Q1.15 (relative 3e-5, for a gain): 16 x 16 products.
+     * |P| <= 2^28 (the scale pf), so |P h| < 2^30 as mul15 requires. */
+    const int32_t h15[3] = {rsh32(h[0], 15), rsh32(h[1], 15), rsh32(h[2], 15)};
+    const int32_t ph[3] = {mul15(h15[0], p[0]) + mul15(h15[1], p[1]) + mul15(h15[2], p[2]),
+                           mul15(h15[0], p[1]) + mul15(h15[1], p[3]) + mul15(h15[2], p[4]),
+                           mul15(h15[0], p[2]) + mul15(h15[1], p[4]) + mul15(h15[2], p[5])};
+    const int64_t hph = (int64_t)mul15(h15[0], ph[0]) + mul15(h15[1], ph[1]) + mul15(h15[2], ph[2]);
+    const uint64_t hphd = hph > 0 ? umul64((uint32_t)sat32(hph), dtw) >> 32 : 0u;
+    const uint64_t sv = hphd + r;
+    if (sv == 0u) {
+        return;
+    }
+    int e;
+    const uint32_t m = recip(sv, &e);
+    for (int i = 0; i < 3; ++i) {
+        /* gain per unit of e dtw, Q8.24 1/s: ph m 2^-e */
+        const int32_t kb = shift_sat32(mul64su(ph[i], m), e - 24);
+        s->bias[i] = sat32((int64_t)s->bias[i] + mulq(kb, e_dtw, 24));
+        /* the Kalman gain kb dtw, Q3.28; P -= k (P h)^T (the upper triangle) */
+        const int32_t k = rsh32(mul64su(kb, dtw), 28);
+        const int lo = i == 0 ? 0 : (i == 1 ? 3 : 5);
+        for (int j = i; j < 3; ++j) {
+            s->bias_p[lo + j - i] = sat32((int64_t)s->bias_p[lo + j - i] - mulq(k, ph[j], 28));
+        }
+    }
+    s->bias_p[0] = s->bias_p[0] > 0 ? s->bias_p[0] : 0;
+    s->bias_p[3] = s->bias_p[3] > 0 ? s->bias_p[3] : 0;
+    s->bias_p[5] = s->bias_p[5] > 0 ? s->bias_p[5] : 0;
 }
 
 /* ---- steps --------------------------------------------------------------------------------- */
@@ -637,13 +906,27 @@ static int32_t follow(int32_t x, int32_t k, int32_t target)
     return sat32((int64_t)x + mulq(k, sat32((int64_t)target - x), 30));
 }
 
-static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t g30[3],
-                          const int32_t a20[3], bool acc_ok)
+static uint32_t add_sat_u32(uint32_t a, uint32_t b)
 {
+    return a > UINT32_MAX - b ? UINT32_MAX : a + b;
+}
+
+static uint32_t sub_sat_u32(uint32_t a, uint32_t b)
+{
+    return a > b ? a - b : 0u;
+}
+
+/* Rest detection and the rest bias update; *dev_a2 = |acc - its rest low-pass|^2, Q12.20
+ * (saturates at 2^31). Returns the flags it sets. */
+static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t dt,
+                          const int32_t g30[3], const int32_t a20[3], bool acc_ok,
+                          uint32_t *dev_a2)
+{
+    const imuq_robust_params_q30_t *c = &s->par;
     /* gyro differences in Q1.15 (|d| < 1 rad/s, the largest threshold), squares Q2.30; acc
-     * differences in Q10 (|d| < 16 m/s^2, above the largest threshold 10), squares Q20 */
+     * differences Q20, squares Q40 -> Q20 */
     uint32_t dg2 = 0u;
-    uint32_t da2 = 0u;
+    uint64_t da2 = 0u;
     uint32_t dr2 = 0u;
     bool huge = false;
     for (int i = 0; i < 3; ++i) {
@@ -652,48 +935,66 @@ static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t 
         dg2 += sq_small((int64_t)g30[i] - gl, 15, P2_30_I64, &huge);
         dr2 += sq_small((int64_t)gl - s->bias[i], 15, P2_30_I64, &huge);
         if (acc_ok) {
-            const int32_t al = follow(s->acc_lp[i], k->k1[0], a20[i]);
-            s->acc_lp[i] = al;
-            da2 += sq_small((int64_t)a20[i] - al, 10, P2_24_I64, &huge);
+            const int32_t da = sat32((int64_t)a20[i] - s->acc_lp[i]);
+            s->acc_lp[i] = follow(s->acc_lp[i], k->k1[0], a20[i]);
+            da2 += umul64(uabs32(da), uabs32(da)) >> 20;
         }
     }
-    if (acc_ok && !huge && dg2 < (uint32_t)s->rest_gyr_sq && da2 < (uint32_t)s->rest_acc_sq &&
-        dr2 < (uint32_t)s->rest_rate_sq) {
-        if (s->rest_us < s->rest_min_us) {
-            s->rest_us += k->dt_us;
+    *dev_a2 = da2 > (uint64_t)INT32_MAX ? (uint32_t)INT32_MAX : (uint32_t)da2;
+    if (acc_ok && !huge && dg2 < c->rest_gyr_sq && da2 < (uint64_t)c->rest_acc_sq &&
+        dr2 < c->rest_rate_sq) {
+        if (s->rest_t < c->rest_hold) {
+            s->rest_t = add_sat_u32(s->rest_t, k->dt_t);
         }
     } else {
-        s->rest_us = 0u;
+        s->rest_t = 0u;
     }
-    if (s->rest_us < s->rest_min_us) {
+    if (s->rest_t < c->rest_min) {
         return 0u;
     }
-    int64_t b2 = 0;
+    /* growing memory over the rest so far, then tau_bias; the covariance moves to P_rest */
+    const uint32_t t_learn = add_sat_u32(s->rest_t - c->rest_min, k->dt_t);
+    int32_t kb = k->k1[1];
+    if (t_learn < c->tau_bias && t_learn > 0u) {
+        const uint64_t q = ((uint64_t)dt << 18) / t_learn; /* UQ32 / Q20 -> Q30 */
+        kb = q > (uint64_t)ONE_Q30 ? ONE_Q30 : (int32_t)q;
+    }
     for (int i = 0; i < 3; ++i) {
-        s->bias[i] = follow(s->bias[i], k->k1[1], s->gyr_lp[i]);
-        b2 += mulq(s->bias[i], s->bias[i], 30);
+        s->bias[i] = follow(s->bias[i], kb, s->gyr_lp[i]);
     }
-    if (b2 > mulq(s->bias_max, s->bias_max, 30)) {
-        int32_t u[3] = {s->bias[0], s->bias[1], s->bias[2]};
-        if (unitize(u, 3)) {
-            for (int i = 0; i < 3; ++i) {
-                s->bias[i] = mulq(u[i], s->bias_max, 30);
-            }
-        }
+    for (int i = 0; i < 6; ++i) {
+        const int32_t target = (i == 0 || i == 3 || i == 5) ? c->bias_p_rest : 0;
+        s->bias_p[i] = follow(s->bias_p[i], kb, target);
     }
+    bias_clip(s);
     return IMUQ_ROBUST_FLAG_AT_REST | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
 }
 
-/* q_g <- q_g (x) exp((0, w dt / 2)); w in Q6.25. Series to p^6 for a half-angle <= 0.5 rad
- * (truncation < 1e-7; at 286 Hz and 2000 deg/s the half-angle is 0.06 rad: < 1e-14); larger
- * steps are halved first and the increment squared back. */
+/* q_g <- q_g (x) exp((0, theta / 2)); w in Q6.25, theta = w dt + (1/12) theta_prev x (w dt)
+ * (two-interval coning correction, as robust_f32.c). Series to p^6 for a half-angle <= 0.5
+ * rad (truncation < 1e-7); larger steps are halved first and the increment squared back. */
 static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t dt)
 {
     int64_t h64[3];
     int32_t h[3];
+    int64_t a64[3];
+    int32_t a30[3];
     unsigned halvings = 0u;
     for (int i = 0; i < 3; ++i) {
-        h64[i] = rsh64(mul64su(w25[i], dt), 28); /* Q57 -> Q30 of w dt / 2 */
+        a64[i] = rsh64(mul64su(w25[i], dt), 27); /* Q57 -> Q30 of w dt */
+        a30[i] = sat32(a64[i]);
+    }
+    {
+        const int32_t *pa = s->theta_prev; /* Q25 */
+        const int32_t cx = sat32((int64_t)mulq(pa[1], a30[2], 25) - mulq(pa[2], a30[1], 25));
+        const int32_t cy = sat32((int64_t)mulq(pa[2], a30[0], 25) - mulq(pa[0], a30[2], 25));
+        const int32_t cz = sat32((int64_t)mulq(pa[0], a30[1], 25) - mulq(pa[1], a30[0], 25));
+        const int32_t cone[3] = {cx, cy, cz};
+        for (int i = 0; i < 3; ++i) {
+            /* 1/12 = round(2^31 / 12) 2^-31 */
+            h64[i] = rsh64(a64[i] + mulq(cone[i], 178956971, 31), 1);
+            s->theta_prev[i] = rsh32(a64[i], 5);
+        }
     }
     /* up to 32 rad per step: halve until every component is below 0.5 rad */
     while ((iabs64(h64[0]) | iabs64(h64[1]) | iabs64(h64[2])) >= P2_29_I64 &&
@@ -733,35 +1034,44 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
     qnormalize(s->qg);
 }
 
-/* Jerk gate: a jump between consecutive samples (Q10.5 m/s^2 copies) starts the hold. */
-static void jerk_gate(imuq_robust_q30_t *s, imuq_vec3_q16_t acc)
+/* out = R(q) v at the full Q1.30 precision of q (the tilt loop: its correction c / dt is a
+ * bias measurement, so the 2^-15 rotation of qrotate would be noise of ~1e-2 rad/s); v in any
+ * format with |v| < 2^30, out saturated. */
+static void qrotate_fine(const int32_t q[4], const int32_t v[3], int32_t out[3])
 {
-    const int32_t a5[3] = {rsh32(acc.x, 11), rsh32(acc.y, 11), rsh32(acc.z, 11)};
-    uint32_t j2 = 0u; /* unsigned: a sum of squares */
-    bool jerk_big = false;
-    for (int i = 0; i < 3; ++i) {
-        const int32_t c = a5[i] > INT16_MAX ? INT16_MAX : (a5[i] < INT16_MIN ? INT16_MIN : a5[i]);
-        const int32_t d = c - s->acc_prev[i];
-        if (d > 32767 || d < -32767) {
-            jerk_big = true; /* > 1024 m/s^2 between samples */
-        } else {
-            j2 += ((uint32_t)d * (uint32_t)d) >> 2; /* Q10 / 4: sum of three < 2^31 */
-        }
-        s->acc_prev[i] = (int16_t)c;
-    }
-    if (s->acc_n > 0u && (jerk_big || j2 > ((uint32_t)s->jerk_sq >> 2))) { /* jerk_sq >= 0 */
-        s->gate_us = s->jerk_hold_us;
-    }
+    const int32_t tx = sat32(2 * ((int64_t)mulq(q[2], v[2], 30) - mulq(q[3], v[1], 30)));
+    const int32_t ty = sat32(2 * ((int64_t)mulq(q[3], v[0], 30) - mulq(q[1], v[2], 30)));
+    const int32_t tz = sat32(2 * ((int64_t)mulq(q[1], v[1], 30) - mulq(q[2], v[0], 30)));
+    out[0] = sat32((int64_t)v[0] + mulq(q[0], tx, 30) + mulq(q[2], tz, 30) - mulq(q[3], ty, 30));
+    out[1] = sat32((int64_t)v[1] + mulq(q[0], ty, 30) + mulq(q[3], tx, 30) - mulq(q[1], tz, 30));
+    out[2] = sat32((int64_t)v[2] + mulq(q[0], tz, 30) + mulq(q[1], ty, 30) - mulq(q[2], tx, 30));
 }
 
-/* Tilt: rotate q_a so that R(q_a) y points up. */
-static void tilt_step(imuq_robust_q30_t *s)
+/* vz^2 > 16 (vx^2 + vy^2) on Q15 parts: |xs|, |ys| < h15 <= 32767 first, so the squares and
+ * their sum fit in 32 bits (a wild low-pass state could otherwise overflow them: a fuzzing
+ * finding) */
+static bool small_tilt(int32_t xs, int32_t ys, int32_t h15)
 {
-    const int32_t y20[3] = {rsh32(s->lp_y[0], 20), rsh32(s->lp_y[1], 20), rsh32(s->lp_y[2], 20)};
+    const int32_t axs = xs < 0 ? -xs : xs;
+    const int32_t ays = ys < 0 ? -ys : ys;
+    return h15 <= 32767 && axs < h15 && ays < h15 &&
+           (uint32_t)(axs * axs) + (uint32_t)(ays * ays) < (uint32_t)(h15 * h15) / 16u;
+}
+
+/* Tilt: rotate q_a so that R(q_a) y points up; *cx, *cy (Q1.30 rad, saturated) are the
+ * correction about earth x and y, 2 corr.x and 2 corr.y as in robust_f32.c. */
+static void tilt_step(imuq_robust_q30_t *s, int32_t *cx, int32_t *cy)
+{
+    /* y in Q8.23 (|y| < 2^30: the low-pass input is clamped to 221 m/s^2 per axis) */
+    const int32_t y23[3] = {clamp_abs(rsh32(s->lp_y[0], 17), 0x3FFFFFFF),
+                            clamp_abs(rsh32(s->lp_y[1], 17), 0x3FFFFFFF),
+                            clamp_abs(rsh32(s->lp_y[2], 17), 0x3FFFFFFF)};
     int32_t v[3];
-    qrotate(s->qa, y20, v);
+    qrotate_fine(s->qa, y23, v);
     int32_t corr[4] = {ONE_Q30, 0, 0, 0};
     bool have = false;
+    *cx = 0;
+    *cy = 0;
     /* Every step the correction is tiny (v within ~14 deg of up: vz^2 > 16 (vx^2 + vy^2)).
      * Then the shortest arc (|v| + vz, vy, -vx, 0) is (1, vy / 2vz, -vx / 2vz, 0) to second
      * order in the angle (|v| = vz (1 + O(theta^2))), and 1/vz to 2^-14 is plenty: one 32-bit
@@ -770,13 +1080,13 @@ static void tilt_step(imuq_robust_q30_t *s)
         const int32_t h15 = asr32(v[2], 15);
         const int32_t xs = asr32(v[0], 15);
         const int32_t ys = asr32(v[1], 15);
-        if (h15 <= 32767 && xs * xs + ys * ys < (h15 * h15) / 16) {
-            const int32_t vz8 = asr32(v[2], 8) > 0 ? asr32(v[2], 8) : 1;
-            const uint32_t ru = 0x40000000u / (uint32_t)vz8; /* 2^30 / vz8 */
-            const int32_t r = (int32_t)ru; /* 2^38 / vz, Q(38 - f) */
-            /* vy / (2 vz) in Q30: (vy r / 2^8) / 2 */
-            corr[1] = mulq(v[1], r, 9);
-            corr[2] = -mulq(v[0], r, 9);
+        if (small_tilt(xs, ys, h15)) {
+            const int32_t vz11 = asr32(v[2], 11) > 0 ? asr32(v[2], 11) : 1;
+            const uint32_t ru = 0x40000000u / (uint32_t)vz11; /* 2^30 / vz11 */
+            const int32_t r = (int32_t)ru; /* 2^41 / vz */
+            /* vy / (2 vz) in Q30: vy r 2^-12 */
+            corr[1] = mulq(v[1], r, 12);
+            corr[2] = -mulq(v[0], r, 12);
             have = true;
         }
     }
@@ -785,7 +1095,7 @@ static void tilt_step(imuq_robust_q30_t *s)
         for (int i = 0; i < 3; ++i) {
             n2 += umul64(uabs32(v[i]), uabs32(v[i]));
         }
-        if (n2 > ACC_MIN_SQ_Q40 && unitize(v, 3)) {
+        if (n2 > (ACC_MIN_SQ_Q40 << 6) && unitize(v, 3)) { /* Q46 */
             if (v[2] > VZ_FLIP_Q30) {
                 /* (1 + vz, vy, -vx, 0) / 2, normalised */
                 corr[0] = (int32_t)(((int64_t)ONE_Q30 + v[2]) / 2);
@@ -800,6 +1110,8 @@ static void tilt_step(imuq_robust_q30_t *s)
         }
     }
     if (have) {
+        *cx = sat32(2 * (int64_t)corr[1]);
+        *cy = sat32(2 * (int64_t)corr[2]);
         if (corr[0] > (ONE_Q30 / 2) && corr[1] < P2_26 && corr[1] > -P2_26 && corr[2] < P2_26 &&
             corr[2] > -P2_26) {
             qcorrect(corr, s->qa, s->qa); /* every step: a small correction */
@@ -810,17 +1122,91 @@ static void tilt_step(imuq_robust_q30_t *s)
     }
 }
 
-static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a20[3],
-                         imuq_vec3_q16_t acc)
+/* Rows 0 and 1 (r[0..5]) or row 2 (r[0..2]) of R(q), Q1.30, from q to Q1.15. */
+static void rot_rows(const int32_t q[4], int32_t r[6], bool row2_only)
 {
+    const int32_t w = clamp_abs(rsh32(q[0], 15), P2_15);
+    const int32_t x = clamp_abs(rsh32(q[1], 15), P2_15);
+    const int32_t y = clamp_abs(rsh32(q[2], 15), P2_15);
+    const int32_t z = clamp_abs(rsh32(q[3], 15), P2_15);
+    /* |component| <= 2^15 (rsh32 of a Q1.30 value near unit): each product fits int32 (named
+     * before widening), the sums do not */
+    const int32_t xx = x * x;
+    const int32_t yy = y * y;
+    const int32_t xz = x * z;
+    const int32_t wy = w * y;
+    const int32_t yz = y * z;
+    const int32_t wx = w * x;
+    if (row2_only) {
+        r[0] = sat32(2 * ((int64_t)xz - wy));
+        r[1] = sat32(2 * ((int64_t)yz + wx));
+        r[2] = sat32(ONE_Q30 - 2 * ((int64_t)xx + yy));
+        return;
+    }
+    const int32_t zz = z * z;
+    const int32_t xy = x * y;
+    const int32_t wz = w * z;
+    r[0] = sat32(ONE_Q30 - 2 * ((int64_t)yy + zz));
+    r[1] = sat32(2 * ((int64_t)xy - wz));
+    r[2] = sat32(2 * ((int64_t)xz + wy));
+    r[3] = sat32(2 * ((int64_t)xy + wz));
+    r[4] = sat32(ONE_Q30 - 2 * ((int64_t)xx + zz));
+    r[5] = sat32(2 * ((int64_t)yz - wx));
+}
+
+
+/* round(a dt) for a Q-any int32 and dt UQ0.32 */
+static int32_t mul_dt(int32_t a, uint32_t dt)
+{
+    return rsh32(mul64su(a, dt), 32);
+}
+
+/* One step of a rotation-matrix low-pass channel (current input twice): y Q1.30, p Q34. */
+static void lp_step_x(const lp_gains_t *g, int32_t *y, int32_t *p, int32_t x)
+{
+    const int32_t diff = sat32((int64_t)x - *y);
+    /* 2 k_e diff in Q34: ke_m diff 2^-(ke_sh - 5), as a product rounded at 2^-31 and a shift
+     * (mulq stays on the M0's 16 x 16 path; the double rounding costs at most 1 LSB) */
+    const unsigned n = g->ke_sh - 5u;
+    const int32_t ked = n <= 31u ? mulq(g->ke_m, diff, n) : rsh32(mulq(g->ke_m, diff, 31), n - 31u);
+    const int64_t dp = (int64_t)ked - mulq(g->kp, *p, 30);
+    *y = sat32((int64_t)*y + rsh64(2 * (int64_t)*p + dp, 4));
+    *p = sat32((int64_t)*p + dp);
+}
+
+// NOLINTNEXTLINE(readability-function-cognitive-complexity): the fixed-point twin of robust_f32.c acc_step, step for step
+static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t dt,
+                         const int32_t a20[3], uint32_t dev_a2, bool at_rest)
+{
+    const imuq_robust_params_q30_t *c = &s->par;
     uint32_t fl = 0u;
     int32_t ai[3];
+    lp_gains_t g = {0, 40u, 0};
+    bool lp_ran = false;
     qrotate(s->qg, a20, ai);
-    jerk_gate(s, acc);
-    if (s->gate_us > 0u) {
-        s->gate_us = s->gate_us > k->dt_us ? s->gate_us - k->dt_us : 0u;
+    /* tap: jerk |d a_I / dt| against jerk_m_s3, in the quasi-inertial frame (lp_u holds the
+     * previous sample there) */
+    {
+        uint64_t d2 = 0u;
+        for (int i = 0; i < 3; ++i) {
+            const int32_t d = ai[i] - s->lp_u[i]; /* |ai|, |lp_u| < 2^29 */
+            d2 += umul64(uabs32(d), uabs32(d));
+        }
+        uint64_t jdt = umul64(c->jerk_q8, dt) >> 20; /* Q20 m/s^2 */
+        if (jdt > ((uint64_t)1u << 30)) {
+            jdt = (uint64_t)1u << 30;
+        }
+        if (s->acc_n > 0u && d2 > umul64((uint32_t)jdt, (uint32_t)jdt)) {
+            s->gate_t = c->jerk_hold;
+        }
+    }
+    if (s->gate_t > 0u) {
+        s->gate_t = sub_sat_u32(s->gate_t, k->dt_t);
         fl |= IMUQ_ROBUST_FLAG_ACC_GATED;
-    } else if (s->t_us < s->init_us || s->acc_n == 0u) {
+        for (int i = 0; i < 3; ++i) {
+            s->lp_u[i] = ai[i];
+        }
+    } else if (s->t < c->init || s->acc_n == 0u) {
         if (s->acc_n < UINT16_MAX) {
             s->acc_n++;
         }
@@ -831,34 +1217,138 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, const int32_t a
             s->lp_u[i] = ai[i];
         }
     } else {
+        /* after clipping, while the accelerometer is quiet, the tilt follows it 10x faster */
+        const bool fast = s->clip_t > 0u && (uint64_t)dev_a2 < 16u * (uint64_t)c->rest_acc_sq;
+        if (fast) {
+            lp_gains(c->half_wc_q24 * 10u, dt, &g);
+        } else if (dt == s->lp_dt) {
+            /* the same dt as before (the usual case): the same gains */
+            g.ke_m = s->lp_ke_m;
+            g.ke_sh = s->lp_ke_sh;
+            g.kp = s->lp_kp;
+        } else {
+            lp_gains(c->half_wc_q24, dt, &g);
+            s->lp_dt = dt;
+            s->lp_ke_m = g.ke_m;
+            s->lp_ke_sh = (uint8_t)g.ke_sh;
+            s->lp_kp = g.kp;
+        }
         /* the increment form of robust_f32.c, in Q40 with exact int64 accumulation */
-        const unsigned ke_shift = k->ke_sh + 22u - 40u;
+        const unsigned ke_shift = g.ke_sh + 22u - 40u;
         for (int i = 0; i < 3; ++i) {
             const int64_t y = s->lp_y[i];
             const int64_t e0 = (int64_t)s->lp_u[i] * P2_20_I64 - y;
             const int64_t e1 = (int64_t)ai[i] * P2_20_I64 - y;
             const int32_t sum22 = rsh32(e0 + e1, 18);
             const int32_t p36 = rsh32(s->lp_p[i], 4);
-            const int64_t dp = (int64_t)mulq(k->ke_m, sum22, ke_shift) - mulq(k->kp, p36, 26);
+            const int64_t dp = (int64_t)mulq(g.ke_m, sum22, ke_shift) - mulq(g.kp, p36, 26);
             s->lp_y[i] = y + 2 * s->lp_p[i] + dp;
             s->lp_p[i] += dp;
             s->lp_u[i] = ai[i];
         }
+        lp_ran = !fast;
+        if (fast) {
+            fl |= IMUQ_ROBUST_FLAG_CLIP_RECOVERY;
+        }
     }
-    tilt_step(s);
-    return fl;
+    int32_t cx;
+    int32_t cy;
+    tilt_step(s, &cx, &cy);
+    /* bias in motion: rows 0, 1 of R(q_a q_g) and R b through the tilt low-pass */
+    int32_t q6[4];
+    int32_t r6[6];
+    qmul_coarse(s->qa, s->qg, q6);
+    rot_rows(q6, r6, false);
+    if (!lp_ran) {
+        s->rl_ok = 0u;
+        return fl;
+    }
+    if (s->rl_ok == 0u) {
+        for (int i = 0; i < 6; ++i) {
+            s->rl_y[i] = r6[i];
+            s->rl_p[i] = 0;
+        }
+        s->rl_ok = 1u;
+        return fl;
+    }
+    for (int i = 0; i < 6; ++i) {
+        lp_step_x(&g, &s->rl_y[i], &s->rl_p[i], r6[i]);
+    }
+    if (at_rest || c->bias_r_motion == 0u || s->clip_t > 0u || s->t < c->settle) {
+        return fl;
+    }
+    /* noise density times (1 + |acc - rest low-pass|^2 / bias_acc^2), Q16 factor */
+    const uint64_t f = 65536u + ((umul64(dev_a2, c->inv_bias_acc_sq)) >> 20);
+    const uint64_t r = mul_pow2_sat(c->bias_r_motion, f > (uint64_t)INT32_MAX ? (uint32_t)INT32_MAX : (uint32_t)f, -16);
+    /* innovation times dt: -c (LP[R b^] = LP[R] b^, as the float filter), clipped to
+     * bias_max dt */
+    const int32_t bmdt = mul_dt(c->bias_max, dt);
+    const int32_t c01[2] = {cx, cy};
+    for (int j = 0; j < 2; ++j) {
+        const int32_t *h = &s->rl_y[(size_t)3u * (size_t)j];
+        int32_t e = sat32(-(int64_t)c01[j]);
+        if (c->bias_max > 0) {
+            e = clamp_abs(e, bmdt);
+        }
+        bias_update1(s, h, e, dt, r);
+    }
+    bias_clip(s);
+    return fl | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
 }
 
-static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t mag,
-                         const int32_t w25[3])
+/* (num / (rel ref)) in Q15, saturated to +-2^21 (64); ref > 0 expected (else saturated) */
+static int32_t rel_dev_q15(int32_t num, int32_t ref, int32_t rel)
 {
+    const int32_t den = mulq(rel, ref, 30);
+    const int32_t big = 2097152;
+    if (den <= 0) {
+        return num >= 0 ? big : -big;
+    }
+    if (iabs64(num) < den) {
+        /* |num| < den: one 32-bit division to Q15 (both scaled so that den < 2^16) */
+        int32_t nn = num;
+        int32_t dd16 = den;
+        while (dd16 >= P2_16) {
+            dd16 = asr32(dd16, 1);
+            nn = asr32(nn, 1);
+        }
+        return nn * 32768 / dd16;
+    }
+    const int64_t q = ((int64_t)num * 32768) / den;
+    return q > big ? big : (q < -big ? -big : (int32_t)q);
+}
+
+/* (x / 2^15)^2 in Q30 (int64) */
+static int64_t sq_q15(int32_t x)
+{
+    return mul64(x, x);
+}
+
+/* New-field evidence of one sample, Q1.30: dt (|w| / new_field_rad + 1 / new_field_s), |w|
+ * from w to Q15 (saturated) */
+static int32_t evidence(const imuq_robust_params_q30_t *c, const int32_t w25[3], imuq_dt_q32_t dt)
+{
+    const int32_t w15[3] = {rsh32(w25[0], 10), rsh32(w25[1], 10), rsh32(w25[2], 10)};
+    const uint64_t n2 = umul64(uabs32(w15[0]), uabs32(w15[0])) +
+                        umul64(uabs32(w15[1]), uabs32(w15[1])) +
+                        umul64(uabs32(w15[2]), uabs32(w15[2]));
+    const uint64_t rate = ((umul64(isqrt64(n2), c->inv_nf_rad_q16) + 16384u) >> 15) + c->inv_nf_s_q16;
+    const uint64_t e64 = (rate > UINT32_MAX ? (uint64_t)UINT32_MAX * dt : umul64((uint32_t)rate, dt)) >> 18;
+    return e64 > (uint64_t)INT32_MAX ? INT32_MAX : (int32_t)e64;
+}
+
+// NOLINTNEXTLINE(readability-function-cognitive-complexity): the fixed-point twin of robust_f32.c mag_step, step for step (the Q-format saturations add branches)
+static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t dt,
+                         imuq_vec3_q16_t mag, const int32_t w25[3], bool bias_ok)
+{
+    const imuq_robust_params_q30_t *c = &s->par;
     int32_t m[3] = {mag.x, mag.y, mag.z};
-    if (s->latency_q16 != 0) {
-        const int32_t c[3] = {rsh32(mul64(mag.y, w25[2]) - mul64(mag.z, w25[1]), 25),
-                              rsh32(mul64(mag.z, w25[0]) - mul64(mag.x, w25[2]), 25),
-                              rsh32(mul64(mag.x, w25[1]) - mul64(mag.y, w25[0]), 25)};
+    if (c->latency_q16 != 0) {
+        const int32_t cr[3] = {rsh32(mul64(mag.y, w25[2]) - mul64(mag.z, w25[1]), 25),
+                               rsh32(mul64(mag.z, w25[0]) - mul64(mag.x, w25[2]), 25),
+                               rsh32(mul64(mag.x, w25[1]) - mul64(mag.y, w25[0]), 25)};
         for (int i = 0; i < 3; ++i) {
-            m[i] = sat32((int64_t)m[i] + rsh64(mul64(s->latency_q16, c[i]), 16));
+            m[i] = sat32((int64_t)m[i] + rsh64(mul64(c->latency_q16, cr[i]), 16));
         }
     }
     int32_t q6[4];
@@ -874,16 +1364,16 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
     }
     const int32_t err = wrap_q29((int64_t)heading - s->delta);
     uint32_t fl = 0u;
-    /* growing memory, gain 2 / (n + 1) while faster than the time constants (see
-     * robust_f32.c): Q30, n + 1 >= 2 so the quotient fits */
     if (s->mag_n < UINT16_MAX) {
         s->mag_n++;
     }
     const uint32_t knu = (s->mag_n < UINT16_MAX) ? 0x80000000u / ((uint32_t)s->mag_n + 1u) : 0u;
     const int32_t kn = (int32_t)knu; /* <= 2^30: n + 1 >= 2 */
     const int32_t k_ref = kn > k->k1[2] ? kn : k->k1[2];
-    const int32_t k_head = kn > k->k1[3] ? kn : k->k1[3];
-    if (s->mag_n == 1u || s->t_us < s->init_us) {
+    const int32_t kh = k->k1[3];
+    const int32_t k_head = kn > kh ? kn : kh;
+    if (s->mag_n == 1u) {
+        s->ref_e = 0;
         s->mag_norm = follow(s->mag_norm, k_ref, norm);
         s->mag_dip = follow(s->mag_dip, k_ref, dip);
         s->cand_norm = s->mag_norm;
@@ -891,55 +1381,92 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_vec3_q16_t
         s->delta = wrap_q29((int64_t)s->delta + mulq(k_head, err, 30));
         return 0u;
     }
-    /* weights 1 - dn^2, 1 - dd^2 (Q30), dn = (norm - ref) / (rel ref), dd = (dip - ref) / th */
-    const int32_t den = mulq(s->norm_rel, s->mag_norm, 30); /* Q16 */
-    const int32_t num = sat32((int64_t)norm - s->mag_norm);
-    const int64_t dd = rsh64(mul64(sat32((int64_t)dip - s->mag_dip), s->inv_dip_q16), 15); /* Q30 */
+    /* evidence per sample, Q1.30: dt (|w| / new_field_rad + 1 / new_field_s); |w| only when
+     * it is used */
+    int32_t ev = -1;
+    const int32_t dn = rel_dev_q15(sat32((int64_t)norm - s->mag_norm), s->mag_norm, c->norm_rel);
+    const int64_t dd30 = rsh64(mul64(sat32((int64_t)dip - s->mag_dip), c->inv_dip_q16), 15);
+    const int32_t dd = (int32_t)(iabs64(dd30) >= ((int64_t)1 << 36) ? (dd30 < 0 ? -2097152 : 2097152)
+                                                                   : rsh64(dd30, 15)); /* Q15 */
     int32_t wt = 0;
-    if (den > 0 && iabs64(num) < den && iabs64(dd) < ONE_Q30) {
-        /* |num| < den: the quotient is below 1. One 32-bit division to Q15 (both scaled so
-         * that den < 2^16; relative precision 2^-15, ample for a soft weight), then Q30. */
-        int32_t nn = num;
-        int32_t dd16 = den;
-        while (dd16 >= P2_16) {
-            dd16 = asr32(dd16, 1);
-            nn = asr32(nn, 1);
-        }
-        const int32_t dn = nn * 32768 / dd16 * 32768;
-        const int32_t wn = ONE_Q30 - mulq(dn, dn, 30);
-        const int32_t wd = ONE_Q30 - mulq((int32_t)dd, (int32_t)dd, 30);
+    if (dn < 32768 && dn > -32768 && iabs64(dd30) < ONE_Q30) {
+        const int32_t dn30 = dn * 32768;
+        const int32_t wn = ONE_Q30 - mulq(dn30, dn30, 30);
+        const int32_t wd = ONE_Q30 - mulq((int32_t)dd30, (int32_t)dd30, 30);
         wt = mulq(wn, wd, 30);
-    }
-    if (wt > 0) {
         const int32_t kr = mulq(k_ref, wt, 30);
         s->mag_norm = follow(s->mag_norm, kr, norm);
         s->mag_dip = follow(s->mag_dip, kr, dip);
         s->cand_norm = norm;
         s->cand_dip = dip;
-        s->reject_us = 0u;
+        s->reject_t = 0u;
+        s->cand_t = 0;
+        if (s->ref_e < ONE_Q30) {
+            ev = evidence(c, w25, dt);
+            s->ref_e = sat32((int64_t)s->ref_e + mulq(wt, ev, 30));
+        } else {
+            s->ref_e = ONE_Q30;
+        }
     } else {
         fl |= IMUQ_ROBUST_FLAG_MAG_REJECTED;
-        const int32_t cden = mulq(s->norm_rel, s->cand_norm, 30);
-        const int64_t cnum = (int64_t)norm - s->cand_norm;
-        const int64_t cdd = mul64(sat32((int64_t)dip - s->cand_dip), s->inv_dip_q16); /* Q45 */
-        if (iabs64(cnum) < cden && iabs64(cdd) < P2_45_I64) {
-            s->cand_norm = follow(s->cand_norm, k_ref, norm);
-            s->cand_dip = follow(s->cand_dip, k_ref, dip);
-            s->reject_us += k->dt_us;
-            if (s->reject_us >= s->new_field_us) {
+        if (s->reject_t < c->reject_max) {
+            s->reject_t = add_sat_u32(s->reject_t, k->dt_t16);
+        }
+        const int32_t cn = rel_dev_q15(sat32((int64_t)norm - s->cand_norm), s->cand_norm, c->norm_rel);
+        const int64_t cd30 = rsh64(mul64(sat32((int64_t)dip - s->cand_dip), c->inv_dip_q16), 15);
+        const int32_t cd = (int32_t)(iabs64(cd30) >= ((int64_t)1 << 36) ? (cd30 < 0 ? -2097152 : 2097152)
+                                                                       : rsh64(cd30, 15));
+        const int64_t cs = sq_q15(cn) + sq_q15(cd); /* Q30 */
+        /* against an established reference the candidate must point where the heading says
+         * north is: |err| / mag_dip < 1 (err Q29, inv_dip Q16: the product is Q45) */
+        const bool agrees = s->ref_e < ONE_Q30 ||
+                            iabs64(mul64(err, c->inv_dip_q16)) < ((int64_t)1 << 45);
+        if (cs < ONE_Q30 && !agrees) {
+            s->cand_norm = follow(s->cand_norm, k->k1[0], norm);
+            s->cand_dip = follow(s->cand_dip, k->k1[0], dip);
+        } else if (cs < ONE_Q30) {
+            s->cand_norm = follow(s->cand_norm, k->k1[0], norm);
+            s->cand_dip = follow(s->cand_dip, k->k1[0], dip);
+            if (ev < 0) {
+                ev = evidence(c, w25, dt);
+            }
+            s->cand_t = sat32((int64_t)s->cand_t + mulq((int32_t)(ONE_Q30 - cs), ev, 30));
+            if (s->cand_t >= ONE_Q30 || s->cand_t > s->ref_e) {
                 s->mag_norm = s->cand_norm;
                 s->mag_dip = s->cand_dip;
-                s->reject_us = 0u;
+                s->ref_e = s->cand_t < ONE_Q30 ? s->cand_t : ONE_Q30;
+                s->reject_t = 0u;
+                s->cand_t = 0;
+                s->mag_n = 1u;
                 fl |= IMUQ_ROBUST_FLAG_MAG_NEW_FIELD;
             }
         } else {
             s->cand_norm = norm;
             s->cand_dip = dip;
-            s->reject_us = 0u;
+            s->cand_t = 0;
+        }
+        if (s->reject_t >= c->reject_max) {
+            /* 0.5 / (1 + dn^2 + dd^2), Q30 */
+            const uint64_t den = (uint64_t)ONE_Q30 + (uint64_t)(sq_q15(dn) + sq_q15(dd));
+            wt = (int32_t)(((uint64_t)1u << 59) / den);
         }
     }
-    const int32_t kh = mulq(k_head, wt, 30);
-    s->delta = wrap_q29((int64_t)s->delta + mulq(kh, err, 30));
+    const int32_t corr = mulq(mulq(k_head, wt, 30), err, 30); /* Q29 rad */
+    s->delta = wrap_q29((int64_t)s->delta + corr);
+    if (bias_ok && c->bias_r_motion > 0u && wt > 0 && kn <= kh) {
+        /* the heading correction rate corr / dt undoes a vertical drift; innovation -corr / dt
+         * clipped to bias_max, in the integrated form times dt w */
+        int32_t h[6];
+        rot_rows(q6, h, true);
+        int32_t e29 = -corr;
+        if (c->bias_max > 0) {
+            e29 = clamp_abs(e29, asr32(mul_dt(c->bias_max, dt), 1));
+        }
+        const uint32_t dtw = (uint32_t)(umul64(dt, (uint32_t)wt) >> 30);
+        const int32_t e_dtw = mulq(sat32(2 * (int64_t)e29), wt, 30);
+        bias_update1(s, h, e_dtw, dtw, c->bias_r_head);
+        bias_clip(s);
+    }
     return fl;
 }
 
@@ -953,15 +1480,16 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
         return IMUQ_ERR_NOT_INIT;
     }
     const uint32_t keep = self->flags & IMUQ_ROBUST_FLAG_INITIALISED;
-    if (dt == 0u || dt > self->dt_max_q32) {
+    if (dt == 0u || dt > self->par.dt_max) {
         if (self->rejected < UINT32_MAX) {
             self->rejected++;
         }
         self->flags = keep | IMUQ_ROBUST_FLAG_REJECTED;
         return IMUQ_ERR_RANGE;
     }
+    const imuq_robust_params_q30_t *c = &self->par;
     gains_t k;
-    make_gains(self, dt, &k);
+    make_gains(c, dt, &k);
     const int32_t g30[3] = {shl_sat(gyr.x, 5), shl_sat(gyr.y, 5), shl_sat(gyr.z, 5)};
     const int32_t a20[3] = {shl_sat(acc.x, 4), shl_sat(acc.y, 4), shl_sat(acc.z, 4)};
     uint64_t an2 = 0u;
@@ -970,35 +1498,49 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
     }
     const bool acc_ok = an2 > ACC_MIN_SQ_Q40;
     uint32_t fl = keep;
-    if (self->t_us == 0u) {
+    if (self->t == 0u) {
         for (int i = 0; i < 3; ++i) {
             self->gyr_lp[i] = g30[i];
             self->acc_lp[i] = a20[i];
         }
     }
-    fl |= rest_step(self, &k, g30, a20, acc_ok);
+    const int32_t clip = c->clip_q25;
+    if (clip > 0 && (uabs32(gyr.x) >= (uint32_t)clip || uabs32(gyr.y) >= (uint32_t)clip ||
+                     uabs32(gyr.z) >= (uint32_t)clip)) {
+        fl |= IMUQ_ROBUST_FLAG_GYRO_CLIPPED;
+        self->clip_t = c->clip_recover;
+    } else if (self->clip_t > 0u) {
+        self->clip_t = sub_sat_u32(self->clip_t, k.dt_t);
+    } else {
+        /* no clipping */
+    }
+    bias_predict(self, dt);
+    uint32_t dev_a2 = 0u;
+    const uint32_t rest_fl = rest_step(self, &k, dt, g30, a20, acc_ok, &dev_a2);
+    fl |= rest_fl;
     const int32_t w25[3] = {sat32((int64_t)gyr.x - rsh64(self->bias[0], 5)),
                             sat32((int64_t)gyr.y - rsh64(self->bias[1], 5)),
                             sat32((int64_t)gyr.z - rsh64(self->bias[2], 5))};
     strapdown(self, w25, dt);
     if (acc_ok) {
-        fl |= acc_step(self, &k, a20, acc);
+        fl |= acc_step(self, &k, dt, a20, dev_a2, rest_fl != 0u);
         fl |= IMUQ_ROBUST_FLAG_INITIALISED;
     } else {
         fl |= IMUQ_ROBUST_FLAG_GYRO_ONLY;
     }
     if (mag != NULL) {
         if (self->acc_n > 0u) {
-            fl |= mag_step(self, &k, *mag, w25);
+            fl |= mag_step(self, &k, dt, *mag, w25,
+                           rest_fl == 0u && self->clip_t == 0u && self->t >= c->init);
         } else {
             fl |= IMUQ_ROBUST_FLAG_IMU_ONLY;
         }
     }
-    if (self->t_us < self->init_us) {
-        self->t_us += k.dt_us;
+    if (self->t < c->settle) {
+        self->t = add_sat_u32(self->t, k.dt_t);
     }
-    if (self->t_us == 0u) {
-        self->t_us = 1u; /* init 0 or dt below 0.5 us: still mark the first sample as done */
+    if (self->t == 0u) {
+        self->t = 1u; /* init 0 or dt below 0.5 us: still mark the first sample as done */
     }
     self->flags = fl;
     return IMUQ_OK;
@@ -1017,33 +1559,145 @@ imuq_status_t imuq_robust_update_marg_q30(imuq_robust_q30_t *self, imuq_vec3_q25
     return update(self, gyr, acc, &mag, dt);
 }
 
-imuq_quat_q30_t imuq_robust_get_quat_q30(const imuq_robust_q30_t *self)
+/* ENU -> output frame rotation r (q_out = r (x) q_enu) */
+static void frame_rot(uint8_t earth, int32_t r[4])
 {
-    imuq_quat_q30_t out = {ONE_Q30, 0, 0, 0};
-    if (self == NULL || self->ready != 1u) {
-        return out;
-    }
-    int32_t qz[4] = {0, 0, 0, 0};
-    int32_t t[4];
-    int32_t q[4];
-    imuq_sincos_q30(imuq_asr_i32(self->delta, 1), &qz[3], &qz[0]);
-    qmul(self->qa, self->qg, t);
-    qmul(qz, t, q);
-    if (self->earth == (uint8_t)IMUQ_EARTH_NWU) {
-        const int32_t r[4] = {SQRT_HALF_Q30, 0, 0, -SQRT_HALF_Q30};
-        qmul(r, q, q);
-    } else if (self->earth == (uint8_t)IMUQ_EARTH_NED) {
-        const int32_t r[4] = {0, SQRT_HALF_Q30, SQRT_HALF_Q30, 0};
-        qmul(r, q, q);
+    r[0] = ONE_Q30;
+    r[1] = 0;
+    r[2] = 0;
+    r[3] = 0;
+    if (earth == (uint8_t)IMUQ_EARTH_NWU) {
+        r[0] = SQRT_HALF_Q30;
+        r[3] = -SQRT_HALF_Q30;
+    } else if (earth == (uint8_t)IMUQ_EARTH_NED) {
+        r[0] = 0;
+        r[1] = SQRT_HALF_Q30;
+        r[2] = SQRT_HALF_Q30;
     } else {
         /* ENU: the internal frame */
     }
+}
+
+static void quat_enu(const imuq_robust_q30_t *s, int32_t q[4])
+{
+    int32_t qz[4] = {0, 0, 0, 0};
+    int32_t t[4];
+    imuq_sincos_q30(imuq_asr_i32(s->delta, 1), &qz[3], &qz[0]);
+    qmul(s->qa, s->qg, t);
+    qmul(qz, t, q);
+    qnormalize(q);
+}
+
+imuq_quat_q30_t imuq_robust_get_quat_q30(const imuq_robust_q30_t *self)
+{
+    imuq_quat_q30_t out = {ONE_Q30, 0, 0, 0};
+    if (self == NULL || self->ready != 1u || (self->flags & IMUQ_ROBUST_FLAG_INITIALISED) == 0u) {
+        /* identity in every earth frame before the first orientation-setting sample */
+        return out;
+    }
+    int32_t q[4];
+    int32_t r[4];
+    quat_enu(self, q);
+    frame_rot(self->earth, r);
+    qmul(r, q, q);
     qnormalize(q);
     out.w = q[0];
     out.x = q[1];
     out.y = q[2];
     out.z = q[3];
     return out;
+}
+
+imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t q)
+{
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (self->ready != 1u) {
+        return IMUQ_ERR_NOT_INIT;
+    }
+    /* halved components: the sum of four squares fits uint64 */
+    int32_t v[4] = {asr32(q.w, 1), asr32(q.x, 1), asr32(q.y, 1), asr32(q.z, 1)};
+    uint64_t n2 = 0u;
+    for (int i = 0; i < 4; ++i) {
+        n2 += umul64(uabs32(v[i]), uabs32(v[i]));
+    }
+    if (n2 <= ((uint64_t)1u << 18)) { /* |q|^2 <= 2^-40 */
+        return IMUQ_ERR_RANGE;
+    }
+    (void)unitize(v, 4);
+    int32_t r[4];
+    frame_rot(self->earth, r);
+    r[1] = -r[1];
+    r[2] = -r[2];
+    r[3] = -r[3];
+    qmul(r, v, self->qg);
+    qnormalize(self->qg);
+    self->qa[0] = ONE_Q30;
+    self->qa[1] = 0;
+    self->qa[2] = 0;
+    self->qa[3] = 0;
+    self->delta = 0;
+    /* the tilt low-pass restarts at the orientation's gravity */
+    uint64_t g2 = 0u;
+    for (int i = 0; i < 3; ++i) {
+        const int32_t y20 = rsh32(self->lp_y[i], 20);
+        g2 += umul64(uabs32(y20), uabs32(y20));
+    }
+    const int32_t gref = g2 > ((uint64_t)1u << 40) ? (int32_t)isqrt64(g2) : 10286531; /* 9.81 */
+    for (int i = 0; i < 3; ++i) {
+        self->lp_y[i] = 0;
+        self->lp_p[i] = 0;
+        self->lp_u[i] = 0;
+    }
+    self->lp_y[2] = (int64_t)gref * P2_20_I64;
+    self->lp_u[2] = gref;
+    if (self->acc_n == 0u) {
+        self->acc_n = 1u;
+    }
+    if (self->t < self->par.init) {
+        self->t = self->par.init;
+    }
+    if (self->t == 0u) {
+        self->t = 1u;
+    }
+    self->rl_ok = 0u;
+    self->mag_n = 0u;
+    self->flags |= IMUQ_ROBUST_FLAG_INITIALISED;
+    return IMUQ_OK;
+}
+
+imuq_status_t imuq_robust_get_euler_q30(const imuq_robust_q30_t *self, imuq_euler_q29_t *out)
+{
+    if (self == NULL || out == NULL) {
+        if (out != NULL) {
+            out->roll = 0;
+            out->pitch = 0;
+            out->yaw = 0;
+        }
+        return IMUQ_ERR_NULL;
+    }
+    return imuq_quat_to_euler_q30(imuq_robust_get_quat_q30(self), out);
+}
+
+imuq_vec3_q30_t imuq_robust_get_gravity_q30(const imuq_robust_q30_t *self)
+{
+    imuq_vec3_q30_t up = {0, 0, ONE_Q30};
+    if (self == NULL || self->ready != 1u) {
+        return up;
+    }
+    int32_t q[4];
+    int32_t r[3];
+    quat_enu(self, q);
+    /* R(q)^T (0, 0, 1): the third row of R(q) */
+    r[0] = sat32(2 * ((int64_t)mulq(q[1], q[3], 30) - mulq(q[0], q[2], 30)));
+    r[1] = sat32(2 * ((int64_t)mulq(q[2], q[3], 30) + mulq(q[0], q[1], 30)));
+    r[2] = sat32((int64_t)mulq(q[0], q[0], 30) - mulq(q[1], q[1], 30) - mulq(q[2], q[2], 30) +
+                 mulq(q[3], q[3], 30));
+    up.x = r[0];
+    up.y = r[1];
+    up.z = r[2];
+    return up;
 }
 
 imuq_vec3_q25_t imuq_robust_get_bias_q30(const imuq_robust_q30_t *self)
@@ -1065,4 +1719,31 @@ uint32_t imuq_robust_get_flags_q30(const imuq_robust_q30_t *self)
 uint32_t imuq_robust_get_rejected_q30(const imuq_robust_q30_t *self)
 {
     return self == NULL ? 0u : self->rejected;
+}
+
+imuq_status_t imuq_robust_get_linear_accel_q30(const imuq_robust_q30_t *self, imuq_vec3_q16_t acc,
+                                               imuq_q16_t g_norm, imuq_vec3_q16_t *sensor,
+                                               imuq_vec3_q16_t *earth)
+{
+    imuq_vec3_q16_t lin = {0, 0, 0};
+    if (self == NULL) {
+        if (sensor != NULL) {
+            *sensor = lin;
+        }
+        if (earth != NULL) {
+            *earth = lin;
+        }
+        return IMUQ_ERR_NULL;
+    }
+    const imuq_vec3_q30_t up = imuq_robust_get_gravity_q30(self);
+    lin.x = imuq_sub_sat_i32(acc.x, imuq_mul_q30(g_norm, up.x));
+    lin.y = imuq_sub_sat_i32(acc.y, imuq_mul_q30(g_norm, up.y));
+    lin.z = imuq_sub_sat_i32(acc.z, imuq_mul_q30(g_norm, up.z));
+    if (sensor != NULL) {
+        *sensor = lin;
+    }
+    if (earth != NULL) {
+        *earth = imuq_quat_rotate_q16(imuq_robust_get_quat_q30(self), lin);
+    }
+    return IMUQ_OK;
 }

@@ -2,7 +2,6 @@
  * the quaternions between the earth frames. Conventions: see include/imuq/conventions.h. */
 #include "imuq/convert_f32.h"
 
-#include <float.h>
 #include <stddef.h>
 
 #include "imuq_math.h"
@@ -17,10 +16,6 @@
 #define IMUQ_TWO_PI_HI 6.28318548202514648438f
 #define IMUQ_TWO_PI_LO (-1.74845553146951715e-7f)
 #define IMUQ_SQRT1_2_F 0.70710678118654752440f
-/* Entries up to this magnitude keep every Shepperd sum below (1 plus three entries, or two
- * entries added or subtracted) finite; a matrix with a larger entry is divided by its largest
- * |entry| first. A rotation matrix has |entries| <= 1, so this only ever changes garbage. */
-#define IMUQ_MAT3_ENTRY_MAX (FLT_MAX / 4.0f)
 
 /* Wraps an angle in (-3 pi, 3 pi) into (-pi, pi]. */
 static float euler_wrap_pi(float angle)
@@ -129,10 +124,21 @@ imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t 
         *out = imuq_quat_identity_f32();
         return IMUQ_ERR_NOT_FINITE;
     }
-    if (mx > IMUQ_MAT3_ENTRY_MAX) {
+    if (mx > 0.0f) {
+        /* Shepperd's radicands (4 w^2 = 1 + trace, ...) hold for a rotation, not for s R:
+         * divide m by its RMS row norm s = sqrt(sum m_ij^2 / 3), after dividing by max |m_ij|
+         * so that the squares neither overflow nor underflow. Then s R gives the quaternion
+         * of R for huge and tiny s alike, and every entry is at most sqrt(3). */
+        float ss = 0.0f;
+        float ks;
         unsigned i;
         for (i = 0U; i < 9U; ++i) {
             scaled.m[i] = m->m[i] / mx;
+            ss += scaled.m[i] * scaled.m[i];
+        }
+        ks = IMUQ_SQRTF(3.0f / ss); /* ss in [1, 9]: the largest entry is now 1 */
+        for (i = 0U; i < 9U; ++i) {
+            scaled.m[i] *= ks;
         }
         p = &scaled;
     }
@@ -164,8 +170,8 @@ imuq_status_t imuq_quat_from_mat3_f32(const imuq_mat3_f32_t *m, imuq_quat_f32_t 
         q = quat_make((p->m[3] - p->m[1]) * k, (p->m[2] + p->m[6]) * k,
                       (p->m[5] + p->m[7]) * k, 0.5f * r);
     }
-    /* A finite matrix with |entries| <= IMUQ_MAT3_ENTRY_MAX always yields a finite non-zero q
-     * here (the chosen radicand is >= 1 and no sum overflows). */
+    /* After the scaling above (or for the zero matrix) the chosen radicand is >= 1 and no sum
+     * overflows, so q is finite and non-zero here. */
     (void)imuq_quat_normalize_f32(q, &q);
     if (q.w < 0.0f) {
         q = quat_make(-q.w, -q.x, -q.y, -q.z);

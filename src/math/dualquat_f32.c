@@ -219,8 +219,6 @@ imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualq
     imuq_status_t st;
     size_t row;
     float rmax;
-    float ss;
-    float k;
     if (out == NULL) {
         return IMUQ_ERR_NULL;
     }
@@ -243,19 +241,8 @@ imuq_status_t imuq_dualquat_from_mat34_f32(const imuq_mat34_f32_t *m, imuq_dualq
     if (!(rmax > IMUQ_DQ_MIN_REAL)) {
         return IMUQ_ERR_DEGENERATE; /* (near-)zero R holds no rotation (Shepperd would say I) */
     }
-    /* Shepperd's method is exact for a rotation but not for a scaled one (4 w^2 = 1 + trace):
-     * divide R by its RMS row norm, after dividing by max |R_ij| so that the squares can
-     * neither overflow nor underflow. Then s R (s > 0, e.g. a matrix with a unit scale
-     * factor) gives the quaternion of R, for huge and tiny s alike. */
-    ss = 0.0f;
-    for (row = 0U; row < 9U; ++row) {
-        r.m[row] = r.m[row] / rmax;
-        ss += r.m[row] * r.m[row];
-    }
-    k = IMUQ_SQRTF(3.0f / ss); /* ss in [1, 9]: the largest entry is now 1 */
-    for (row = 0U; row < 9U; ++row) {
-        r.m[row] *= k;
-    }
+    /* imuq_quat_from_mat3_f32 divides R by its RMS row norm: s R (s > 0, e.g. a matrix with a
+     * unit scale factor) gives the quaternion of R. */
     st = imuq_quat_from_mat3_f32(&r, &q);
     if (st != IMUQ_OK) {
         return st;

@@ -340,8 +340,6 @@ imuq_q30_t imuq_cos_q30(imuq_angle_q29_t angle)
     return c;
 }
 
-/* Private entry used by quat_q30.c for half angles (extra fraction bit). */
-void imuq_fx_sincos_half_q30(imuq_angle_q29_t angle, imuq_q30_t *s, imuq_q30_t *c);
 void imuq_fx_sincos_half_q30(imuq_angle_q29_t angle, imuq_q30_t *s, imuq_q30_t *c)
 {
     sincos_t60(angle_to_t60(angle, 1u), s, c);

@@ -1,4 +1,4 @@
-/* Private helpers of the integer-only fixed-point path (src/fixed.c, src/quat_q30.c).
+/* Private helpers of the integer-only fixed-point path (src/math/fixed.c, src/math/quat_q30.c).
  * Everything is static inline and integer-only; no float, no libm, no undefined behaviour:
  * right shifts of negative values go through the complement (C99 6.5.7p5 leaves `>>` of a
  * negative value implementation-defined), left shifts of signed values are multiplications. */
@@ -6,6 +6,14 @@
 #define IMUQ_FIXED_INTERNAL_H
 
 #include <stdint.h>
+
+#include "imuq/fixed.h"
+
+/* Internal entry points shared between the fixed-point sources (not public API). */
+
+/* sin and cos of angle / 2 (angle Q2.29 rad, one extra fraction bit of the CORDIC argument),
+ * Q1.30; defined in fixed.c, used by quat_q30.c for half-angle quaternions. */
+void imuq_fx_sincos_half_q30(imuq_angle_q29_t angle, imuq_q30_t *s, imuq_q30_t *c);
 
 /* ARMv6-M (Cortex-M0/M0+, and ARMv8-M baseline) has only a 32x32->32 multiply, and gcc turns
  * a 64-bit product into a call to __aeabi_lmul (a full 64x64 product, ~45 instructions with

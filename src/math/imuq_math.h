@@ -1,34 +1,38 @@
-/* Internal: the only place the library touches <math.h>.
- *
- * Hosted builds use the C library's float functions. Freestanding builds (RV32 with no libc,
- * -ffreestanding sets __STDC_HOSTED__ to 0) use the compiler builtins, which become
- * instructions where the target has them and calls to sqrtf/sinf/... that the final link
- * must provide otherwise. Only float (f-suffixed) functions are exposed, so nothing here can
- * promote to double. */
+/* Internal: the only place the library touches <math.h> (fabsf and isfinite only: both
+ * compile to bit operations). The elementary functions are imuq's own (trig_f32.c), so
+ * no library object references libm (`make cross` checks). Only float functions are
+ * exposed, so nothing here can promote to double. */
 #ifndef IMUQ_INTERNAL_MATH_H
 #define IMUQ_INTERNAL_MATH_H
 
+#include "trig_f32.h"
+
+/* Trigonometry, exp and log are imuq's own (trig_f32.c: documented error bounds, no
+ * libm), on every build, so that host and target compute the same functions. */
+#define IMUQ_SINF(x) imuq_sinf(x)
+#define IMUQ_COSF(x) imuq_cosf(x)
+#define IMUQ_ATAN2F(y, x) imuq_atan2f((y), (x))
+#define IMUQ_ASINF(x) imuq_asinf(x)
+#define IMUQ_ACOSF(x) imuq_acosf(x)
+#define IMUQ_LOGF(x) imuq_logf(x)
+#define IMUQ_EXPF(x) imuq_expf(x)
+
+/* The square root is correctly rounded everywhere (IEEE 754): the instruction where the
+ * target has one (Cortex-M4F/M7 VSQRT.F32 with -fno-math-errno, x86 SSE, AArch64, RISC-V F),
+ * imuq_sqrtf (integer arithmetic) elsewhere, so a soft-float firmware links no libm. */
+#if defined(__GNUC__) &&                                                                       \
+    ((defined(__ARM_FP) && (__ARM_FP & 4) && !defined(__SOFTFP__)) || defined(__SSE_MATH__) ||  \
+     defined(__aarch64__) || defined(__riscv_flen))
+#define IMUQ_SQRTF(x) __builtin_sqrtf(x)
+#else
+#define IMUQ_SQRTF(x) imuq_sqrtf(x)
+#endif
+
 #if __STDC_HOSTED__
 #include <math.h>
-#define IMUQ_SQRTF(x) sqrtf(x)
-#define IMUQ_SINF(x) sinf(x)
-#define IMUQ_COSF(x) cosf(x)
-#define IMUQ_ATAN2F(y, x) atan2f((y), (x))
-#define IMUQ_ASINF(x) asinf(x)
-#define IMUQ_ACOSF(x) acosf(x)
-#define IMUQ_LOGF(x) logf(x)
-#define IMUQ_EXPF(x) expf(x)
 #define IMUQ_FABSF(x) fabsf(x)
 #define IMUQ_ISFINITE(x) isfinite(x)
 #else
-#define IMUQ_SQRTF(x) __builtin_sqrtf(x)
-#define IMUQ_SINF(x) __builtin_sinf(x)
-#define IMUQ_COSF(x) __builtin_cosf(x)
-#define IMUQ_ATAN2F(y, x) __builtin_atan2f((y), (x))
-#define IMUQ_ASINF(x) __builtin_asinf(x)
-#define IMUQ_ACOSF(x) __builtin_acosf(x)
-#define IMUQ_LOGF(x) __builtin_logf(x)
-#define IMUQ_EXPF(x) __builtin_expf(x)
 #define IMUQ_FABSF(x) __builtin_fabsf(x)
 #define IMUQ_ISFINITE(x) __builtin_isfinite(x)
 #endif

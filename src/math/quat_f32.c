@@ -87,27 +87,26 @@ bool imuq_quat_is_finite_f32(imuq_quat_f32_t q)
 float imuq_quat_norm_f32(imuq_quat_f32_t q)
 {
     const float n2 = imuq_quat_norm_sq_f32(q);
-    float m;
-    float aw;
-    float ax;
-    float ay;
-    float az;
+    float k;
+    float k_inv;
     if ((n2 >= IMUQ_Q_N2_LO) && (n2 <= IMUQ_Q_N2_HI)) {
         return IMUQ_SQRTF(n2);
     }
-    aw = IMUQ_FABSF(q.w);
-    ax = IMUQ_FABSF(q.x);
-    ay = IMUQ_FABSF(q.y);
-    az = IMUQ_FABSF(q.z);
     if (!imuq_quat_is_finite_f32(q)) {
-        return aw + ax + ay + az; /* NaN if any component is NaN, else +Inf */
+        /* NaN if any component is NaN, else +Inf */
+        return IMUQ_FABSF(q.w) + IMUQ_FABSF(q.x) + IMUQ_FABSF(q.y) + IMUQ_FABSF(q.z);
     }
-    m = max4(aw, ax, ay, az);
-    if (!(m > 0.0f)) {
-        return 0.0f;
+    /* Rescale by a power of two (exact, unlike dividing by the largest component): the norm
+     * keeps the rounding of the unscaled path. */
+    if (n2 > IMUQ_Q_N2_HI) {
+        k = IMUQ_NORM_DOWN;
+        k_inv = IMUQ_NORM_DOWN_INV;
+    } else {
+        k = IMUQ_NORM_UP;
+        k_inv = IMUQ_NORM_UP_INV;
     }
-    return m * IMUQ_SQRTF(imuq_quat_norm_sq_f32(
-                   quat_make(q.w / m, q.x / m, q.y / m, q.z / m)));
+    return IMUQ_SQRTF(imuq_quat_norm_sq_f32(quat_make(q.w * k, q.x * k, q.y * k, q.z * k))) *
+           k_inv;
 }
 
 /* Unit quaternion along q, and |q| = (*scale) * (*rest) as two factors (their product
@@ -227,16 +226,35 @@ imuq_vec3_f32_t imuq_quat_rotate_inv_f32(imuq_quat_f32_t q, imuq_vec3_f32_t v)
 
 float imuq_quat_angle_between_f32(imuq_quat_f32_t a, imuq_quat_f32_t b)
 {
-    imuq_quat_f32_t ua;
-    imuq_quat_f32_t ub;
-    imuq_quat_f32_t d;
+    imuq_quat_f32_t ua = a;
+    imuq_quat_f32_t ub = b;
+    imuq_quat_f32_t dl;
+    imuq_quat_f32_t p;
     float n;
-    if ((quat_unit(a, &ua, &n) != IMUQ_OK) || (quat_unit(b, &ub, &n) != IMUQ_OK)) {
+    const float na2 = imuq_quat_norm_sq_f32(a);
+    const float nb2 = imuq_quat_norm_sq_f32(b);
+    if (!imuq_quat_is_finite_f32(a) || !imuq_quat_is_finite_f32(b)) {
         return 0.0f;
     }
-    d = imuq_quat_mul_f32(imuq_quat_conj_f32(ua), ub);
+    /* Inputs whose squared norms are far from overflow and underflow are used as they are
+     * (a* b = |a| |b| (cos, u sin), the scale cancels in atan2); others are normalised. */
+    if (!((na2 >= IMUQ_Q_N2_LO) && (na2 <= IMUQ_Q_N2_HI)) && (quat_unit(a, &ua, &n) != IMUQ_OK)) {
+        return 0.0f;
+    }
+    if (!((nb2 >= IMUQ_Q_N2_LO) && (nb2 <= IMUQ_Q_N2_HI)) && (quat_unit(b, &ub, &n) != IMUQ_OK)) {
+        return 0.0f;
+    }
+    if (imuq_quat_dot_f32(ua, ub) < 0.0f) {
+        ub = quat_make(-ub.w, -ub.x, -ub.y, -ub.z); /* q and -q: the same orientation */
+    }
+    /* a* b = a* (a + d) = |a|^2 + a* d with d = b - a. For nearby a, b the difference d is
+     * exact (Sterbenz), so the small vector part comes from products with d and keeps its
+     * relative accuracy; a* b multiplied out would cancel terms of size |a| |b| to it. */
+    dl = quat_make(ub.w - ua.w, ub.x - ua.x, ub.y - ua.y, ub.z - ua.z);
+    p = imuq_quat_mul_f32(imuq_quat_conj_f32(ua), dl);
     /* atan2 of the half-angle sine and cosine: accurate at 0 and at pi, unlike acos(w). */
-    return 2.0f * IMUQ_ATAN2F(imuq_vec3_norm_f32(quat_vec(d)), IMUQ_FABSF(d.w));
+    return 2.0f * IMUQ_ATAN2F(imuq_vec3_norm_f32(quat_vec(p)),
+                              IMUQ_FABSF(imuq_quat_norm_sq_f32(ua) + p.w));
 }
 
 imuq_quat_f32_t imuq_quat_canonical_f32(imuq_quat_f32_t q)
@@ -439,7 +457,8 @@ imuq_status_t imuq_quat_from_two_vectors_f32(imuq_vec3_f32_t from, imuq_vec3_f32
             } else {
                 e = vec_make(0.0f, 0.0f, 1.0f);
             }
-            (void)imuq_vec3_normalize_f32(imuq_vec3_cross_f32(a, e), &c);
+            /* (a x e) x a = e |a|^2 - a (a . e): e with its part along a removed */
+            (void)imuq_vec3_normalize_f32(imuq_vec3_cross_f32(imuq_vec3_cross_f32(a, e), a), &c);
         }
         *out = quat_make(0.0f, c.x, c.y, c.z);
         return IMUQ_OK;

@@ -6,9 +6,6 @@
 
 #include "fixed_internal.h"
 
-/* Defined in fixed.c: sin and cos of angle / 2 without losing the halved bit. */
-void imuq_fx_sincos_half_q30(imuq_angle_q29_t angle, imuq_q30_t *s, imuq_q30_t *c);
-
 /* Powers of two as constants, not as signed shifts (MISRA 10.1). */
 #define ONE_Q30 IMUQ_Q30_ONE
 #define ONE_Q31 INT64_C(2147483648)         /* 1.0 in Q31 */
@@ -104,7 +101,7 @@ static imuq_status_t normalize4(int32_t w, int32_t x, int32_t y, int32_t z, imuq
         *out = quat(ONE_Q30, 0, 0, 0);
         return IMUQ_ERR_DEGENERATE;
     }
-    if (m >= (1u << 29) && m <= (1u << 30) + (1u << 24)) {
+    if (m >= ((uint32_t)1 << 29) && m <= ((uint32_t)1 << 30) + ((uint32_t)1 << 24)) {
         /* Nearly unit q (the filter case): with e = 1 - |q|^2 and |e| <= 2^-8,
          * 1/|q| = 1 + e/2 + 3e^2/8 + 5e^3/16 (+ 35e^4/128 < 7e-11). 4 + 2 + 4 products, no
          * scaling, no seed. */

@@ -7,6 +7,9 @@ const char *imuq_status_str(imuq_status_t status)
     case IMUQ_OK: return "IMUQ_OK";
     case IMUQ_INFO_GIMBAL_LOCK: return "IMUQ_INFO_GIMBAL_LOCK";
     case IMUQ_INFO_SATURATED: return "IMUQ_INFO_SATURATED";
+    case IMUQ_INFO_PENDING: return "IMUQ_INFO_PENDING";
+    case IMUQ_INFO_REPLACED: return "IMUQ_INFO_REPLACED";
+    case IMUQ_INFO_SEQUENCE: return "IMUQ_INFO_SEQUENCE";
     case IMUQ_ERR_NULL: return "IMUQ_ERR_NULL";
     case IMUQ_ERR_NOT_FINITE: return "IMUQ_ERR_NOT_FINITE";
     case IMUQ_ERR_DEGENERATE: return "IMUQ_ERR_DEGENERATE";

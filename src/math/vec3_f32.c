@@ -5,10 +5,11 @@
 #include <stddef.h>
 
 #include "imuq_math.h"
+#include "imuq_f32_util.h"
 
 /* Squared norms inside [IMUQ_V3_N2_LO, IMUQ_V3_N2_HI] are computed directly; outside that
- * band the components are first divided by the largest magnitude so that neither underflow
- * nor overflow can spoil the result. */
+ * band the norm rescales by a power of two and normalize divides by the largest magnitude
+ * first, so that neither underflow nor overflow can spoil the result. */
 #define IMUQ_V3_N2_LO 1e-30f
 #define IMUQ_V3_N2_HI 1e30f
 
@@ -78,28 +79,25 @@ static float max3(float a, float b, float c)
 float imuq_vec3_norm_f32(imuq_vec3_f32_t a)
 {
     const float n2 = imuq_vec3_norm_sq_f32(a);
-    float ax;
-    float ay;
-    float az;
-    float m;
-    imuq_vec3_f32_t s;
+    float k;
+    float k_inv;
     if ((n2 >= IMUQ_V3_N2_LO) && (n2 <= IMUQ_V3_N2_HI)) {
         return IMUQ_SQRTF(n2);
     }
-    ax = IMUQ_FABSF(a.x);
-    ay = IMUQ_FABSF(a.y);
-    az = IMUQ_FABSF(a.z);
     if (!imuq_vec3_is_finite_f32(a)) {
-        return ax + ay + az; /* NaN if any component is NaN, else +Inf */
+        /* NaN if any component is NaN, else +Inf */
+        return IMUQ_FABSF(a.x) + IMUQ_FABSF(a.y) + IMUQ_FABSF(a.z);
     }
-    m = max3(ax, ay, az);
-    if (!(m > 0.0f)) {
-        return 0.0f;
+    /* Rescale by a power of two (exact, unlike dividing by the largest component): the norm
+     * keeps the rounding of the unscaled path. */
+    if (n2 > IMUQ_V3_N2_HI) {
+        k = IMUQ_NORM_DOWN;
+        k_inv = IMUQ_NORM_DOWN_INV;
+    } else {
+        k = IMUQ_NORM_UP;
+        k_inv = IMUQ_NORM_UP_INV;
     }
-    s.x = a.x / m;
-    s.y = a.y / m;
-    s.z = a.z / m;
-    return m * IMUQ_SQRTF(imuq_vec3_norm_sq_f32(s));
+    return IMUQ_SQRTF(imuq_vec3_norm_sq_f32(imuq_vec3_scale_f32(a, k))) * k_inv;
 }
 
 imuq_status_t imuq_vec3_normalize_f32(imuq_vec3_f32_t v, imuq_vec3_f32_t *out)
