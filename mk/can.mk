@@ -1,7 +1,7 @@
-# mk/can.mk -- CAN codec: interop with cantools and tshark (issue 6, library side). Owner: H3.
+# mk/can.mk -- CAN codec: interop with cantools and tshark.
 #
 #   make interop        `make run` (H4: imuq-sim writes build/run/imuq.log and imuq.pcap), then
-#                       host_sim/interop_check.py: `cantools decode docs/imuq.dbc` decodes every
+#                       host_sim/tools/interop_check.py: `cantools decode docs/imuq.dbc` decodes every
 #                       frame of the log, its values equal `imuq-canrx --values` within one LSB,
 #                       the E2E CRCs recomputed in Python match, and
 #                       `tshark -r imuq.pcap -T fields -e can.id -e data.data` shows the same IDs
@@ -28,8 +28,9 @@ INTEROP_PCAP ?= $(INTEROP_DIR)/imuq.pcap
 INTEROP_CANRX ?= $(BUILD)/bin/imuq-canrx --values --log {log}
 TSHARK ?= tshark
 
-# test_can also checks the host-side value formatter (host_sim/can_values.c), alone.
-IMUQ_TEST_EXTRA_test_can := $(BUILD)/obj/host_sim/can_values.o
+# The host-side value formatter and receiver statistics (host_sim/transport/can_values.c)
+# have their own host suite; test_can is the library codec alone and runs on every target.
+IMUQ_TEST_HOST_test_host_can_values := 1
 
 .PHONY: interop interop-check can-vectors can-bigendian
 
@@ -39,7 +40,7 @@ $(CAN_VENV_STAMP):
 	@$(CAN_PY) -c "import cantools; print('interop: cantools', cantools.__version__)"
 	@touch $@
 
-INTEROP_CMD = $(CAN_PY) host_sim/interop_check.py --dbc docs/imuq.dbc --log $(INTEROP_LOG) \
+INTEROP_CMD = $(CAN_PY) host_sim/tools/interop_check.py --dbc docs/imuq.dbc --log $(INTEROP_LOG) \
 	--canrx "$(INTEROP_CANRX)" --pcap $(INTEROP_PCAP) --cantools $(CAN_CANTOOLS) --tshark $(TSHARK)
 
 # Second pass: CAN FD on, node 3 (IDs off the DBC's node 0: cantools decodes with a mask).
@@ -70,8 +71,7 @@ can-vectors: $(CAN_VENV_STAMP)
 # binutils-s390x-linux-gnu), which coexist with gcc-multilib.
 CAN_BE_CC ?= $(if $(shell command -v s390x-linux-gnu-gcc),s390x-linux-gnu-gcc -fexcess-precision=fast,clang --target=s390x-linux-gnu)
 CAN_BE_RUN ?= qemu-s390x
-CAN_BE_SRCS := test/test_can.c test/harness/imuq_test.c host_sim/can_values.c \
-	$(IMUQ_SRCS_CAN) src/status.c
+CAN_BE_SRCS := test/test_can.c test/harness/imuq_test.c $(IMUQ_SRCS_CAN) src/math/status.c src/math/trig_f32.c
 
 can-bigendian:
 	@if ! command -v $(firstword $(CAN_BE_CC)) >/dev/null || ! command -v $(CAN_BE_RUN) >/dev/null \

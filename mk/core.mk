@@ -1,4 +1,4 @@
-# mk/core.mk -- float32 core (issue 2). Owner: H1.
+# mk/core.mk -- float32 core.
 #
 #   make core-ref   rebuild the double-precision reference generator with the host compiler and
 #                   regenerate test/ref/core_ref.h (committed; `make test` never runs this).

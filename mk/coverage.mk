@@ -1,4 +1,4 @@
-# mk/coverage.mk -- line and branch coverage of src/ from the host suites (issue 8).
+# mk/coverage.mk -- line and branch coverage of src/ from the host suites.
 #
 #   make coverage   builds the suites with gcc --coverage in $(BUILD)/coverage, runs them, and
 #                   prints line and branch totals of src/ (lcov; HTML in $(COV_DIR)/html).

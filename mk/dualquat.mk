@@ -1,4 +1,4 @@
-# mk/dualquat.mk -- dual quaternions (issue 3). Owner: H1.
+# mk/dualquat.mk -- dual quaternions.
 #
 #   make dualquat-ref   rebuild the double-precision 4x4-matrix reference generator with the
 #                       host compiler and regenerate test/ref/dualquat_ref.h (committed;

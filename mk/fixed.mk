@@ -1,28 +1,21 @@
-# mk/fixed.mk -- integer-only fixed-point math (issue 4). Owner: H2.
+# mk/fixed.mk -- integer-only fixed-point math.
 #
 #   make fixed-report   build build/bin/imuq-fixed-report, print the measured error table of
 #                       every fixed-point operation (>= 100,000 random inputs each + boundary
 #                       lists, against double references) and write it into docs/fixed-point.md
 #                       between the FIXED-REPORT markers.
 
-IMUQ_FIXED_ERR_OBJ := $(BUILD)/obj/test/fixed_err.o
-# The suites #include test/fixed_err.c (one source per suite, as CMake builds them); these
-# lines only make them relink when the measurement code or the reference vectors change.
-$(BUILD)/test/test_fixed: test/fixed_err.c test/fixed_err.h
-$(BUILD)/test/test_quat_q30: test/fixed_err.c test/fixed_err.h test/ref/fixed_ref.h
-
 tools: $(BUILD)/bin/imuq-fixed-report
 
-$(BUILD)/bin/imuq-fixed-report: test/fixed_report.c $(IMUQ_FIXED_ERR_OBJ) $(IMUQ_LIB)
+$(BUILD)/bin/imuq-fixed-report: test/tools/fixed_report.c $(IMUQ_TEST_UTIL_LIB) $(IMUQ_LIB)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS_ALL) -Itest $(LDFLAGS_ALL) -o $@ $< $(IMUQ_FIXED_ERR_OBJ) $(IMUQ_LIB) $(LDLIBS_ALL)
+	$(CC) $(CFLAGS_ALL) -Itest $(LDFLAGS_ALL) -o $@ $< $(IMUQ_TEST_UTIL_LIB) $(IMUQ_LIB) $(LDLIBS_ALL)
 
 .PHONY: fixed-report
 fixed-report: $(BUILD)/bin/imuq-fixed-report
 	$(BUILD)/bin/imuq-fixed-report --doc docs/fixed-point.md
--include $(IMUQ_FIXED_ERR_OBJ:.o=.d)
 
-# The Cortex-M0 multiply-by-parts path of src/fixed_internal.h, tested on the host: both
+# The Cortex-M0 multiply-by-parts path of src/math/fixed_internal.h, tested on the host: both
 # suites (and test_bad_fixed) rebuilt with IMUQ_FIXED_TEST_MUL_BY_PARTS (and UBSan) into build/fixed-parts.
 .PHONY: fixed-parts-test
 fixed-parts-test:
@@ -41,7 +34,7 @@ IMUQ_FIXED_COST_DIR := $(BUILD)/target/m0/fixed-cost
 fixed-cost:
 	$(MAKE) $(BUILD)/target/m0/obj/test/target/startup_cm.o $(BUILD)/target/m0/obj/test/target/target_io.o
 	@mkdir -p $(IMUQ_FIXED_COST_DIR)
-	for f in $(IMUQ_SRCS_FIXED) test/fixed_cost.c; do \
+	for f in $(IMUQ_SRCS_FIXED) test/tools/fixed_cost.c; do \
 	    $(ARM_CC) $(CROSS_CFLAGS) $(CROSS_FLAGS_m0) -Itest/target -c $$f \
 	        -o $(IMUQ_FIXED_COST_DIR)/$$(basename $$f .c).o || exit 1; done
 	$(ARM_CC) $(CROSS_FLAGS_m0) --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections \
@@ -50,7 +43,7 @@ fixed-cost:
 	    $(BUILD)/target/m0/obj/test/target/startup_cm.o $(BUILD)/target/m0/obj/test/target/target_io.o
 	@echo "| operation (Cortex-M0, -O2, one call) | instructions |"
 	@echo "|---|---:|"
-	@sh test/fixed_cost.sh $(IMUQ_FIXED_COST_DIR)/fixed_cost.elf
+	@sh test/tools/fixed_cost.sh $(IMUQ_FIXED_COST_DIR)/fixed_cost.elf
 
 # Regenerate the committed high-precision reference vectors (needs python3 + mpmath; `make
 # test` never runs this).

@@ -1,4 +1,4 @@
-# mk/fuzz.mk -- libFuzzer targets (issue 8).
+# mk/fuzz.mk -- libFuzzer targets.
 #
 #   make fuzz [FUZZ_SECONDS=30] [FUZZ_TARGETS="can quat_f32"]   (FUZZ_SECONDS=0: replay the
 #       committed seeds and the local work corpus once, a quick regression check)

@@ -1,4 +1,4 @@
-# mk/lint.mk -- static analysis (issue 8). Owner: hardening.
+# mk/lint.mk -- static analysis.
 #
 #   make lint    cppcheck (warning, style, performance, portability) and clang-tidy with the
 #                committed .clang-tidy over src/, include/ and host_sim/; fails on any finding.
@@ -12,8 +12,8 @@ CPPCHECK ?= cppcheck
 CLANG_TIDY ?= clang-tidy
 LINT_DIR := $(BUILD)/lint
 
-LINT_LIB_SRCS := $(sort $(wildcard src/*.c))
-LINT_HOST_SRCS := $(sort $(wildcard host_sim/*.c host_sim/*/*.c))
+LINT_LIB_SRCS := $(sort $(wildcard src/*/*.c))
+LINT_HOST_SRCS := $(sort $(wildcard host_sim/*/*.c))
 LINT_HDRS := $(sort $(wildcard include/imuq/*.h))
 LINT_CPPCHECK_FLAGS := --enable=warning,style,performance,portability --inline-suppr \
 	--error-exitcode=1 --std=c99 --quiet -Iinclude -Ihost_sim -UIMUQ_CONFIG_HEADER \

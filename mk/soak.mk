@@ -1,4 +1,4 @@
-# mk/soak.mk -- long run (issue 8).
+# mk/soak.mk -- long run.
 #
 #   make soak [SOAK_N=10000000]   10^7 updates of each filter (float and fixed Madgwick, and
 #                                 the robust filter when its sources are listed) on random

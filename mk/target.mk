@@ -1,25 +1,30 @@
-# On-target tests and benchmarks under QEMU (issue 7; owner: test/target/).
+# mk/target.mk -- on-target tests and benchmarks under QEMU.
 #
 #   make target-test    every suite of sources.mk (except host-only ones) on Cortex-M0
 #                       (micro:bit), M3 (mps2-an385), M4F (mps2-an386), M7 (mps2-an500) and
 #                       RV32IMAC (virt); per-target totals, last line "N passed, M failed"
-#   make bench-target   instruction counts, sizes, state and stack -> docs/performance.md
+#   make bench-target   instruction counts (with the update call alone, VDIV/VSQRT and an
+#                       M4F/M7 cycle estimate), minimal-firmware flash footprints, sizes,
+#                       state and stack -> docs/performance.md
 #   make target-<t>     build the images of one target (t in m0 m3 m4f m7 rv32)
 #
 # A suite is test/NAME.c from any IMUQ_TESTS_<LIST> line of sources.mk except
 # IMUQ_TESTS_HOST; a suite with IMUQ_TEST_HOST_<suite> set, or whose IMUQ_TEST_EXTRA_<suite>
-# objects come from host_sim/, needs the host and is left out. Its extra objects from other
-# folders are rebuilt for the target. IMUQ_TGT_SKIP_<t> lists suites that do not fit a
-# target, as suite:reason_with_underscores.
+# objects come from host_sim/, needs the host and is left out, and must say why in
+# IMUQ_TGT_HOSTONLY_WHY_<suite> (target-test fails loudly, naming the suite, otherwise). Its
+# extra objects from other folders are rebuilt for the target. IMUQ_TGT_SKIP_<t> lists
+# suites that do not fit a target, as suite:reason_with_underscores. IMUQ_TESTS_PENDING
+# (suites ahead of their fix) run nowhere but `make test-pending`.
 
 IMUQ_TGT_DIR := $(BUILD)/target
 IMUQ_TGT_NAMES := m0 m3 m4f m7 rv32
 
-IMUQ_TGT_LISTS := $(sort $(filter-out IMUQ_TESTS_HOST,$(filter IMUQ_TESTS_%,$(.VARIABLES))))
+IMUQ_TGT_LISTS := $(sort $(filter-out IMUQ_TESTS_HOST IMUQ_TESTS_PENDING,$(filter IMUQ_TESTS_%,$(.VARIABLES))))
 IMUQ_TGT_ALL_SUITES = $(sort $(foreach l,$(IMUQ_TGT_LISTS),$($(l))))
 imuq_tgt_hostonly = $(or $(IMUQ_TEST_HOST_$(1)),$(filter host_sim/%,$(IMUQ_TEST_EXTRA_$(1):$(BUILD)/obj/%=%)))
 IMUQ_TGT_SUITES = $(foreach s,$(IMUQ_TGT_ALL_SUITES),$(if $(call imuq_tgt_hostonly,$(s)),,$(s)))
 IMUQ_TGT_HOSTONLY = $(foreach s,$(IMUQ_TGT_ALL_SUITES),$(if $(call imuq_tgt_hostonly,$(s)),$(s)))
+IMUQ_TGT_UNEXPLAINED = $(strip $(foreach s,$(IMUQ_TGT_HOSTONLY),$(if $(IMUQ_TGT_HOSTONLY_WHY_$(s)),,$(s))))
 
 # Suites that cannot run on a target (suite:reason). Keep the reason honest and specific.
 IMUQ_TGT_SKIP_m0 ?=
@@ -80,7 +85,7 @@ imuq_tgt_link_flags = $(if $(filter rv32,$(1)),$(IMUQ_TGT_RV_LDFLAGS),$(IMUQ_TGT
 imuq_tgt_link_libs = $(if $(filter rv32,$(1)),-lgcc,-lm)
 
 # Filters the benchmark measures: those whose header exists and whose source is listed.
-imuq_have = $(if $(and $(wildcard include/imuq/$(1).h),$(filter src/$(1).c,$(IMUQ_TGT_LIB_SRCS))),1,0)
+imuq_have = $(if $(and $(wildcard include/imuq/$(1).h),$(filter src/%/$(1).c,$(IMUQ_TGT_LIB_SRCS))),1,0)
 IMUQ_BENCH_DEFS = -DIMUQ_BENCH_HAVE_MADGWICK_F32=$(call imuq_have,madgwick_f32) \
 	-DIMUQ_BENCH_HAVE_MADGWICK_Q30=$(call imuq_have,madgwick_q30) \
 	-DIMUQ_BENCH_HAVE_ROBUST_F32=$(call imuq_have,robust_f32) \
@@ -123,6 +128,7 @@ $(IMUQ_TGT_DIR)/$(1)/obj/test/%.o: test/%.c $$(IMUQ_TGT_HDR_DEPS)
 $(IMUQ_TGT_DIR)/$(1)/test/%.elf: $(IMUQ_TGT_DIR)/$(1)/obj/test/%.o \
 	    $$$$(call imuq_tgt_extra,$(1),$$$$*) \
 	    $(IMUQ_TGT_DIR)/$(1)/obj/test/harness/imuq_test.o \
+	    $$(call imuq_tgt_objs,$(1),$$(IMUQ_TEST_UTIL_SRCS)) \
 	    $$(call imuq_tgt_objs,$(1),$$(call imuq_tgt_support,$(1))) $(IMUQ_TGT_DIR)/$(1)/libimuq.a
 	@mkdir -p $$(@D)
 	$$(IMUQ_TGT_CC_$(1)) $$(IMUQ_TGT_ARCH_$(1)) $$(call imuq_tgt_link_flags,$(1)) \
@@ -157,6 +163,10 @@ target-libc-check: $(IMUQ_TGT_DIR)/host/libc_check
 # Builds what compiles (-k: a suite that does not build for a target counts as failed there,
 # the others still run), then runs every image.
 target-test:
+	@if [ -n "$(IMUQ_TGT_UNEXPLAINED)" ]; then \
+	    echo "target-test: library suite(s) left out of the targets without a stated reason:" \
+	         "$(IMUQ_TGT_UNEXPLAINED) (they need the host: move the host part into an" \
+	         "IMUQ_TESTS_HOST suite, or set IMUQ_TGT_HOSTONLY_WHY_<suite>)"; exit 1; fi
 	@$(MAKE) --no-print-directory target-libc-check
 	@mkdir -p $(IMUQ_TGT_DIR)
 	@$(MAKE) -k --no-print-directory target-build > $(IMUQ_TGT_DIR)/build.log 2>&1 || \
@@ -195,6 +205,8 @@ bench-target:
 	    echo "bench-target: counting representation operations on $$t (-O2)"; \
 	    sh test/target/count_insns.sh $$t $(IMUQ_TGT_DIR)/$$t/bench/bench_repr.elf $(IMUQ_BENCH_RES)/repr-$$t.txt || exit 1; \
 	done
+	@echo "bench-target: linking the minimal firmwares (-Os, --gc-sections)"
+	@sh test/target/fw_size.sh $(IMUQ_BENCH_OS_DIR) $(IMUQ_BENCH_RES)/fw "$(IMUQ_SIZE_TARGETS)" > $(IMUQ_BENCH_RES)/fwsize.md
 	@sh test/target/gen_sizeof.sh include/imuq/*.h > $(IMUQ_BENCH_RES)/sizeof.c
 	@$(ARM_CC) -std=$(STD) -Iinclude $(CROSS_FLAGS_m4f) -c $(IMUQ_BENCH_RES)/sizeof.c -o $(IMUQ_BENCH_RES)/sizeof-m4f.o
 	@$(RV_CC) -std=$(STD) -Iinclude $(CROSS_FLAGS_rv32) -c $(IMUQ_BENCH_RES)/sizeof.c -o $(IMUQ_BENCH_RES)/sizeof-rv32.o
@@ -207,4 +219,4 @@ bench-target:
 	@sh test/target/repr_report.sh $(IMUQ_BENCH_RES) "$(IMUQ_REPR_TARGETS)" > docs/representations.md
 	@cat docs/performance.md
 
--include $(wildcard $(IMUQ_TGT_DIR)/*/obj/src/*.d $(IMUQ_TGT_DIR)/*/obj/test/*.d)
+-include $(wildcard $(IMUQ_TGT_DIR)/*/obj/src/*/*.d $(IMUQ_TGT_DIR)/*/obj/test/*.d $(IMUQ_TGT_DIR)/*/obj/test/util/*.d)
