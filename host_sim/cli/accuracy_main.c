@@ -16,9 +16,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "broad_metric.h"
-#include "filter_adapter.h"
-#include "imu_csv.h"
+#include "metric/broad_metric.h"
+#include "metric/broad_stress.h"
+#include "sim/filter_adapter.h"
+#include "sim/imu_csv.h"
 
 #define MAX_TRIALS 64
 #define MAX_FILTERS 8
@@ -57,6 +58,8 @@ typedef struct {
     run_t res[MAX_TRIALS][MAX_FILTERS];
     double agree9[MAX_TRIALS][MAX_FILTERS];
     double agree6[MAX_TRIALS][MAX_FILTERS];
+    int stress; /* --stress: also the stress matrix (broad_stress.h) */
+    double st[MAX_TRIALS][MAX_FILTERS][IMUQ_STRESS_COUNT][2]; /* [..][0] 9D, [1] 6D aligned */
 } accuracy_t;
 
 static int cmp_str(const void *a, const void *b)
@@ -135,7 +138,7 @@ static double max_angle_after_2s(const imuq_imu_data_t *d, const double *a, cons
 
 static void usage(void)
 {
-    (void)fprintf(stderr, "usage: imuq-accuracy --dir DIR [--filters a,b] [--beta B] [--markdown FILE]\n");
+    (void)fprintf(stderr, "usage: imuq-accuracy --dir DIR [--filters a,b] [--beta B] [--stress] [--markdown FILE]\n");
 }
 
 /* options into a; 0, or 2 on a usage error (message printed) */
@@ -149,6 +152,8 @@ static int parse_args(accuracy_t *a, int argc, char **argv)
             (void)snprintf(a->filters_buf, sizeof a->filters_buf, "%s", argv[++i]);
         } else if (strcmp(argv[i], "--markdown") == 0 && i + 1 < argc) {
             a->md = argv[++i];
+        } else if (strcmp(argv[i], "--stress") == 0) {
+            a->stress = 1;
         } else if (strcmp(argv[i], "--beta") == 0 && i + 1 < argc) {
             a->beta = strtof(argv[++i], NULL);
         } else {
@@ -289,6 +294,50 @@ static int score_loaded_trial(accuracy_t *a, int i, const imuq_imu_data_t *d)
     return rc;
 }
 
+/* the stress variants of trial i (9D BROAD-exact, 6D heading-aligned) for every filter */
+static int stress_trial(accuracy_t *a, int i, const imuq_imu_data_t *d)
+{
+    int v;
+    for (v = 0; v < (int)IMUQ_STRESS_COUNT; ++v) {
+        imuq_imu_data_t x;
+        double *q = NULL;
+        double *tru = NULL;
+        int *mov = NULL;
+        int rc = 0;
+        int j;
+        size_t k;
+        if (imuq_stress_make(d, (imuq_stress_variant_t)v, &x) != 0) {
+            (void)fprintf(stderr, "imuq-accuracy: stress variant %s of %s failed\n",
+                          imuq_stress_name((imuq_stress_variant_t)v), a->trial[i]);
+            return 1;
+        }
+        q = malloc(x.n * 4 * sizeof *q);
+        tru = malloc(x.n * 4 * sizeof *tru);
+        mov = malloc(x.n * sizeof *mov);
+        rc = (q == NULL || tru == NULL || mov == NULL) ? 1 : 0;
+        for (k = 0; rc == 0 && k < x.n; ++k) {
+            memcpy(tru + 4 * k, x.rows[k].truth, 4 * sizeof *tru);
+            mov[k] = x.rows[k].moving;
+        }
+        for (j = 0; rc == 0 && j < a->nf; ++j) {
+            rc = run_filter(a->ad[j], &x, false, a->beta, q);
+            a->st[i][j][v][0] = score_or_nan(q, tru, mov, x.n, false);
+            if (rc == 0) {
+                rc = run_filter(a->ad[j], &x, true, a->beta, q);
+            }
+            a->st[i][j][v][1] = score_or_nan(q, tru, mov, x.n, true);
+        }
+        free(q);
+        free(tru);
+        free(mov);
+        imuq_imu_data_free(&x);
+        if (rc != 0) {
+            return rc;
+        }
+    }
+    return 0;
+}
+
 /* loads trial i and scores it; 0, 1 (out of memory, filter) or 2 (malformed trial) */
 static int score_trial(accuracy_t *a, int i)
 {
@@ -300,6 +349,9 @@ static int score_trial(accuracy_t *a, int i)
         return 2;
     }
     rc = score_loaded_trial(a, i, &d);
+    if (rc == 0 && a->stress) {
+        rc = stress_trial(a, i, &d);
+    }
     imuq_imu_data_free(&d);
     return rc;
 }
@@ -371,11 +423,50 @@ static void print_agreement_table(FILE *f, const accuracy_t *a, int j)
     (void)fprintf(f, "\n");
 }
 
+/* the stress matrix: per filter, trial x variant (9D / 6D aligned), and the means */
+static void print_stress_table(FILE *f, const accuracy_t *a)
+{
+    int j;
+    int t;
+    int v;
+    (void)fprintf(f, "\nStress matrix (../shared/tools/broad/stress.py definitions; total RMSE in degrees, "
+                     "9D BROAD-exact / 6D heading-aligned).\n\n| filter | trial |");
+    for (v = 0; v < (int)IMUQ_STRESS_COUNT; ++v) {
+        (void)fprintf(f, " %s 9D | %s 6D |", imuq_stress_name((imuq_stress_variant_t)v),
+                      imuq_stress_name((imuq_stress_variant_t)v));
+    }
+    (void)fprintf(f, "\n|---|---|");
+    for (v = 0; v < (int)IMUQ_STRESS_COUNT; ++v) {
+        (void)fprintf(f, "---|---|");
+    }
+    (void)fprintf(f, "\n");
+    for (j = 0; j < a->nf; ++j) {
+        double sum[IMUQ_STRESS_COUNT][2] = {{0.0, 0.0}};
+        for (t = 0; t < a->nt; ++t) {
+            (void)fprintf(f, "| %s | %.2s |", a->fname[j], trial_base(a, t));
+            for (v = 0; v < (int)IMUQ_STRESS_COUNT; ++v) {
+                (void)fprintf(f, " %.3f | %.3f |", a->st[t][j][v][0], a->st[t][j][v][1]);
+                sum[v][0] += a->st[t][j][v][0];
+                sum[v][1] += a->st[t][j][v][1];
+            }
+            (void)fprintf(f, "\n");
+        }
+        (void)fprintf(f, "| %s | **mean** |", a->fname[j]);
+        for (v = 0; v < (int)IMUQ_STRESS_COUNT; ++v) {
+            (void)fprintf(f, " **%.3f** | **%.3f** |", sum[v][0] / a->nt, sum[v][1] / a->nt);
+        }
+        (void)fprintf(f, "\n");
+    }
+}
+
 /* the tables to f; write errors are found by the caller through ferror/fclose */
 static void print_tables(FILE *f, const accuracy_t *a)
 {
     int j;
     print_rmse_table(f, a);
+    if (a->stress) {
+        print_stress_table(f, a);
+    }
     for (j = 0; j < a->nf; ++j) {
         if (a->partner[j] >= 0) {
             print_agreement_table(f, a, j);
@@ -423,6 +514,7 @@ static int check_reference(const accuracy_t *a, int i, int j, const char *b)
 }
 
 /* fixed/float agreement and reference rows; 1 when any check fails (messages printed) */
+// NOLINTNEXTLINE(readability-function-cognitive-complexity): one loop over trials, filters and stress cells with a message per failed check
 static int check_results(const accuracy_t *a)
 {
     int fail = 0;
@@ -435,6 +527,22 @@ static int check_results(const accuracy_t *a)
                 (void)fprintf(stderr, "accuracy: FAIL %s: %s vs %s differ by %.4f (9D) / %.4f (6D) deg\n", b,
                               a->fname[j], a->fname[a->partner[j]], a->agree9[i][j], a->agree6[i][j]);
                 fail = 1;
+            }
+            if (a->stress && a->partner[j] >= 0) {
+                int v;
+                int k;
+                for (v = 0; v < (int)IMUQ_STRESS_COUNT; ++v) {
+                    for (k = 0; k < 2; ++k) {
+                        const double d = fabs(a->st[i][j][v][k] - a->st[i][a->partner[j]][v][k]);
+                        if (!(d <= 0.1)) {
+                            (void)fprintf(stderr, "accuracy: FAIL %s %s %s: %s %.3f vs %s %.3f deg\n", b,
+                                          imuq_stress_name((imuq_stress_variant_t)v), k ? "6D" : "9D",
+                                          a->fname[j], a->st[i][j][v][k], a->fname[a->partner[j]],
+                                          a->st[i][a->partner[j]][v][k]);
+                            fail = 1;
+                        }
+                    }
+                }
             }
             if (strcmp(a->fname[j], "madgwick") == 0 && !(fabs((double)a->beta - 0.12) > 1e-6)) {
                 fail |= check_reference(a, i, j, b);
@@ -472,7 +580,7 @@ int main(int argc, char **argv)
     }
     print_tables(stdout, &a);
     fail = check_results(&a);
-    (void)printf("\naccuracy: %s\n", fail ? "FAILED (see above)" : "all checks passed (reference rows within 0.02 deg, fixed/float within 0.1 deg)");
+    (void)printf("\naccuracy: %s\n", fail ? "FAILED (see above)" : "all checks passed (reference rows within 0.02 deg, fixed/float within 0.1 deg, with --stress on every stress cell too)");
     free_trials(&a);
     if (fflush(stdout) != 0 || ferror(stdout) != 0) {
         (void)fprintf(stderr, "imuq-accuracy: writing stdout failed\n");

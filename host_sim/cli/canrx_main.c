@@ -7,25 +7,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "can_values.h"
+#include "transport/can_values.h"
 #include "imuq/can.h"
 #include "imuq/convert_f32.h"
-#include "transport.h"
+#include "sim/proto_rx.h"
+#include "transport/transport.h"
 
-typedef struct rx_stats {
-    unsigned long long frames;
-    unsigned long long ok;
-    unsigned long long per_msg[IMUQ_CAN_MSG_COUNT];
-    unsigned long long crc_errors;
-    unsigned long long length_errors;
-    unsigned long long unknown_ids;
-    unsigned long long sequence_errors;
-    unsigned long long lost_frames;
-    unsigned long long repeated;
-    unsigned long long degenerate;
-    unsigned long long not_finite;
-    unsigned long long malformed_lines;
-} rx_stats_t;
+typedef imuq_can_rx_stats_t rx_stats_t;
 
 static void usage(FILE *out)
 {
@@ -34,15 +22,22 @@ static void usage(FILE *out)
             "Decodes imuq CAN frames (docs/can-protocol.md), prints orientation lines and a\n"
             "summary: frames, CRC errors, lost frames, unknown IDs.\n"
             "  --can IFACE        SocketCAN interface (--fd accepted; FD frames always read)\n"
+            "  --slcan DEVICE     SLCAN (Lawicel) adapter, e.g. /dev/ttyACM0; pty:LINK creates a\n"
+            "                     pseudo-terminal and links its other side as LINK\n"
+            "  --bitrate BPS      SLCAN bus bitrate (default 500000)\n"
             "  --log FILE         candump -L log ('-' stdin)\n"
+            "  --protocol P       imuq (default), dronecan (reassembles and checks every\n"
+            "                     transfer: CRC, toggle, transfer ID; decodes the AHRS messages,\n"
+            "                     NodeStatus and GetNodeInfo), canopen (TPDO1..4 with the default\n"
+            "                     mapping of docs/imuq.eds, heartbeats; raw values with --values)\n"
             "  --base-id ID       base identifier (default 0x100)\n"
             "  --extended         29-bit identifiers\n"
             "  --node N           accept only node N (default: every node)\n"
             "  --strict           exit status 1 if any frame failed validation (CRC, length,\n"
-            "                     counter jump, unknown ID, malformed log line)\n"
+            "                     counter jump or repeat, unknown ID, malformed log line)\n"
             "  --quiet            no per-frame lines, only the summary\n"
             "  --values           one line per frame with every signal, DBC names and units\n"
-            "                     (MSG SIGNAL=value ...; see host_sim/can_values.h)\n"
+            "                     (MSG SIGNAL=value ...; see host_sim/transport/can_values.h)\n"
             "  --every N          print every N-th orientation line (default 1)\n"
             "  --timeout S        live input: stop after S seconds without a frame (default:\n"
             "                     run until interrupted)\n"
@@ -96,7 +91,7 @@ static void print_summary(const rx_stats_t *s, const char *source)
     }
     (void)printf("  CRC errors        %llu\n", s->crc_errors);
     (void)printf("  lost frames       %llu (%llu counter jumps, %llu repeated)\n", s->lost_frames,
-           s->sequence_errors, s->repeated);
+           s->counter_jumps, s->repeated);
     (void)printf("  unknown IDs       %llu\n", s->unknown_ids);
     (void)printf("  length errors     %llu\n", s->length_errors);
     if (s->malformed_lines > 0U) {
@@ -110,6 +105,8 @@ static void print_summary(const rx_stats_t *s, const char *source)
 
 typedef struct rx_opts {
     const char *can_iface;
+    const char *slcan_dev;
+    unsigned long bitrate;
     const char *log_path;
     const char *dump_path;
     const char *ready_path;
@@ -120,6 +117,8 @@ typedef struct rx_opts {
     unsigned long count_limit;
     double timeout_s;
     imuq_can_rx_config_t rcfg;
+    imuq_sim_protocol_t protocol;
+    imuq_proto_rx_t *prx; /* protocol != imuq */
 } rx_opts_t;
 
 static bool parse_flag(rx_opts_t *o, const char *a)
@@ -153,6 +152,7 @@ static bool parse_string(rx_opts_t *o, const char *a, const char *v)
         const char **target;
     } strs[] = {
         {"--can", &o->can_iface},
+        {"--slcan", &o->slcan_dev},
         {"--log", &o->log_path},
         {"--dump", &o->dump_path},
         {"--ready-file", &o->ready_path},
@@ -171,6 +171,13 @@ static bool parse_string(rx_opts_t *o, const char *a, const char *v)
 static bool parse_number(rx_opts_t *o, const char *a, const char *v)
 {
     unsigned long u = 0U;
+    if (strcmp(a, "--bitrate") == 0 && parse_u(v, 1000000U, &u) == 0) {
+        o->bitrate = u;
+        return true;
+    }
+    if (strcmp(a, "--protocol") == 0) {
+        return imuq_sim_protocol_parse(v, &o->protocol) == 0;
+    }
     if (strcmp(a, "--timeout") == 0) {
         char *end = NULL;
         o->timeout_s = strtod(v, &end);
@@ -219,8 +226,9 @@ static int parse_args(int argc, char **argv, rx_opts_t *o)
             return 2;
         }
     }
-    if ((o->can_iface == NULL) == (o->log_path == NULL)) {
-        (void)fprintf(stderr, "imuq-canrx: give exactly one of --can IFACE or --log FILE\n");
+    if ((o->can_iface != NULL) + (o->log_path != NULL) + (o->slcan_dev != NULL) != 1) {
+        (void)fprintf(stderr, "imuq-canrx: give exactly one of --can IFACE, --slcan DEVICE or "
+                              "--log FILE\n");
         usage(stderr);
         return 2;
     }
@@ -232,7 +240,12 @@ static int open_io(const rx_opts_t *o, imuq_transport_t *in, imuq_transport_t *d
                    bool *have_dump)
 {
     *have_dump = false;
-    if (o->can_iface != NULL) {
+    if (o->slcan_dev != NULL) {
+        if (imuq_slcan_open(in, o->slcan_dev, (uint32_t)o->bitrate) != IMUQ_TR_OK) {
+            (void)fprintf(stderr, "imuq-canrx: %s\n", in->err);
+            return 1;
+        }
+    } else if (o->can_iface != NULL) {
         /* FD first; an interface without FD (MTU 16) still carries the classic messages */
         if (imuq_socketcan_open(in, o->can_iface, true) != IMUQ_TR_OK &&
             (strstr(in->err, "not CAN FD capable") == NULL ||
@@ -262,43 +275,17 @@ static int open_io(const rx_opts_t *o, imuq_transport_t *in, imuq_transport_t *d
     return 0;
 }
 
-static void count_status(rx_stats_t *st, imuq_status_t s, const imuq_can_rx_result_t *r)
-{
-    switch (s) {
-    case IMUQ_OK:
-        ++st->ok;
-        break;
-    case IMUQ_ERR_SEQUENCE:
-        ++st->sequence_errors;
-        st->lost_frames += r->lost;
-        st->repeated += r->repeated ? 1U : 0U;
-        break;
-    case IMUQ_ERR_CRC:
-        ++st->crc_errors;
-        break;
-    case IMUQ_ERR_UNKNOWN_ID:
-        ++st->unknown_ids;
-        break;
-    case IMUQ_ERR_DEGENERATE:
-        ++st->degenerate;
-        break;
-    case IMUQ_ERR_NOT_FINITE:
-        ++st->not_finite;
-        break;
-    default: /* IMUQ_ERR_LENGTH and anything unexpected */
-        ++st->length_errors;
-        break;
-    }
-}
-
 static void report_bad_frame(const rx_stats_t *st, const imuq_can_frame_t *f, imuq_status_t s,
                              const imuq_can_rx_result_t *r)
 {
     (void)fprintf(stderr, "imuq-canrx: frame %llu (ID 0x%lX): %s", st->frames,
                   (unsigned long)f->id, imuq_status_str(s));
-    if (s == IMUQ_ERR_SEQUENCE) {
-        (void)fprintf(stderr, " (%lu lost%s)", (unsigned long)r->lost,
-                      r->repeated ? ", repeated" : "");
+    if (r->repeated) {
+        (void)fprintf(stderr, " (repeated)");
+    } else if (r->lost > 0U) {
+        (void)fprintf(stderr, " (%lu lost)", (unsigned long)r->lost);
+    } else {
+        /* counter as expected */
     }
     (void)fputc('\n', stderr);
 }
@@ -310,23 +297,16 @@ static void handle_frame(const rx_opts_t *o, imuq_can_rx_t *rx, rx_stats_t *st,
     imuq_can_values_t v = imuq_can_values_zero();
     imuq_can_rx_result_t r;
     imuq_status_t s;
-    bool decoded;
     memset(&r, 0, sizeof r);
-    ++st->frames;
     s = imuq_can_rx_decode(rx, f, &v, &r);
-    count_status(st, s, &r);
+    imuq_can_rx_stats_add(st, s, &r);
     if (o->values) {
         char line[IMUQ_CAN_VALUES_LINE_MAX];
         if (imuq_can_format_decoded(f, s, &v, &r, line, sizeof line) > 0U) {
             (void)printf("%s\n", line);
         }
     }
-    decoded = (s == IMUQ_OK || s == IMUQ_ERR_SEQUENCE || s == IMUQ_ERR_DEGENERATE ||
-               s == IMUQ_ERR_NOT_FINITE);
-    if (decoded) {
-        ++st->per_msg[r.msg];
-    }
-    if (decoded && !o->quiet && !o->values &&
+    if (r.decoded && !o->quiet && !o->values &&
         (r.msg == IMUQ_CAN_MSG_QUAT || r.msg == IMUQ_CAN_MSG_FD_STATE)) {
         if (*printed % o->every == 0U) {
             print_orientation(&r, &v, ts);
@@ -362,23 +342,36 @@ static void receive_all(const rx_opts_t *o, imuq_can_rx_t *rx, imuq_transport_t 
         if (dump != NULL) {
             (void)imuq_transport_send(dump, &f, ts);
         }
-        handle_frame(o, rx, st, &printed, &f, ts);
+        if (o->prx != NULL) {
+            imuq_status_t ps = imuq_proto_rx_frame(o->prx, &f, ts, o->values, stdout);
+            ++st->frames;
+            st->ok += (ps >= 0) ? 1U : 0U;
+            if (!o->quiet && ps < 0 && ps != IMUQ_ERR_UNKNOWN_ID) {
+                (void)fprintf(stderr, "imuq-canrx: frame %08X: %s\n", (unsigned)f.id,
+                              imuq_status_str(ps));
+            }
+        } else {
+            handle_frame(o, rx, st, &printed, &f, ts);
+        }
         if (o->count_limit > 0U && st->frames >= o->count_limit) {
             return;
         }
     }
 }
 
-/* --strict: 1 when any frame failed validation or none arrived. */
+/* --strict: 1 when any frame failed validation, a counter jumped or repeated, or none
+ * arrived. */
 static int strict_verdict(const rx_opts_t *o, const rx_stats_t *st)
 {
     if (!o->strict) {
         return 0;
     }
-    if (st->frames != st->ok || st->malformed_lines > 0U) {
+    if (st->frames != st->ok || st->malformed_lines > 0U ||
+        st->counter_jumps + st->repeated > 0U) {
         (void)printf("imuq-canrx: --strict: %llu of %llu frames failed validation, %llu "
-                     "malformed lines\n",
-                     st->frames - st->ok, st->frames, st->malformed_lines);
+                     "malformed lines, %llu counter jumps, %llu repeated\n",
+                     st->frames - st->ok, st->frames, st->malformed_lines, st->counter_jumps,
+                     st->repeated);
         return 1;
     }
     if (st->frames == 0U) {
@@ -401,8 +394,9 @@ int main(int argc, char **argv)
     memset(&st, 0, sizeof st);
     memset(&o, 0, sizeof o);
     o.every = 1U;
+    o.bitrate = 500000U;
     o.timeout_s = -1.0;
-    o.rcfg = imuq_can_rx_default_config();
+    o.rcfg = imuq_can_rx_default_config;
     rc = parse_args(argc, argv, &o);
     if (rc != 0) {
         return (rc == 3) ? 0 : 2;
@@ -411,11 +405,37 @@ int main(int argc, char **argv)
         (void)fprintf(stderr, "imuq-canrx: invalid base ID for the chosen ID format\n");
         return 2;
     }
+    static imuq_proto_rx_t prx;
+    if (o.protocol != IMUQ_SIM_PROTO_IMUQ) {
+        if (imuq_proto_rx_init(&prx, o.protocol) != 0) {
+            (void)fprintf(stderr, "imuq-canrx: --protocol %s has no receive side in this build\n",
+                          imuq_sim_protocol_name(o.protocol));
+            return 2;
+        }
+        o.prx = &prx;
+    }
     if (open_io(&o, &in, &dump, &have_dump) != 0) {
         return 1;
     }
     receive_all(&o, &rx, &in, have_dump ? &dump : NULL, &st);
-    if (o.can_iface != NULL) {
+    if (o.prx != NULL) {
+        const unsigned long long bad = imuq_proto_rx_summary(o.prx, stdout);
+        imuq_transport_close(&in);
+        if (have_dump) {
+            imuq_transport_close(&dump);
+        }
+        const bool none = (o.protocol == IMUQ_SIM_PROTO_CANOPEN) ? (o.prx->co_frames[0] == 0U)
+                                                                 : (o.prx->dc.stats.transfers == 0U);
+        if (o.strict && (bad > 0U || st.malformed_lines > 0U || none)) {
+            (void)printf("imuq-canrx: --strict: %llu failures, %llu malformed lines\n", bad,
+                         st.malformed_lines);
+            return 1;
+        }
+        return 0;
+    }
+    if (o.slcan_dev != NULL) {
+        print_summary(&st, o.slcan_dev);
+    } else if (o.can_iface != NULL) {
         print_summary(&st, o.can_iface);
     } else {
         print_summary(&st, strcmp(o.log_path, "-") == 0 ? "stdin" : o.log_path);

@@ -5,10 +5,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "filter_adapter.h"
-#include "imu_csv.h"
-#include "sim.h"
-#include "transport.h"
+#include "sim/filter_adapter.h"
+#include "sim/imu_csv.h"
+#include "sim/sim.h"
+#include "transport/transport.h"
 
 #define MAX_SINKS 8
 
@@ -31,8 +31,23 @@ static void usage(FILE *out)
             "filter:\n"
             "  --filter NAME      filter adapter (default robust, else madgwick); --list-filters\n"
             "  --six-d            ignore the magnetometer\n"
+            "sensor front-end (docs/calibration.md):\n"
+            "  --mount NAME       the chip is mounted as NAME (e.g. +Y-X+Z): samples go into its\n"
+            "                     frame and imuq_align_imu_f32 turns them back before the filter\n"
+            "  --mag-distort      hard iron (20, -35, 10) uT, soft-iron scales (1.15, 0.90, 1.05)\n"
+            "                     under a 20 deg rotation, applied to the magnetometer\n"
+            "  --mag-cal          online magnetometer calibrator before the filter (summary line\n"
+            "                     \"magnetometer\": fit error, coverage, time of the first solution)\n"
             "CAN:\n"
-            "  --node N           node ID 0..15 (default 0)\n"
+            "  --protocol P       imuq (default: the imuq frame set), dronecan (a DroneCAN node:\n"
+            "                     ahrs.Solution 100 Hz, RawIMU 50 Hz, MagneticFieldStrength2\n"
+            "                     20 Hz, NodeStatus 1 Hz, answers GetNodeInfo on a live sink) or\n"
+            "                     canopen (a CiA 301 device, docs/imuq.eds: boot-up, heartbeat\n"
+            "                     1 s, TPDO1..4 at 100/50/50/10 Hz, SDO and NMT on a live sink;\n"
+            "                     starts itself when no live sink can carry a master's NMT)\n"
+            "  --autostart        canopen: start without a master's NMT even on a live sink\n"
+            "  --node N           node ID: imuq 0..15 (default 0), dronecan 1..127 (default 42),\n"
+            "                     canopen 1..127 (default 10)\n"
             "  --base-id ID       base identifier (default 0x100)\n"
             "  --extended         29-bit identifiers\n"
             "  --fd               also send IMUQ_FD_STATE (CAN FD, 64 bytes) every sample\n"
@@ -40,6 +55,9 @@ static void usage(FILE *out)
             "                     sample, 0 = off (default quat=1 euler=2 gyro=2 accel=2 status=20)\n"
             "sinks (any number):\n"
             "  --can IFACE        SocketCAN interface (e.g. vcan0)\n"
+            "  --slcan DEVICE     SLCAN (Lawicel) adapter, e.g. /dev/ttyACM0; pty:LINK creates a\n"
+            "                     pseudo-terminal and links its other side as LINK (for tests)\n"
+            "  --bitrate BPS      SLCAN bus bitrate (default 500000)\n"
             "  --log FILE         candump -L log ('-' stdout)\n"
             "  --log-iface NAME   interface name written in the log (default: --can or vcan0)\n"
             "  --pcap FILE        pcap, link type 227 (LINKTYPE_CAN_SOCKETCAN)\n"
@@ -47,6 +65,7 @@ static void usage(FILE *out)
             "outputs:\n"
             "  --csv FILE         t, truth and estimate roll/pitch/yaw (deg), error\n"
             "  --svg FILE         plot of roll/pitch/yaw, estimate and truth\n"
+            "  --html FILE        orientation viewer: 3-D body, slider, plots, flags (one HTML file)\n"
             "  --quiet            no summary\n");
 }
 
@@ -103,14 +122,19 @@ static int parse_divider(const char *s, imuq_can_tx_config_t *tx)
 typedef struct sim_opts {
     imuq_sim_config_t cfg;
     const char *can_iface;
+    const char *slcan_dev;
+    unsigned long bitrate;
     const char *log_path;
     const char *log_iface;
     const char *pcap_path;
     const char *csv_in;
     const char *csv_out;
     const char *svg_out;
+    const char *html_out;
     bool fd;
     bool quiet;
+    bool autostart; /* --autostart: the CANopen device starts itself even on a live sink */
+    long node; /* --node, applied once the protocol is known; -1: not given */
 } sim_opts_t;
 
 /* Options without a value. Returns true when a was one. */
@@ -122,11 +146,14 @@ static bool parse_flag(sim_opts_t *o, const char *a)
         bool value;
     } flags[] = {
         {"--fd", &o->fd, true},
+        {"--autostart", &o->autostart, true},
         {"--quiet", &o->quiet, true},
         {"--realtime", &o->cfg.realtime, true},
         {"--six-d", &o->cfg.six_d, true},
         {"--extended", &o->cfg.tx.addr.extended, true},
         {"--still", &o->cfg.scenario.translate, false},
+        {"--mag-distort", &o->cfg.mag_distort, true},
+        {"--mag-cal", &o->cfg.mag_cal, true},
     };
     size_t k;
     for (k = 0U; k < sizeof flags / sizeof flags[0]; ++k) {
@@ -146,8 +173,10 @@ static bool parse_string(sim_opts_t *o, const char *a, const char *v)
         const char **target;
     } strs[] = {
         {"--in", &o->csv_in},         {"--filter", &o->cfg.filter}, {"--can", &o->can_iface},
+        {"--slcan", &o->slcan_dev},
         {"--log", &o->log_path},      {"--log-iface", &o->log_iface},
         {"--pcap", &o->pcap_path},    {"--csv", &o->csv_out},       {"--svg", &o->svg_out},
+        {"--html", &o->html_out},
     };
     size_t k;
     for (k = 0U; k < sizeof strs / sizeof strs[0]; ++k) {
@@ -181,6 +210,10 @@ static int parse_scenario_number(sim_opts_t *o, const char *a, const char *v)
         if (parse_pos_double(v, &o->cfg.scenario.rate_hz) != 0) {
             what = "a positive rate in Hz";
         }
+    } else if (strcmp(a, "--mount") == 0) {
+        if (imuq_align_from_name(v, &o->cfg.mount) != IMUQ_OK) {
+            what = "one of the 24 mountings such as +X+Y+Z or +Y-X+Z";
+        }
     } else if (strcmp(a, "--seed") == 0) {
         if (parse_u(v, 0xFFFFFFFFUL, &u) != 0) {
             what = "an unsigned number";
@@ -202,10 +235,19 @@ static int parse_can_number(sim_opts_t *o, const char *a, const char *v)
     unsigned long u = 0U;
     const char *what = NULL;
     if (strcmp(a, "--node") == 0) {
-        if (parse_u(v, IMUQ_CAN_MAX_NODE, &u) != 0) {
-            what = "0..15";
+        if (parse_u(v, IMUQ_DRONECAN_MAX_NODE_ID, &u) != 0) {
+            what = "a node ID (imuq 0..15, dronecan 1..127)";
         }
-        o->cfg.tx.addr.node_id = (uint8_t)u;
+        o->node = (long)u;
+    } else if (strcmp(a, "--bitrate") == 0) {
+        if (parse_u(v, 1000000U, &u) != 0) {
+            what = "a bitrate in bit/s";
+        }
+        o->bitrate = u;
+    } else if (strcmp(a, "--protocol") == 0) {
+        if (imuq_sim_protocol_parse(v, &o->cfg.protocol) != 0) {
+            what = "imuq, dronecan or canopen";
+        }
     } else if (strcmp(a, "--base-id") == 0) {
         if (parse_u(v, IMUQ_CAN_MAX_EXT_ID, &u) != 0) {
             what = "an identifier";
@@ -231,6 +273,33 @@ static void list_filters(void)
     for (; *l != NULL; ++l) {
         (void)printf("%-16s %s\n", (*l)->name, (*l)->description);
     }
+}
+
+/* --node and the protocol once every option is read. Returns 0 or 2 (message printed). */
+static int apply_protocol(sim_opts_t *o)
+{
+    if (o->node >= 0) {
+        if (o->cfg.protocol == IMUQ_SIM_PROTO_IMUQ && o->node > (long)IMUQ_CAN_MAX_NODE) {
+            (void)fprintf(stderr, "imuq-sim: --node needs 0..15 with --protocol imuq\n");
+            return 2;
+        }
+        if (o->cfg.protocol != IMUQ_SIM_PROTO_IMUQ && o->node == 0) {
+            (void)fprintf(stderr, "imuq-sim: --node needs 1..127 with --protocol %s\n",
+                          imuq_sim_protocol_name(o->cfg.protocol));
+            return 2;
+        }
+        if (o->node <= (long)IMUQ_CAN_MAX_NODE) {
+            o->cfg.tx.addr.node_id = (uint8_t)o->node;
+        }
+        o->cfg.dronecan.node.node_id = (uint8_t)o->node;
+        o->cfg.canopen.dev.node_id = (uint8_t)o->node;
+    }
+    o->cfg.canopen.autostart = o->autostart || (o->can_iface == NULL && o->slcan_dev == NULL);
+    if (o->fd && o->cfg.protocol != IMUQ_SIM_PROTO_IMUQ) {
+        (void)fprintf(stderr, "imuq-sim: --fd applies to --protocol imuq only\n");
+        return 2;
+    }
+    return 0;
 }
 
 /* Returns 0 (run), 2 (usage error, printed) or 3 (done: help or list printed). */
@@ -276,8 +345,19 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
         o->cfg.tx.divider[IMUQ_CAN_MSG_FD_STATE] = 1U;
     }
     o->fd = o->fd || o->cfg.tx.divider[IMUQ_CAN_MSG_FD_STATE] != 0U;
-    o->cfg.record = (o->csv_out != NULL || o->svg_out != NULL);
-    return 0;
+    o->cfg.record = (o->csv_out != NULL || o->svg_out != NULL || o->html_out != NULL);
+    return apply_protocol(o);
+}
+
+/* The SLCAN sink (classic CAN only). */
+static int open_slcan(const sim_opts_t *o, imuq_transport_t *t)
+{
+    if (o->fd) {
+        memset(t, 0, sizeof *t);
+        (void)snprintf(t->err, sizeof t->err, "SLCAN carries classic CAN only (no --fd)");
+        return IMUQ_TR_ERROR;
+    }
+    return imuq_slcan_open(t, o->slcan_dev, (uint32_t)o->bitrate);
 }
 
 /* Opens the sinks asked for. Returns 0, or 1 (message printed; the opened ones closed). */
@@ -289,6 +369,11 @@ static int open_sinks(const sim_opts_t *o, imuq_transport_t *store, imuq_transpo
     *nsinks = 0U;
     if (o->can_iface != NULL) {
         rc = imuq_socketcan_open(&store[*nsinks], o->can_iface, o->fd);
+        sinks[*nsinks] = &store[*nsinks];
+        *nsinks += (rc == IMUQ_TR_OK) ? 1U : 0U;
+    }
+    if (rc == IMUQ_TR_OK && o->slcan_dev != NULL) {
+        rc = open_slcan(o, &store[*nsinks]);
         sinks[*nsinks] = &store[*nsinks];
         *nsinks += (rc == IMUQ_TR_OK) ? 1U : 0U;
     }
@@ -342,6 +427,19 @@ static int write_outputs(const sim_opts_t *o, const imuq_sim_result_t *res)
         (void)fprintf(stderr, "imuq-sim: %s\n", err);
         return -1;
     }
+    if (o->html_out != NULL) {
+        char title[512];
+        (void)snprintf(title, sizeof title, "imuq-sim: %s%s",
+                       (o->csv_in != NULL) ? o->csv_in : "built-in scenario",
+                       o->cfg.six_d ? " (6D)" : "");
+        if (imuq_sim_write_html(o->html_out, res, title, err, sizeof err) != 0) {
+            (void)fprintf(stderr, "imuq-sim: %s\n", err);
+            return -1;
+        }
+        if (!o->quiet) {
+            (void)printf("  wrote             %s\n", o->html_out);
+        }
+    }
     if (!o->quiet && (o->csv_out != NULL || o->svg_out != NULL)) {
         (void)printf("  wrote             %s%s%s\n", o->csv_out != NULL ? o->csv_out : "",
                      (o->csv_out != NULL && o->svg_out != NULL) ? ", " : "",
@@ -365,6 +463,8 @@ int main(int argc, char **argv)
     memset(&o, 0, sizeof o);
     memset(&replay, 0, sizeof replay);
     o.cfg = imuq_sim_default_config();
+    o.node = -1;
+    o.bitrate = 500000U;
     rc = parse_args(argc, argv, &o);
     if (rc != 0) {
         return (rc == 3) ? 0 : 2;

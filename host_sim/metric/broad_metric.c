@@ -1,5 +1,5 @@
 /* host_sim: BROAD error metric (see broad_metric.h). */
-#include "broad_metric.h"
+#include "metric/broad_metric.h"
 
 #include <math.h>
 #include <stdlib.h>

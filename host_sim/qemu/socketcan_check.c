@@ -7,7 +7,8 @@
  * On a host that has AF_CAN and a vcan0 it runs the same round trip as an ordinary program
  * (exit status 0 = pass).
  *
- * The round trip, for classic CAN and for CAN FD (vcan0's MTU set to 72):
+ * The round trip, for classic CAN, CAN FD (vcan0's MTU set to 72), and once per other protocol
+ * (classic: --protocol dronecan, --protocol canopen --autostart, imuq-canrx --protocol the same):
  *   candump -L vcan0 > candump.log        (if candump is present)
  *   imuq-canrx --can vcan0 --strict --timeout 3 --dump rx.log
  *   imuq-sim --can vcan0 [--fd] --duration D --realtime --log sim.log
@@ -406,9 +407,14 @@ static int same_frames(const char *what, const char *expected_path, const char *
     return ok ? 0 : -1;
 }
 
-static int round_trip(const check_config_t *c, int fd_mode)
+/* mode 0: imuq classic, 1: imuq CAN FD, 2: dronecan, 3: canopen. */
+// NOLINTNEXTLINE(readability-function-cognitive-complexity): one test scenario with an error exit per system call
+static int round_trip(const check_config_t *c, int run)
 {
-    const char *mode = fd_mode ? "fd" : "classic";
+    static const char *const modes[4] = {"classic", "fd", "dronecan", "canopen"};
+    const int fd_mode = (run == 1);
+    const char *mode = modes[run];
+    const char *protocol = (run >= 2) ? mode : NULL;
     char sim[512];
     char rx[512];
     char simlog[512];
@@ -416,8 +422,8 @@ static int round_trip(const check_config_t *c, int fd_mode)
     char dumplog[512];
     char rxout[512];
     char ready[512];
-    char *sim_argv[16];
-    char *rx_argv[16];
+    char *sim_argv[20];
+    char *rx_argv[20];
     pid_t rx_pid;
     pid_t cd_pid = -1;
     pid_t sim_pid;
@@ -436,8 +442,9 @@ static int round_trip(const check_config_t *c, int fd_mode)
     (void)snprintf(ready, sizeof ready, "%s/canrx-%s.ready", c->work, mode);
     (void)unlink(ready);
 
-    printf("socketcan-check: --- %s CAN%s on %s ---\n", fd_mode ? "" : "classic",
-           fd_mode ? " FD" : "", c->iface);
+    printf("socketcan-check: --- %s CAN%s%s%s on %s ---\n", fd_mode ? "" : "classic",
+           fd_mode ? " FD" : "", protocol != NULL ? ", protocol " : "",
+           protocol != NULL ? protocol : "", c->iface);
     (void)fflush(stdout);
     if (fd_mode ? set_link(c->iface, 72) : set_link(c->iface, 16)) {
         return 20;
@@ -455,6 +462,10 @@ static int round_trip(const check_config_t *c, int fd_mode)
     rx_argv[i++] = rxlog;
     rx_argv[i++] = (char *)"--ready-file";
     rx_argv[i++] = ready;
+    if (protocol != NULL) {
+        rx_argv[i++] = (char *)"--protocol";
+        rx_argv[i++] = (char *)protocol;
+    }
     rx_argv[i] = NULL;
     rx_pid = spawn(rx_argv, rxout);
 
@@ -489,6 +500,13 @@ static int round_trip(const check_config_t *c, int fd_mode)
     sim_argv[i++] = (char *)"--realtime";
     sim_argv[i++] = (char *)"--log";
     sim_argv[i++] = simlog;
+    if (protocol != NULL) {
+        sim_argv[i++] = (char *)"--protocol";
+        sim_argv[i++] = (char *)protocol;
+        if (run == 3) {
+            sim_argv[i++] = (char *)"--autostart"; /* no CANopen master on this bus */
+        }
+    }
     sim_argv[i] = NULL;
     sim_pid = spawn(sim_argv, NULL);
     rc_sim = wait_status(sim_pid);
@@ -565,8 +583,8 @@ int main(int argc, char **argv)
     if (rc == 0) {
         rc = round_trip(&c, 0);
     }
-    if (rc == 0) {
-        rc = round_trip(&c, 1);
+    for (i = 1; i < 4 && rc == 0; ++i) {
+        rc = round_trip(&c, i);
     }
     gettimeofday(&t1, NULL);
     printf("socketcan-check: %s (code %d) after %.1f s in the %s\n", rc == 0 ? "PASS" : "FAIL",

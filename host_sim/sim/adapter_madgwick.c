@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "filter_adapter.h"
+#include "sim/filter_adapter.h"
 #include "imuq/fixed_conv.h"
 #include "imuq/madgwick_f32.h"
 #include "imuq/madgwick_q30.h"
@@ -114,10 +114,10 @@ static void *create_q30(const imuq_filter_options_t *opt, char *err, size_t err_
         return NULL;
     }
     if (opt->beta >= 0.0f) {
-        cfg.beta = imuq_rate_q25_from_f32(opt->beta);
+        cfg.beta_rad_s_q25 = imuq_rate_q25_from_f32(opt->beta);
     }
     if (opt->zeta >= 0.0f) {
-        cfg.zeta = imuq_rate_q25_from_f32(opt->zeta);
+        cfg.zeta_rad_s2_q25 = imuq_rate_q25_from_f32(opt->zeta);
     }
     cfg.earth = opt->earth;
     a = malloc(sizeof *a);

@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "filter_adapter.h"
+#include "sim/filter_adapter.h"
 #include "imuq/fixed_conv.h"
 #include "imuq/robust_f32.h"
 #include "imuq/robust_q30.h"

@@ -1,5 +1,5 @@
 /* host_sim: CAN bus time of frames (see busload.h). */
-#include "busload.h"
+#include "sim/busload.h"
 
 static uint32_t classic_bits(uint32_t len, bool extended, int stuffing)
 {

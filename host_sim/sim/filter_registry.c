@@ -2,7 +2,7 @@
 #include <stddef.h>
 #include <string.h>
 
-#include "filter_adapter.h"
+#include "sim/filter_adapter.h"
 
 extern const imuq_filter_adapter_t imuq_adapter_madgwick;
 extern const imuq_filter_adapter_t imuq_adapter_madgwick_fixed;

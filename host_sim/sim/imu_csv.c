@@ -1,5 +1,5 @@
 /* host_sim: replay CSV reader (see imu_csv.h). */
-#include "imu_csv.h"
+#include "sim/imu_csv.h"
 
 #include <errno.h>
 #include <math.h>

@@ -2,7 +2,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "scenario.h"
+#include "sim/scenario.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)

@@ -7,11 +7,13 @@
 #include <string.h>
 #include <time.h>
 
-#include "busload.h"
-#include "filter_adapter.h"
+#include "sim/busload.h"
+#include "sim/filter_adapter.h"
 #include "imuq/convert_f32.h"
-#include "sim.h"
-#include "svg.h"
+#include "sim/sim.h"
+#include "sim/mag_distort.h"
+#include "sim/svg.h"
+#include "sim/viewer.h"
 
 #define PI 3.14159265358979323846
 #define RAD2DEG (180.0 / PI)
@@ -25,7 +27,10 @@ imuq_sim_config_t imuq_sim_default_config(void)
     c.replay = NULL;
     c.filter = NULL;
     c.six_d = false;
-    c.tx = imuq_can_tx_default_config();
+    c.tx = imuq_can_tx_default_config;
+    c.protocol = IMUQ_SIM_PROTO_IMUQ;
+    c.dronecan = imuq_sim_dronecan_default_config();
+    c.canopen = imuq_sim_canopen_default_config();
     c.t0_us = 1700000000ULL * 1000000ULL;
     c.realtime = false;
     c.record = false;
@@ -172,17 +177,85 @@ typedef struct sim_run {
     imuq_sim_result_t *res;
     imuq_scenario_t scen;
     imuq_can_tx_t tx;
+    imuq_sim_proto_t proto;
     const imuq_filter_adapter_t *ad;
     void *fstate;
     err_acc_t acc_all;
     err_acc_t acc_warm;
     uint64_t n_total;
     double prev_t;
+    bool clipped; /* the current scenario sample clipped */
     uint64_t t0_us;
     struct timespec wall0;
     char *err;
     size_t err_len;
+    imuq_magcal_f32_t cal; /* cfg->mag_cal */
+    unsigned cal_decim;
 } sim_run_t;
+
+static imuq_vec3_f32_t vec3_of(const float a[3])
+{
+    imuq_vec3_f32_t v;
+    v.x = a[0];
+    v.y = a[1];
+    v.z = a[2];
+    return v;
+}
+
+static void vec3_to(imuq_vec3_f32_t v, float a[3])
+{
+    a[0] = v.x;
+    a[1] = v.y;
+    a[2] = v.z;
+}
+
+/* issue 16 front-end: mounting, magnetometer distortion and online calibration (sim.h) */
+static void sim_front_end(sim_run_t *r, imuq_filter_sample_t *fs, double t)
+{
+    const imuq_sim_config_t *cfg = r->cfg;
+    imuq_vec3_f32_t v[3];
+    v[0] = vec3_of(fs->gyr);
+    v[1] = vec3_of(fs->acc);
+    v[2] = vec3_of(fs->mag);
+    if (cfg->mount != IMUQ_ALIGN_PX_PY_PZ) { /* into the chip's frame: v_S = R^T v_B */
+        imuq_quat_f32_t q = imuq_quat_conj_f32(imuq_align_to_quat_f32(cfg->mount));
+        (void)imuq_align_rotate_imu_f32(q, v, 3u);
+    }
+    if (cfg->mag_distort && fs->has_mag) {
+        float m[3] = { v[2].x, v[2].y, v[2].z };
+        imuq_host_mag_distort(m, m);
+        v[2].x = m[0];
+        v[2].y = m[1];
+        v[2].z = m[2];
+    }
+    /* the firmware side: align back (exact), calibrate */
+    (void)imuq_align_imu_f32(cfg->mount, v, 3u);
+    if (cfg->mag_cal && fs->has_mag) {
+        unsigned every = (unsigned)(r->res->rate_hz / 20.0 + 0.5);
+        imuq_vec3_f32_t out;
+        if (every == 0u) {
+            every = 1u;
+        }
+        if (r->cal_decim++ % every == 0u) {
+            (void)imuq_magcal_add_f32(&r->cal, v[2]);
+            (void)imuq_magcal_step_f32(&r->cal);
+        }
+        (void)imuq_magcal_get_info_f32(&r->cal, &r->res->magcal);
+        if (r->res->magcal.state == IMUQ_MAGCAL_CALIBRATED) {
+            if (r->res->magcal_t_s < 0.0) {
+                r->res->magcal_t_s = t;
+            }
+            if (imuq_magcal_apply_f32(&r->cal, v[2], &out) == IMUQ_OK) {
+                v[2] = out;
+            }
+        } else {
+            fs->has_mag = false;
+        }
+    }
+    vec3_to(v[0], fs->gyr);
+    vec3_to(v[1], fs->acc);
+    vec3_to(v[2], fs->mag);
+}
 
 /* Input size, rate and truth availability. Returns 0 or -1 (err). */
 static int sim_open_input(sim_run_t *r)
@@ -239,6 +312,10 @@ static void sim_get_sample(sim_run_t *r, uint64_t i, imuq_filter_sample_t *fs, d
         fs->has_mag = !cfg->six_d;
         memcpy(truth_q, smp.q, 4U * sizeof truth_q[0]);
         r->res->sensor_saturated += smp.saturated;
+        r->clipped = smp.saturated != 0U;
+    }
+    if (cfg->mount != IMUQ_ALIGN_PX_PY_PZ || cfg->mag_distort || cfg->mag_cal) {
+        sim_front_end(r, fs, *t);
     }
 }
 
@@ -271,46 +348,26 @@ static void sim_account(sim_run_t *r, double t, const double truth_q[4], const d
             rec->est_deg[a] = est_e[a] * RAD2DEG;
         }
         rec->err_deg = e_deg;
+        memcpy(rec->est_q, est_q, sizeof rec->est_q);
+        memcpy(rec->truth_q, truth_q, sizeof rec->truth_q);
+        rec->flags = r->ad->flags(r->fstate);
+        rec->clipped = r->clipped;
     }
 }
 
-/* The module's CAN output for one sample, to every sink. Returns 0 or -1 (err). */
-static int sim_emit(sim_run_t *r, uint64_t i, double t, imuq_quat_f32_t q,
-                    const imuq_filter_sample_t *fs)
+/* Accounts frames[0..n-1] and sends them to every sink. Returns 0 or -1 (err). */
+static int sim_send(sim_run_t *r, const imuq_can_frame_t *frames, size_t n, uint64_t ts_us)
 {
     imuq_sim_result_t *res = r->res;
-    imuq_can_values_t v = imuq_can_values_zero();
-    imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT];
-    size_t nf = 0U;
     size_t k;
     int rc = 0;
-    imuq_status_t st;
-    uint64_t t_us = (uint64_t)floor(t * 1e6 + 0.5);
-    v.quat = q;
-    (void)imuq_quat_to_euler_f32(q, &v.euler);
-    v.gyr_rad_s.x = fs->gyr[0];
-    v.gyr_rad_s.y = fs->gyr[1];
-    v.gyr_rad_s.z = fs->gyr[2];
-    v.acc_m_s2.x = fs->acc[0];
-    v.acc_m_s2.y = fs->acc[1];
-    v.acc_m_s2.z = fs->acc[2];
-    v.flags = r->ad->flags(r->fstate);
-    v.rejected_samples = (uint32_t)res->filter_errors;
-    v.errors = (uint32_t)(res->send_errors + res->send_dropped);
-    v.sample_count = (uint32_t)i;
-    v.timestamp_us = (uint32_t)(t_us & 0xFFFFFFFFU);
-    st = imuq_can_tx_step(&r->tx, &v, frames, IMUQ_CAN_MSG_COUNT, &nf);
-    if (st < 0 && st != IMUQ_ERR_NOT_FINITE) {
-        (void)snprintf(r->err, r->err_len, "CAN encoder: %s", imuq_status_str(st));
-        return -1;
-    }
-    for (k = 0U; k < nf; ++k) {
+    for (k = 0U; k < n; ++k) {
         size_t s;
         ++res->frames_total;
         res->bits_worst += imuq_can_frame_bits_worst(&frames[k]);
         res->bits_nostuff += imuq_can_frame_bits_nostuff(&frames[k]);
         for (s = 0U; s < r->nsinks; ++s) {
-            int sr = imuq_transport_send(r->sinks[s], &frames[k], r->t0_us + t_us);
+            int sr = imuq_transport_send(r->sinks[s], &frames[k], ts_us);
             if (sr == IMUQ_TR_DROPPED) {
                 ++res->send_dropped;
             } else if (sr != IMUQ_TR_OK) {
@@ -322,6 +379,102 @@ static int sim_emit(sim_run_t *r, uint64_t i, double t, imuq_quat_f32_t q,
         }
     }
     return rc;
+}
+
+/* Live sinks (SocketCAN, SLCAN) may deliver frames for the module (DroneCAN GetNodeInfo,
+ * CANopen NMT / SDO): handle what is waiting, send the answers. Returns 0 or -1 (err). */
+static int sim_poll(sim_run_t *r, uint64_t ts_us, uint32_t flags, uint32_t errors)
+{
+    size_t s;
+    int rc = 0;
+    if (r->cfg->protocol == IMUQ_SIM_PROTO_IMUQ) {
+        return 0;
+    }
+    for (s = 0U; s < r->nsinks && rc == 0; ++s) {
+        imuq_transport_t *t = r->sinks[s];
+        imuq_can_frame_t in;
+        uint64_t in_ts = 0U;
+        int guard;
+        if (strcmp(t->kind, "socketcan") != 0 && strcmp(t->kind, "slcan") != 0) {
+            continue;
+        }
+        for (guard = 0; guard < 64 && rc == 0; ++guard) {
+            imuq_can_frame_t out[IMUQ_SIM_PROTO_MAX_FRAMES];
+            size_t n = 0U;
+            if (imuq_transport_recv(t, &in, &in_ts, 0) != IMUQ_TR_OK) {
+                break;
+            }
+            imuq_sim_proto_receive(&r->proto, &in, ts_us, flags, errors, out,
+                                   IMUQ_SIM_PROTO_MAX_FRAMES, &n);
+            rc = sim_send(r, out, n, ts_us);
+        }
+    }
+    return rc;
+}
+
+/* The module's CAN output for one sample, to every sink. Returns 0 or -1 (err). */
+static int sim_emit(sim_run_t *r, uint64_t i, double t, imuq_quat_f32_t q,
+                    const imuq_filter_sample_t *fs, float dt_s)
+{
+    imuq_sim_result_t *res = r->res;
+    imuq_can_values_t v = imuq_can_values_zero();
+    imuq_can_frame_t frames[IMUQ_SIM_PROTO_MAX_FRAMES];
+    size_t nf = 0U;
+    imuq_status_t st;
+    uint64_t t_us = (uint64_t)floor(t * 1e6 + 0.5);
+    const uint32_t flags = r->ad->flags(r->fstate);
+    const uint32_t errors = (uint32_t)(res->send_errors + res->send_dropped);
+    if (r->cfg->protocol != IMUQ_SIM_PROTO_IMUQ) {
+        imuq_sim_proto_sample_t ps;
+        size_t k;
+        memset(&ps, 0, sizeof ps);
+        ps.t_us = r->t0_us + t_us;
+        ps.q = q;
+        for (k = 0U; k < 3U; ++k) {
+            ps.gyr[k] = fs->gyr[k];
+            ps.acc[k] = fs->acc[k];
+            ps.mag_ga[k] = fs->mag[k] / 100.0f; /* uT -> gauss */
+        }
+        ps.has_mag = fs->has_mag && !r->cfg->six_d;
+        {
+            imuq_euler_f32_t e;
+            (void)imuq_quat_to_euler_f32(q, &e);
+            ps.euler_rad[0] = e.roll;
+            ps.euler_rad[1] = e.pitch;
+            ps.euler_rad[2] = e.yaw;
+        }
+        ps.rejected = (uint32_t)res->filter_errors;
+        ps.dt_s = dt_s;
+        ps.flags = flags;
+        ps.errors = errors;
+        if (imuq_sim_proto_emit(&r->proto, &ps, frames, IMUQ_SIM_PROTO_MAX_FRAMES, &nf, r->err,
+                                r->err_len) != 0) {
+            return -1;
+        }
+        if (sim_send(r, frames, nf, r->t0_us + t_us) != 0) {
+            return -1;
+        }
+        return sim_poll(r, r->t0_us + t_us, flags, errors);
+    }
+    v.quat = q;
+    (void)imuq_quat_to_euler_f32(q, &v.euler);
+    v.gyr_rad_s.x = fs->gyr[0];
+    v.gyr_rad_s.y = fs->gyr[1];
+    v.gyr_rad_s.z = fs->gyr[2];
+    v.acc_m_s2.x = fs->acc[0];
+    v.acc_m_s2.y = fs->acc[1];
+    v.acc_m_s2.z = fs->acc[2];
+    v.flags = flags;
+    v.rejected_samples = (uint32_t)res->filter_errors;
+    v.errors = errors;
+    v.sample_count = (uint32_t)i;
+    v.timestamp_us = (uint32_t)(t_us & 0xFFFFFFFFU);
+    st = imuq_can_tx_step(&r->tx, &v, frames, IMUQ_CAN_MSG_COUNT, &nf);
+    if (st < 0) {
+        (void)snprintf(r->err, r->err_len, "CAN encoder: %s", imuq_status_str(st));
+        return -1;
+    }
+    return sim_send(r, frames, nf, r->t0_us + t_us);
 }
 
 /* One sample through the filter and out. Returns 0 or -1 (err). */
@@ -352,7 +505,7 @@ static int sim_step(sim_run_t *r, uint64_t i)
     est_q[3] = (double)q.z;
     sim_account(r, t, truth_q, est_q);
     ++r->res->samples;
-    return sim_emit(r, i, t, q, &fs);
+    return sim_emit(r, i, t, q, &fs, (float)dt);
 }
 
 int imuq_sim_run(const imuq_sim_config_t *cfg, imuq_transport_t *const *sinks, size_t nsinks,
@@ -375,11 +528,22 @@ int imuq_sim_run(const imuq_sim_config_t *cfg, imuq_transport_t *const *sinks, s
     r.res = res;
     r.err = err;
     r.err_len = err_len;
+    res->magcal_t_s = -1.0;
+    if (cfg->mag_cal && imuq_magcal_init_f32(&r.cal, &imuq_magcal_default_config_f32) != IMUQ_OK) {
+        (void)snprintf(err, err_len, "magnetometer calibrator: bad default configuration");
+        return -1;
+    }
     if (sim_open_input(&r) != 0) {
         return -1;
     }
     if (imuq_can_tx_init(&r.tx, &cfg->tx) != IMUQ_OK) {
         (void)snprintf(err, err_len, "invalid CAN configuration (node 0..15, IDs in range)");
+        return -1;
+    }
+    res->protocol = cfg->protocol;
+    if (cfg->protocol != IMUQ_SIM_PROTO_IMUQ &&
+        imuq_sim_proto_init(&r.proto, cfg->protocol, &cfg->dronecan, &cfg->canopen, err,
+                            err_len) != 0) {
         return -1;
     }
     r.ad = make_filter(cfg, res->rate_hz, &r.fstate, res, err, err_len);
@@ -409,6 +573,16 @@ int imuq_sim_run(const imuq_sim_config_t *cfg, imuq_transport_t *const *sinks, s
     }
     res->encode_saturated = r.tx.saturated;
     res->encode_not_finite = r.tx.not_finite;
+    if (cfg->protocol != IMUQ_SIM_PROTO_IMUQ) {
+        for (m = 0U; m < IMUQ_SIM_PROTO_MSGS; ++m) {
+            res->proto_frames[m] = r.proto.frames[m];
+            res->proto_transfers[m] = r.proto.transfers[m];
+        }
+        res->encode_saturated = r.proto.saturated;
+        res->encode_not_finite = r.proto.not_finite;
+        res->rx_frames = r.proto.rx_frames;
+        res->rx_errors = r.proto.rx_errors;
+    }
     res->duration_s = (double)res->samples / res->rate_hz;
     acc_finish(&r.acc_all, &res->all);
     acc_finish(&r.acc_warm, &res->after_warmup);
@@ -433,7 +607,21 @@ void imuq_sim_print_summary(FILE *out, const imuq_sim_result_t *res)
             res->filter_note[0] != '\0' ? ")" : "");
     (void)fprintf(out, "  samples           %llu at %.1f Hz (%.2f s)\n",
             (unsigned long long)res->samples, res->rate_hz, res->duration_s);
+    (void)fprintf(out, "  protocol          %s\n", imuq_sim_protocol_name(res->protocol));
     (void)fprintf(out, "  frames            %llu\n", (unsigned long long)res->frames_total);
+    for (m = 0U; res->protocol != IMUQ_SIM_PROTO_IMUQ && m < IMUQ_SIM_PROTO_MSGS; ++m) {
+        if (res->proto_frames[m] > 0U) {
+            (void)fprintf(out, "    %-22s  %6u frames, %6u transfers  (%.1f /s)\n",
+                          imuq_sim_proto_msg_name(res->protocol, m), (unsigned)res->proto_frames[m],
+                          (unsigned)res->proto_transfers[m],
+                          res->duration_s > 0.0 ? (double)res->proto_transfers[m] / res->duration_s
+                                                : 0.0);
+        }
+    }
+    if (res->rx_frames > 0U) {
+        (void)fprintf(out, "  received          %llu frames (%llu rejected)\n",
+                      (unsigned long long)res->rx_frames, (unsigned long long)res->rx_errors);
+    }
     for (m = 0U; m < IMUQ_CAN_MSG_COUNT; ++m) {
         if (res->frames[m] > 0U) {
             (void)fprintf(out, "    %-14s  %6u  (%.1f /s)\n", imuq_can_msg_name((imuq_can_msg_t)m),
@@ -462,6 +650,13 @@ void imuq_sim_print_summary(FILE *out, const imuq_sim_result_t *res)
                 res->after_warmup.axis_rms_deg[1], res->after_warmup.axis_rms_deg[2]);
     } else {
         (void)fprintf(out, "  orientation error n/a (the input has no truth)\n");
+    }
+    if (res->magcal.samples > 0U || res->magcal_t_s >= 0.0) {
+        (void)fprintf(out, "  magnetometer      %s: %u parameters, fit error %.2f %%, coverage %.0f %%, "
+                     "field %.1f uT, first solution at %.1f s\n",
+                (res->magcal.state == IMUQ_MAGCAL_CALIBRATED) ? "calibrated" : "keep rotating",
+                (unsigned)res->magcal.params, (double)res->magcal.fit_error_pct,
+                (double)res->magcal.coverage_pct, (double)res->magcal.field_ut, res->magcal_t_s);
     }
 }
 
@@ -567,4 +762,31 @@ int imuq_sim_write_svg(const char *path, const imuq_sim_result_t *res, char *err
     rc = imuq_svg_write_file(path, &plot, err, err_len);
     free(buf);
     return rc;
+}
+
+static void viewer_get(const void *ctx, size_t i, imuq_viewer_sample_t *out)
+{
+    const imuq_sim_record_t *rec = &((const imuq_sim_result_t *)ctx)->rec[i];
+    out->t_s = rec->t_s;
+    memcpy(out->est_q, rec->est_q, sizeof out->est_q);
+    memcpy(out->truth_q, rec->truth_q, sizeof out->truth_q);
+    out->flags = rec->flags | (rec->clipped ? IMUQ_VIEWER_FLAG_CLIPPED : 0U);
+}
+
+int imuq_sim_write_html(const char *path, const imuq_sim_result_t *res, const char *title,
+                        char *err, size_t err_len)
+{
+    imuq_viewer_input_t in;
+    if (res == NULL || res->rec == NULL) {
+        (void)snprintf(err, err_len, "%s: nothing recorded", path);
+        return -1;
+    }
+    in.title = title;
+    in.filter = res->filter;
+    in.earth = "enu"; /* the simulator's filters run in ENU */
+    in.n = res->nrec;
+    in.get = viewer_get;
+    in.ctx = res;
+    in.max_points = 0U;
+    return imuq_viewer_write_html(path, &in, err, err_len);
 }

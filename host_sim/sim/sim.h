@@ -13,10 +13,13 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "imu_csv.h"
+#include "sim/imu_csv.h"
+#include "imuq/align.h"
 #include "imuq/can.h"
-#include "scenario.h"
-#include "transport.h"
+#include "imuq/magcal.h"
+#include "sim/scenario.h"
+#include "sim/sim_protocol.h"
+#include "transport/transport.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -29,11 +32,24 @@ typedef struct imuq_sim_config {
     const imuq_imu_data_t *replay;   /* replay samples (not owned), or NULL */
     const char *filter;              /* adapter name; NULL: "robust", else "madgwick" */
     bool six_d;                      /* ignore the magnetometer */
-    imuq_can_tx_config_t tx;         /* message set, IDs, dividers */
+    imuq_can_tx_config_t tx;         /* message set, IDs, dividers (protocol imuq) */
+    imuq_sim_protocol_t protocol;    /* imuq (default), dronecan, canopen */
+    imuq_sim_dronecan_config_t dronecan; /* protocol dronecan: node and periods */
+    imuq_sim_canopen_config_t canopen;   /* protocol canopen: device; autostart is cleared
+                                            when a live sink (SocketCAN, SLCAN) is present */
     uint64_t t0_us;                  /* timestamp of the first sample */
     bool realtime;                   /* pace the samples at their own rate (wall clock) */
-    bool record;                     /* keep the per-sample record (for --csv / --svg) */
+    bool record;                     /* keep the per-sample record (for --csv / --svg / --html) */
     double warmup_s;                 /* error statistics "after warm-up" skip this long */
+    /* issue 16, the sensor front-end: the module's chip is mounted as `mount` (samples are
+     * turned into that sensor frame, then imuq_align_imu_f32 turns them back), mag_distort
+     * applies hard iron (20, -35, 10) uT and soft-iron scales (1.15, 0.90, 1.05) under a 20 deg
+     * rotation about (1, 1, 1) to the magnetometer, and mag_cal runs the online calibrator
+     * (~20 Hz, one step per sample) before the filter, which gets no magnetometer until the
+     * calibrator has a solution. */
+    imuq_align_t mount;
+    bool mag_distort;
+    bool mag_cal;
 } imuq_sim_config_t;
 
 typedef struct imuq_sim_record {
@@ -41,6 +57,10 @@ typedef struct imuq_sim_record {
     double truth_deg[3]; /* roll, pitch, yaw; NaN without truth */
     double est_deg[3];
     double err_deg;      /* rotation angle between truth and estimate; NaN without truth */
+    double est_q[4];     /* estimate (w, x, y, z), sensor -> ENU */
+    double truth_q[4];   /* truth, NaN without */
+    uint32_t flags;      /* the filter's flags word after this sample */
+    bool clipped;        /* scenario: a sensor channel clipped at full scale */
 } imuq_sim_record_t;
 
 typedef struct imuq_sim_error_stats {
@@ -56,7 +76,12 @@ typedef struct imuq_sim_result {
     uint64_t samples;
     double duration_s;      /* time span of the samples (count / rate) */
     double rate_hz;
-    uint32_t frames[IMUQ_CAN_MSG_COUNT];
+    uint32_t frames[IMUQ_CAN_MSG_COUNT];    /* protocol imuq: frames per message */
+    imuq_sim_protocol_t protocol;
+    uint32_t proto_frames[IMUQ_SIM_PROTO_MSGS];    /* other protocols: frames per kind */
+    uint32_t proto_transfers[IMUQ_SIM_PROTO_MSGS]; /* and transfers (PDOs, SDOs...) */
+    uint64_t rx_frames;     /* frames received from live sinks and handled */
+    uint64_t rx_errors;     /* of those, frames the protocol rejected */
     uint64_t frames_total;
     uint64_t bits_worst;    /* bus time of all frames, worst-case stuffing */
     uint64_t bits_nostuff;
@@ -66,6 +91,8 @@ typedef struct imuq_sim_result {
     uint32_t encode_not_finite;
     uint64_t filter_errors; /* updates that returned an error */
     uint64_t sensor_saturated; /* scenario: int16 channels clipped */
+    imuq_magcal_info_t magcal; /* mag_cal: the calibrator's final report */
+    double magcal_t_s;         /* mag_cal: time of the first solution, -1 if none */
     bool has_truth;
     imuq_sim_error_stats_t all;
     imuq_sim_error_stats_t after_warmup;
@@ -101,6 +128,10 @@ int imuq_sim_write_csv(const char *path, const imuq_sim_result_t *res, char *err
 /* Roll, pitch and yaw of estimate and truth over time (svg.h). Returns 0 or -1 (err). */
 int imuq_sim_write_svg(const char *path, const imuq_sim_result_t *res, char *err,
                        size_t err_len);
+
+/* The orientation viewer page (sim/viewer.h) of the record. Returns 0 or -1 (err). */
+int imuq_sim_write_html(const char *path, const imuq_sim_result_t *res, const char *title,
+                        char *err, size_t err_len);
 
 #ifdef __cplusplus
 }

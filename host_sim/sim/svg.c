@@ -5,7 +5,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "svg.h"
+#include "sim/svg.h"
 
 #define MARGIN_LEFT 70.0
 #define MARGIN_RIGHT 20.0

@@ -2,7 +2,7 @@
 """Interop check of the imuq CAN codec against third-party tools (run by `make interop`).
 
 1. `cantools decode --single-line DBC < LOG` must decode every frame of the candump -L log.
-2. The values printed by `imuq-canrx --values` (host_sim/can_values.c lines
+2. The values printed by `imuq-canrx --values` (host_sim/transport/can_values.c lines
    "MSG SIGNAL=value ...", decoded by the C library) must equal cantools' physical values
    within one LSB: the DBC factor for integer signals, one float32 ulp for float signals.
    Every signal of the DBC message must be present on both sides.

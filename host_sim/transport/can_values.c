@@ -1,5 +1,5 @@
 /* host_sim: "MSG SIGNAL=value ..." lines of imuq CAN frames (see can_values.h). */
-#include "can_values.h"
+#include "transport/can_values.h"
 
 #include <stdarg.h>
 #include <stdbool.h>
@@ -76,9 +76,7 @@ size_t imuq_can_format_decoded(const imuq_can_frame_t *f, imuq_status_t status,
         return 0U;
     }
     line_t l = {buf, len, 0U, false};
-    const bool decoded = status == IMUQ_OK || status == IMUQ_ERR_SEQUENCE ||
-                         status == IMUQ_ERR_NOT_FINITE || status == IMUQ_ERR_DEGENERATE;
-    if (!decoded) {
+    if (!result->decoded) {
         add(&l, "INVALID id=0x%03lX len=%u status=%s", (unsigned long)f->id, (unsigned)f->len,
             imuq_status_str(status));
     } else {
@@ -122,13 +120,14 @@ size_t imuq_can_format_decoded(const imuq_can_frame_t *f, imuq_status_t status,
             add_vec3(&l, "FD_ACCEL", v->acc_m_s2, 0);
             break;
         }
-        if (status == IMUQ_ERR_SEQUENCE) {
-            if (r->repeated) {
-                add(&l, " REPEATED=1");
-            } else {
-                add(&l, " LOST=%lu", (unsigned long)r->lost);
-            }
-        } else if (status != IMUQ_OK) {
+        if (r->repeated) {
+            add(&l, " REPEATED=1");
+        } else if (r->lost > 0U) {
+            add(&l, " LOST=%lu", (unsigned long)r->lost);
+        } else {
+            /* counter as expected */
+        }
+        if (status != IMUQ_OK && status != IMUQ_INFO_SEQUENCE) {
             add(&l, " STATUS=%s", imuq_status_str(status));
         }
     }
@@ -143,7 +142,7 @@ size_t imuq_can_format_values(const imuq_can_frame_t *f, const imuq_can_rx_confi
                               char *buf, size_t len, imuq_status_t *status)
 {
     imuq_can_rx_t rx;
-    const imuq_can_rx_config_t def = imuq_can_rx_default_config();
+    const imuq_can_rx_config_t def = imuq_can_rx_default_config;
     imuq_status_t s = imuq_can_rx_init(&rx, cfg != NULL ? cfg : &def);
     imuq_can_values_t v = imuq_can_values_zero();
     /* zeroed: r is read only after a decode, but it must not be indeterminate on any path */
@@ -161,4 +160,43 @@ size_t imuq_can_format_values(const imuq_can_frame_t *f, const imuq_can_rx_confi
         return 0U;
     }
     return imuq_can_format_decoded(f, s, &v, &r, buf, len);
+}
+
+void imuq_can_rx_stats_add(imuq_can_rx_stats_t *st, imuq_status_t status,
+                           const imuq_can_rx_result_t *result)
+{
+    ++st->frames;
+    /* the counter check of every decoded frame, whatever the status: a repeat is not a jump */
+    if (result->decoded) {
+        ++st->per_msg[result->msg];
+        if (result->repeated) {
+            ++st->repeated;
+        } else if (result->lost > 0U) {
+            ++st->counter_jumps;
+            st->lost_frames += result->lost;
+        } else {
+            /* counter as expected */
+        }
+    }
+    switch (status) {
+    case IMUQ_OK:
+    case IMUQ_INFO_SEQUENCE: /* valid frame; the counter was counted above */
+        ++st->ok;
+        break;
+    case IMUQ_ERR_CRC:
+        ++st->crc_errors;
+        break;
+    case IMUQ_ERR_UNKNOWN_ID:
+        ++st->unknown_ids;
+        break;
+    case IMUQ_ERR_DEGENERATE:
+        ++st->degenerate;
+        break;
+    case IMUQ_ERR_NOT_FINITE:
+        ++st->not_finite;
+        break;
+    default: /* IMUQ_ERR_LENGTH and anything unexpected */
+        ++st->length_errors;
+        break;
+    }
 }

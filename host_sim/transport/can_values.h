@@ -7,13 +7,14 @@
  * IMUQ_EULER, rad on IMUQ_FD_STATE; the quaternion as sent, before renormalisation). The
  * values come from the library decoder (imuq_can_rx_decode), so comparing these lines with
  * `cantools decode docs/imuq.dbc` checks the C codec against the DBC
- * (host_sim/interop_check.py, `make interop`).
+ * (host_sim/tools/interop_check.py, `make interop`).
  *
  * Numbers are printed with "%.9g" (floats round-trip exactly; scaled integers within far
  * less than one LSB). A frame the decoder rejects is printed as
  *     INVALID id=0x123 len=8 status=IMUQ_ERR_CRC
- * For IMUQ_ERR_SEQUENCE the values are printed (the frame is valid) followed by
- * " LOST=n" or " REPEATED=1". */
+ * A decoded frame whose counter jumped or repeated (IMUQ_INFO_SEQUENCE) is printed with its
+ * values followed by " LOST=n" or " REPEATED=1"; a fallback written by the decoder adds
+ * " STATUS=IMUQ_ERR_...". */
 #ifndef IMUQ_HOST_CAN_VALUES_H
 #define IMUQ_HOST_CAN_VALUES_H
 
@@ -40,6 +41,28 @@ size_t imuq_can_format_decoded(const imuq_can_frame_t *f, imuq_status_t status,
  * *status (if non-NULL) receives the decoder's status. Same return as above. */
 size_t imuq_can_format_values(const imuq_can_frame_t *f, const imuq_can_rx_config_t *cfg,
                               char *buf, size_t len, imuq_status_t *status);
+
+/* What a receiver counts (imuq-canrx's summary). A repeated frame counts in `repeated`, a
+ * counter jump in `counter_jumps` with its lost frames in `lost_frames`; neither is a failed
+ * frame (`ok` counts every frame with a status >= 0). */
+typedef struct imuq_can_rx_stats {
+    unsigned long long frames;
+    unsigned long long ok;
+    unsigned long long per_msg[IMUQ_CAN_MSG_COUNT];
+    unsigned long long crc_errors;
+    unsigned long long length_errors;
+    unsigned long long unknown_ids;
+    unsigned long long counter_jumps;
+    unsigned long long lost_frames;
+    unsigned long long repeated;
+    unsigned long long degenerate;
+    unsigned long long not_finite;
+    unsigned long long malformed_lines;
+} imuq_can_rx_stats_t;
+
+/* Counts one frame that imuq_can_rx_decode returned status and *result for. */
+void imuq_can_rx_stats_add(imuq_can_rx_stats_t *st, imuq_status_t status,
+                           const imuq_can_rx_result_t *result);
 
 #ifdef __cplusplus
 }

@@ -2,7 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "transport.h"
+#include "transport/transport.h"
 
 int imuq_transport_send(imuq_transport_t *t, const imuq_can_frame_t *f, uint64_t ts_us)
 {

@@ -5,7 +5,9 @@
  *   - in-memory bus (a caller-owned ring of frames; for tests),
  *   - candump -L log writer and reader ("(sec.usec) iface ID#DATA", FD "ID##FDATA"),
  *   - pcap writer (link type 227, LINKTYPE_CAN_SOCKETCAN),
- *   - Linux SocketCAN (PF_CAN, SOCK_RAW, CAN_RAW; classic or FD).
+ *   - Linux SocketCAN (PF_CAN, SOCK_RAW, CAN_RAW; classic or FD),
+ *   - SLCAN (the Lawicel ASCII protocol of USB-CAN adapters) on a serial device or a
+ *     pseudo-terminal (transport/slcan.c).
  *
  * Every open function fills a caller-owned imuq_transport_t and returns IMUQ_TR_OK or
  * IMUQ_TR_ERROR with a one-line message in t->err; imuq_transport_close() releases it (safe to
@@ -73,6 +75,9 @@ typedef struct imuq_transport {
     char iface[32];
     char path[192];
     char err[IMUQ_TR_ERR_LEN]; /* the last error, one line */
+    char line[40];  /* SLCAN: the line being received */
+    size_t line_len;
+    uint64_t ignored; /* SLCAN: lines that were not frames (commands, acks) */
 } imuq_transport_t;
 
 /* Generic calls: dispatch to the transport; IMUQ_TR_ERROR on a closed transport. */
@@ -140,6 +145,29 @@ int imuq_pcap_open_write(imuq_transport_t *t, const char *path);
  * recv: waits up to timeout_ms with poll; timestamps from the host clock. */
 #define IMUQ_SOCKETCAN_RETRIES 50
 int imuq_socketcan_open(imuq_transport_t *t, const char *iface, bool fd_frames);
+/* ---- SLCAN (Lawicel) ------------------------------------------------------------------------ */
+/* One frame as an SLCAN line with its CR: "t1238112233...\r" (11-bit: 3 hex digits of ID),
+ * "T1234ABCD8...\r" (29-bit: 8 digits), then one length digit 0..8 and 2 hex digits per
+ * byte, upper case. Returns the length written (without a NUL, which is added when room), or
+ * 0 for an FD frame (SLCAN has no standard FD form), an invalid frame or a small buffer. */
+size_t imuq_slcan_format(char *buf, size_t buf_len, const imuq_can_frame_t *f);
+/* Parses one line without its CR. Returns IMUQ_TR_OK (a frame in *f), IMUQ_TR_END for a
+ * line that is not a frame (a command such as "S6" or "O", an adapter answer "z", an empty
+ * line: skip it), or IMUQ_TR_MALFORMED with the reason in err (bad hex, length digit > 8,
+ * data not matching the length, an ID past 11 / 29 bits). A 4-digit time stamp after the
+ * data is accepted and ignored. */
+int imuq_slcan_parse_line(const char *line, size_t n, imuq_can_frame_t *f, char *err,
+                          size_t err_len);
+/* Opens device (a tty, e.g. /dev/ttyACM0: raw mode, 115200 baud) or, for "pty:LINK", a new
+ * pseudo-terminal whose other side is linked as LINK (a symbolic link, replaced) so that
+ * another program (python-can, the dronecan package) can open it. Sends "C", "S<n>" for
+ * bitrate_bps (10k..1M) and "O". Commands received from the other side are answered as an
+ * adapter would ("\r"; "F" -> "F00", "V" -> "V0101", "N" -> "NIMUQ"), so that host software
+ * that waits for acknowledgements works against it; frames are delivered by recv.
+ * send writes one line (EAGAIN: polls up to 1 s, then IMUQ_TR_DROPPED); recv waits up to
+ * timeout_ms. FD frames are refused (IMUQ_TR_ERROR). */
+int imuq_slcan_open(imuq_transport_t *t, const char *device, uint32_t bitrate_bps);
+
 /* true when this kernel can create AF_CAN sockets; else reason (if non-NULL) is filled. */
 bool imuq_socketcan_available(char *reason, size_t reason_len);
 

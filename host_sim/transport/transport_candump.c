@@ -10,7 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "transport.h"
+#include "transport/transport.h"
 
 static const char k_hex[] = "0123456789ABCDEF";
 
@@ -317,16 +317,44 @@ int imuq_candump_open_write(imuq_transport_t *t, const char *path, const char *i
 
 /* ---- reader --------------------------------------------------------------------------------- */
 
+/* Reads one line (without its newline) into buf. Returns 1 for a line, 0 at the end of the
+ * file, -1 on a read error. *nul is set when the line held a NUL byte, *too_long when it did
+ * not fit (the rest of that line, up to its newline, is consumed either way, so one bad line
+ * never costs the next one). fgets cannot tell a NUL from the end of the line. */
+static int read_log_line(FILE *fp, char *buf, size_t cap, bool *nul, bool *too_long)
+{
+    size_t n = 0U;
+    int c = getc(fp);
+    *nul = false;
+    *too_long = false;
+    if (c == EOF) {
+        return ferror(fp) ? -1 : 0;
+    }
+    while (c != EOF && c != '\n') {
+        if (c == '\0') {
+            *nul = true;
+        } else if (n + 1U < cap) {
+            buf[n++] = (char)c;
+        } else {
+            *too_long = true;
+        }
+        c = getc(fp);
+    }
+    buf[n] = '\0';
+    return (c == EOF && ferror(fp)) ? -1 : 1;
+}
+
 static int log_recv(imuq_transport_t *t, imuq_can_frame_t *f, uint64_t *ts_us, int timeout_ms)
 {
     char line[512];
     (void)timeout_ms;
     for (;;) {
-        size_t n;
         char why[160];
-        int rc;
-        if (fgets(line, sizeof line, t->file) == NULL) {
-            if (ferror(t->file)) {
+        bool nul;
+        bool too_long;
+        int rc = read_log_line(t->file, line, sizeof line, &nul, &too_long);
+        if (rc <= 0) {
+            if (rc < 0) {
                 (void)snprintf(t->err, sizeof t->err, "%s: read error: %s", t->path,
                                strerror(errno));
                 return IMUQ_TR_ERROR;
@@ -334,17 +362,12 @@ static int log_recv(imuq_transport_t *t, imuq_can_frame_t *f, uint64_t *ts_us, i
             return IMUQ_TR_END;
         }
         ++t->line_no;
-        n = strlen(line);
-        if (n > 0U && line[n - 1U] != '\n' && !feof(t->file)) {
-            int c;
-            do {
-                c = fgetc(t->file);
-            } while (c != '\n' && c != EOF);
-            (void)snprintf(t->err, sizeof t->err, "%s:%lu: line too long", t->path,
-                           t->line_no);
+        if (nul || too_long) {
+            (void)snprintf(t->err, sizeof t->err, "%s:%lu: %s", t->path, t->line_no,
+                           nul ? "NUL byte in the line" : "line too long");
             return IMUQ_TR_MALFORMED;
         }
-        if (line[0] == '\n' || line[0] == '\r' || line[0] == '#' || line[0] == '\0') {
+        if (line[0] == '\r' || line[0] == '#' || line[0] == '\0') {
             continue;
         }
         rc = imuq_candump_parse_line(line, f, ts_us, t->iface, sizeof t->iface, why, sizeof why);

@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "transport.h"
+#include "transport/transport.h"
 
 static void put_le32(uint8_t *p, uint32_t v)
 {

@@ -14,7 +14,7 @@
 #include <linux/can.h>
 #include <linux/can/raw.h>
 
-#include "transport.h"
+#include "transport/transport.h"
 
 #define K_NO_AF_CAN "SocketCAN unavailable: this kernel has no AF_CAN support"
 
