@@ -12,7 +12,7 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
-#include "bad_input_util.h"
+#include "util/bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -41,7 +41,7 @@ static imuq_can_addr_t addr_node(uint8_t node)
 
 static void rx_default(imuq_can_rx_t *rx)
 {
-    const imuq_can_rx_config_t cfg = imuq_can_rx_default_config();
+    const imuq_can_rx_config_t cfg = imuq_can_rx_default_config;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_init(rx, &cfg));
 }
 
@@ -110,7 +110,8 @@ static unsigned get_u16(const imuq_can_frame_t *f, unsigned pos)
 /* ---- encode ------------------------------------------------------------------------------ */
 
 /* NaN / +-Inf values are sent as 0 (a quaternion with any non-finite component as the
- * identity) with IMUQ_ERR_NOT_FINITE, and the frame is still valid: it decodes with IMUQ_OK. */
+ * identity) with IMUQ_INFO_REPLACED (positive), and the frame is still valid: it decodes with
+ * IMUQ_OK. */
 static void test_bad_can_encode_nonfinite(void)
 {
     const float bad[3] = {(float)NAN, (float)INFINITY, -(float)INFINITY};
@@ -135,7 +136,7 @@ static void test_bad_can_encode_nonfinite(void)
                                         IMUQ_CAN_MSG_ACCEL, IMUQ_CAN_MSG_FD_STATE};
         for (unsigned m = 0U; m < 5U; m++) {
             memset(&f, CANARY, sizeof f);
-            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_can_encode(&a, msgs[m], 0U, &v, &f));
+            TEST_ASSERT_EQUAL_INT(IMUQ_INFO_REPLACED, imuq_can_encode(&a, msgs[m], 0U, &v, &f));
             TEST_ASSERT_EQUAL_UINT(imuq_can_msg_len(msgs[m]), f.len);
             TEST_ASSERT_TRUE(all_bytes(&f.data[f.len], IMUQ_CAN_MAX_DLEN - f.len, 0U));
             rx_default(&rx);
@@ -312,7 +313,7 @@ static void test_bad_can_decode_unknown_id(void)
 {
     const imuq_can_values_t v = imuq_can_values_zero();
     imuq_can_rx_t rx;
-    imuq_can_rx_config_t cfg = imuq_can_rx_default_config();
+    imuq_can_rx_config_t cfg = imuq_can_rx_default_config;
     imuq_can_frame_t f;
     imuq_can_values_t out = imuq_can_values_zero();
     imuq_can_rx_result_t r;
@@ -427,7 +428,7 @@ static void test_bad_can_decode_crc(void)
     }
 }
 
-/* Counter jump or repeat: IMUQ_ERR_SEQUENCE with result->lost / ->repeated, values written,
+/* Counter jump or repeat: IMUQ_INFO_SEQUENCE with result->lost / ->repeated, values written,
  * and the counter state follows the frame. */
 static void test_bad_can_decode_sequence(void)
 {
@@ -443,16 +444,17 @@ static void test_bad_can_decode_sequence(void)
     v.gyr_rad_s.x = 1.25f;
     f = frame_of(IMUQ_CAN_MSG_GYRO, 7U, &v); /* 4, 5, 6 lost */
     memset(&out, CANARY, sizeof out);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(3U, r.lost);
     TEST_ASSERT_FALSE(r.repeated);
+    TEST_ASSERT_TRUE(r.decoded);
     TEST_ASSERT_EQUAL_UINT(7U, r.counter);
     TEST_ASSERT_FLOAT_WITHIN(1e-3, 1.25, out.gyr_rad_s.x);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.gyr_rad_s.y);
 
     v.gyr_rad_s.x = -0.5f;
     f = frame_of(IMUQ_CAN_MSG_GYRO, 7U, &v); /* repeated */
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(0U, r.lost);
     TEST_ASSERT_TRUE(r.repeated);
     TEST_ASSERT_FLOAT_WITHIN(1e-3, -0.5, out.gyr_rad_s.x);
@@ -463,14 +465,14 @@ static void test_bad_can_decode_sequence(void)
     TEST_ASSERT_FALSE(r.repeated);
 
     f = frame_of(IMUQ_CAN_MSG_GYRO, 7U, &v); /* backwards: 14 lost modulo 16 */
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(14U, r.lost);
 
     f = frame_of(IMUQ_CAN_MSG_FD_STATE, 250U, &v);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_decode(&rx, &f, &out, &r));
     v.timestamp_us = 99U;
     f = frame_of(IMUQ_CAN_MSG_FD_STATE, 4U, &v); /* 251..255, 0..3 lost: 9 */
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(9U, r.lost);
     TEST_ASSERT_FALSE(r.repeated);
     TEST_ASSERT_EQUAL_UINT(99U, out.timestamp_us);
@@ -552,6 +554,31 @@ static void test_bad_can_decode_degenerate(void)
     }
 }
 
+/* A fallback value (here a non-finite FD float) outranks a counter jump: IMUQ_ERR_NOT_FINITE,
+ * with lost still set and decoded true. A CRC error decodes nothing: decoded false. */
+static void test_bad_can_decode_fallback_jump(void)
+{
+    imuq_can_values_t v = imuq_can_values_zero();
+    imuq_can_values_t out;
+    imuq_can_rx_result_t r;
+    imuq_can_rx_t rx;
+    imuq_can_frame_t f;
+    rx_default(&rx);
+    v.quat.w = 1.0f;
+    f = frame_of(IMUQ_CAN_MSG_FD_STATE, 10U, &v);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, decode_into(&rx, &f, &out, &r));
+    TEST_ASSERT_TRUE(r.decoded);
+    f = fd_patched(13U, &v, 28U, (float)NAN); /* 11, 12 lost; euler.roll NaN */
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, decode_into(&rx, &f, &out, &r));
+    TEST_ASSERT_TRUE(r.decoded);
+    TEST_ASSERT_EQUAL_UINT(2U, r.lost);
+    TEST_ASSERT_FALSE(r.repeated);
+    f = frame_of(IMUQ_CAN_MSG_FD_STATE, 14U, &v);
+    f.data[8] ^= 0x01U; /* payload bit flipped: CRC error */
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CRC, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_FALSE(r.decoded);
+}
+
 /* NULL rx, frame, values or result: IMUQ_ERR_NULL, nothing written. Before a successful init:
  * IMUQ_ERR_NOT_INIT, values untouched, result reset. */
 static void test_bad_can_decode_null_uninit(void)
@@ -628,11 +655,11 @@ static void expect_rx_config(const imuq_can_rx_config_t *bad)
  * config is applied to an object freshly initialised with a good one. */
 static void test_bad_can_init_config(void)
 {
-    const imuq_can_tx_config_t good = imuq_can_tx_default_config();
+    const imuq_can_tx_config_t good = imuq_can_tx_default_config;
     imuq_can_tx_config_t tc = good;
     imuq_can_tx_t tx;
     imuq_can_rx_t rx;
-    imuq_can_rx_config_t rc = imuq_can_rx_default_config();
+    imuq_can_rx_config_t rc = imuq_can_rx_default_config;
 
     tc.addr.node_id = 16U;
     expect_tx_config(&good, &tc);
@@ -663,8 +690,8 @@ static void test_bad_can_init_config(void)
 /* tx_init / rx_init with a NULL object or configuration: IMUQ_ERR_NULL, object untouched. */
 static void test_bad_can_init_null(void)
 {
-    const imuq_can_tx_config_t tc = imuq_can_tx_default_config();
-    const imuq_can_rx_config_t rc = imuq_can_rx_default_config();
+    const imuq_can_tx_config_t tc = imuq_can_tx_default_config;
+    const imuq_can_rx_config_t rc = imuq_can_rx_default_config;
     imuq_can_tx_t tx;
     imuq_can_rx_t rx;
     memset(&tx, CANARY, sizeof tx);
@@ -688,7 +715,7 @@ typedef struct tx_fixture {
 
 static void tx_fixture(tx_fixture_t *t)
 {
-    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
+    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&t->tx, &cfg));
     memcpy(&t->before, &t->tx, sizeof t->before);
     t->v = imuq_can_values_zero();
@@ -788,6 +815,7 @@ int main(void)
     RUN_TEST(test_bad_can_decode_crc);
     RUN_TEST(test_bad_can_decode_sequence);
     RUN_TEST(test_bad_can_decode_degenerate);
+    RUN_TEST(test_bad_can_decode_fallback_jump);
     RUN_TEST(test_bad_can_decode_null_uninit);
     RUN_TEST(test_bad_can_init_config);
     RUN_TEST(test_bad_can_init_null);

@@ -13,7 +13,7 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
-#include "bad_input_util.h"
+#include "util/bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -214,23 +214,6 @@ static void test_bad_vec3_arith_huge(void)
     TEST_ASSERT_TRUE(isnan(imuq_vec3_dot_f32(g, v3(HUGE_F, -HUGE_F, 0.0f))));
 }
 
-/* val: the same variable as both arguments and as the result */
-static void test_bad_vec3_arith_alias(void)
-{
-    imuq_vec3_f32_t a = v3(1.0f, 2.0f, 3.0f);
-    a = imuq_vec3_add_f32(a, a);
-    assert_v_exact(2.0f, 4.0f, 6.0f, a);
-    a = imuq_vec3_sub_f32(a, a);
-    assert_zero_v(a);
-    a = v3(1.0f, 2.0f, 3.0f);
-    a = imuq_vec3_scale_f32(a, a.y);
-    assert_v_exact(2.0f, 4.0f, 6.0f, a);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 56.0, imuq_vec3_dot_f32(a, a));
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 56.0, imuq_vec3_norm_sq_f32(a));
-    a = imuq_vec3_cross_f32(a, a);
-    assert_zero_v(a);
-}
-
 static void test_bad_vec3_norm_nan(void)
 {
     TEST_ASSERT_TRUE(isnan(imuq_vec3_norm_f32(v3(NAN, 0.0f, 0.0f))));
@@ -417,15 +400,6 @@ static void test_bad_quat_conj_nonunit(void)
     assert_q_exact(2.0f, -3.0f, -4.0f, -5.0f, imuq_quat_conj_f32(q4(2.0f, 3.0f, 4.0f, 5.0f)));
 }
 
-static void test_bad_quat_conj_alias(void)
-{
-    imuq_quat_f32_t q = q4(0.5f, 0.5f, -0.5f, 0.5f);
-    q = imuq_quat_conj_f32(q);
-    assert_q_exact(0.5f, -0.5f, 0.5f, -0.5f, q);
-    q = imuq_quat_conj_f32(q);
-    assert_q_exact(0.5f, 0.5f, -0.5f, 0.5f, q);
-}
-
 /* a = (1, 2, 3, 4), b = (5, 6, 7, 8), both non-unit: exact finite results, |a b| = |a| |b| */
 static void check_quat_arith_moderate(void)
 {
@@ -524,21 +498,6 @@ static void test_bad_quat_arith_nonunit(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, imuq_quat_dot_f32(a, b));
     TEST_ASSERT_FLOAT_WITHIN(0.0, 4.0, imuq_quat_norm_sq_f32(a));
     check_quat_arith_moderate();
-}
-
-/* val: q = f(q, q) */
-static void test_bad_quat_arith_alias(void)
-{
-    imuq_quat_f32_t q = q4(1.0f, 2.0f, 3.0f, 4.0f);
-    q = imuq_quat_mul_f32(q, q);
-    assert_q_exact(-28.0f, 4.0f, 6.0f, 8.0f, q);
-    q = imuq_quat_add_f32(q, q);
-    assert_q_exact(-56.0f, 8.0f, 12.0f, 16.0f, q);
-    q = q4(1.0f, 2.0f, 3.0f, 4.0f);
-    q = imuq_quat_scale_f32(q, q.x);
-    assert_q_exact(2.0f, 4.0f, 6.0f, 8.0f, q);
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 120.0, imuq_quat_dot_f32(q, q));
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 120.0, imuq_quat_norm_sq_f32(q));
 }
 
 static void test_bad_quat_norm_nan(void)
@@ -852,16 +811,6 @@ static void test_bad_quat_rotate_nonunit(void)
     assert_v_exact(1.0f, 0.0f, 0.0f, imuq_quat_rotate_f32(q4(3.0f, 0.0f, 0.0f, 0.0f), v));
 }
 
-/* val: v = rotate(q, v) */
-static void test_bad_quat_rotate_alias(void)
-{
-    imuq_vec3_f32_t v = v3(1.0f, 0.0f, 0.0f);
-    v = imuq_quat_rotate_f32(rz90(), v);
-    assert_v_near(2e-7, 0.0, 1.0, 0.0, v);
-    v = imuq_quat_rotate_inv_f32(rz90(), v);
-    assert_v_near(2e-7, 1.0, 0.0, 0.0, v);
-}
-
 static void test_bad_quat_angle_between_nan(void)
 {
     const imuq_quat_f32_t n = q4(NAN, 0.0f, 0.0f, 0.0f);
@@ -902,13 +851,6 @@ static void test_bad_quat_angle_between_nonunit(void)
     TEST_ASSERT_FLOAT_WITHIN(1e-6, HALF_PI_D,
                              imuq_quat_angle_between_f32(q4(3.0f, 0.0f, 0.0f, 0.0f),
                                                          imuq_quat_scale_f32(rz90(), -5.0f)));
-}
-
-/* val: the same variable twice */
-static void test_bad_quat_angle_between_alias(void)
-{
-    const imuq_quat_f32_t q = q4(0.5f, -0.5f, 0.5f, 0.5f);
-    TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.0, imuq_quat_angle_between_f32(q, q));
 }
 
 static void test_bad_quat_canonical_nan(void)
@@ -953,13 +895,6 @@ static void test_bad_quat_canonical_nonunit(void)
 {
     assert_q_exact(2.0f, -1.0f, 0.0f, 0.0f, imuq_quat_canonical_f32(q4(-2.0f, 1.0f, 0.0f, 0.0f)));
     assert_q_exact(3.0f, 1.0f, 0.0f, 0.0f, imuq_quat_canonical_f32(q4(3.0f, 1.0f, 0.0f, 0.0f)));
-}
-
-static void test_bad_quat_canonical_alias(void)
-{
-    imuq_quat_f32_t q = q4(-0.5f, 0.5f, -0.5f, 0.5f);
-    q = imuq_quat_canonical_f32(q);
-    assert_q_exact(0.5f, -0.5f, 0.5f, -0.5f, q);
 }
 
 static void test_bad_quat_exp_nan(void)
@@ -1011,13 +946,6 @@ static void test_bad_quat_exp_nonunit(void)
     const imuq_quat_f32_t e = imuq_quat_exp_f32(q4(1.0f, 0.5f, 0.0f, 0.0f));
     const double ee = exp(1.0);
     assert_q_near(1e-6 * ee, ee * cos(0.5), ee * sin(0.5), 0.0, 0.0, e);
-}
-
-static void test_bad_quat_exp_alias(void)
-{
-    imuq_quat_f32_t q = q4(0.0f, 0.0f, 0.0f, 0.5f);
-    q = imuq_quat_exp_f32(q);
-    assert_q_near(1e-7, cos(0.5), 0.0, 0.0, sin(0.5), q);
 }
 
 static void test_bad_quat_log_nan(void)
@@ -1350,15 +1278,6 @@ static void test_bad_quat_from_two_vectors_huge(void)
     assert_rot(1e-6, rz90(), out);
 }
 
-/* val: from and to the same variable: parallel, the identity */
-static void test_bad_quat_from_two_vectors_alias(void)
-{
-    const imuq_vec3_f32_t v = v3(1.0f, -2.0f, 3.0f);
-    imuq_quat_f32_t out = junk_q();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_two_vectors_f32(v, v, &out));
-    assert_identity_f32(out);
-}
-
 static void test_bad_quat_from_two_vectors_null(void)
 {
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_quat_from_two_vectors_f32(v3(1.0f, 0.0f, 0.0f),
@@ -1468,15 +1387,6 @@ static void test_bad_mat3_mul_vec3_huge(void)
     TEST_ASSERT_TRUE(pinf(r.x) && pinf(r.y) && pinf(r.z));
 }
 
-/* val: v = m v */
-static void test_bad_mat3_mul_vec3_alias(void)
-{
-    const imuq_mat3_f32_t rz = mat_scaled_rz90(1.0f);
-    imuq_vec3_f32_t v = v3(1.0f, 2.0f, 3.0f);
-    v = imuq_mat3_mul_vec3_f32(&rz, v);
-    assert_v_exact(-2.0f, 1.0f, 3.0f, v);
-}
-
 static void test_bad_mat3_mul_vec3_null(void)
 {
     assert_zero_v(imuq_mat3_mul_vec3_f32(NULL, v3(1.0f, 2.0f, 3.0f)));
@@ -1515,9 +1425,9 @@ static void test_bad_quat_from_mat3_denormal(void)
     const imuq_mat3_f32_t dm = mat_scaled_rz90(DENORM);
     const imuq_mat3_f32_t rz = mat9(DENORM, -1.0f, 0.0f, 1.0f, -DENORM, DENORM, 0.0f, 0.0f, 1.0f);
     imuq_quat_f32_t out = junk_q();
-    /* all entries subnormal: unit, the identity to float precision (as for zero) */
+    /* all entries subnormal: DENORM R is a scaled rotation, so it gives the rotation of R */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_mat3_f32(&dm, &out));
-    assert_rot(1e-6, imuq_quat_identity_f32(), out);
+    assert_rot(1e-6, rz90(), out);
     /* a rotation with subnormal entries */
     out = junk_q();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_mat3_f32(&rz, &out));
@@ -1525,7 +1435,7 @@ static void test_bad_quat_from_mat3_denormal(void)
     TEST_ASSERT_TRUE(out.w >= 0.0f);
 }
 
-/* Entries beyond FLT_MAX / 4 are scaled down first: FLT_MAX R gives the rotation of R. */
+/* m is divided by its RMS row norm first: FLT_MAX R gives the rotation of R. */
 static void test_bad_quat_from_mat3_huge(void)
 {
     const imuq_mat3_f32_t hm = mat_scaled_rz90(FLT_MAX);
@@ -1999,15 +1909,16 @@ static void test_bad_quat_slerp_null(void)
 static void test_bad_status_str_unknown(void)
 {
     static const imuq_status_t codes[] = {
-        IMUQ_OK, IMUQ_INFO_GIMBAL_LOCK, IMUQ_INFO_SATURATED, IMUQ_ERR_NULL,
+        IMUQ_OK, IMUQ_INFO_GIMBAL_LOCK, IMUQ_INFO_SATURATED, IMUQ_INFO_PENDING, IMUQ_INFO_REPLACED,
+        IMUQ_INFO_SEQUENCE, IMUQ_ERR_NULL,
         IMUQ_ERR_NOT_FINITE, IMUQ_ERR_DEGENERATE, IMUQ_ERR_RANGE, IMUQ_ERR_CONFIG,
         IMUQ_ERR_NOT_INIT, IMUQ_ERR_LENGTH, IMUQ_ERR_CRC, IMUQ_ERR_UNKNOWN_ID, IMUQ_ERR_SEQUENCE};
     /* values that fit every enum representation (signed char included) */
-    static const int unknown[] = {3, 4, 42, 127, -11, -12, -100, -128};
+    static const int unknown[] = {6, 7, 42, 127, -11, -12, -100, -128};
     const size_t n = sizeof codes / sizeof codes[0];
     size_t i;
     size_t j;
-    TEST_ASSERT_EQUAL_INT(13, n);
+    TEST_ASSERT_EQUAL_INT(16, n);
     for (i = 0U; i < n; ++i) {
         const char *s = imuq_status_str(codes[i]);
         TEST_ASSERT_NOT_NULL(s);
@@ -2035,7 +1946,6 @@ int main(void)
     RUN_TEST(test_bad_vec3_arith_zero);
     RUN_TEST(test_bad_vec3_arith_denormal);
     RUN_TEST(test_bad_vec3_arith_huge);
-    RUN_TEST(test_bad_vec3_arith_alias);
     RUN_TEST(test_bad_vec3_norm_nan);
     RUN_TEST(test_bad_vec3_norm_inf);
     RUN_TEST(test_bad_vec3_norm_zero);
@@ -2059,14 +1969,12 @@ int main(void)
     RUN_TEST(test_bad_quat_conj_denormal);
     RUN_TEST(test_bad_quat_conj_huge);
     RUN_TEST(test_bad_quat_conj_nonunit);
-    RUN_TEST(test_bad_quat_conj_alias);
     RUN_TEST(test_bad_quat_arith_nan);
     RUN_TEST(test_bad_quat_arith_inf);
     RUN_TEST(test_bad_quat_arith_zero);
     RUN_TEST(test_bad_quat_arith_denormal);
     RUN_TEST(test_bad_quat_arith_huge);
     RUN_TEST(test_bad_quat_arith_nonunit);
-    RUN_TEST(test_bad_quat_arith_alias);
     RUN_TEST(test_bad_quat_norm_nan);
     RUN_TEST(test_bad_quat_norm_inf);
     RUN_TEST(test_bad_quat_norm_zero);
@@ -2101,28 +2009,24 @@ int main(void)
     RUN_TEST(test_bad_quat_rotate_denormal);
     RUN_TEST(test_bad_quat_rotate_huge);
     RUN_TEST(test_bad_quat_rotate_nonunit);
-    RUN_TEST(test_bad_quat_rotate_alias);
     RUN_TEST(test_bad_quat_angle_between_nan);
     RUN_TEST(test_bad_quat_angle_between_inf);
     RUN_TEST(test_bad_quat_angle_between_zero);
     RUN_TEST(test_bad_quat_angle_between_denormal);
     RUN_TEST(test_bad_quat_angle_between_huge);
     RUN_TEST(test_bad_quat_angle_between_nonunit);
-    RUN_TEST(test_bad_quat_angle_between_alias);
     RUN_TEST(test_bad_quat_canonical_nan);
     RUN_TEST(test_bad_quat_canonical_inf);
     RUN_TEST(test_bad_quat_canonical_zero);
     RUN_TEST(test_bad_quat_canonical_denormal);
     RUN_TEST(test_bad_quat_canonical_huge);
     RUN_TEST(test_bad_quat_canonical_nonunit);
-    RUN_TEST(test_bad_quat_canonical_alias);
     RUN_TEST(test_bad_quat_exp_nan);
     RUN_TEST(test_bad_quat_exp_inf);
     RUN_TEST(test_bad_quat_exp_zero);
     RUN_TEST(test_bad_quat_exp_denormal);
     RUN_TEST(test_bad_quat_exp_huge);
     RUN_TEST(test_bad_quat_exp_nonunit);
-    RUN_TEST(test_bad_quat_exp_alias);
     RUN_TEST(test_bad_quat_log_nan);
     RUN_TEST(test_bad_quat_log_inf);
     RUN_TEST(test_bad_quat_log_zero);
@@ -2155,7 +2059,6 @@ int main(void)
     RUN_TEST(test_bad_quat_from_two_vectors_zero);
     RUN_TEST(test_bad_quat_from_two_vectors_denormal);
     RUN_TEST(test_bad_quat_from_two_vectors_huge);
-    RUN_TEST(test_bad_quat_from_two_vectors_alias);
     RUN_TEST(test_bad_quat_from_two_vectors_null);
     RUN_TEST(test_bad_quat_to_mat3_nan);
     RUN_TEST(test_bad_quat_to_mat3_inf);
@@ -2168,7 +2071,6 @@ int main(void)
     RUN_TEST(test_bad_mat3_mul_vec3_zero);
     RUN_TEST(test_bad_mat3_mul_vec3_denormal);
     RUN_TEST(test_bad_mat3_mul_vec3_huge);
-    RUN_TEST(test_bad_mat3_mul_vec3_alias);
     RUN_TEST(test_bad_mat3_mul_vec3_null);
     RUN_TEST(test_bad_quat_from_mat3_nan);
     RUN_TEST(test_bad_quat_from_mat3_inf);

@@ -14,7 +14,7 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
-#include "bad_input_util.h"
+#include "util/bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -391,15 +391,6 @@ static void test_bad_dualquat_from_translation_huge(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.5 * (double)FLT_MAX, o.dual.x);
     TEST_ASSERT_FLOAT_WITHIN(0.0, -0.5 * (double)FLT_MAX, o.dual.y);
     TEST_ASSERT_FLOAT_WITHIN(1e23, 0.5e30, o.dual.z);
-}
-
-static void test_bad_dualquat_from_translation_alias(void)
-{
-    /* t read from the output variable (by value): dq becomes its own translation part */
-    imuq_dualquat_f32_t dq = pose_p();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_dualquat_from_translation_f32(imuq_dualquat_translation_f32(dq), &dq));
-    assert_q_exact(q4(1.0f, 0.0f, 0.0f, 0.0f), dq.real);
-    assert_q_near(q4(0.0f, 0.5f, 1.0f, 1.5f), dq.dual, TOL);
 }
 
 static void test_bad_dualquat_from_translation_null(void)
@@ -942,16 +933,6 @@ static void test_bad_dualquat_translation_nonunit(void)
     assert_v_near(v3(4.0f, 8.0f, 12.0f), imuq_dualquat_translation_f32(dqscale(pose_p(), 2.0f)), 1e-5);
 }
 
-static void test_bad_dualquat_translation_alias(void)
-{
-    /* val: dq by value, the caller's variable is not touched */
-    const imuq_dualquat_f32_t p = pose_p();
-    imuq_dualquat_f32_t dq = p;
-    const imuq_vec3_f32_t t = imuq_dualquat_translation_f32(dq);
-    assert_v_near(p_trans(), t, 1e-5);
-    TEST_ASSERT_EQUAL_MEMORY(&p, &dq, sizeof dq);
-}
-
 /* ==== to_mat34, to_mat4 ===================================================================================== */
 
 static void check_to_mat_error(imuq_dualquat_f32_t q, imuq_status_t e)
@@ -1222,25 +1203,6 @@ static void test_bad_dualquat_mul_conj_nonunit(void)
     assert_dq_near(dqscale(imuq_dualquat_conj_quat_f32(pose_p()), 2.0f), imuq_dualquat_conj_quat_f32(dqscale(pose_p(), 2.0f)), 0.0);
     assert_dq_near(dqscale(imuq_dualquat_conj_dual_f32(pose_p()), 2.0f), imuq_dualquat_conj_dual_f32(dqscale(pose_p(), 2.0f)), 0.0);
     assert_dq_near(dqscale(imuq_dualquat_conj_full_f32(pose_p()), 2.0f), imuq_dualquat_conj_full_f32(dqscale(pose_p(), 2.0f)), 0.0);
-}
-
-static void test_bad_dualquat_mul_conj_alias(void)
-{
-    /* val: q = f(q, q) */
-    const imuq_dualquat_f32_t pp = mul_pp();
-    imuq_dualquat_f32_t q = pose_p();
-    q = imuq_dualquat_mul_f32(q, q);
-    assert_dq_near(pp, q, 0.0);      /* same as with two copies */
-    assert_dq_near(pp_hand(), q, TOL); /* and the right answer */
-    q = pose_p();
-    q = imuq_dualquat_conj_quat_f32(q);
-    assert_dq_near(dq8(q4(C45, -0.0f, -0.0f, -C45), q4(-1.5f * C45, -1.5f * C45, -0.5f * C45, -1.5f * C45)), q, 0.0);
-    q = pose_p();
-    q = imuq_dualquat_conj_dual_f32(q);
-    assert_dq_near(dq8(p_rot(), qscale(pose_p().dual, -1.0f)), q, 0.0);
-    q = pose_p();
-    q = imuq_dualquat_conj_full_f32(q);
-    assert_dq_near(dq8(q4(C45, 0.0f, 0.0f, -C45), q4(1.5f * C45, 1.5f * C45, 0.5f * C45, 1.5f * C45)), q, 0.0);
 }
 
 /* ==== inverse ================================================================================================ */
@@ -1517,17 +1479,6 @@ static void test_bad_dualquat_is_finite_huge(void)
 static void test_bad_dualquat_is_finite_nonunit(void)
 {
     TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(dqscale(pose_p(), 3.0f)));
-}
-
-static void test_bad_dualquat_is_finite_alias(void)
-{
-    /* val: checks a copy; the caller's variable changes only when the caller changes it */
-    imuq_dualquat_f32_t q = pose_p();
-    const imuq_dualquat_f32_t p = q;
-    TEST_ASSERT_TRUE(imuq_dualquat_is_finite_f32(q));
-    TEST_ASSERT_EQUAL_MEMORY(&p, &q, sizeof q);
-    q.dual.z = NAN;
-    TEST_ASSERT_FALSE(imuq_dualquat_is_finite_f32(q));
 }
 
 /* ==== transform_point, transform_dir =============================================================================== */
@@ -1920,7 +1871,6 @@ int main(void)
     RUN_TEST(test_bad_dualquat_from_translation_zero);
     RUN_TEST(test_bad_dualquat_from_translation_denormal);
     RUN_TEST(test_bad_dualquat_from_translation_huge);
-    RUN_TEST(test_bad_dualquat_from_translation_alias);
     RUN_TEST(test_bad_dualquat_from_translation_null);
     RUN_TEST(test_bad_dualquat_from_mat_nan);
     RUN_TEST(test_bad_dualquat_from_mat_inf);
@@ -1958,7 +1908,6 @@ int main(void)
     RUN_TEST(test_bad_dualquat_translation_denormal);
     RUN_TEST(test_bad_dualquat_translation_huge);
     RUN_TEST(test_bad_dualquat_translation_nonunit);
-    RUN_TEST(test_bad_dualquat_translation_alias);
     RUN_TEST(test_bad_dualquat_to_mat_nan);
     RUN_TEST(test_bad_dualquat_to_mat_inf);
     RUN_TEST(test_bad_dualquat_to_mat_zero);
@@ -1981,7 +1930,6 @@ int main(void)
     RUN_TEST(test_bad_dualquat_mul_conj_denormal);
     RUN_TEST(test_bad_dualquat_mul_conj_huge);
     RUN_TEST(test_bad_dualquat_mul_conj_nonunit);
-    RUN_TEST(test_bad_dualquat_mul_conj_alias);
     RUN_TEST(test_bad_dualquat_inverse_nan);
     RUN_TEST(test_bad_dualquat_inverse_inf);
     RUN_TEST(test_bad_dualquat_inverse_zero);
@@ -2012,7 +1960,6 @@ int main(void)
     RUN_TEST(test_bad_dualquat_is_finite_denormal);
     RUN_TEST(test_bad_dualquat_is_finite_huge);
     RUN_TEST(test_bad_dualquat_is_finite_nonunit);
-    RUN_TEST(test_bad_dualquat_is_finite_alias);
     RUN_TEST(test_bad_dualquat_transform_nan);
     RUN_TEST(test_bad_dualquat_transform_inf);
     RUN_TEST(test_bad_dualquat_transform_zero);

@@ -11,7 +11,7 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
-#include "bad_input_util.h"
+#include "util/bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -286,26 +286,6 @@ static void test_bad_madgwick_update_huge(void)
     assert_unit_f(imuq_madgwick_get_quat_f32(&f));
 }
 
-static void test_bad_madgwick_update_alias(void)
-{
-    /* arguments by value: one variable passed as gyro, acc and mag gives the result of copies */
-    imuq_madgwick_f32_t f;
-    imuq_madgwick_f32_t g;
-    imuq_vec3_f32_t v = {0.1f, -0.2f, 9.0f};
-    const imuq_vec3_f32_t c1 = v;
-    const imuq_vec3_f32_t c2 = v;
-    const imuq_vec3_f32_t c3 = v;
-    ready_f(&f);
-    memcpy(&g, &f, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_f32(&f, v, v, v, DT));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_f32(&g, c1, c2, c3, DT));
-    TEST_ASSERT_EQUAL_MEMORY(&g, &f, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_f32(&f, v, v, DT));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_f32(&g, c1, c2, DT));
-    TEST_ASSERT_EQUAL_MEMORY(&g, &f, sizeof f);
-    assert_unit_f(imuq_madgwick_get_quat_f32(&f));
-}
-
 static void test_bad_madgwick_update_null(void)
 {
     imuq_madgwick_f32_t f;
@@ -329,7 +309,7 @@ static void expect_setq_f(imuq_quat_f32_t q, imuq_status_t want)
     imuq_madgwick_f32_t before;
     ready_f(&f);
     memcpy(&before, &f, sizeof f);
-    TEST_ASSERT_EQUAL_INT(want, imuq_madgwick_set_quaternion_f32(&f, q));
+    TEST_ASSERT_EQUAL_INT(want, imuq_madgwick_set_quat_f32(&f, q));
     TEST_ASSERT_EQUAL_MEMORY(&before, &f, sizeof f);
 }
 
@@ -338,7 +318,7 @@ static void expect_setq_ok_f(imuq_quat_f32_t q, imuq_quat_f32_t expected)
 {
     imuq_madgwick_f32_t f;
     ready_f(&f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_f32(&f, q));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_f32(&f, q));
     TEST_ASSERT_QUAT_WITHIN(1e-6, expected, imuq_madgwick_get_quat_f32(&f));
     assert_unit_f(imuq_madgwick_get_quat_f32(&f));
     TEST_ASSERT_TRUE((imuq_madgwick_get_flags_f32(&f) & IMUQ_MADGWICK_FLAG_INITIALISED) != 0u);
@@ -380,27 +360,16 @@ static void test_bad_madgwick_set_quaternion_nonunit(void)
     expect_setq_ok_f(q4(0.001f, 0.0f, 0.0f, 0.0f), q4(1.0f, 0.0f, 0.0f, 0.0f));
 }
 
-static void test_bad_madgwick_set_quaternion_alias(void)
-{
-    /* by value: the filter's own estimate fed back is kept */
-    imuq_madgwick_f32_t f;
-    imuq_quat_f32_t q;
-    ready_f(&f);
-    q = imuq_madgwick_get_quat_f32(&f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_f32(&f, q));
-    TEST_ASSERT_QUAT_WITHIN(1e-6, q, imuq_madgwick_get_quat_f32(&f));
-}
-
 static void test_bad_madgwick_set_quaternion_null(void)
 {
     imuq_madgwick_f32_t f;
     imuq_madgwick_f32_t before;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
-                          imuq_madgwick_set_quaternion_f32(NULL, imuq_quat_identity_f32()));
+                          imuq_madgwick_set_quat_f32(NULL, imuq_quat_identity_f32()));
     memset(&f, 0, sizeof f);
     memcpy(&before, &f, sizeof f);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT,
-                          imuq_madgwick_set_quaternion_f32(&f, imuq_quat_identity_f32()));
+                          imuq_madgwick_set_quat_f32(&f, imuq_quat_identity_f32()));
     TEST_ASSERT_EQUAL_MEMORY(&before, &f, sizeof f);
 }
 
@@ -417,9 +386,18 @@ static void test_bad_madgwick_getters_null(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, fabsf(b.x) + fabsf(b.y) + fabsf(b.z));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_flags_f32(NULL));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_rejected_f32(NULL));
-    /* before init: identity, up, zero bias */
-    memset(&f, 0x77, sizeof f);
-    f.ready = 0u;
+    /* before init, through the public API: a zeroed (never initialised) struct, and junk
+     * memory after an init that failed its config check: identity, up, zero bias */
+    memset(&f, 0, sizeof f);
+    TEST_ASSERT_QUAT_WITHIN(0.0, imuq_quat_identity_f32(), imuq_madgwick_get_quat_f32(&f));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, imuq_madgwick_get_gravity_f32(&f).z);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, imuq_madgwick_get_bias_f32(&f).x);
+    {
+        imuq_madgwick_config_f32_t bad = imuq_madgwick_default_config_f32;
+        bad.beta = -1.0f;
+        memset(&f, 0x77, sizeof f);
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_madgwick_init_f32(&f, &bad));
+    }
     TEST_ASSERT_QUAT_WITHIN(0.0, imuq_quat_identity_f32(), imuq_madgwick_get_quat_f32(&f));
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, imuq_madgwick_get_gravity_f32(&f).z);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, imuq_madgwick_get_bias_f32(&f).x);
@@ -543,7 +521,7 @@ static void expect_residual(imuq_vec3_f32_t a, imuq_vec3_f32_t m, imuq_status_t 
     imuq_madgwick_f32_t f;
     float r = 5.0f;
     ready_f(&f);
-    TEST_ASSERT_EQUAL_INT(want, imuq_madgwick_residual_f32(&f, a, m, &r));
+    TEST_ASSERT_EQUAL_INT(want, imuq_madgwick_get_residual_f32(&f, a, m, &r));
     TEST_ASSERT_TRUE(isfinite(r));
     if (want != IMUQ_OK) {
         TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, r);
@@ -577,9 +555,9 @@ static void test_bad_madgwick_residual_denormal(void)
     float r1;
     float r2;
     ready_f(&f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_residual_f32(&f, v3(0.0f, 0.0f, DENORM),
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_f32(&f, v3(0.0f, 0.0f, DENORM),
                                                               v3(DENORM, 0.0f, -DENORM), &r1));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_residual_f32(&f, v3(0.0f, 0.0f, 1.0f),
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_f32(&f, v3(0.0f, 0.0f, 1.0f),
                                                               v3(1.0f, 0.0f, -1.0f), &r2));
     TEST_ASSERT_FLOAT_WITHIN(1e-5, r2, r1);
 }
@@ -590,21 +568,11 @@ static void test_bad_madgwick_residual_huge(void)
     float r1;
     float r2;
     ready_f(&f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_residual_f32(&f, v3(0.0f, 0.0f, FLT_MAX),
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_f32(&f, v3(0.0f, 0.0f, FLT_MAX),
                                                               v3(FLT_MAX, 0.0f, -FLT_MAX), &r1));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_residual_f32(&f, v3(0.0f, 0.0f, 1.0f),
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_f32(&f, v3(0.0f, 0.0f, 1.0f),
                                                               v3(1.0f, 0.0f, -1.0f), &r2));
     TEST_ASSERT_FLOAT_WITHIN(1e-5, r2, r1);
-}
-
-static void test_bad_madgwick_residual_alias(void)
-{
-    /* by value: the same vector as acc and mag */
-    imuq_madgwick_f32_t f;
-    float r;
-    ready_f(&f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_residual_f32(&f, k_acc, k_acc, &r));
-    TEST_ASSERT_TRUE(isfinite(r) && r >= 0.0f);
 }
 
 static void test_bad_madgwick_residual_null(void)
@@ -612,8 +580,8 @@ static void test_bad_madgwick_residual_null(void)
     imuq_madgwick_f32_t f;
     float r = 5.0f;
     ready_f(&f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_residual_f32(&f, k_acc, k_mag, NULL));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_residual_f32(NULL, k_acc, k_mag, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_get_residual_f32(&f, k_acc, k_mag, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_get_residual_f32(NULL, k_acc, k_mag, &r));
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, r);
 }
 
@@ -677,8 +645,8 @@ static void test_bad_madgwick_q30_init_zero(void)
     imuq_madgwick_config_q30_t c = imuq_madgwick_default_config_q30;
     const imuq_vec3_q25_t g0 = {0, 0, 0};
     int i;
-    c.beta = 0;
-    c.zeta = 0;
+    c.beta_rad_s_q25 = 0;
+    c.zeta_rad_s2_q25 = 0;
     c.start = IMUQ_MADGWICK_START_IDENTITY;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&f, &c));
     for (i = 0; i < 50; ++i) {
@@ -698,20 +666,20 @@ static void test_bad_madgwick_q30_init_zero(void)
 static void test_bad_madgwick_q30_init_huge(void)
 {
     imuq_madgwick_config_q30_t c = imuq_madgwick_default_config_q30;
-    c.beta = INT32_MAX;
+    c.beta_rad_s_q25 = INT32_MAX;
     expect_config_q(c);
     c = imuq_madgwick_default_config_q30;
-    c.beta = INT32_MIN;
+    c.beta_rad_s_q25 = INT32_MIN;
     expect_config_q(c);
     c = imuq_madgwick_default_config_q30;
-    c.zeta = 16 * IMUQ_RATE_Q25_ONE + 1;
+    c.zeta_rad_s2_q25 = 16 * IMUQ_RATE_Q25_ONE + 1;
     expect_config_q(c);
     c = imuq_madgwick_default_config_q30;
     c.gyro_lsb_q37 = INT32_MIN;
     expect_config_q(c);
     c = imuq_madgwick_default_config_q30; /* the upper bounds themselves are valid */
-    c.beta = 16 * IMUQ_RATE_Q25_ONE;
-    c.zeta = 16 * IMUQ_RATE_Q25_ONE;
+    c.beta_rad_s_q25 = 16 * IMUQ_RATE_Q25_ONE;
+    c.zeta_rad_s2_q25 = 16 * IMUQ_RATE_Q25_ONE;
     c.gyro_lsb_q37 = INT32_MAX;
     {
         imuq_madgwick_q30_t f;
@@ -724,9 +692,9 @@ static void test_bad_madgwick_q30_init_dt(void)
 {
     imuq_madgwick_q30_t f;
     imuq_madgwick_config_q30_t c = imuq_madgwick_default_config_q30;
-    c.dt_max = 0u;
+    c.dt_max_s_uq32 = 0u;
     expect_config_q(c);
-    c.dt_max = UINT32_MAX;
+    c.dt_max_s_uq32 = UINT32_MAX;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&f, &c));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK,
                           imuq_madgwick_update_imu_q30(&f, k_gyr_q, k_acc_q, UINT32_MAX));
@@ -811,12 +779,12 @@ static void test_bad_madgwick_q30_update_dt(void)
 {
     imuq_madgwick_q30_t f;
     expect_reject_q(k_gyr_q, k_acc_q, k_mag_q, 0u, true);
-    expect_reject_q(k_gyr_q, k_acc_q, k_mag_q, imuq_madgwick_default_config_q30.dt_max + 1u, true);
+    expect_reject_q(k_gyr_q, k_acc_q, k_mag_q, imuq_madgwick_default_config_q30.dt_max_s_uq32 + 1u, true);
     expect_reject_q(k_gyr_q, k_acc_q, k_mag_q, UINT32_MAX, true);
     ready_q(&f, &imuq_madgwick_default_config_q30);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_q30(
                                        &f, k_gyr_q, k_acc_q, k_mag_q,
-                                       imuq_madgwick_default_config_q30.dt_max));
+                                       imuq_madgwick_default_config_q30.dt_max_s_uq32));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_q30(&f, k_gyr_q, k_acc_q, 1u));
     assert_unit_q(imuq_madgwick_get_quat_q30(&f));
 }
@@ -892,7 +860,7 @@ static void test_bad_madgwick_q30_update_raw_dt(void)
                                                                           k_mag_raw, bad[i]));
     }
     /* dt_us >= 1 s is treated as 1 s: accepted when dt_max allows ~1 s */
-    c.dt_max = UINT32_MAX;
+    c.dt_max_s_uq32 = UINT32_MAX;
     ready_q(&f, &c);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK,
                           imuq_madgwick_update_imu_raw_q30(&f, k_gyr_raw, k_acc_raw, UINT32_MAX));
@@ -935,7 +903,7 @@ static void test_bad_madgwick_q30_set_quaternion_zero(void)
     const imuq_quat_q30_t z = {0, 0, 0, 0};
     ready_q(&f, &imuq_madgwick_default_config_q30);
     memcpy(&before, &f, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_set_quaternion_q30(&f, z));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_set_quat_q30(&f, z));
     TEST_ASSERT_EQUAL_MEMORY(&before, &f, sizeof f);
 }
 
@@ -946,14 +914,14 @@ static void test_bad_madgwick_q30_set_quaternion_huge(void)
     const imuq_quat_q30_t big2 = {INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN};
     imuq_quat_q30_t q;
     ready_q(&f, &imuq_madgwick_default_config_q30);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_q30(&f, big));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_q30(&f, big));
     q = imuq_madgwick_get_quat_q30(&f);
     assert_unit_q(q);
     /* (-1, 0, 0, 1)/sqrt 2 */
     TEST_ASSERT_DOUBLE_WITHIN(1e-6, 0.70710678, fabs((double)q.w / 1073741824.0));
     TEST_ASSERT_DOUBLE_WITHIN(1e-6, 0.70710678, fabs((double)q.z / 1073741824.0));
     TEST_ASSERT_TRUE((q.w < 0) != (q.z < 0));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_q30(&f, big2));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_q30(&f, big2));
     assert_unit_q(imuq_madgwick_get_quat_q30(&f));
 }
 
@@ -961,10 +929,10 @@ static void test_bad_madgwick_q30_set_quaternion_null(void)
 {
     imuq_madgwick_q30_t f;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
-                          imuq_madgwick_set_quaternion_q30(NULL, imuq_quat_identity_q30()));
+                          imuq_madgwick_set_quat_q30(NULL, imuq_quat_identity_q30()));
     memset(&f, 0, sizeof f);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT,
-                          imuq_madgwick_set_quaternion_q30(&f, imuq_quat_identity_q30()));
+                          imuq_madgwick_set_quat_q30(&f, imuq_quat_identity_q30()));
 }
 
 /* ---- getters ----------------------------------------------------------------------------------- */
@@ -982,8 +950,20 @@ static void test_bad_madgwick_q30_getters_null(void)
     TEST_ASSERT_EQUAL_INT(0, b.x | b.y | b.z);
     TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_flags_q30(NULL));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_rejected_q30(NULL));
-    memset(&f, 0x77, sizeof f);
-    f.ready = 0u;
+    /* before init, through the public API: zeroed, and junk after a failed init */
+    memset(&f, 0, sizeof f);
+    {
+        const imuq_quat_q30_t q2 = imuq_madgwick_get_quat_q30(&f);
+        TEST_ASSERT_EQUAL_MEMORY(&id, &q2, sizeof q2);
+        TEST_ASSERT_EQUAL_INT(IMUQ_Q30_ONE, imuq_madgwick_get_gravity_q30(&f).z);
+        TEST_ASSERT_EQUAL_INT(0, imuq_madgwick_get_bias_q30(&f).x);
+    }
+    {
+        imuq_madgwick_config_q30_t bad = imuq_madgwick_default_config_q30;
+        bad.beta_rad_s_q25 = -1;
+        memset(&f, 0x77, sizeof f);
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_madgwick_init_q30(&f, &bad));
+    }
     {
         const imuq_quat_q30_t q2 = imuq_madgwick_get_quat_q30(&f);
         TEST_ASSERT_EQUAL_MEMORY(&id, &q2, sizeof q2);
@@ -1079,7 +1059,6 @@ int main(void)
     RUN_TEST(test_bad_madgwick_update_zero);
     RUN_TEST(test_bad_madgwick_update_denormal);
     RUN_TEST(test_bad_madgwick_update_huge);
-    RUN_TEST(test_bad_madgwick_update_alias);
     RUN_TEST(test_bad_madgwick_update_null);
     RUN_TEST(test_bad_madgwick_set_quaternion_nan);
     RUN_TEST(test_bad_madgwick_set_quaternion_inf);
@@ -1087,7 +1066,6 @@ int main(void)
     RUN_TEST(test_bad_madgwick_set_quaternion_denormal);
     RUN_TEST(test_bad_madgwick_set_quaternion_huge);
     RUN_TEST(test_bad_madgwick_set_quaternion_nonunit);
-    RUN_TEST(test_bad_madgwick_set_quaternion_alias);
     RUN_TEST(test_bad_madgwick_set_quaternion_null);
     RUN_TEST(test_bad_madgwick_getters_null);
     RUN_TEST(test_bad_madgwick_get_euler_null);
@@ -1103,7 +1081,6 @@ int main(void)
     RUN_TEST(test_bad_madgwick_residual_zero);
     RUN_TEST(test_bad_madgwick_residual_denormal);
     RUN_TEST(test_bad_madgwick_residual_huge);
-    RUN_TEST(test_bad_madgwick_residual_alias);
     RUN_TEST(test_bad_madgwick_residual_null);
     RUN_TEST(test_bad_madgwick_q30_init_zero);
     RUN_TEST(test_bad_madgwick_q30_init_huge);

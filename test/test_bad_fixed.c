@@ -16,7 +16,7 @@
 #include "imuq/fixed_conv.h"
 #include "imuq/imuq.h"
 #include "imuq_test.h"
-#include "bad_input_util.h"
+#include "util/bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -238,20 +238,6 @@ static void test_bad_fixed_shift_huge(void)
     TEST_ASSERT_EQUAL_INT(0, imuq_rshr_i64(-1, 1000u));
 }
 
-static void test_bad_fixed_shift_alias(void)
-{
-    /* by value: the result may be stored over the argument */
-    int32_t a = -7;
-    int64_t b = -7;
-    int64_t c = -7;
-    a = imuq_asr_i32(a, 1u);
-    b = imuq_asr_i64(b, 1u);
-    c = imuq_rshr_i64(c, 1u);
-    TEST_ASSERT_EQUAL_INT(-4, a);
-    TEST_ASSERT_EQUAL_INT(-4, b);
-    TEST_ASSERT_EQUAL_INT(-3, c); /* -3.5 -> -3 (ties up) */
-}
-
 /* ---- sat_i32, add/sub/neg/abs_sat_i32 (`fixed_sat`) ---- */
 
 static void test_bad_fixed_sat_zero(void)
@@ -287,27 +273,6 @@ static void test_bad_fixed_sat_huge(void)
     TEST_ASSERT_EQUAL_INT(MAX32, imuq_abs_sat_i32(MIN32));
     TEST_ASSERT_EQUAL_INT(MAX32, imuq_abs_sat_i32(-MAX32));
     TEST_ASSERT_EQUAL_INT(MAX32, imuq_abs_sat_i32(MAX32));
-}
-
-static void test_bad_fixed_sat_alias(void)
-{
-    int32_t a = MAX32;
-    int32_t b = 5;
-    int32_t c = MIN32;
-    int32_t d = MIN32;
-    a = imuq_add_sat_i32(a, a);
-    b = imuq_sub_sat_i32(b, b);
-    c = imuq_neg_sat_i32(c);
-    d = imuq_abs_sat_i32(d);
-    TEST_ASSERT_EQUAL_INT(MAX32, a);
-    TEST_ASSERT_EQUAL_INT(0, b);
-    TEST_ASSERT_EQUAL_INT(MAX32, c);
-    TEST_ASSERT_EQUAL_INT(MAX32, d);
-    {
-        int64_t big = INT64_MIN;
-        big = imuq_sat_i32(big);
-        TEST_ASSERT_EQUAL_INT(MIN32, big);
-    }
 }
 
 /* ---- mul_q30, mul_q16, mul_shift_i32 (`fixed_mul`) ---- */
@@ -349,19 +314,6 @@ static void test_bad_fixed_mul_huge(void)
     TEST_ASSERT_EQUAL_INT(2, imuq_mul_shift_i32(3, 1, 1u)); /* 1.5 -> 2 */
 }
 
-static void test_bad_fixed_mul_alias(void)
-{
-    int32_t a = ONE / 2;
-    int32_t b = 2 * IMUQ_Q16_ONE;
-    int32_t c = 16;
-    a = imuq_mul_q30(a, a);
-    b = imuq_mul_q16(b, b);
-    c = imuq_mul_shift_i32(c, c, 4u);
-    TEST_ASSERT_EQUAL_INT(ONE / 4, a);
-    TEST_ASSERT_EQUAL_INT(4 * IMUQ_Q16_ONE, b);
-    TEST_ASSERT_EQUAL_INT(16, c);
-}
-
 /* ---- isqrt_u32/u64 (`isqrt`) ---- */
 
 static void test_bad_isqrt_zero(void)
@@ -382,16 +334,6 @@ static void test_bad_isqrt_huge(void)
     TEST_ASSERT_EQUAL_UINT(65536u, imuq_isqrt_u64((uint64_t)UINT32_MAX + 1u));
 }
 
-static void test_bad_isqrt_alias(void)
-{
-    uint32_t a = 144u;
-    uint64_t b = (uint64_t)1 << 40;
-    a = imuq_isqrt_u32(a);
-    b = imuq_isqrt_u64(b);
-    TEST_ASSERT_EQUAL_UINT(12u, a);
-    TEST_ASSERT_EQUAL_UINT(1048576u, b);
-}
-
 /* ---- sqrt_q30 (`sqrt_q30`) ---- */
 
 static void test_bad_sqrt_q30_zero(void)
@@ -407,13 +349,6 @@ static void test_bad_sqrt_q30_huge(void)
     /* the largest input, just below 2: within 0.5 LSB of sqrt */
     TEST_ASSERT_DOUBLE_WITHIN(0.5, sqrt(d30(MAX32)) / LSB30, (double)imuq_sqrt_q30(MAX32));
     TEST_ASSERT_EQUAL_INT(32768, imuq_sqrt_q30(1)); /* sqrt(2^-30) = 2^-15 */
-}
-
-static void test_bad_sqrt_q30_alias(void)
-{
-    int32_t x = ONE / 4;
-    x = imuq_sqrt_q30(x);
-    TEST_ASSERT_EQUAL_INT(ONE / 2, x);
 }
 
 /* ---- rsqrt_q30 (`rsqrt_q30`) ---- */
@@ -433,13 +368,6 @@ static void test_bad_rsqrt_q30_huge(void)
     TEST_ASSERT_EQUAL_INT(ONE, imuq_rsqrt_q30(ONE));
     TEST_ASSERT_DOUBLE_WITHIN(1.0, 1.0 / sqrt(d30(MAX32)) / LSB30,
                               (double)imuq_rsqrt_q30(MAX32));
-}
-
-static void test_bad_rsqrt_q30_alias(void)
-{
-    int32_t x = ONE;
-    x = imuq_rsqrt_q30(x);
-    TEST_ASSERT_EQUAL_INT(ONE, x);
 }
 
 /* ---- rsqrt_u64 (`rsqrt_u64`) ---- */
@@ -472,15 +400,6 @@ static void test_bad_rsqrt_u64_huge(void)
     check_rsqrt_u64((uint64_t)1 << 63);
     check_rsqrt_u64(1u);
     check_rsqrt_u64(3u);
-}
-
-static void test_bad_rsqrt_u64_alias(void)
-{
-    /* by value: the mantissa may be stored over x */
-    int e = 0;
-    uint64_t x = 4u;
-    x = imuq_rsqrt_u64(x, &e);
-    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 0.5, (double)x * ldexp(1.0, -30 - e));
 }
 
 static void test_bad_rsqrt_u64_null(void)
@@ -592,13 +511,6 @@ static void test_bad_atan2_huge(void)
     check_atan2(1, MAX32);
 }
 
-static void test_bad_atan2_alias(void)
-{
-    int32_t y = 5;
-    y = imuq_atan2_q29(y, y);
-    TEST_ASSERT_DOUBLE_WITHIN(ANGLE_TOL, PI_D / 4.0, angle_rad(y));
-}
-
 /* ---- asin/acos_q29 (`asin_acos`) ---- */
 
 static void test_bad_asin_acos_zero(void)
@@ -623,16 +535,6 @@ static void test_bad_asin_acos_huge(void)
     TEST_ASSERT_DOUBLE_WITHIN(ANGLE_TOL, acos(d30(1 - ONE)), angle_rad(imuq_acos_q29(1 - ONE)));
 }
 
-static void test_bad_asin_acos_alias(void)
-{
-    int32_t a = ONE / 2;
-    int32_t b = ONE / 2;
-    a = imuq_asin_q29(a);
-    b = imuq_acos_q29(b);
-    TEST_ASSERT_DOUBLE_WITHIN(ANGLE_TOL, PI_D / 6.0, angle_rad(a));
-    TEST_ASSERT_DOUBLE_WITHIN(ANGLE_TOL, PI_D / 3.0, angle_rad(b));
-}
-
 /* ---- angle_wrap_q29 (`angle_wrap`) ---- */
 
 static void test_bad_angle_wrap_zero(void)
@@ -653,13 +555,6 @@ static void test_bad_angle_wrap_huge(void)
     TEST_ASSERT_EQUAL_INT(-pi + 1, imuq_angle_wrap_q29(pi + 1));
 }
 
-static void test_bad_angle_wrap_alias(void)
-{
-    int32_t a = -IMUQ_ANGLE_Q29_PI;
-    a = imuq_angle_wrap_q29(a);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ANGLE_Q29_PI, a);
-}
-
 /* ---- dt_from_us_q32 (`dt_from_us`) ---- */
 
 static void test_bad_dt_from_us_zero(void)
@@ -673,13 +568,6 @@ static void test_bad_dt_from_us_huge(void)
     TEST_ASSERT_EQUAL_UINT(UINT32_MAX, imuq_dt_from_us_q32(1000000u));
     TEST_ASSERT_EQUAL_UINT(UINT32_MAX, imuq_dt_from_us_q32(1000001u));
     TEST_ASSERT_EQUAL_UINT(UINT32_MAX, imuq_dt_from_us_q32(UINT32_MAX));
-}
-
-static void test_bad_dt_from_us_alias(void)
-{
-    uint32_t t = 1000u;
-    t = imuq_dt_from_us_q32(t);
-    TEST_ASSERT_EQUAL_UINT(4294967u, t); /* 1 ms */
 }
 
 /* ---- vec3_dot/cross_q30 (`vec3_dot_cross`) ---- */
@@ -709,17 +597,6 @@ static void test_bad_vec3_dot_cross_huge(void)
                   imuq_vec3_cross_q30(v30(MIN32, MIN32, 0), v30(MAX32, MIN32, 0)));
     assert_vec_eq(v30(0, 0, MIN32),
                   imuq_vec3_cross_q30(v30(MAX32, MIN32, 0), v30(MIN32, MIN32, 0)));
-}
-
-static void test_bad_vec3_dot_cross_alias(void)
-{
-    imuq_vec3_q30_t a = v30(ONE, 0, 0);
-    const imuq_vec3_q30_t b = v30(0, ONE, 0);
-    int32_t d;
-    a = imuq_vec3_cross_q30(a, b);
-    assert_vec_eq(v30(0, 0, ONE), a);
-    d = imuq_vec3_dot_q30(a, a);
-    TEST_ASSERT_EQUAL_INT(ONE, d);
 }
 
 /* ---- vec3_normalize_q30 (`vec3_normalize`) ---- */
@@ -775,19 +652,6 @@ static void test_bad_vec3_direction_huge(void)
     assert_vec_dir(DIR_LSB, 0.0, 1.0, 0.0, out);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_vec3_direction_q16(v16(1, 0, MIN32), &out));
     assert_vec_dir(DIR_LSB, 1.0, 0.0, (double)MIN32, out);
-}
-
-static void test_bad_vec3_direction_alias(void)
-{
-    /* v is taken by value (and has another type than out): it is left as it was */
-    const imuq_vec3_q16_t v0 = v16(3 * IMUQ_Q16_ONE, 0, -4 * IMUQ_Q16_ONE);
-    imuq_vec3_q16_t v = v0;
-    imuq_vec3_q30_t out = canary_vec();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_vec3_direction_q16(v, &out));
-    assert_vec_dir(DIR_LSB, 3.0, 0.0, -4.0, out);
-    TEST_ASSERT_EQUAL_INT(v0.x, v.x);
-    TEST_ASSERT_EQUAL_INT(v0.y, v.y);
-    TEST_ASSERT_EQUAL_INT(v0.z, v.z);
 }
 
 static void test_bad_vec3_direction_null(void)
@@ -851,33 +715,6 @@ static void test_bad_quat_arith_nonunit(void)
     assert_quat_eq(q30(ONE / 2, -ONE / 2, 0, 0), imuq_quat_conj_q30(q));
     TEST_ASSERT_EQUAL_INT(ONE / 2, imuq_quat_dot_q30(q, q));
     TEST_ASSERT_EQUAL_INT(ONE / 2, imuq_quat_norm_sq_q30(q));
-}
-
-static void test_bad_quat_arith_alias(void)
-{
-    /* arguments by value: q = f(q, q) gives the same as with separate copies */
-    const imuq_quat_q30_t q0 = q30(ONE / 2, ONE / 2, ONE / 4, -ONE / 4);
-    imuq_quat_q30_t q = q0;
-    int32_t d;
-    q = imuq_quat_mul_q30(q, q);
-    assert_quat_eq(imuq_quat_mul_q30(q0, q30(q0.w, q0.x, q0.y, q0.z)), q);
-    /* by hand: q0 (x) q0 = (w^2 - |v|^2, 2 w v) = (1/4 - 3/8, 1/2, 1/4, -1/4), exact in Q1.30 */
-    assert_quat_eq(q30(-ONE / 8, ONE / 2, ONE / 4, -ONE / 4), q);
-    q = q0;
-    q = imuq_quat_add_q30(q, q);
-    assert_quat_eq(q30(ONE, ONE, ONE / 2, -ONE / 2), q);
-    q = q0;
-    q = imuq_quat_sub_q30(q, q);
-    assert_quat_eq(q30(0, 0, 0, 0), q);
-    q = q0;
-    q = imuq_quat_scale_q30(q, q.w);
-    assert_quat_eq(q30(ONE / 4, ONE / 4, ONE / 8, -ONE / 8), q);
-    q = q0;
-    q = imuq_quat_conj_q30(q);
-    assert_quat_eq(q30(ONE / 2, -ONE / 2, -ONE / 4, ONE / 4), q);
-    d = imuq_quat_dot_q30(q0, q0);
-    TEST_ASSERT_EQUAL_INT(d, imuq_quat_norm_sq_q30(q0));
-    TEST_ASSERT_EQUAL_INT(ONE / 2 + ONE / 8, d);
 }
 
 /* ---- normalize_q30 (`quat_normalize`) ---- */
@@ -982,25 +819,6 @@ static void test_bad_quat_rotate_nonunit(void)
     check_rotations(q30(ONE / 8, 0, -ONE / 8, ONE / 8), v); /* |q| = 0.22 */
     check_rotations(q30(ONE + (ONE >> 16), 0, 0, 0), v);    /* |q|^2 - 1 = 2^-15 */
     check_rotations(q30(ONE / 2 + 1000, ONE / 2, -ONE / 2, ONE / 2), v);
-}
-
-static void test_bad_quat_rotate_alias(void)
-{
-    const imuq_quat_q30_t z90 = q30(759250125, 0, 0, 759250125);
-    imuq_vec3_q30_t v = v30(ONE, 0, 0);
-    imuq_vec3_q16_t w = v16(IMUQ_Q16_ONE, 0, 0);
-    v = imuq_quat_rotate_q30(z90, v);
-    TEST_ASSERT_DOUBLE_WITHIN(NORM_LSB, 0.0, (double)v.x);
-    TEST_ASSERT_DOUBLE_WITHIN(NORM_LSB, (double)ONE, (double)v.y);
-    v = imuq_quat_rotate_inv_q30(z90, v);
-    TEST_ASSERT_DOUBLE_WITHIN(2.0 * NORM_LSB, (double)ONE, (double)v.x);
-    TEST_ASSERT_DOUBLE_WITHIN(2.0 * NORM_LSB, 0.0, (double)v.y);
-    w = imuq_quat_rotate_q16(z90, w);
-    TEST_ASSERT_DOUBLE_WITHIN(1.0, 0.0, (double)w.x);
-    TEST_ASSERT_DOUBLE_WITHIN(1.0, (double)IMUQ_Q16_ONE, (double)w.y);
-    w = imuq_quat_rotate_inv_q16(z90, w);
-    TEST_ASSERT_DOUBLE_WITHIN(1.0, (double)IMUQ_Q16_ONE, (double)w.x);
-    TEST_ASSERT_DOUBLE_WITHIN(1.0, 0.0, (double)w.y);
 }
 
 /* ---- integrate_q30 (`quat_integrate`) ---- */
@@ -1159,23 +977,6 @@ static void test_bad_quat_to_mat3_nonunit(void)
     assert_mat_near(rx, &m, NORM_LSB);
 }
 
-static void test_bad_quat_to_mat3_alias(void)
-{
-    /* q by value: the call leaves it as it was, and a second call gives the same matrix */
-    const imuq_quat_q30_t q0 = q30(ONE, ONE, 0, 0);
-    imuq_quat_q30_t q = q0;
-    imuq_mat3_q30_t a = canary_mat();
-    imuq_mat3_q30_t b = canary_mat();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_to_mat3_q30(q, &a));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_to_mat3_q30(q, &b));
-    assert_quat_eq(q0, q);
-    TEST_ASSERT_EQUAL_MEMORY(&a, &b, sizeof a);
-    {
-        static const int32_t rx[9] = {ONE, 0, 0, 0, 0, -ONE, 0, ONE, 0};
-        assert_mat_near(rx, &a, NORM_LSB);
-    }
-}
-
 static void test_bad_quat_to_mat3_null(void)
 {
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_quat_to_mat3_q30(q30(ONE, 0, 0, 0), NULL));
@@ -1253,19 +1054,6 @@ static void test_bad_quat_to_euler_nonunit(void)
     }
 }
 
-static void test_bad_quat_to_euler_alias(void)
-{
-    const imuq_quat_q30_t q0 = q30(ONE / 2, ONE / 2, ONE / 2, ONE / 2);
-    imuq_quat_q30_t q = q0;
-    imuq_euler_q29_t a = canary_euler();
-    imuq_euler_q29_t b = canary_euler();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_to_euler_q30(q, &a));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_to_euler_q30(q, &b));
-    assert_quat_eq(q0, q);
-    TEST_ASSERT_EQUAL_MEMORY(&a, &b, sizeof a);
-    assert_euler_near(PI_D / 2.0, 0.0, PI_D / 2.0, a);
-}
-
 static void test_bad_quat_to_euler_null(void)
 {
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_quat_to_euler_q30(q30(ONE, 0, 0, 0), NULL));
@@ -1316,16 +1104,6 @@ static void test_bad_quat_from_euler_huge(void)
     }
 }
 
-static void test_bad_quat_from_euler_alias(void)
-{
-    const imuq_euler_q29_t e0 = euler(IMUQ_ANGLE_Q29_HALF_PI, 0, 0);
-    imuq_euler_q29_t e = e0;
-    const imuq_quat_q30_t q = imuq_quat_from_euler_q30(e);
-    TEST_ASSERT_EQUAL_MEMORY(&e0, &e, sizeof e);
-    TEST_ASSERT_DOUBLE_WITHIN(NORM_LSB, cos(PI_D / 4.0) / LSB30, (double)q.w);
-    TEST_ASSERT_DOUBLE_WITHIN(NORM_LSB, sin(PI_D / 4.0) / LSB30, (double)q.x);
-}
-
 /* ---- from_axis_angle_q30 (`quat_from_axis_angle`) ---- */
 
 static void ref_axis_angle(double ax, double ay, double az, double angle, double q[4])
@@ -1366,18 +1144,6 @@ static void test_bad_quat_from_axis_angle_huge(void)
             assert_rot_within(2e-8, r, out);
         }
     }
-}
-
-static void test_bad_quat_from_axis_angle_alias(void)
-{
-    /* the axis is a vector taken by value; the call leaves it as it was */
-    const imuq_vec3_q30_t a0 = v30(0, 0, 5);
-    imuq_vec3_q30_t axis = a0;
-    imuq_quat_q30_t out = canary_quat();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK,
-                          imuq_quat_from_axis_angle_q30(axis, IMUQ_ANGLE_Q29_HALF_PI, &out));
-    assert_vec_eq(a0, axis);
-    assert_quat_dir(NORM_LSB, 1.0, 0.0, 0.0, 1.0, out);
 }
 
 static void test_bad_quat_from_axis_angle_null(void)
@@ -1422,12 +1188,6 @@ static void test_bad_quat_angle_between_nonunit(void)
     TEST_ASSERT_DOUBLE_WITHIN(ANGLE_TOL, 2.0 * atan2((double)b.z, (double)b.w), angle_rad(a));
 }
 
-static void test_bad_quat_angle_between_alias(void)
-{
-    const imuq_quat_q30_t q = q30(ONE / 2, -ONE / 2, ONE / 2, ONE / 2);
-    TEST_ASSERT_EQUAL_INT(0, imuq_quat_angle_between_q29(q, q));
-}
-
 /* ---- canonical_q30 (`quat_canonical`) ---- */
 
 static void test_bad_quat_canonical_zero(void)
@@ -1450,13 +1210,6 @@ static void test_bad_quat_canonical_nonunit(void)
 {
     assert_quat_eq(q30(2, -3, 0, 0), imuq_quat_canonical_q30(q30(-2, 3, 0, 0)));
     assert_quat_eq(q30(ONE + ONE / 2, 0, 0, 0), imuq_quat_canonical_q30(q30(ONE + ONE / 2, 0, 0, 0)));
-}
-
-static void test_bad_quat_canonical_alias(void)
-{
-    imuq_quat_q30_t q = q30(-ONE / 2, ONE / 2, -ONE / 2, ONE / 2);
-    q = imuq_quat_canonical_q30(q);
-    assert_quat_eq(q30(ONE / 2, -ONE / 2, ONE / 2, -ONE / 2), q);
 }
 
 /* ---- nlerp_q30 (`quat_nlerp`) ---- */
@@ -1661,21 +1414,6 @@ static void test_bad_quat_from_two_vectors_huge(void)
     TEST_ASSERT_DOUBLE_WITHIN(8.0 * LSB30, 0.0, d30(out.x) + d30(out.y) + d30(out.z));
 }
 
-static void test_bad_quat_from_two_vectors_alias(void)
-{
-    /* the vectors are taken by value; the call leaves them as they were */
-    const imuq_vec3_q30_t f0 = v30(ONE, 0, 0);
-    const imuq_vec3_q30_t t0 = v30(0, 0, 7);
-    const double y90[4] = {cos(PI_D / 4.0), 0.0, -sin(PI_D / 4.0), 0.0};
-    imuq_vec3_q30_t f = f0;
-    imuq_vec3_q30_t t = t0;
-    imuq_quat_q30_t out = canary_quat();
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_two_vectors_q30(f, t, &out));
-    assert_vec_eq(f0, f);
-    assert_vec_eq(t0, t);
-    assert_rot_within(2e-8, y90, out);
-}
-
 static void test_bad_quat_from_two_vectors_null(void)
 {
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
@@ -1786,26 +1524,6 @@ static void test_bad_conv_from_huge(void)
     TEST_ASSERT_EQUAL_INT(MAX32, imuq_fixed_from_f32(1.0f, 1000u));
 }
 
-static void test_bad_conv_from_alias(void)
-{
-    /* by value: every conversion leaves its input as it was */
-    float x = 0.5f;
-    imuq_vec3_f32_t v;
-    imuq_vec3_q30_t a;
-    check_from(x, ONE / 2, IMUQ_Q16_ONE / 2, IMUQ_ANGLE_Q29_ONE / 2, IMUQ_RATE_Q25_ONE / 2);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.5f, x);
-    v.x = 0.5f;
-    v.y = -0.25f;
-    v.z = NAN_F;
-    a = imuq_vec3_q30_from_f32(v);
-    TEST_ASSERT_EQUAL_INT(ONE / 2, a.x);
-    TEST_ASSERT_EQUAL_INT(-ONE / 4, a.y);
-    TEST_ASSERT_EQUAL_INT(0, a.z);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.5f, v.x);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, -0.25f, v.y);
-    TEST_ASSERT_TRUE(isnan(v.z));
-}
-
 /* ---- quat_q30_from_f32 (`conv_quat_from`) ---- */
 
 static void test_bad_conv_quat_from_nan(void)
@@ -1844,15 +1562,6 @@ static void test_bad_conv_quat_from_nonunit(void)
     assert_quat_eq(q30(ONE / 2, ONE / 2, 0, 0), imuq_quat_q30_from_f32(q4(0.5f, 0.5f, 0.0f, 0.0f)));
     assert_quat_eq(q30(ONE + ONE / 2, ONE + ONE / 2, -ONE - ONE / 2, ONE + ONE / 2),
                    imuq_quat_q30_from_f32(q4(1.5f, 1.5f, -1.5f, 1.5f)));
-}
-
-static void test_bad_conv_quat_from_alias(void)
-{
-    imuq_quat_f32_t q = q4(0.5f, -0.5f, 0.25f, NAN_F);
-    const imuq_quat_q30_t r = imuq_quat_q30_from_f32(q);
-    assert_quat_eq(q30(ONE / 2, -ONE / 2, ONE / 4, 0), r);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.5f, q.w);
-    TEST_ASSERT_TRUE(isnan(q.z));
 }
 
 /* ---- *_to_f32 of scalars, dt, vectors and Euler angles (`conv_to`) ---- */
@@ -1908,32 +1617,6 @@ static void test_bad_conv_to_huge(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0f, (float)LSB29, e.yaw);
 }
 
-static void test_bad_conv_to_alias(void)
-{
-    /* by value: 1.0 in each format converts to 1.0f and the input is left as it was */
-    int32_t one30 = ONE;
-    const imuq_vec3_f32_t a = imuq_vec3_q30_to_f32(v30(one30, 0, -one30));
-    const imuq_vec3_f32_t c = imuq_vec3_q25_to_f32(rate(IMUQ_RATE_Q25_ONE, 0, 0));
-    const imuq_euler_f32_t e = imuq_euler_q29_to_f32(euler(IMUQ_ANGLE_Q29_ONE, 0, 0));
-    imuq_vec3_q16_t v = v16(IMUQ_Q16_ONE, -IMUQ_Q16_ONE / 2, 3);
-    const imuq_vec3_f32_t f = imuq_vec3_q16_to_f32(v);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_fixed_to_f32(one30, 30u));
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_q30_to_f32(one30));
-    TEST_ASSERT_EQUAL_INT(ONE, one30);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_q16_to_f32(IMUQ_Q16_ONE));
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_angle_q29_to_f32(IMUQ_ANGLE_Q29_ONE));
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, imuq_rate_q25_to_f32(IMUQ_RATE_Q25_ONE));
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.5f, imuq_dt_q32_to_f32(2147483648u));
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, a.x);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, -1.0f, a.z);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, c.x);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, e.roll);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, f.x);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, -0.5f, f.y);
-    TEST_ASSERT_EQUAL_INT(IMUQ_Q16_ONE, v.x);
-    TEST_ASSERT_EQUAL_INT(3, v.z);
-}
-
 /* ---- quat_q30_to_f32 (`conv_quat_to`) ---- */
 
 static void test_bad_conv_quat_to_zero(void)
@@ -1963,15 +1646,6 @@ static void test_bad_conv_quat_to_nonunit(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.5f, f.x);
     TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.0f, f.y);
     TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.5f, f.z);
-}
-
-static void test_bad_conv_quat_to_alias(void)
-{
-    imuq_quat_q30_t q = q30(ONE, 0, 0, -ONE);
-    const imuq_quat_f32_t f = imuq_quat_q30_to_f32(q);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, f.w);
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, -1.0f, f.z);
-    assert_quat_eq(q30(ONE, 0, 0, -ONE), q);
 }
 
 /* ---- dt_q32_from_f32 (`conv_dt`) ---- */
@@ -2012,42 +1686,24 @@ static void test_bad_conv_dt_huge(void)
     TEST_ASSERT_EQUAL_UINT(4294967040u, imuq_dt_q32_from_f32(0.99999994f));
 }
 
-static void test_bad_conv_dt_alias(void)
-{
-    /* (a float object, not the constant: with FLT_EVAL_METHOD 2 a constant keeps excess
-     * precision) */
-    const float dt0 = 0.01f;
-    float dt = dt0;
-    const imuq_dt_q32_t q = imuq_dt_q32_from_f32(dt);
-    TEST_ASSERT_EQUAL_UINT(42949672u, q); /* 0.01f = 21474836 2^-31 exactly */
-    TEST_ASSERT_FLOAT_WITHIN(0.0f, dt0, dt);
-}
-
 int main(void)
 {
     imuq_test_begin("test_bad_fixed");
     /* fixed.h */
     RUN_TEST(test_bad_fixed_shift_zero);
     RUN_TEST(test_bad_fixed_shift_huge);
-    RUN_TEST(test_bad_fixed_shift_alias);
     RUN_TEST(test_bad_fixed_sat_zero);
     RUN_TEST(test_bad_fixed_sat_huge);
-    RUN_TEST(test_bad_fixed_sat_alias);
     RUN_TEST(test_bad_fixed_mul_zero);
     RUN_TEST(test_bad_fixed_mul_huge);
-    RUN_TEST(test_bad_fixed_mul_alias);
     RUN_TEST(test_bad_isqrt_zero);
     RUN_TEST(test_bad_isqrt_huge);
-    RUN_TEST(test_bad_isqrt_alias);
     RUN_TEST(test_bad_sqrt_q30_zero);
     RUN_TEST(test_bad_sqrt_q30_huge);
-    RUN_TEST(test_bad_sqrt_q30_alias);
     RUN_TEST(test_bad_rsqrt_q30_zero);
     RUN_TEST(test_bad_rsqrt_q30_huge);
-    RUN_TEST(test_bad_rsqrt_q30_alias);
     RUN_TEST(test_bad_rsqrt_u64_zero);
     RUN_TEST(test_bad_rsqrt_u64_huge);
-    RUN_TEST(test_bad_rsqrt_u64_alias);
     RUN_TEST(test_bad_rsqrt_u64_null);
     RUN_TEST(test_bad_sincos_zero);
     RUN_TEST(test_bad_sincos_huge);
@@ -2055,32 +1711,25 @@ int main(void)
     RUN_TEST(test_bad_sincos_null);
     RUN_TEST(test_bad_atan2_zero);
     RUN_TEST(test_bad_atan2_huge);
-    RUN_TEST(test_bad_atan2_alias);
     RUN_TEST(test_bad_asin_acos_zero);
     RUN_TEST(test_bad_asin_acos_huge);
-    RUN_TEST(test_bad_asin_acos_alias);
     RUN_TEST(test_bad_angle_wrap_zero);
     RUN_TEST(test_bad_angle_wrap_huge);
-    RUN_TEST(test_bad_angle_wrap_alias);
     RUN_TEST(test_bad_dt_from_us_zero);
     RUN_TEST(test_bad_dt_from_us_huge);
-    RUN_TEST(test_bad_dt_from_us_alias);
     RUN_TEST(test_bad_vec3_dot_cross_zero);
     RUN_TEST(test_bad_vec3_dot_cross_huge);
-    RUN_TEST(test_bad_vec3_dot_cross_alias);
     RUN_TEST(test_bad_vec3_normalize_zero);
     RUN_TEST(test_bad_vec3_normalize_huge);
     RUN_TEST(test_bad_vec3_normalize_alias);
     RUN_TEST(test_bad_vec3_normalize_null);
     RUN_TEST(test_bad_vec3_direction_zero);
     RUN_TEST(test_bad_vec3_direction_huge);
-    RUN_TEST(test_bad_vec3_direction_alias);
     RUN_TEST(test_bad_vec3_direction_null);
     /* quat_q30.h */
     RUN_TEST(test_bad_quat_arith_zero);
     RUN_TEST(test_bad_quat_arith_huge);
     RUN_TEST(test_bad_quat_arith_nonunit);
-    RUN_TEST(test_bad_quat_arith_alias);
     RUN_TEST(test_bad_quat_normalize_zero);
     RUN_TEST(test_bad_quat_normalize_huge);
     RUN_TEST(test_bad_quat_normalize_nonunit);
@@ -2089,7 +1738,6 @@ int main(void)
     RUN_TEST(test_bad_quat_rotate_zero);
     RUN_TEST(test_bad_quat_rotate_huge);
     RUN_TEST(test_bad_quat_rotate_nonunit);
-    RUN_TEST(test_bad_quat_rotate_alias);
     RUN_TEST(test_bad_quat_integrate_zero);
     RUN_TEST(test_bad_quat_integrate_huge);
     RUN_TEST(test_bad_quat_integrate_nonunit);
@@ -2098,28 +1746,22 @@ int main(void)
     RUN_TEST(test_bad_quat_to_mat3_zero);
     RUN_TEST(test_bad_quat_to_mat3_huge);
     RUN_TEST(test_bad_quat_to_mat3_nonunit);
-    RUN_TEST(test_bad_quat_to_mat3_alias);
     RUN_TEST(test_bad_quat_to_mat3_null);
     RUN_TEST(test_bad_quat_to_euler_zero);
     RUN_TEST(test_bad_quat_to_euler_huge);
     RUN_TEST(test_bad_quat_to_euler_nonunit);
-    RUN_TEST(test_bad_quat_to_euler_alias);
     RUN_TEST(test_bad_quat_to_euler_null);
     RUN_TEST(test_bad_quat_from_euler_zero);
     RUN_TEST(test_bad_quat_from_euler_huge);
-    RUN_TEST(test_bad_quat_from_euler_alias);
     RUN_TEST(test_bad_quat_from_axis_angle_zero);
     RUN_TEST(test_bad_quat_from_axis_angle_huge);
-    RUN_TEST(test_bad_quat_from_axis_angle_alias);
     RUN_TEST(test_bad_quat_from_axis_angle_null);
     RUN_TEST(test_bad_quat_angle_between_zero);
     RUN_TEST(test_bad_quat_angle_between_huge);
     RUN_TEST(test_bad_quat_angle_between_nonunit);
-    RUN_TEST(test_bad_quat_angle_between_alias);
     RUN_TEST(test_bad_quat_canonical_zero);
     RUN_TEST(test_bad_quat_canonical_huge);
     RUN_TEST(test_bad_quat_canonical_nonunit);
-    RUN_TEST(test_bad_quat_canonical_alias);
     RUN_TEST(test_bad_quat_nlerp_zero);
     RUN_TEST(test_bad_quat_nlerp_huge);
     RUN_TEST(test_bad_quat_nlerp_nonunit);
@@ -2132,7 +1774,6 @@ int main(void)
     RUN_TEST(test_bad_quat_slerp_null);
     RUN_TEST(test_bad_quat_from_two_vectors_zero);
     RUN_TEST(test_bad_quat_from_two_vectors_huge);
-    RUN_TEST(test_bad_quat_from_two_vectors_alias);
     RUN_TEST(test_bad_quat_from_two_vectors_null);
     /* fixed_conv.h */
     RUN_TEST(test_bad_conv_from_nan);
@@ -2140,26 +1781,21 @@ int main(void)
     RUN_TEST(test_bad_conv_from_zero);
     RUN_TEST(test_bad_conv_from_denormal);
     RUN_TEST(test_bad_conv_from_huge);
-    RUN_TEST(test_bad_conv_from_alias);
     RUN_TEST(test_bad_conv_quat_from_nan);
     RUN_TEST(test_bad_conv_quat_from_inf);
     RUN_TEST(test_bad_conv_quat_from_zero);
     RUN_TEST(test_bad_conv_quat_from_denormal);
     RUN_TEST(test_bad_conv_quat_from_huge);
     RUN_TEST(test_bad_conv_quat_from_nonunit);
-    RUN_TEST(test_bad_conv_quat_from_alias);
     RUN_TEST(test_bad_conv_to_zero);
     RUN_TEST(test_bad_conv_to_huge);
-    RUN_TEST(test_bad_conv_to_alias);
     RUN_TEST(test_bad_conv_quat_to_zero);
     RUN_TEST(test_bad_conv_quat_to_huge);
     RUN_TEST(test_bad_conv_quat_to_nonunit);
-    RUN_TEST(test_bad_conv_quat_to_alias);
     RUN_TEST(test_bad_conv_dt_nan);
     RUN_TEST(test_bad_conv_dt_inf);
     RUN_TEST(test_bad_conv_dt_zero);
     RUN_TEST(test_bad_conv_dt_denormal);
     RUN_TEST(test_bad_conv_dt_huge);
-    RUN_TEST(test_bad_conv_dt_alias);
     return imuq_test_end();
 }

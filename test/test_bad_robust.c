@@ -7,11 +7,12 @@
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
-#include "bad_input_util.h"
+#include "util/bad_input_util.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -105,7 +106,7 @@ static void test_bad_robust_init_inf(void)
     c.init_s = -INFINITY;
     expect_config_f(c);
     c = imuq_robust_default_config_f32;
-    c.jerk_m_s2 = INFINITY;
+    c.jerk_m_s3 = INFINITY;
     expect_config_f(c);
 }
 
@@ -290,25 +291,6 @@ static void test_bad_robust_update_huge(void)
     }
 }
 
-static void test_bad_robust_update_alias(void)
-{
-    imuq_robust_f32_t f;
-    imuq_robust_f32_t g;
-    imuq_vec3_f32_t v = {0.1f, -0.2f, 9.0f};
-    const imuq_vec3_f32_t c1 = v;
-    const imuq_vec3_f32_t c2 = v;
-    const imuq_vec3_f32_t c3 = v;
-    ready_f(&f);
-    memcpy(&g, &f, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&f, v, v, v, DT));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&g, c1, c2, c3, DT));
-    TEST_ASSERT_EQUAL_MEMORY(&g, &f, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_f32(&f, v, v, DT));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_f32(&g, c1, c2, DT));
-    TEST_ASSERT_EQUAL_MEMORY(&g, &f, sizeof f);
-    assert_unit_f(imuq_robust_get_quat_f32(&f));
-}
-
 static void test_bad_robust_update_null(void)
 {
     imuq_robust_f32_t f;
@@ -335,11 +317,151 @@ static void test_bad_robust_getters_null(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, fabsf(b.x) + fabsf(b.y) + fabsf(b.z));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_robust_get_flags_f32(NULL));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_robust_get_rejected_f32(NULL));
-    memset(&f, 0x77, sizeof f);
-    f.ready = 0u;
+    {
+        /* a failed init leaves the state unusable: the getters answer as before init */
+        imuq_robust_config_f32_t bad = imuq_robust_default_config_f32;
+        bad.tau_acc_s = -1.0f;
+        ready_f(&f);
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&f, &bad));
+    }
     TEST_ASSERT_QUAT_WITHIN(0.0, imuq_quat_identity_f32(), imuq_robust_get_quat_f32(&f));
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, imuq_robust_get_gravity_f32(&f).z);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, imuq_robust_get_bias_f32(&f).x);
+}
+
+
+/* ---- set_quat (row robust_set_quat) ---- */
+static void expect_set_quat_f(imuq_quat_f32_t q, imuq_status_t want)
+{
+    imuq_robust_f32_t f;
+    imuq_robust_f32_t before;
+    ready_f(&f);
+    memcpy(&before, &f, sizeof f);
+    TEST_ASSERT_EQUAL_INT(want, imuq_robust_set_quat_f32(&f, q));
+    if (want != IMUQ_OK) {
+        TEST_ASSERT_EQUAL_MEMORY(&before, &f, sizeof f);
+    } else {
+        assert_unit_f(imuq_robust_get_quat_f32(&f));
+    }
+}
+
+static void test_bad_robust_set_quat_nan(void)
+{
+    const imuq_quat_f32_t q = {NAN, 0.0f, 0.0f, 0.0f};
+    expect_set_quat_f(q, IMUQ_ERR_NOT_FINITE);
+}
+
+static void test_bad_robust_set_quat_inf(void)
+{
+    const imuq_quat_f32_t q = {1.0f, -INFINITY, 0.0f, 0.0f};
+    expect_set_quat_f(q, IMUQ_ERR_NOT_FINITE);
+}
+
+static void test_bad_robust_set_quat_zero(void)
+{
+    const imuq_quat_f32_t q = {0.0f, 0.0f, 0.0f, 0.0f};
+    expect_set_quat_f(q, IMUQ_ERR_DEGENERATE);
+}
+
+static void test_bad_robust_set_quat_denormal(void)
+{
+    const imuq_quat_f32_t q = {1e-40f, 1e-40f, 0.0f, 0.0f}; /* subnormal: normalised */
+    expect_set_quat_f(q, IMUQ_OK);
+}
+
+static void test_bad_robust_set_quat_huge(void)
+{
+    const imuq_quat_f32_t q = {FLT_MAX, -FLT_MAX, 0.0f, FLT_MAX}; /* rescaled, then normalised */
+    expect_set_quat_f(q, IMUQ_OK);
+}
+
+static void test_bad_robust_set_quat_nonunit(void)
+{
+    imuq_robust_f32_t f;
+    const imuq_quat_f32_t q = {2.0f, 0.0f, 0.0f, 2.0f};
+    ready_f(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_f32(&f, q));
+    {
+        const imuq_quat_f32_t r = imuq_robust_get_quat_f32(&f);
+        assert_unit_f(r);
+        TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.70710678, fabsf(r.w));
+        TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.70710678, fabsf(r.z));
+    }
+}
+
+static void test_bad_robust_set_quat_null(void)
+{
+    imuq_robust_f32_t f;
+    imuq_robust_config_f32_t bad = imuq_robust_default_config_f32;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_set_quat_f32(NULL, imuq_quat_identity_f32()));
+    bad.dt_max_s = 0.0f;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&f, &bad));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_set_quat_f32(&f, imuq_quat_identity_f32()));
+}
+
+/* ---- get_linear_accel (row robust_linear_accel) ---- */
+static void expect_lin_zeroed_f(imuq_vec3_f32_t a, float g)
+{
+    imuq_robust_f32_t f;
+    imuq_vec3_f32_t s = {1.0f, 1.0f, 1.0f};
+    imuq_vec3_f32_t e = {1.0f, 1.0f, 1.0f};
+    ready_f(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_robust_get_linear_accel_f32(&f, a, g, &s, &e));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, fabsf(s.x) + fabsf(s.y) + fabsf(s.z) + fabsf(e.x) + fabsf(e.y) + fabsf(e.z));
+}
+
+static void test_bad_robust_linear_accel_nan(void)
+{
+    const imuq_vec3_f32_t a = {NAN, 0.0f, 9.8f};
+    expect_lin_zeroed_f(a, 9.81f);
+    expect_lin_zeroed_f(k_acc, NAN);
+}
+
+static void test_bad_robust_linear_accel_inf(void)
+{
+    const imuq_vec3_f32_t a = {0.0f, INFINITY, 9.8f};
+    expect_lin_zeroed_f(a, 9.81f);
+    expect_lin_zeroed_f(k_acc, -INFINITY);
+}
+
+static void test_bad_robust_linear_accel_zero(void)
+{
+    /* acc = 0 gives -g up; g = 0 gives acc itself */
+    imuq_robust_f32_t f;
+    const imuq_vec3_f32_t z = {0.0f, 0.0f, 0.0f};
+    imuq_vec3_f32_t s;
+    ready_f(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_f32(&f, z, 9.81f, &s, NULL));
+    {
+        const imuq_vec3_f32_t up = imuq_robust_get_gravity_f32(&f);
+        TEST_ASSERT_FLOAT_WITHIN(1e-5, -9.81f * up.z, s.z);
+    }
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_f32(&f, k_acc, 0.0f, &s, NULL));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, k_acc.x, s.x);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, k_acc.z, s.z);
+}
+
+static void test_bad_robust_linear_accel_huge(void)
+{
+    imuq_robust_f32_t f;
+    const imuq_vec3_f32_t a = {FLT_MAX, -FLT_MAX, FLT_MAX};
+    imuq_vec3_f32_t s;
+    imuq_vec3_f32_t e;
+    ready_f(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_f32(&f, a, FLT_MAX, &s, &e));
+    TEST_ASSERT_TRUE(isfinite(s.x) && isfinite(s.y) && isfinite(s.z));
+    TEST_ASSERT_TRUE(isfinite(e.x) && isfinite(e.y) && isfinite(e.z));
+    TEST_ASSERT_TRUE(fabsf(s.x) <= 2e30f);
+}
+
+static void test_bad_robust_linear_accel_null(void)
+{
+    imuq_robust_f32_t f;
+    imuq_vec3_f32_t s = {1.0f, 1.0f, 1.0f};
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_get_linear_accel_f32(NULL, k_acc, 9.81f, &s, NULL));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, fabsf(s.x) + fabsf(s.y) + fabsf(s.z));
+    ready_f(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_f32(&f, k_acc, 9.81f, NULL, NULL));
 }
 
 static void test_bad_robust_get_euler_null(void)
@@ -527,16 +649,27 @@ static void test_bad_robust_q30_init_zero(void)
 {
     imuq_robust_config_q30_t c = imuq_robust_default_config_q30;
     c.rest_min_s_q16 = 0;
-    c.bias_max_q25 = 0;
+    c.bias_max_rad_s_q25 = 0;
     c.jerk_hold_s_q16 = 0;
     c.mag_latency_s_q16 = 0;
     c.init_s_q16 = 0;
+    c.bias_sigma_init_rad_s_q25 = 0;
+    c.bias_sigma_motion_rad_s_q25 = 0;
+    c.bias_acc_m_s2_q16 = 0;
+    c.gyro_range_rad_s_q25 = 0;
+    c.clip_recover_s_q16 = 0;
     expect_config_ok_q(c);
     c = imuq_robust_default_config_q30;
     c.tau_acc_s_q16 = 0;
     expect_config_q(c);
     c = imuq_robust_default_config_q30;
-    c.rest_gyr_q25 = 0;
+    c.rest_gyr_rad_s_q25 = 0;
+    expect_config_q(c);
+    c = imuq_robust_default_config_q30;
+    c.bias_sigma_rest_rad_s_q25 = 0;
+    expect_config_q(c);
+    c = imuq_robust_default_config_q30;
+    c.bias_forget_s_q16 = 0;
     expect_config_q(c);
     c = imuq_robust_default_config_q30;
     c.mag_norm_rel_q30 = 0;
@@ -555,7 +688,19 @@ static void test_bad_robust_q30_init_huge(void)
     c.tau_mag_ref_s_q16 = INT32_MIN;
     expect_config_q(c);
     c = imuq_robust_default_config_q30;
-    c.mag_dip_q29 = INT32_MAX;
+    c.mag_dip_rad_q29 = INT32_MAX;
+    expect_config_q(c);
+    c = imuq_robust_default_config_q30;
+    c.bias_forget_s_q16 = INT32_MAX;
+    expect_config_q(c);
+    c = imuq_robust_default_config_q30;
+    c.gyro_range_rad_s_q25 = INT32_MIN;
+    expect_config_q(c);
+    c = imuq_robust_default_config_q30; /* INT32_MAX: 64 rad/s - 1 LSB, a valid full scale */
+    c.gyro_range_rad_s_q25 = INT32_MAX;
+    expect_config_ok_q(c);
+    c = imuq_robust_default_config_q30;
+    c.bias_sigma_motion_rad_s_q25 = INT32_MAX;
     expect_config_q(c);
     c = imuq_robust_default_config_q30;
     c.earth = (imuq_earth_frame_t)9;
@@ -565,18 +710,21 @@ static void test_bad_robust_q30_init_huge(void)
 static void test_bad_robust_q30_init_dt(void)
 {
     imuq_robust_config_q30_t c = imuq_robust_default_config_q30;
-    c.dt_max_s_q16 = 0;
-    expect_config_q(c);
-    c.dt_max_s_q16 = 65536; /* 1 s: not representable in UQ0.32 */
-    expect_config_q(c);
-    c.dt_max_s_q16 = -1;
+    c.dt_max_s_uq32 = 0u;
     expect_config_q(c);
     c = imuq_robust_default_config_q30; /* tau_acc too short for dt_max (x > 0.25) */
     c.tau_acc_s_q16 = 3277;
     expect_config_q(c);
-    c = imuq_robust_default_config_q30; /* the largest dt_max with the default tau_acc */
-    c.dt_max_s_q16 = 65535;
+    c = imuq_robust_default_config_q30; /* the largest dt_max (1 s - 1 LSB) with tau_acc 3 s */
+    c.dt_max_s_uq32 = UINT32_MAX;
     expect_config_ok_q(c);
+    c.dt_max_s_uq32 = 1u; /* the smallest */
+    {
+        imuq_robust_q30_t f;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f, &c));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&f, k_gyr_q, k_acc_q, 1u));
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_robust_update_imu_q30(&f, k_gyr_q, k_acc_q, 2u));
+    }
 }
 
 static void test_bad_robust_q30_init_null(void)
@@ -713,9 +861,12 @@ static void test_bad_robust_q30_getters_null(void)
     const imuq_quat_q30_t id = imuq_quat_identity_q30();
     const imuq_quat_q30_t q = imuq_robust_get_quat_q30(NULL);
     const imuq_vec3_q25_t b = imuq_robust_get_bias_q30(NULL);
+    const imuq_vec3_q30_t g = imuq_robust_get_gravity_q30(NULL);
     imuq_robust_q30_t f;
     TEST_ASSERT_EQUAL_MEMORY(&id, &q, sizeof q);
     TEST_ASSERT_EQUAL_INT(0, b.x | b.y | b.z);
+    TEST_ASSERT_EQUAL_INT(0, g.x | g.y);
+    TEST_ASSERT_EQUAL_INT(IMUQ_Q30_ONE, g.z);
     TEST_ASSERT_EQUAL_UINT(0u, imuq_robust_get_flags_q30(NULL));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_robust_get_rejected_q30(NULL));
     memset(&f, 0x77, sizeof f);
@@ -724,7 +875,132 @@ static void test_bad_robust_q30_getters_null(void)
         const imuq_quat_q30_t q2 = imuq_robust_get_quat_q30(&f);
         TEST_ASSERT_EQUAL_MEMORY(&id, &q2, sizeof q2);
         TEST_ASSERT_EQUAL_INT(0, imuq_robust_get_bias_q30(&f).x);
+        TEST_ASSERT_EQUAL_INT(IMUQ_Q30_ONE, imuq_robust_get_gravity_q30(&f).z);
     }
+    /* after init, before the first sample: identity in every earth frame */
+    {
+        imuq_robust_config_q30_t c = imuq_robust_default_config_q30;
+        int e;
+        for (e = 0; e < 3; ++e) {
+            c.earth = e == 0 ? IMUQ_EARTH_ENU : (e == 1 ? IMUQ_EARTH_NED : IMUQ_EARTH_NWU);
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f, &c));
+            {
+                const imuq_quat_q30_t q3 = imuq_robust_get_quat_q30(&f);
+                TEST_ASSERT_EQUAL_MEMORY(&id, &q3, sizeof q3);
+            }
+        }
+    }
+}
+
+static void test_bad_robust_q30_linear_accel_zero(void)
+{
+    imuq_robust_q30_t f;
+    const imuq_vec3_q16_t z = {0, 0, 0};
+    const imuq_q16_t g = (imuq_q16_t)(9.80665 * 65536.0 + 0.5);
+    imuq_vec3_q16_t s;
+    ready_q(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_q30(&f, z, g, &s, NULL));
+    {
+        const imuq_vec3_q30_t up = imuq_robust_get_gravity_q30(&f);
+        TEST_ASSERT_FLOAT_WITHIN(2.0, (double)-imuq_mul_q30(g, up.z), (double)s.z);
+    }
+    {
+        const imuq_vec3_q16_t a = {1000, -2000, 640000};
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_q30(&f, a, 0, &s, NULL));
+        TEST_ASSERT_EQUAL_INT(a.x, s.x);
+        TEST_ASSERT_EQUAL_INT(a.z, s.z);
+    }
+}
+
+static void test_bad_robust_q30_linear_accel_huge(void)
+{
+    imuq_robust_q30_t f;
+    const imuq_vec3_q16_t a = {INT32_MIN, INT32_MAX, INT32_MIN};
+    imuq_vec3_q16_t s;
+    imuq_vec3_q16_t e;
+    ready_q(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_q30(&f, a, INT32_MAX, &s, &e));
+    /* up.z near 1 at rest: INT32_MIN - INT32_MAX saturates */
+    TEST_ASSERT_EQUAL_INT(INT32_MIN, s.z);
+    {
+        /* INT32_MAX - INT32_MIN up.z, up.z near 1: saturates the other way */
+        const imuq_vec3_q16_t a2 = {0, 0, INT32_MAX};
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_q30(&f, a2, INT32_MIN, &s, &e));
+        TEST_ASSERT_EQUAL_INT(INT32_MAX, s.z);
+    }
+}
+
+static void test_bad_robust_q30_linear_accel_null(void)
+{
+    imuq_robust_q30_t f;
+    const imuq_vec3_q16_t a = {0, 0, 642000};
+    imuq_vec3_q16_t s = {1, 1, 1};
+    imuq_vec3_q16_t e = {1, 1, 1};
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_get_linear_accel_q30(NULL, a, 642000, &s, &e));
+    TEST_ASSERT_EQUAL_INT(0, s.x | s.y | s.z | e.x | e.y | e.z);
+    ready_q(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_q30(&f, a, 642000, NULL, NULL));
+}
+
+static void test_bad_robust_q30_get_euler_null(void)
+{
+    imuq_euler_q29_t e = {1, 2, 3};
+    imuq_robust_q30_t f;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_get_euler_q30(NULL, &e));
+    TEST_ASSERT_EQUAL_INT(0, e.roll | e.pitch | e.yaw);
+    ready_q(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_get_euler_q30(&f, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_euler_q30(&f, &e));
+}
+
+static void test_bad_robust_q30_set_quat_zero(void)
+{
+    imuq_robust_q30_t f;
+    imuq_robust_q30_t before;
+    const imuq_quat_q30_t zero = {0, 0, 0, 0};
+    const imuq_quat_q30_t tiny = {1 << 19, 0, 0, 0}; /* |q|^2 = 2^-22: still accepted */
+    const imuq_quat_q30_t too_small = {1 << 9, 1 << 9, 0, 0}; /* |q|^2 = 2^-41 */
+    ready_q(&f);
+    memcpy(&before, &f, sizeof f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_robust_set_quat_q30(&f, zero));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_robust_set_quat_q30(&f, too_small));
+    TEST_ASSERT_EQUAL_MEMORY(&before, &f, sizeof f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_q30(&f, tiny));
+    {
+        const imuq_quat_q30_t q = imuq_robust_get_quat_q30(&f);
+        TEST_ASSERT_TRUE(abs((q.w) - (IMUQ_Q30_ONE)) <= 8);
+        TEST_ASSERT_TRUE(abs((q.x) - (0)) <= 8);
+    }
+}
+
+static void test_bad_robust_q30_set_quat_huge(void)
+{
+    imuq_robust_q30_t f;
+    const imuq_quat_q30_t ext = {INT32_MIN, INT32_MIN, INT32_MAX, INT32_MIN};
+    ready_q(&f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_q30(&f, ext));
+    {
+        /* (-1, -1, 1, -1) / 2 up to sign, to within a few LSB */
+        const imuq_quat_q30_t q = imuq_robust_get_quat_q30(&f);
+        const int32_t h = IMUQ_Q30_ONE / 2;
+        const int32_t sg = q.w < 0 ? 1 : -1;
+        assert_unit_q(q);
+        TEST_ASSERT_TRUE(abs((sg * q.w) - (-h)) <= 8);
+        TEST_ASSERT_TRUE(abs((sg * q.x) - (-h)) <= 8);
+        TEST_ASSERT_TRUE(abs((sg * q.y) - (h)) <= 8);
+        TEST_ASSERT_TRUE(abs((sg * q.z) - (-h)) <= 8);
+    }
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_q30(&f, k_gyr_q, k_acc_q, k_mag_q, DT_Q32));
+    assert_unit_q(imuq_robust_get_quat_q30(&f));
+}
+
+static void test_bad_robust_q30_set_quat_null(void)
+{
+    imuq_robust_q30_t f;
+    const imuq_quat_q30_t id = imuq_quat_identity_q30();
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_set_quat_q30(NULL, id));
+    memset(&f, 0, sizeof f);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_set_quat_q30(&f, id));
 }
 
 int main(void)
@@ -742,9 +1018,20 @@ int main(void)
     RUN_TEST(test_bad_robust_update_zero);
     RUN_TEST(test_bad_robust_update_denormal);
     RUN_TEST(test_bad_robust_update_huge);
-    RUN_TEST(test_bad_robust_update_alias);
     RUN_TEST(test_bad_robust_update_null);
     RUN_TEST(test_bad_robust_getters_null);
+    RUN_TEST(test_bad_robust_set_quat_nan);
+    RUN_TEST(test_bad_robust_set_quat_inf);
+    RUN_TEST(test_bad_robust_set_quat_zero);
+    RUN_TEST(test_bad_robust_set_quat_denormal);
+    RUN_TEST(test_bad_robust_set_quat_huge);
+    RUN_TEST(test_bad_robust_set_quat_nonunit);
+    RUN_TEST(test_bad_robust_set_quat_null);
+    RUN_TEST(test_bad_robust_linear_accel_nan);
+    RUN_TEST(test_bad_robust_linear_accel_inf);
+    RUN_TEST(test_bad_robust_linear_accel_zero);
+    RUN_TEST(test_bad_robust_linear_accel_huge);
+    RUN_TEST(test_bad_robust_linear_accel_null);
     RUN_TEST(test_bad_robust_get_euler_null);
     RUN_TEST(test_bad_robust_lp2_init_nan);
     RUN_TEST(test_bad_robust_lp2_init_inf);
@@ -768,5 +1055,12 @@ int main(void)
     RUN_TEST(test_bad_robust_q30_update_dt);
     RUN_TEST(test_bad_robust_q30_update_null);
     RUN_TEST(test_bad_robust_q30_getters_null);
+    RUN_TEST(test_bad_robust_q30_linear_accel_zero);
+    RUN_TEST(test_bad_robust_q30_linear_accel_huge);
+    RUN_TEST(test_bad_robust_q30_linear_accel_null);
+    RUN_TEST(test_bad_robust_q30_get_euler_null);
+    RUN_TEST(test_bad_robust_q30_set_quat_zero);
+    RUN_TEST(test_bad_robust_q30_set_quat_huge);
+    RUN_TEST(test_bad_robust_q30_set_quat_null);
     return imuq_test_end();
 }

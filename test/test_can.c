@@ -2,13 +2,14 @@
  * encoded by cantools from docs/imuq.dbc (test/ref/can_vectors.h, made by
  * test/gen/gen_can_vectors.py), round trips at the limits of every signal, saturation,
  * non-finite input, every single-bit error of every protected payload, counter wrap and loss
- * counting, bad lengths, unknown identifiers and the transmit scheduler. */
+ * counting, bad lengths, unknown identifiers and the transmit scheduler. Library only: it
+ * runs on every target of `make target-test`; the host-side value lines and receiver
+ * statistics (host_sim/can_values.c) are tested by test_host_can_values. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "can_values.h"
 #include "imuq/can.h"
 #include "imuq_test.h"
 #include "ref/can_vectors.h"
@@ -34,7 +35,7 @@ static imuq_can_addr_t addr_node(uint8_t node)
 static imuq_can_rx_t fresh_rx(void)
 {
     imuq_can_rx_t rx;
-    const imuq_can_rx_config_t cfg = imuq_can_rx_default_config();
+    const imuq_can_rx_config_t cfg = imuq_can_rx_default_config;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_init(&rx, &cfg));
     return rx;
 }
@@ -467,7 +468,7 @@ static void test_encode_NonFinite_SendsZeroOrIdentityAndReportsIt(void)
 
     v.quat.x = nan;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, round_trip(IMUQ_CAN_MSG_QUAT, &v, &out, &r, &es));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, es);
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_REPLACED, es);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, r.quat_wire.w);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, r.quat_wire.x);
 
@@ -476,7 +477,7 @@ static void test_encode_NonFinite_SendsZeroOrIdentityAndReportsIt(void)
     v.euler.pitch = RAD(1000.0); /* saturation too: not-finite wins */
     v.euler.yaw = RAD(10.0);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, round_trip(IMUQ_CAN_MSG_EULER, &v, &out, &r, &es));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, es);
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_REPLACED, es);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.euler.roll);
     TEST_ASSERT_FLOAT_WITHIN(1e-3, 327.67, DEG(out.euler.pitch));
     TEST_ASSERT_FLOAT_WITHIN(1e-3, 10.0, DEG(out.euler.yaw));
@@ -485,16 +486,16 @@ static void test_encode_NonFinite_SendsZeroOrIdentityAndReportsIt(void)
     v.gyr_rad_s.y = -inf;
     v.acc_m_s2.z = inf;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, round_trip(IMUQ_CAN_MSG_GYRO, &v, &out, &r, &es));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, es);
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_REPLACED, es);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.gyr_rad_s.y);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, round_trip(IMUQ_CAN_MSG_ACCEL, &v, &out, &r, &es));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, es);
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_REPLACED, es);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.acc_m_s2.z);
 
     v.quat.z = inf;
     v.euler.yaw = nan;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, round_trip(IMUQ_CAN_MSG_FD_STATE, &v, &out, &r, &es));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, es);
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_REPLACED, es);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, out.quat.w);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.quat.z);
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, out.euler.yaw);
@@ -615,7 +616,7 @@ static void test_counter_WrapsWithoutError_AndLossIsCounted(void)
     }
     /* last was 39 (7). Skip 3 (8, 9, 10), send 11 */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_GYRO, 11U, &v, &f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(3U, r.lost);
     TEST_ASSERT_FALSE(r.repeated);
     /* next in sequence is fine again */
@@ -623,15 +624,15 @@ static void test_counter_WrapsWithoutError_AndLossIsCounted(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_decode(&rx, &f, &out, &r));
     /* loss across the wrap: 12 -> 2 loses 13, 14, 15, 0, 1 */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_GYRO, 2U, &v, &f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(5U, r.lost);
     /* repeated frame */
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(0U, r.lost);
     TEST_ASSERT_TRUE(r.repeated);
     /* 15 lost is the most a 4-bit counter can tell: 2 -> 2 + 16 would look repeated */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_GYRO, 1U, &v, &f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(14U, r.lost);
 }
 
@@ -647,7 +648,7 @@ static void test_counter_SequenceError_StillDeliversValues(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_decode(&rx, &f, &out, &r));
     v.acc_m_s2.z = 9.81f;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_ACCEL, 5U, &v, &f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(4U, r.lost);
     TEST_ASSERT_FLOAT_WITHIN(1e-4, 9.81, out.acc_m_s2.z);
 }
@@ -666,7 +667,7 @@ static void test_counter_FdCounter_Wraps256_AndCountsLoss(void)
     }
     /* last 261 -> 5; send 105: 99 lost */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_FD_STATE, 105U, &v, &f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_SEQUENCE, imuq_can_rx_decode(&rx, &f, &out, &r));
     TEST_ASSERT_EQUAL_UINT(99U, r.lost);
 }
 
@@ -688,7 +689,7 @@ static void test_counter_NodesAndMessages_AreTrackedSeparately(void)
             TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_STATUS, (uint8_t)(3U * k), &v, &f));
             const imuq_status_t s = imuq_can_rx_decode(&rx, &f, &out, &r);
             /* status counter jumps by 3 each time: 2 lost, except for the first frame */
-            TEST_ASSERT_EQUAL_INT(k == 0U ? IMUQ_OK : IMUQ_ERR_SEQUENCE, s);
+            TEST_ASSERT_EQUAL_INT(k == 0U ? IMUQ_OK : IMUQ_INFO_SEQUENCE, s);
             TEST_ASSERT_EQUAL_UINT(k == 0U ? 0U : 2U, r.lost);
         }
     }
@@ -747,7 +748,7 @@ static void test_decode_UnknownId_IsRejected(void)
     imuq_can_rx_result_t r;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_UNKNOWN_ID, imuq_can_rx_decode(&rx, &f, &out, &r));
     /* a node outside the mask */
-    imuq_can_rx_config_t cfg = imuq_can_rx_default_config();
+    imuq_can_rx_config_t cfg = imuq_can_rx_default_config;
     cfg.node_mask = 0xFFFEU;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_rx_init(&rx, &cfg));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_UNKNOWN_ID, imuq_can_rx_decode(&rx, &good, &out, &r));
@@ -758,14 +759,14 @@ static void test_decode_UnknownId_IsRejected(void)
 
 static void test_decode_ExtendedIds_RoundTrip(void)
 {
-    imuq_can_tx_config_t tc = imuq_can_tx_default_config();
+    imuq_can_tx_config_t tc = imuq_can_tx_default_config;
     tc.addr.base_id = 0x18FF0000UL;
     tc.addr.extended = true;
     tc.addr.node_id = 9U;
     tc.divider[IMUQ_CAN_MSG_FD_STATE] = 1U;
     imuq_can_tx_t tx;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&tx, &tc));
-    imuq_can_rx_config_t rc = imuq_can_rx_default_config();
+    imuq_can_rx_config_t rc = imuq_can_rx_default_config;
     rc.base_id = 0x18FF0000UL;
     rc.extended = true;
     imuq_can_rx_t rx;
@@ -871,7 +872,7 @@ static void test_decode_BadArguments_AreRejected(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_rx_decode(&rx, NULL, &v, &r));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_rx_decode(&rx, &f, NULL, &r));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_rx_decode(&rx, &f, &v, NULL));
-    imuq_can_rx_config_t cfg = imuq_can_rx_default_config();
+    imuq_can_rx_config_t cfg = imuq_can_rx_default_config;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_rx_init(NULL, &cfg));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_can_rx_init(&rx, NULL));
     cfg.base_id = 0x7A1U; /* 0x7A1 + 0x5F = 0x800 */
@@ -890,7 +891,7 @@ static void test_decode_BadArguments_AreRejected(void)
 
 static void test_scheduler_DefaultDividers_GiveTheDocumentedRates(void)
 {
-    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
+    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config;
     imuq_can_tx_t tx;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&tx, &cfg));
     imuq_can_rx_t rx = fresh_rx();
@@ -928,7 +929,7 @@ static void test_scheduler_DefaultDividers_GiveTheDocumentedRates(void)
 
 static void test_scheduler_CustomDividers_AndFd(void)
 {
-    imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
+    imuq_can_tx_config_t cfg = imuq_can_tx_default_config;
     cfg.divider[IMUQ_CAN_MSG_QUAT] = 0U;
     cfg.divider[IMUQ_CAN_MSG_EULER] = 3U;
     cfg.divider[IMUQ_CAN_MSG_GYRO] = 0U;
@@ -958,7 +959,7 @@ static void test_scheduler_CustomDividers_AndFd(void)
 
 static void test_scheduler_SmallCapacity_ConsumesNothing(void)
 {
-    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
+    const imuq_can_tx_config_t cfg = imuq_can_tx_default_config;
     imuq_can_tx_t tx;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_init(&tx, &cfg));
     const imuq_can_values_t v = imuq_can_values_zero();
@@ -978,7 +979,7 @@ static void test_scheduler_SmallCapacity_ConsumesNothing(void)
 static void test_scheduler_BadConfigAndProblems_AreReported(void)
 {
     imuq_can_tx_t tx;
-    imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
+    imuq_can_tx_config_t cfg = imuq_can_tx_default_config;
     const imuq_can_values_t v0 = imuq_can_values_zero();
     imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT];
     size_t n = 0U;
@@ -1004,124 +1005,10 @@ static void test_scheduler_BadConfigAndProblems_AreReported(void)
     TEST_ASSERT_EQUAL_UINT(1U, tx.saturated);
     v.gyr_rad_s.x = (float)NAN; /* GYRO not finite, ACCEL saturated: sample 1 sends QUAT only */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_tx_step(&tx, &v, frames, 6U, &n));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_can_tx_step(&tx, &v, frames, 6U, &n));
+    TEST_ASSERT_EQUAL_INT(IMUQ_INFO_REPLACED, imuq_can_tx_step(&tx, &v, frames, 6U, &n));
     TEST_ASSERT_EQUAL_UINT(4U, n);
     TEST_ASSERT_EQUAL_UINT(1U, tx.not_finite);
     TEST_ASSERT_EQUAL_UINT(2U, tx.saturated);
-}
-
-/* ---- host side: the DBC-named value lines (host_sim/can_values.c) ------------------------ */
-
-static imuq_can_frame_t vector_frame(size_t i)
-{
-    imuq_can_frame_t f;
-    memset(&f, 0, sizeof f);
-    f.id = can_vectors[i].id;
-    f.len = can_vectors[i].len;
-    f.fd = (can_vectors[i].msg == IMUQ_CAN_MSG_FD_STATE);
-    memcpy(f.data, can_vectors[i].data, sizeof f.data);
-    return f;
-}
-
-static size_t find_vector(imuq_can_msg_t msg, size_t nth)
-{
-    for (size_t i = 0; i < CAN_VECTOR_COUNT; i++) {
-        if (can_vectors[i].msg == msg && nth-- == 0U) {
-            return i;
-        }
-    }
-    TEST_FAIL_MESSAGE("no such vector");
-    return 0U;
-}
-
-static void assert_line(const char *expected, const imuq_can_frame_t *f)
-{
-    char line[IMUQ_CAN_VALUES_LINE_MAX];
-    imuq_status_t s = IMUQ_ERR_NULL;
-    const size_t n = imuq_can_format_values(f, NULL, line, sizeof line, &s);
-    if (strcmp(expected, line) != 0) {
-        imuq_test_printf("expected: %s\nactual:   %s\n", expected, line);
-    }
-    TEST_ASSERT_TRUE(strcmp(expected, line) == 0);
-    TEST_ASSERT_EQUAL_UINT(strlen(expected), n);
-}
-
-static void test_formatValues_UsesDbcNamesAndPhysicalValues(void)
-{
-    char e[IMUQ_CAN_VALUES_LINE_MAX];
-    imuq_can_frame_t f = vector_frame(find_vector(IMUQ_CAN_MSG_QUAT, 1U));
-    assert_line("IMUQ_QUAT QW=1.99993896484375 QX=-1.99993896484375 QY=0.75347900390625 "
-                "QZ=-6.103515625e-05", &f);
-    f = vector_frame(find_vector(IMUQ_CAN_MSG_EULER, 1U));
-    snprintf(e, sizeof e, "IMUQ_EULER EULER_CRC=%u EULER_COUNTER=15 ROLL=180.00 PITCH=-90.00 "
-             "YAW=-180.00", (unsigned)f.data[0]);
-    assert_line(e, &f);
-    f = vector_frame(find_vector(IMUQ_CAN_MSG_GYRO, 0U));
-    snprintf(e, sizeof e, "IMUQ_GYRO GYRO_CRC=%u GYRO_COUNTER=1 GYRO_X=32.767 GYRO_Y=-32.767 "
-             "GYRO_Z=0.000", (unsigned)f.data[0]);
-    assert_line(e, &f);
-    f = vector_frame(find_vector(IMUQ_CAN_MSG_ACCEL, 0U));
-    snprintf(e, sizeof e, "IMUQ_ACCEL ACCEL_CRC=%u ACCEL_COUNTER=2 ACCEL_X=9.81 ACCEL_Y=-9.81 "
-             "ACCEL_Z=327.67", (unsigned)f.data[0]);
-    assert_line(e, &f);
-    f = vector_frame(find_vector(IMUQ_CAN_MSG_STATUS, 0U));
-    snprintf(e, sizeof e, "IMUQ_STATUS STATUS_CRC=%u STATUS_COUNTER=3 FILTER_FLAGS=42435 "
-             "REJECTED_SAMPLES=255 ERROR_COUNT=0 SAMPLE_COUNT=65535", (unsigned)f.data[0]);
-    assert_line(e, &f);
-    f = vector_frame(find_vector(IMUQ_CAN_MSG_FD_STATE, 0U));
-    const unsigned long crc = (unsigned long)f.data[0] | ((unsigned long)f.data[1] << 8) |
-                              ((unsigned long)f.data[2] << 16) | ((unsigned long)f.data[3] << 24);
-    snprintf(e, sizeof e, "IMUQ_FD_STATE FD_CRC=%lu FD_COUNTER=255 FD_FLAGS=48879 "
-             "FD_TIMESTAMP=3735928559 FD_QW=0.5 FD_QX=0.5 FD_QY=-0.5 FD_QZ=0.5 FD_ROLL=1 "
-             "FD_PITCH=-0.5 FD_YAW=3 FD_GYRO_X=-100.25 FD_GYRO_Y=0.00100000005 FD_GYRO_Z=7 "
-             "FD_ACCEL_X=9.80665016 FD_ACCEL_Y=-0.125 FD_ACCEL_Z=1000000", crc);
-    assert_line(e, &f);
-}
-
-static void test_formatValues_InvalidFramesAndGaps_AreMarked(void)
-{
-    imuq_can_frame_t f = vector_frame(find_vector(IMUQ_CAN_MSG_GYRO, 1U));
-    f.data[5] ^= 0x10U;
-    assert_line("INVALID id=0x125 len=8 status=IMUQ_ERR_CRC", &f);
-    f.id = 0x7FFU;
-    assert_line("INVALID id=0x7FF len=8 status=IMUQ_ERR_UNKNOWN_ID", &f);
-    f = vector_frame(find_vector(IMUQ_CAN_MSG_GYRO, 1U));
-    f.len = 7U;
-    assert_line("INVALID id=0x125 len=7 status=IMUQ_ERR_LENGTH", &f);
-
-    /* a receiver with state: the gap is appended */
-    imuq_can_rx_t rx = fresh_rx();
-    const imuq_can_addr_t a = addr_node(0U);
-    const imuq_can_values_t v = imuq_can_values_zero();
-    imuq_can_values_t out = imuq_can_values_zero();
-    imuq_can_rx_result_t r;
-    char line[IMUQ_CAN_VALUES_LINE_MAX];
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_STATUS, 0U, &v, &f));
-    (void)imuq_can_rx_decode(&rx, &f, &out, &r);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_can_encode(&a, IMUQ_CAN_MSG_STATUS, 4U, &v, &f));
-    imuq_status_t s = imuq_can_rx_decode(&rx, &f, &out, &r);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_SEQUENCE, s);
-    TEST_ASSERT_TRUE(imuq_can_format_decoded(&f, s, &out, &r, line, sizeof line) > 0U);
-    TEST_ASSERT_TRUE(strstr(line, "IMUQ_STATUS STATUS_CRC=") == line);
-    TEST_ASSERT_TRUE(strstr(line, " STATUS_COUNTER=4 ") != NULL);
-    TEST_ASSERT_TRUE(strstr(line, " LOST=3") != NULL);
-    s = imuq_can_rx_decode(&rx, &f, &out, &r);
-    TEST_ASSERT_TRUE(imuq_can_format_decoded(&f, s, &out, &r, line, sizeof line) > 0U);
-    TEST_ASSERT_TRUE(strstr(line, " REPEATED=1") != NULL);
-}
-
-static void test_formatValues_SmallBuffer_GivesZeroAndEmptyString(void)
-{
-    const imuq_can_frame_t f = vector_frame(find_vector(IMUQ_CAN_MSG_FD_STATE, 0U));
-    char line[IMUQ_CAN_VALUES_LINE_MAX];
-    const size_t full = imuq_can_format_values(&f, NULL, line, sizeof line, NULL);
-    TEST_ASSERT_TRUE(full > 0U);
-    memset(line, 'x', sizeof line);
-    TEST_ASSERT_EQUAL_UINT(0U, imuq_can_format_values(&f, NULL, line, full, NULL));
-    TEST_ASSERT_EQUAL_UINT(0U, strlen(line));
-    TEST_ASSERT_EQUAL_UINT(full, imuq_can_format_values(&f, NULL, line, full + 1U, NULL));
-    TEST_ASSERT_EQUAL_UINT(0U, imuq_can_format_values(NULL, NULL, line, sizeof line, NULL));
-    TEST_ASSERT_EQUAL_UINT(0U, imuq_can_format_values(&f, NULL, NULL, 0U, NULL));
 }
 
 int main(void)
@@ -1160,8 +1047,5 @@ int main(void)
     RUN_TEST(test_scheduler_CustomDividers_AndFd);
     RUN_TEST(test_scheduler_SmallCapacity_ConsumesNothing);
     RUN_TEST(test_scheduler_BadConfigAndProblems_AreReported);
-    RUN_TEST(test_formatValues_UsesDbcNamesAndPhysicalValues);
-    RUN_TEST(test_formatValues_InvalidFramesAndGaps_AreMarked);
-    RUN_TEST(test_formatValues_SmallBuffer_GivesZeroAndEmptyString);
     return imuq_test_end();
 }

@@ -5,7 +5,7 @@
 #include <float.h>
 #include <math.h>
 
-#include "core_test_util.h"
+#include "util/core_test_util.h"
 #include "ref/core_ref.h"
 
 void setUp(void) {}
@@ -258,6 +258,62 @@ static void test_fromMat3_HalfTurns_AreExact(void)
     TEST_ASSERT_QUAT_WITHIN(0.0, quat4(0.0f, 0.0f, 0.0f, 1.0f), q);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_mat3_f32(&mxy, &q));
     TEST_ASSERT_QUAT_WITHIN(2.0 * F32_EPS, quat4(0.0f, 0.70710678f, 0.70710678f, 0.0f), q);
+}
+
+/* Rotation matrix of the unit quaternion q (double), times s, rounded to float. */
+static imuq_mat3_f32_t scaled_mat_of_quat_d(const double q[4], double s)
+{
+    const double w = q[0], x = q[1], y = q[2], z = q[3];
+    const double r[9] = {1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
+                         2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
+                         2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)};
+    imuq_mat3_f32_t m;
+    int i;
+    for (i = 0; i < 9; ++i) {
+        m.m[i] = to_f32(s * r[i]);
+    }
+    return m;
+}
+
+/* Angle (rad) between the float result and the double quaternion q. */
+static double angle_to_d(const double q[4], imuq_quat_f32_t a)
+{
+    const double da[4] = {(double)a.w, (double)a.x, (double)a.y, (double)a.z};
+    return imuq_test_quat_angle(q, da);
+}
+
+/* s R gives the rotation of R for any scale s > 0 (Shepperd's 4 w^2 = 1 + trace holds only for
+ * s = 1): FLT_MAX R with R = 120 deg about (1, 2, 3)/sqrt(14) came out 2.78 deg off,
+ * 1.01 (FLT_MAX / 4) R with R from ZYX (30, 20, 10) deg 12.3 deg off. */
+static void test_fromMat3_ScaledRotation_GivesTheRotationOfR(void)
+{
+    const double n = sqrt(14.0);
+    const double h = PI_D / 3.0; /* half of 120 deg */
+    const double q1[4] = {cos(h), sin(h) / n, 2.0 * sin(h) / n, 3.0 * sin(h) / n};
+    double q2[4];
+    rng_t g = rng_seed(0x5CA1EDULL);
+    double worst = 0.0;
+    imuq_mat3_f32_t m;
+    imuq_quat_f32_t q;
+    int i;
+    euler_to_quat_d(10.0 * PI_D / 180.0, 20.0 * PI_D / 180.0, 30.0 * PI_D / 180.0, q2);
+    m = scaled_mat_of_quat_d(q1, (double)FLT_MAX);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_mat3_f32(&m, &q));
+    TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.0, angle_to_d(q1, q));
+    m = scaled_mat_of_quat_d(q2, 1.01 * (double)FLT_MAX / 4.0);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_mat3_f32(&m, &q));
+    TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.0, angle_to_d(q2, q));
+    /* random rotations, scales 2^-120 .. 2^127 (subnormal entries excluded: they lose digits) */
+    for (i = 0; i < PROP_N; ++i) {
+        const imuq_quat_f32_t qr = rng_unit_quat(&g);
+        const double qrd[4] = {(double)qr.w, (double)qr.x, (double)qr.y, (double)qr.z};
+        const double s = ldexp(1.0 + 0.5 * (rng_u(&g) + 1.0), (int)(123.5 * rng_u(&g)) + 3);
+        m = scaled_mat_of_quat_d(qrd, s < (double)FLT_MAX ? s : (double)FLT_MAX);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_mat3_f32(&m, &q));
+        worst = maxd(worst, angle_to_d(qrd, q));
+    }
+    report_max("s R -> q, random R and s (rad)", worst, 1e-6);
+    TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.0, worst);
 }
 
 static void test_fromMat3_NonFiniteOrNull_ReturnsErrorAndIdentity(void)
@@ -735,6 +791,7 @@ int main(void)
     RUN_TEST(test_toMat3_RandomQuaternions_IsOrthonormalWithDetOne);
     RUN_TEST(test_mat3_RandomQuaternions_RoundTrip);
     RUN_TEST(test_fromMat3_HalfTurns_AreExact);
+    RUN_TEST(test_fromMat3_ScaledRotation_GivesTheRotationOfR);
     RUN_TEST(test_fromMat3_NonFiniteOrNull_ReturnsErrorAndIdentity);
     RUN_TEST(test_fromMat3_ZeroMatrix_GivesUnitQuaternion);
     RUN_TEST(test_toMat3_ZeroOrNonFinite_IsIdentityMatrix);

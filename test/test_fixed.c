@@ -1,14 +1,11 @@
 /* Fixed-point primitives (include/imuq/fixed.h): behaviour at the edges, and the error table
- * of every primitive against double references (test/fixed_err.c): >= 100,000 random inputs
+ * of every primitive against double references (test/util/fixed_err.c): >= 100,000 random inputs
  * per operation (fixed seed; divided by IMUQ_TEST_SCALE on targets) plus boundary lists. */
 #include <stdint.h>
 
 #include <math.h>
 
-#include "fixed_err.h"
-/* The measurement code is compiled into each suite (not linked as an extra object) so that
- * every build (Makefile, CMake, the on-target images) builds the suite from its one source. */
-#include "fixed_err.c"
+#include "util/fixed_err.h"
 #include "imuq/fixed.h"
 #include "imuq/fixed_conv.h"
 #include "imuq_test.h"

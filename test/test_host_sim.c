@@ -1,6 +1,6 @@
 /* host_sim simulator: the synthetic scenario is self-consistent, bus time of frames, the SVG
  * writer, and the whole sim end to end through the in-memory transport (every frame decodes,
- * 0 CRC errors, 0 lost frames, the filter tracks the truth). */
+ * 0 CRC errors, 0 lost frames, the filter tracks the truth), the viewer page writer. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <math.h>
@@ -8,13 +8,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "busload.h"
-#include "imu_csv.h"
+#include "sim/busload.h"
+#include "sim/imu_csv.h"
 #include "imuq_test.h"
-#include "scenario.h"
-#include "sim.h"
-#include "svg.h"
-#include "transport.h"
+#include "sim/scenario.h"
+#include "sim/sim.h"
+#include "sim/svg.h"
+#include "sim/viewer.h"
+#include "transport/transport.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -349,7 +350,7 @@ static decoded_t decode_all(imuq_transport_t *rxt)
 {
     decoded_t d;
     imuq_can_rx_t rx;
-    imuq_can_rx_config_t rc = imuq_can_rx_default_config();
+    imuq_can_rx_config_t rc = imuq_can_rx_default_config;
     imuq_can_frame_t f;
     uint64_t ts;
     memset(&d, 0, sizeof d);
@@ -359,6 +360,7 @@ static decoded_t decode_all(imuq_transport_t *rxt)
         imuq_can_rx_result_t r;
         imuq_status_t s = imuq_can_rx_decode(&rx, &f, &v, &r);
         ++d.frames;
+        d.lost += r.lost;
         if (s == IMUQ_OK) {
             ++d.ok;
             ++d.per_msg[r.msg];
@@ -367,10 +369,8 @@ static decoded_t decode_all(imuq_transport_t *rxt)
             }
         } else if (s == IMUQ_ERR_CRC) {
             ++d.crc;
-        } else if (s == IMUQ_ERR_SEQUENCE) {
-            d.lost += r.lost;
         } else {
-            ++d.other;
+            ++d.other; /* IMUQ_INFO_SEQUENCE too: a gap is not expected here */
         }
     }
     return d;
@@ -594,6 +594,125 @@ static void test_sim_UnknownFilterOrBadConfig_IsAClearError(void)
     TEST_ASSERT_NOT_NULL(strstr(err, "invalid scenario"));
 }
 
+/* ---- the orientation viewer page (sim/viewer.h) --------------------------------------- */
+#define VIEWER_TEST_N 50000U
+
+static void viewer_test_get(const void *ctx, size_t i, imuq_viewer_sample_t *out)
+{
+    const double half_turn = 3.14159265358979 / 2.0;
+    const double a = half_turn * (double)i / (double)VIEWER_TEST_N;
+    (void)ctx;
+    out->t_s = (double)i * 0.001;
+    out->est_q[0] = cos(a);
+    out->est_q[1] = 0.0;
+    out->est_q[2] = 0.0;
+    out->est_q[3] = sin(a);
+    memcpy(out->truth_q, out->est_q, sizeof out->truth_q);
+    if (i < VIEWER_TEST_N / 2U) {
+        out->truth_q[0] = (double)NAN; /* truth known for the second half only */
+    }
+    out->flags = (i == 7U) ? ((uint32_t)1u << 7) : 1U;
+}
+
+/* The file at path (malloc'd, NUL-terminated), or NULL. */
+static char *read_text(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf;
+    long n;
+    if (f == NULL) {
+        return NULL;
+    }
+    (void)fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    (void)fseek(f, 0, SEEK_SET);
+    buf = malloc((size_t)n + 1U);
+    if (buf != NULL && fread(buf, 1U, (size_t)n, f) != (size_t)n) {
+        free(buf);
+        buf = NULL;
+    }
+    if (buf != NULL) {
+        buf[n] = '\0';
+    }
+    (void)fclose(f);
+    return buf;
+}
+
+/* Numbers in the JSON array that follows key ("\"t\": [" ...). */
+static size_t array_len(const char *text, const char *key)
+{
+    const char *p = strstr(text, key);
+    size_t n = 1U;
+    if (p == NULL) {
+        return 0U;
+    }
+    for (p += strlen(key); *p != ']' && *p != '\0'; ++p) {
+        n += (*p == ',') ? 1U : 0U;
+    }
+    return n;
+}
+
+static void test_viewer_Page_EmbedsTheDataAndDecimatesLongRuns(void)
+{
+    char path[] = "/tmp/imuq_viewer_XXXXXX";
+    char err[256];
+    imuq_viewer_input_t in;
+    char *html;
+    const int fd = mkstemp(path);
+    TEST_ASSERT_TRUE(fd >= 0);
+    (void)fclose(fdopen(fd, "w"));
+    in.title = "run </script> \"quoted\"";
+    in.filter = "robust";
+    in.earth = "ned";
+    in.n = VIEWER_TEST_N;
+    in.get = viewer_test_get;
+    in.ctx = NULL;
+    in.max_points = 0U;
+    TEST_ASSERT_EQUAL_INT(0, imuq_viewer_write_html(path, &in, err, sizeof err));
+    html = read_text(path);
+    (void)remove(path);
+    TEST_ASSERT_NOT_NULL(html);
+    TEST_ASSERT_TRUE(strncmp(html, "<!DOCTYPE html>", 15) == 0);
+    TEST_ASSERT_TRUE(strcmp(html + strlen(html) - 8, "</html>\n") == 0);
+    TEST_ASSERT_NULL(strstr(html, "/*IMUQ_DATA*/"));
+    TEST_ASSERT_NOT_NULL(strstr(html, "const IMUQ = {\"title\": \"run \\u003c/script> \\\"quoted\\\"\""));
+    TEST_ASSERT_EQUAL_UINT(1U, count_of(html, "</script>")); /* the template's own only */
+    TEST_ASSERT_NOT_NULL(strstr(html, "\"earth\": \"ned\""));
+    /* 50,000 samples, 20,000 points at most: every 3rd sample, 16,667 points */
+    TEST_ASSERT_NOT_NULL(strstr(html, "\"n_total\": 50000, \"stride\": 3,"));
+    TEST_ASSERT_EQUAL_UINT(16667U, array_len(html, "\"t\": ["));
+    TEST_ASSERT_EQUAL_UINT(4U * 16667U, array_len(html, "\"q\": ["));
+    TEST_ASSERT_EQUAL_UINT(4U * 16667U, array_len(html, "\"qt\": ["));
+    TEST_ASSERT_EQUAL_UINT(16667U, array_len(html, "\"f\": ["));
+    /* flags OR-ed over each point's samples: bit 7 of sample 7 shows in point 2 (samples 6-8) */
+    TEST_ASSERT_NOT_NULL(strstr(html, "\"f\": [1,1,129,1,"));
+    TEST_ASSERT_NOT_NULL(strstr(html, "\"qt\": [null,null,null,null,"));
+    TEST_ASSERT_NOT_NULL(strstr(html, "\"mag_rejected\""));
+    TEST_ASSERT_NOT_NULL(strstr(html, "\"clipping\""));
+    TEST_ASSERT_NULL(strstr(html, "nan"));
+    TEST_ASSERT_NULL(strstr(html, "http://"));
+    TEST_ASSERT_NULL(strstr(html, "https://"));
+    free(html);
+}
+
+static void test_viewer_BadArgumentsOrPath_AreAClearError(void)
+{
+    char err[256];
+    imuq_viewer_input_t in;
+    memset(&in, 0, sizeof in);
+    in.earth = "enu";
+    in.n = 10U;
+    err[0] = '\0';
+    TEST_ASSERT_EQUAL_INT(-1, imuq_viewer_write_html("/tmp/x.html", &in, err, sizeof err)); /* no get */
+    TEST_ASSERT_TRUE(err[0] != '\0');
+    in.get = viewer_test_get;
+    TEST_ASSERT_EQUAL_INT(-1, imuq_viewer_write_html(NULL, &in, err, sizeof err));
+    TEST_ASSERT_EQUAL_INT(-1, imuq_viewer_write_html("/tmp/x.html", NULL, err, sizeof err));
+    err[0] = '\0';
+    TEST_ASSERT_EQUAL_INT(-1, imuq_viewer_write_html("/nonexistent-dir/x.html", &in, err, sizeof err));
+    TEST_ASSERT_NOT_NULL(strstr(err, "/nonexistent-dir/x.html"));
+}
+
 int main(void)
 {
     imuq_test_begin("test_host_sim");
@@ -610,5 +729,7 @@ int main(void)
     RUN_TEST(test_sim_SummaryAndCsv_HoldTheFigures);
     RUN_TEST(test_sim_ReplayCsv_GivesTheSameEstimateAsTheBuiltInRun);
     RUN_TEST(test_sim_UnknownFilterOrBadConfig_IsAClearError);
+    RUN_TEST(test_viewer_Page_EmbedsTheDataAndDecimatesLongRuns);
+    RUN_TEST(test_viewer_BadArgumentsOrPath_AreAClearError);
     return imuq_test_end();
 }

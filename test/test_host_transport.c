@@ -1,15 +1,20 @@
 /* host_sim transports: candump -L format and parser, pcap writer (against hand-written
  * expected bytes), line-numbered errors for malformed log lines, in-memory bus, SocketCAN
- * (skipped, with the reason, where the kernel has no AF_CAN). */
+ * (skipped, with the reason, where the kernel has no AF_CAN), SLCAN lines and an SLCAN
+ * session over a pseudo-terminal. */
+#define _DEFAULT_SOURCE /* cfmakeraw */
 #define _POSIX_C_SOURCE 200809L
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <termios.h>
+#include <poll.h>
 #include <unistd.h>
 
 #include "imuq_test.h"
-#include "transport.h"
+#include "transport/transport.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -239,6 +244,35 @@ static void test_candumpReader_MalformedLines_GiveLineNumberedErrorsAndGoOn(void
     TEST_ASSERT_EQUAL_UINT(3U, t.received);
     imuq_transport_close(&t);
     imuq_transport_close(&t); /* twice is harmless */
+}
+
+/* A NUL byte costs its own line only ("NUL byte in the line"): the reader used to take it for
+ * the end of a too-long line, swallowed the next line (its valid frame was lost) and reported
+ * every later error one line too early. A line over 511 bytes likewise costs only itself. */
+static void test_candumpReader_NulByteOrLongLine_CostsThatLineOnly(void)
+{
+    imuq_transport_t t;
+    imuq_can_frame_t f;
+    uint64_t ts = 0U;
+    const char *path = "test/data/host_candump_nul.log";
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_candump_open_read(&t, path));
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_MALFORMED, imuq_transport_recv(&t, &f, &ts, 0));
+    ASSERT_STR("test/data/host_candump_nul.log:1: NUL byte in the line", t.err);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_transport_recv(&t, &f, &ts, 0));
+    TEST_ASSERT_EQUAL_HEX(0x125U, f.id);
+    TEST_ASSERT_EQUAL_UINT(8U, f.len);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_MALFORMED, imuq_transport_recv(&t, &f, &ts, 0));
+    ASSERT_STR("test/data/host_candump_nul.log:3: expected '(' and a timestamp at the start of "
+               "the line",
+               t.err);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_MALFORMED, imuq_transport_recv(&t, &f, &ts, 0));
+    ASSERT_STR("test/data/host_candump_nul.log:4: line too long", t.err);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_transport_recv(&t, &f, &ts, 0));
+    TEST_ASSERT_EQUAL_HEX(0x126U, f.id);
+    TEST_ASSERT_EQUAL_UINT(2U, f.len);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_END, imuq_transport_recv(&t, &f, &ts, 0));
+    TEST_ASSERT_EQUAL_UINT(2U, t.received);
+    imuq_transport_close(&t);
 }
 
 static void test_candumpReader_MissingFile_GivesClearError(void)
@@ -503,6 +537,130 @@ static void test_socketcan_RoundTripOnVcan0_OrSkippedWithTheReason(void)
     imuq_transport_close(&rx);
 }
 
+/* ---- SLCAN ---------------------------------------------------------------------------------- */
+
+static void test_slcan_FormatAndParse_RoundTrip(void)
+{
+    imuq_can_frame_t f;
+    imuq_can_frame_t g;
+    char line[40];
+    char err[128];
+    memset(&f, 0, sizeof f);
+    f.id = 0x1003E82AU;
+    f.extended = true;
+    f.len = 8U;
+    for (uint8_t i = 0U; i < 8U; i++) {
+        f.data[i] = (uint8_t)(0xA0U + i);
+    }
+    TEST_ASSERT_EQUAL_UINT(27U, imuq_slcan_format(line, sizeof line, &f));
+    TEST_ASSERT_TRUE(strcmp(line, "T1003E82A8A0A1A2A3A4A5A6A7\r") == 0);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_slcan_parse_line(line, 26U, &g, err, sizeof err));
+    TEST_ASSERT_EQUAL_HEX(f.id, g.id);
+    TEST_ASSERT_TRUE(g.extended);
+    TEST_ASSERT_EQUAL_MEMORY(f.data, g.data, 8U);
+    f.id = 0x70AU;
+    f.extended = false;
+    f.len = 1U;
+    f.data[0] = 0x7FU;
+    TEST_ASSERT_EQUAL_UINT(8U, imuq_slcan_format(line, sizeof line, &f));
+    TEST_ASSERT_TRUE(strcmp(line, "t70A17F\r") == 0);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_slcan_parse_line("t70A17F1234", 11U, &g, err, sizeof err));
+    TEST_ASSERT_EQUAL_UINT(1U, g.len); /* time stamp ignored */
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_slcan_parse_line("t0000", 5U, &g, err, sizeof err));
+    TEST_ASSERT_EQUAL_UINT(0U, g.len);
+    /* FD frames and small buffers: 0. */
+    f.fd = true;
+    TEST_ASSERT_EQUAL_UINT(0U, imuq_slcan_format(line, sizeof line, &f));
+    f.fd = false;
+    TEST_ASSERT_EQUAL_UINT(0U, imuq_slcan_format(line, 7U, &f));
+}
+
+static void test_slcan_BadLines_AreMalformedAndCommandsSkipped(void)
+{
+    imuq_can_frame_t g;
+    char err[128];
+    const char *bad[] = {"t12", "t12G1AA", "t1239AABBCCDDEEFF001122", "t1232AA", "t1231AAB",
+                         "T2000000010", "t8001AA", "t1231ZZ", "t1231AA12G4"};
+    for (size_t i = 0U; i < sizeof bad / sizeof bad[0]; i++) {
+        TEST_ASSERT_EQUAL_INT(IMUQ_TR_MALFORMED,
+                              imuq_slcan_parse_line(bad[i], strlen(bad[i]), &g, err, sizeof err));
+        TEST_ASSERT_TRUE(err[0] != '\0');
+    }
+    const char *skip[] = {"", "S6", "O", "C", "z", "Z", "V0101", "F00"};
+    for (size_t i = 0U; i < sizeof skip / sizeof skip[0]; i++) {
+        TEST_ASSERT_EQUAL_INT(IMUQ_TR_END,
+                              imuq_slcan_parse_line(skip[i], strlen(skip[i]), &g, err, sizeof err));
+    }
+    imuq_transport_t t;
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_ERROR, imuq_slcan_open(&t, "pty:/nonexistent-dir/x", 500000U));
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_ERROR, imuq_slcan_open(&t, "/nonexistent-tty", 500000U));
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_ERROR, imuq_slcan_open(&t, "pty:x", 123U));
+}
+
+/* Reads from fd until n bytes or 1 s. */
+static size_t read_some(int fd, char *buf, size_t n)
+{
+    size_t got = 0U;
+    while (got < n) {
+        struct pollfd p = {fd, POLLIN, 0};
+        if (poll(&p, 1U, 1000) <= 0) {
+            break;
+        }
+        const ssize_t r = read(fd, buf + got, n - got);
+        if (r <= 0) {
+            break;
+        }
+        got += (size_t)r;
+    }
+    return got;
+}
+
+static void test_slcan_PseudoTerminal_CarriesFramesAndAnswersCommands(void)
+{
+    char link[64];
+    imuq_transport_t t;
+    (void)snprintf(link, sizeof link, "/tmp/imuq-slcan-test-%ld", (long)getpid());
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_ERROR, imuq_slcan_open(&t, link, 500000U)); /* no such tty */
+    char dev[80];
+    (void)snprintf(dev, sizeof dev, "pty:%s", link);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_slcan_open(&t, dev, 500000U));
+    const int peer = open(link, O_RDWR | O_NOCTTY);
+    TEST_ASSERT_TRUE(peer >= 0);
+    struct termios tio;
+    if (tcgetattr(peer, &tio) == 0) {
+        cfmakeraw(&tio);
+        (void)tcsetattr(peer, TCSANOW, &tio);
+    }
+    char buf[64];
+    TEST_ASSERT_EQUAL_UINT(7U, read_some(peer, buf, 7U)); /* the adapter set-up */
+    TEST_ASSERT_EQUAL_MEMORY("C\rS6\rO\r", buf, 7U);
+    /* Commands are acknowledged; frames are delivered. */
+    const char in[] = "S6\rF\rt70A100\r";
+    TEST_ASSERT_EQUAL_INT((int)strlen(in), (int)write(peer, in, strlen(in)));
+    imuq_can_frame_t f;
+    uint64_t ts = 0U;
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_transport_recv(&t, &f, &ts, 1000));
+    TEST_ASSERT_EQUAL_HEX(0x70AU, f.id);
+    TEST_ASSERT_EQUAL_UINT(1U, f.len);
+    TEST_ASSERT_EQUAL_UINT(2U, t.ignored);
+    TEST_ASSERT_EQUAL_UINT(5U, read_some(peer, buf, 5U));
+    TEST_ASSERT_EQUAL_MEMORY("\rF00\r", buf, 5U);
+    f.id = 0x18AU;
+    f.len = 2U;
+    f.data[0] = 0x12U;
+    f.data[1] = 0x34U;
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_OK, imuq_transport_send(&t, &f, 0U));
+    TEST_ASSERT_EQUAL_UINT(10U, read_some(peer, buf, 10U));
+    TEST_ASSERT_EQUAL_MEMORY("t18A21234\r", buf, 10U);
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_TIMEOUT, imuq_transport_recv(&t, &f, &ts, 0));
+    f.fd = true;
+    f.len = 12U;
+    TEST_ASSERT_EQUAL_INT(IMUQ_TR_ERROR, imuq_transport_send(&t, &f, 0U));
+    (void)close(peer);
+    imuq_transport_close(&t);
+    (void)unlink(link);
+}
+
 int main(void)
 {
     imuq_test_begin("test_host_transport");
@@ -515,6 +673,7 @@ int main(void)
     RUN_TEST(test_candumpParse_FormatOutput_RoundTrips);
     RUN_TEST(test_candumpParse_MalformedLines_AreRejectedWithAReason);
     RUN_TEST(test_candumpReader_MalformedLines_GiveLineNumberedErrorsAndGoOn);
+    RUN_TEST(test_candumpReader_NulByteOrLongLine_CostsThatLineOnly);
     RUN_TEST(test_candumpReader_MissingFile_GivesClearError);
     RUN_TEST(test_candumpWriter_File_HoldsOneLinePerFrame);
     RUN_TEST(test_pcapGlobalHeader_IsLinkType227LittleEndian);
@@ -525,5 +684,8 @@ int main(void)
     RUN_TEST(test_memBus_NoStorage_IsAnError);
     RUN_TEST(test_frameHelpers_LengthCodesAndValidity);
     RUN_TEST(test_socketcan_RoundTripOnVcan0_OrSkippedWithTheReason);
+    RUN_TEST(test_slcan_FormatAndParse_RoundTrip);
+    RUN_TEST(test_slcan_BadLines_AreMalformedAndCommandsSkipped);
+    RUN_TEST(test_slcan_PseudoTerminal_CarriesFramesAndAnswersCommands);
     return imuq_test_end();
 }

@@ -5,7 +5,7 @@
 #include <float.h>
 #include <math.h>
 
-#include "core_test_util.h"
+#include "util/core_test_util.h"
 #include "ref/core_ref.h"
 
 void setUp(void) {}

@@ -1,5 +1,5 @@
-/* Host suite: the replay CSV reader (host_sim/imu_csv.h), the BROAD metric
- * (host_sim/broad_metric.h), and the Madgwick filters through their adapters replayed on a
+/* Host suite: the replay CSV reader (host_sim/sim/imu_csv.h), the BROAD metric
+ * (host_sim/metric/broad_metric.h), and the Madgwick filters through their adapters replayed on a
  * short BROAD excerpt (test/data/broad_07_excerpt.csv, see test/data/README.md) with pinned
  * RMSE values. Runs from the repository top (make test). */
 #include <math.h>
@@ -7,9 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "broad_metric.h"
-#include "filter_adapter.h"
-#include "imu_csv.h"
+#include "metric/broad_metric.h"
+#include "sim/filter_adapter.h"
+#include "sim/imu_csv.h"
 #include "imuq_test.h"
 
 void setUp(void) {}
@@ -18,11 +18,15 @@ void tearDown(void) {}
 #define EXCERPT "test/data/broad_07_excerpt.csv"
 #define PI 3.14159265358979323846
 
+/* a scratch file in the system's temporary directory (a host suite: the build tree may not
+ * exist when ctest runs it from a fresh CMake build) */
 static const char *tmp_csv(const char *content)
 {
-    static char path[64];
+    static char path[512];
+    const char *dir = getenv("TMPDIR");
     FILE *f;
-    (void)snprintf(path, sizeof path, "build/test/madgwick_broad_tmp.csv");
+    (void)snprintf(path, sizeof path, "%s/imuq_madgwick_broad_tmp.csv",
+                   (dir != NULL && dir[0] != '\0') ? dir : "/tmp");
     f = fopen(path, "w");
     TEST_ASSERT_NOT_NULL(f);
     fputs(content, f);
@@ -85,11 +89,12 @@ static void test_csv_MissingColumns_AreAllListed(void)
     TEST_ASSERT_NOT_NULL(strstr(err, ":3: missing column: gz"));
     {
         static const char nul[] = "t,gx,gy,gz,ax,ay,az\n0,0,0\0,0,0,0,1\n";
-        FILE *f = fopen("build/test/madgwick_broad_tmp.csv", "wb");
+        const char *pn = tmp_csv("");
+        FILE *f = fopen(pn, "wb");
         TEST_ASSERT_NOT_NULL(f);
         TEST_ASSERT_EQUAL_UINT(sizeof nul - 1u, fwrite(nul, 1, sizeof nul - 1u, f));
         fclose(f);
-        TEST_ASSERT_EQUAL_INT(-1, imuq_imu_csv_load("build/test/madgwick_broad_tmp.csv", &d, err, sizeof err));
+        TEST_ASSERT_EQUAL_INT(-1, imuq_imu_csv_load(pn, &d, err, sizeof err));
         TEST_ASSERT_NOT_NULL(strstr(err, ":2: NUL"));
     }
     p = tmp_csv("t,gx,gx,gz,ax,ay,az\n");

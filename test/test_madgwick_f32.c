@@ -175,43 +175,24 @@ static void test_init_DefaultConfig_IsValidAndUninitialised(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_EARTH_ENU, imuq_madgwick_default_config_f32.earth);
 }
 
-static void test_init_InvalidConfig_ReturnsConfigErrorAndLeavesFilterUnusable(void)
+/* Out-of-range numbers, NaN, Inf and NULL are test_bad_filter's (test_bad_madgwick_init_*);
+ * here the enum fields. */
+static void test_init_InvalidEarthOrStart_ReturnsConfigErrorAndLeavesFilterUnusable(void)
 {
     imuq_madgwick_config_f32_t c;
     imuq_madgwick_f32_t f;
     int i;
-    for (i = 0; i < 9; ++i) {
+    for (i = 0; i < 2; ++i) {
         c = imuq_madgwick_default_config_f32;
-        switch (i) {
-        case 0: c.beta = -0.1f; break;
-        case 1: c.beta = (float)NAN; break;
-        case 2: c.zeta = -1.0f; break;
-        case 3: c.zeta = (float)INFINITY; break;
-        case 4: c.dt_max_s = 0.0f; break;
-        case 5: c.dt_max_s = 11.0f; break;
-        case 6: c.dt_max_s = (float)NAN; break;
-        case 7: c.earth = (imuq_earth_frame_t)7; break;
-        default: c.start = (imuq_madgwick_start_t)5; break;
+        if (i == 0) {
+            c.earth = (imuq_earth_frame_t)7;
+        } else {
+            c.start = (imuq_madgwick_start_t)5;
         }
         TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_madgwick_init_f32(&f, &c));
         TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT,
                               imuq_madgwick_update_imu_f32(&f, v3(0, 0, 0), v3(0, 0, 1), 0.01f));
     }
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_init_f32(NULL, &c));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_init_f32(&f, NULL));
-}
-
-static void test_update_ZeroedState_ReturnsNotInitAndNullReturnsNull(void)
-{
-    imuq_madgwick_f32_t f;
-    memset(&f, 0, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_madgwick_update_marg_f32(&f, v3(0, 0, 0), v3(0, 0, 1), v3(1, 0, 0), 0.01f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_madgwick_reset_f32(&f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_update_imu_f32(NULL, v3(0, 0, 0), v3(0, 0, 1), 0.01f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_update_marg_f32(NULL, v3(0, 0, 0), v3(0, 0, 1), v3(1, 0, 0), 0.01f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_reset_f32(NULL));
-    TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_flags_f32(NULL));
-    TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_rejected_f32(NULL));
 }
 
 /* ---- start-up ---------------------------------------------------------------------------- */
@@ -248,6 +229,100 @@ static void test_firstSample_Imu_SetsTheTrueTilt(void)
     }
 }
 
+/* The closed-form start-up (no trigonometry) gives the orientation of
+ * imuq_quat_from_gravity_f32 (yaw 0) in IMU mode, also for the directions where a half-angle
+ * formula degenerates: upside down, acc along +-x and +-y, and tiny or huge scales. */
+static void test_firstSample_Imu_EqualsQuatFromGravityIncludingDegenerateDirections(void)
+{
+    static const float dirs[][3] = {{0, 0, 1},     {0, 0, -1},       {1, 0, 0},     {-1, 0, 0},
+                                    {0, 1, 0},     {0, -1, 0},       {0, 1e-8f, -1}, {0, -1e-8f, -1},
+                                    {0.3f, -0.4f, -0.8f}, {-0.9f, 0.1f, 0.2f}, {1e-14f, 0, -1e-14f},
+                                    {3e14f, 1e14f, -2e14f}};
+    int i;
+    for (i = 0; i < (int)(sizeof dirs / sizeof dirs[0]); ++i) {
+        const imuq_vec3_f32_t a = vf(dirs[i][0], dirs[i][1], dirs[i][2]);
+        imuq_madgwick_f32_t f = make_filter(0.1f, IMUQ_EARTH_NWU);
+        imuq_quat_f32_t want;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_from_gravity_f32(a, IMUQ_EARTH_NWU, &want));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_f32(&f, v3(0, 0, 0), a, 0.01f));
+        TEST_ASSERT_EQUAL_HEX(IMUQ_MADGWICK_FLAG_INITIALISED, imuq_madgwick_get_flags_f32(&f));
+        TEST_ASSERT_QUAT_WITHIN(1e-6, want, imuq_madgwick_get_quat_f32(&f));
+    }
+}
+
+/* MARG start-up with the horizontal field pointing anywhere, exactly south included (the
+ * heading half-angle's degenerate case): acc maps to up and the field's horizontal part to
+ * north; a field along acc gives the IMU start and IMU_ONLY. */
+static void test_firstSample_Marg_AnyHeadingIncludingSouth_MapsFieldToNorth(void)
+{
+    static const float heads[] = {0.0f, 1.0f, -1.0f, 3.14159265f, -3.14159265f, 2.5f, -2.5f, 1.5707964f};
+    int i;
+    for (i = 0; i < (int)(sizeof heads / sizeof heads[0]); ++i) {
+        /* sensor frame: acc up along z (tilted a little), field with horizontal direction heads[i] */
+        const imuq_vec3_f32_t a = vf(0.1f, -0.2f, 9.8f);
+        const imuq_vec3_f32_t m = vf(20.0f * cosf(heads[i]), 20.0f * sinf(heads[i]), -40.0f);
+        imuq_madgwick_f32_t f = make_filter(0.1f, IMUQ_EARTH_NWU);
+        imuq_quat_f32_t q;
+        imuq_vec3_f32_t up;
+        imuq_vec3_f32_t h;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_f32(&f, v3(0, 0, 0), a, m, 0.01f));
+        TEST_ASSERT_EQUAL_HEX(IMUQ_MADGWICK_FLAG_INITIALISED, imuq_madgwick_get_flags_f32(&f));
+        q = imuq_madgwick_get_quat_f32(&f);
+        up = imuq_quat_rotate_f32(q, a);
+        h = imuq_quat_rotate_f32(q, m);
+        TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.0, (double)up.x / 9.8025);
+        TEST_ASSERT_FLOAT_WITHIN(1e-6, 0.0, (double)up.y / 9.8025);
+        TEST_ASSERT_FLOAT_WITHIN(2e-6, 0.0, (double)h.y / 20.0); /* heading north: h_y = 0, h_x > 0 */
+        TEST_ASSERT_TRUE(h.x > 0.0f);
+    }
+    {
+        imuq_madgwick_f32_t f = make_filter(0.1f, IMUQ_EARTH_NWU);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_f32(&f, v3(0, 0, 0), vf(0, 0, 9.8f),
+                                                                      vf(0, 0, -40.0f), 0.01f));
+        TEST_ASSERT_EQUAL_HEX(IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY,
+                              imuq_madgwick_get_flags_f32(&f));
+    }
+}
+
+/* The MARG step weights the magnetometer by |a| / |m|^2 with |m|^2 in (1e-20, 1e20); beyond,
+ * the full path normalises m first. Either way one update depends on the field's direction
+ * only: from the same state, the field in uT, scaled by 1e-4, 1e-12 and 1e12 (the two
+ * paths), gives the same estimate to rounding. (A long run would not do: the normalised
+ * gradient step dithers by beta dt near convergence and amplifies rounding.) */
+static void test_update_MagnetometerScale_DoesNotChangeTheStep(void)
+{
+    static const float scales[] = {1.0f, 1e-4f, 1e-12f, 1e12f};
+    const imuq_quat_f32_t q0 = qf(qd_axis_angle(0.3, -0.5, 0.8, 25.0 * DEG));
+    imuq_quat_f32_t q[4];
+    int s;
+    for (s = 0; s < 4; ++s) {
+        imuq_madgwick_f32_t f = make_filter(0.3f, IMUQ_EARTH_ENU);
+        const imuq_vec3_f32_t m = vf(20.0f * scales[s], 5.0f * scales[s], -40.0f * scales[s]);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_f32(&f, q0));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_f32(&f, vf(0.3f, -0.2f, 0.4f),
+                                                                      vf(0.5f, 0.3f, 9.7f), m, 0.01f));
+        TEST_ASSERT_EQUAL_HEX(IMUQ_MADGWICK_FLAG_INITIALISED, imuq_madgwick_get_flags_f32(&f));
+        q[s] = imuq_madgwick_get_quat_f32(&f);
+    }
+    TEST_ASSERT_TRUE(err_rad(q[0], qd((double)q0.w, (double)q0.x, (double)q0.y, (double)q0.z)) > 1e-3); /* the step did move */
+    TEST_ASSERT_QUAT_WITHIN(1e-6, q[0], q[1]);
+    TEST_ASSERT_QUAT_WITHIN(1e-6, q[0], q[2]);
+    TEST_ASSERT_QUAT_WITHIN(1e-6, q[0], q[3]);
+}
+
+/* START_IDENTITY installs no start-up hook (a firmware calling only the updates does not link
+ * the start-up code either way); FIRST_SAMPLE installs it. */
+static void test_init_StartMode_SetsTheStartupHookOnlyForFirstSample(void)
+{
+    imuq_madgwick_config_f32_t c = imuq_madgwick_default_config_f32;
+    imuq_madgwick_f32_t f;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_f32(&f, &c));
+    TEST_ASSERT_TRUE(f.startup != NULL);
+    c.start = IMUQ_MADGWICK_START_IDENTITY;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_f32(&f, &c));
+    TEST_ASSERT_TRUE(f.startup == NULL);
+}
+
 static void test_startIdentity_StartsAtIdentityInitialised(void)
 {
     imuq_madgwick_config_f32_t c = imuq_madgwick_default_config_f32;
@@ -279,7 +354,7 @@ static void test_convergence_From90DegreesError_Within20Seconds(void)
     imuq_madgwick_f32_t f = make_filter(0.1f, IMUQ_EARTH_ENU);
     double conv_t = -1.0;
     int k;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_f32(&f, qf(qd_mul(t, qd_axis_angle(1.0, -1.0, 0.5, 90.0 * DEG)))));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_f32(&f, qf(qd_mul(t, qd_axis_angle(1.0, -1.0, 0.5, 90.0 * DEG)))));
     TEST_ASSERT_TRUE(fabs(err_rad(imuq_madgwick_get_quat_f32(&f), t) - 90.0 * DEG) < 1e-5);
     for (k = 0; k < 3000; ++k) {
         imuq_vec3_f32_t a, m;
@@ -358,22 +433,11 @@ static void test_residual_AtTheTrueOrientation_IsZero_HalvedReferenceIsNot(void)
         imuq_vec3_f32_t a, m;
         float res = -1.0f;
         sense(t, IMUQ_EARTH_NWU, &a, &m);
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_f32(&f, qf(t)));
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_residual_f32(&f, a, m, &res));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_f32(&f, qf(t)));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_f32(&f, a, m, &res));
         TEST_ASSERT_TRUE(res >= 0.0f && res <= 1e-6f);
         TEST_ASSERT_TRUE(halved_reference_residual(t, m) > 0.4);
     }
-}
-
-static void test_residual_BadInput_ReturnsErrorAndZero(void)
-{
-    imuq_madgwick_f32_t f = make_filter(0.1f, IMUQ_EARTH_ENU);
-    float res = 5.0f;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_residual_f32(&f, v3(0, 0, 0), v3(1, 0, 0), &res));
-    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, res);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_madgwick_residual_f32(&f, v3(0, 0, 1), vf((float)NAN, 0.0f, 0.0f), &res));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_residual_f32(NULL, v3(0, 0, 1), v3(1, 0, 0), &res));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_residual_f32(&f, v3(0, 0, 1), v3(1, 0, 0), NULL));
 }
 
 /* One update equals Madgwick's published equations (his C code with the corrected reference),
@@ -428,7 +492,7 @@ static void test_update_EqualsMadgwicksEquationsWithTheCorrectedReference(void)
             const double beta = 0.5, dt = 0.02;
             imuq_madgwick_f32_t f = make_filter((float)beta, IMUQ_EARTH_NWU);
             const qd_t e = classic_step(qd_norm(q), g, a, m, beta, dt, mode);
-            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_f32(&f, qf(q)));
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_f32(&f, qf(q)));
             if (mode) {
                 TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_f32(&f, v3(g[0], g[1], g[2]), v3(a[0], a[1], a[2]),
                                                                              v3(m[0], m[1], m[2]), (float)dt));
@@ -644,7 +708,7 @@ static void test_outputs_GravityLinearAccelEulerAtTruth(void)
     imuq_vec3_f32_t a, m, up, ls, le;
     imuq_euler_f32_t e, e2;
     sense(t, IMUQ_EARTH_ENU, &a, &m);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_f32(&f, qf(t)));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_f32(&f, qf(t)));
     up = imuq_madgwick_get_gravity_f32(&f);
     TEST_ASSERT_FLOAT_WITHIN(1e-6, (double)a.x / 9.81, up.x);
     TEST_ASSERT_FLOAT_WITHIN(1e-6, (double)a.z / 9.81, up.z);
@@ -674,17 +738,17 @@ static void test_setQuaternionAndReset_ValidateAndRestart(void)
     const imuq_quat_f32_t q = {0.5f, 0.5f, -0.5f, 0.5f}, zero = {0.0f, 0.0f, 0.0f, 0.0f};
     imuq_quat_f32_t nanq = q;
     nanq.y = (float)NAN;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_f32(&f, imuq_quat_scale_f32(q, 3.0f)));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_f32(&f, imuq_quat_scale_f32(q, 3.0f)));
     TEST_ASSERT_QUAT_WITHIN(1e-6, q, imuq_madgwick_get_quat_f32(&f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_madgwick_set_quaternion_f32(&f, nanq));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_set_quaternion_f32(&f, zero));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_madgwick_set_quat_f32(&f, nanq));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_set_quat_f32(&f, zero));
     TEST_ASSERT_QUAT_WITHIN(1e-6, q, imuq_madgwick_get_quat_f32(&f));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_f32(&f, v3(0, 0, 0), v3(0, 0, 1), 0.0f));
     TEST_ASSERT_EQUAL_UINT(1u, imuq_madgwick_get_rejected_f32(&f));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_reset_f32(&f));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_rejected_f32(&f));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_flags_f32(&f));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_set_quaternion_f32(NULL, q));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_set_quat_f32(NULL, q));
 }
 
 /* Gyro bias drift compensation (zeta): a constant bias is learned while the MARG references
@@ -721,15 +785,17 @@ int main(void)
 {
     imuq_test_begin("test_madgwick_f32");
     RUN_TEST(test_init_DefaultConfig_IsValidAndUninitialised);
-    RUN_TEST(test_init_InvalidConfig_ReturnsConfigErrorAndLeavesFilterUnusable);
-    RUN_TEST(test_update_ZeroedState_ReturnsNotInitAndNullReturnsNull);
+    RUN_TEST(test_init_InvalidEarthOrStart_ReturnsConfigErrorAndLeavesFilterUnusable);
     RUN_TEST(test_firstSample_Marg_SetsTheTrueOrientationInEveryFrame);
     RUN_TEST(test_firstSample_Imu_SetsTheTrueTilt);
+    RUN_TEST(test_firstSample_Imu_EqualsQuatFromGravityIncludingDegenerateDirections);
+    RUN_TEST(test_firstSample_Marg_AnyHeadingIncludingSouth_MapsFieldToNorth);
+    RUN_TEST(test_update_MagnetometerScale_DoesNotChangeTheStep);
+    RUN_TEST(test_init_StartMode_SetsTheStartupHookOnlyForFirstSample);
     RUN_TEST(test_startIdentity_StartsAtIdentityInitialised);
     RUN_TEST(test_convergence_From90DegreesError_Within20Seconds);
     RUN_TEST(test_steadyState_NoiseFreeConstantRotation_Below005Degrees);
     RUN_TEST(test_residual_AtTheTrueOrientation_IsZero_HalvedReferenceIsNot);
-    RUN_TEST(test_residual_BadInput_ReturnsErrorAndZero);
     RUN_TEST(test_update_EqualsMadgwicksEquationsWithTheCorrectedReference);
     RUN_TEST(test_badInput_NonFiniteAnyInput_RejectedStateUnchangedCounted);
     RUN_TEST(test_badInput_BadDt_RejectedWithRangeError);

@@ -106,7 +106,7 @@ static imuq_madgwick_q30_t make_q30(float beta)
 {
     imuq_madgwick_q30_t f;
     imuq_madgwick_config_q30_t c = imuq_madgwick_default_config_q30;
-    c.beta = imuq_rate_q25_from_f32(beta);
+    c.beta_rad_s_q25 = imuq_rate_q25_from_f32(beta);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&f, &c));
     return f;
 }
@@ -117,8 +117,8 @@ static void test_init_DefaultConfig_MatchesTheFloatDefaults(void)
     const imuq_quat_q30_t id = {IMUQ_Q30_ONE, 0, 0, 0};
     imuq_quat_q30_t q;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&f, &imuq_madgwick_default_config_q30));
-    TEST_ASSERT_FLOAT_WITHIN(1e-7, imuq_madgwick_default_config_f32.beta, imuq_rate_q25_to_f32(imuq_madgwick_default_config_q30.beta));
-    TEST_ASSERT_FLOAT_WITHIN(1e-9, imuq_madgwick_default_config_f32.dt_max_s, imuq_dt_q32_to_f32(imuq_madgwick_default_config_q30.dt_max));
+    TEST_ASSERT_FLOAT_WITHIN(1e-7, imuq_madgwick_default_config_f32.beta, imuq_rate_q25_to_f32(imuq_madgwick_default_config_q30.beta_rad_s_q25));
+    TEST_ASSERT_FLOAT_WITHIN(1e-9, imuq_madgwick_default_config_f32.dt_max_s, imuq_dt_q32_to_f32(imuq_madgwick_default_config_q30.dt_max_s_uq32));
     TEST_ASSERT_EQUAL_INT(imuq_madgwick_default_config_f32.earth, imuq_madgwick_default_config_q30.earth);
     TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_flags_q30(&f));
     q = imuq_madgwick_get_quat_q30(&f);
@@ -135,14 +135,14 @@ static void test_init_InvalidConfig_ReturnsConfigError(void)
     for (i = 0; i < 8; ++i) {
         c = imuq_madgwick_default_config_q30;
         switch (i) {
-        case 0: c.beta = -1; break;
-        case 1: c.beta = 17 * IMUQ_RATE_Q25_ONE; break;
-        case 2: c.zeta = -1; break;
-        case 3: c.dt_max = 0u; break;
+        case 0: c.beta_rad_s_q25 = -1; break;
+        case 1: c.beta_rad_s_q25 = 17 * IMUQ_RATE_Q25_ONE; break;
+        case 2: c.zeta_rad_s2_q25 = -1; break;
+        case 3: c.dt_max_s_uq32 = 0u; break;
         case 4: c.gyro_lsb_q37 = 0; break;
         case 5: c.earth = (imuq_earth_frame_t)9; break;
         case 6: c.start = (imuq_madgwick_start_t)9; break;
-        default: c.zeta = 17 * IMUQ_RATE_Q25_ONE; break;
+        default: c.zeta_rad_s2_q25 = 17 * IMUQ_RATE_Q25_ONE; break;
         }
         TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_madgwick_init_q30(&f, &c));
         TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_madgwick_update_imu_q30(&f, (imuq_vec3_q25_t){0, 0, 0}, vq16(0, 0, 65536), 1000u));
@@ -246,7 +246,7 @@ static void test_badInput_BadDtOrOutOfRangeComponent_RejectedStateUnchanged(void
     memcpy(before, x.q, sizeof x.q);
     memcpy(before + 4, x.bias, sizeof x.bias);
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_q30(&x, g, vq16(0, 0, 65536), 0u));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_q30(&x, g, vq16(0, 0, 65536), x.dt_max + 1u));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_q30(&x, g, vq16(0, 0, 65536), imuq_madgwick_default_config_q30.dt_max_s_uq32 + 1u));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_q30(&x, g, vq16(0, 0, 0x40000001), 42950000u));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_q30(&x, g, vq16(INT32_MIN, 0, 0), 42950000u));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_marg_q30(&x, g, vq16(0, 0, 65536), vq16(0, INT32_MAX, 0), 42950000u));
@@ -256,7 +256,7 @@ static void test_badInput_BadDtOrOutOfRangeComponent_RejectedStateUnchanged(void
     TEST_ASSERT_EQUAL_UINT(5u, imuq_madgwick_get_rejected_q30(&x));
     TEST_ASSERT_EQUAL_HEX(IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_REJECTED, imuq_madgwick_get_flags_q30(&x));
     /* the limits themselves are accepted */
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_q30(&x, g, vq16(0, 0, 0x40000000), x.dt_max));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_q30(&x, g, vq16(0, 0, 0x40000000), imuq_madgwick_default_config_q30.dt_max_s_uq32));
 }
 
 static void test_badInput_ZeroAcceleration_GyroOnlyAndZeroMag_ImuOnly(void)
@@ -294,9 +294,9 @@ static void test_property_RandomIntegerInputs_KeepTheQuaternionUnit(void)
     imuq_madgwick_q30_t x;
     double worst = 0.0;
     int k, i;
-    c.zeta = IMUQ_RATE_Q25_ONE / 10;
-    c.beta = 4 * IMUQ_RATE_Q25_ONE;
-    c.dt_max = 0xFFFFFFFFu;
+    c.zeta_rad_s2_q25 = IMUQ_RATE_Q25_ONE / 10;
+    c.beta_rad_s_q25 = 4 * IMUQ_RATE_Q25_ONE;
+    c.dt_max_s_uq32 = 0xFFFFFFFFu;
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&x, &c));
     for (k = 0; k < IMUQ_TEST_ITERS(200000); ++k) {
         int32_t in[9];
@@ -350,6 +350,52 @@ static void test_raw_CountsAndMicroseconds_EqualThePhysicalUnitPath(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_madgwick_update_imu_raw_q30(&x, graw, araw, 0u));
 }
 
+/* The residual of the fixed filter: 0 at the true orientation of noise-free data, equal to
+ * the float filter's at the same (rotated) estimate, and the documented errors. */
+static void test_residual_MatchesFloatAndIsZeroAtTruth(void)
+{
+    const qd_t t = qd_axis_angle(0.2, 1.0, 0.3, 0.8);
+    const qd_t off = qd_axis_angle(1.0, -0.5, 0.2, 0.9);
+    imuq_madgwick_config_f32_t cf = imuq_madgwick_default_config_f32;
+    imuq_madgwick_q30_t x = make_q30(0.1f);
+    imuq_madgwick_f32_t f;
+    imuq_quat_q30_t q;
+    imuq_vec3_q16_t acc, mag;
+    imuq_q16_t r = 77;
+    float rf = 0.0f;
+    double a[3], m[3];
+    sense(t, a, m);
+    acc = imuq_vec3_q16_from_f32(v3(a[0], a[1], a[2]));
+    mag = imuq_vec3_q16_from_f32(v3(m[0], m[1], m[2]));
+    q.w = (int32_t)lround(t.w * 1073741824.0);
+    q.x = (int32_t)lround(t.x * 1073741824.0);
+    q.y = (int32_t)lround(t.y * 1073741824.0);
+    q.z = (int32_t)lround(t.z * 1073741824.0);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_madgwick_get_residual_q30(&(imuq_madgwick_q30_t){0}, acc, mag, &r));
+    TEST_ASSERT_EQUAL_INT(0, r);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_q30(&x, q));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_q30(&x, acc, mag, &r));
+    TEST_ASSERT_TRUE(r >= 0 && r < 8); /* Q15.16: below 1.2e-4 (input rounding) */
+    /* another estimate: the same residual as the float filter's (Q15.16 and rotations) */
+    q.w = (int32_t)lround(off.w * 1073741824.0);
+    q.x = (int32_t)lround(off.x * 1073741824.0);
+    q.y = (int32_t)lround(off.y * 1073741824.0);
+    q.z = (int32_t)lround(off.z * 1073741824.0);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_q30(&x, q));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_f32(&f, &cf));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_f32(&f, imuq_quat_q30_to_f32(q)));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_f32(&f, v3(a[0], a[1], a[2]), v3(m[0], m[1], m[2]), &rf));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_q30(&x, acc, mag, &r));
+    TEST_ASSERT_TRUE(rf > 0.1f);
+    TEST_ASSERT_FLOAT_WITHIN(1e-4, (double)rf, (double)r / 65536.0);
+    /* errors */
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_get_residual_q30(&x, vq16(0, 0, 0), mag, &r));
+    TEST_ASSERT_EQUAL_INT(0, r);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_get_residual_q30(&x, acc, vq16(0, 0, 0), &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_get_residual_q30(NULL, acc, mag, &r));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_get_residual_q30(&x, acc, mag, NULL));
+}
+
 /* ---- outputs ----------------------------------------------------------------------------- */
 static void test_outputs_FramesGravityLinearAccelEulerReset(void)
 {
@@ -369,7 +415,7 @@ static void test_outputs_FramesGravityLinearAccelEulerReset(void)
     q.x = (int32_t)lround(t.x * 1073741824.0);
     q.y = (int32_t)lround(t.y * 1073741824.0);
     q.z = (int32_t)lround(t.z * 1073741824.0);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_q30(&x, q));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_q30(&x, q));
     TEST_ASSERT_TRUE(angle_q30_f32(imuq_madgwick_get_quat_q30(&x), imuq_quat_q30_to_f32(q)) < 1e-7);
     up = imuq_madgwick_get_gravity_q30(&x);
     TEST_ASSERT_FLOAT_WITHIN(1e-6, a[2] / 9.81, imuq_q30_to_f32(up.z));
@@ -385,16 +431,27 @@ static void test_outputs_FramesGravityLinearAccelEulerReset(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&n, &c));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_quat_earth_frame_f32(IMUQ_EARTH_ENU, IMUQ_EARTH_NED, &cf));
     conv = imuq_quat_mul_q30(imuq_quat_q30_from_f32(cf), q);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quaternion_q30(&n, conv));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_q30(&n, conv));
     qn = imuq_madgwick_get_quat_q30(&n);
     TEST_ASSERT_TRUE(angle_q30_f32(qn, imuq_quat_q30_to_f32(conv)) < 1e-6);
     {
-        const double s1[4] = {(double)n.q[0], (double)n.q[1], (double)n.q[2], (double)n.q[3]};
-        const double s2[4] = {(double)x.q[0], (double)x.q[1], (double)x.q[2], (double)x.q[3]};
-        TEST_ASSERT_TRUE(imuq_test_quat_angle(s1, s2) < 1e-6);
+        /* through the public API: the same sensor samples move both estimates alike, so the
+         * NED one stays the ENU one re-expressed */
+        imuq_vec3_q25_t g;
+        int k;
+        g.x = IMUQ_RATE_Q25_ONE / 10;
+        g.y = -IMUQ_RATE_Q25_ONE / 20;
+        g.z = IMUQ_RATE_Q25_ONE / 5;
+        for (k = 0; k < 50; ++k) {
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_q30(&x, g, acc, imuq_dt_from_us_q32(3500u)));
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_q30(&n, g, acc, imuq_dt_from_us_q32(3500u)));
+        }
+        conv = imuq_quat_mul_q30(imuq_quat_q30_from_f32(cf), imuq_madgwick_get_quat_q30(&x));
+        TEST_ASSERT_TRUE(angle_q30_f32(imuq_madgwick_get_quat_q30(&n), imuq_quat_q30_to_f32(conv)) < 1e-6);
+        TEST_ASSERT_TRUE(angle_q30_f32(imuq_madgwick_get_quat_q30(&x), imuq_quat_q30_to_f32(q)) > 1e-3);
     }
     TEST_ASSERT_EQUAL_INT(0, imuq_madgwick_get_bias_q30(&x).x);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_set_quaternion_q30(&x, (imuq_quat_q30_t){0, 0, 0, 0}));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_madgwick_set_quat_q30(&x, (imuq_quat_q30_t){0, 0, 0, 0}));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_reset_q30(&x));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_madgwick_get_flags_q30(&x));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_madgwick_reset_q30(NULL));
@@ -415,8 +472,8 @@ static void test_bias_FollowsTheFloatFilter(void)
     int k;
     cf.zeta = 0.01f;
     cf.beta = 0.05f;
-    cx.zeta = imuq_rate_q25_from_f32(0.01f);
-    cx.beta = imuq_rate_q25_from_f32(0.05f);
+    cx.zeta_rad_s2_q25 = imuq_rate_q25_from_f32(0.01f);
+    cx.beta_rad_s_q25 = imuq_rate_q25_from_f32(0.05f);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_f32(&f, &cf));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&x, &cx));
     for (k = 0; k < 12000; ++k) {
@@ -449,6 +506,7 @@ int main(void)
     RUN_TEST(test_property_RandomIntegerInputs_KeepTheQuaternionUnit);
     RUN_TEST(test_raw_CountsAndMicroseconds_EqualThePhysicalUnitPath);
     RUN_TEST(test_outputs_FramesGravityLinearAccelEulerReset);
+    RUN_TEST(test_residual_MatchesFloatAndIsZeroAtTruth);
     RUN_TEST(test_bias_FollowsTheFloatFilter);
     return imuq_test_end();
 }

@@ -4,7 +4,7 @@
 #include <float.h>
 #include <math.h>
 
-#include "core_test_util.h"
+#include "util/core_test_util.h"
 #include "ref/core_ref.h"
 
 void setUp(void) {}
@@ -528,6 +528,30 @@ static void test_normalize_OutputMayAliasInput(void)
     TEST_ASSERT_FLOAT_WITHIN(F32_EPS, 0.8, (double)q.z);
 }
 
+/* As for vec3_norm: rescaled inputs (|q| beyond about 2^40 or below 2^-40) keep 2 ulp (q below
+ * gave 9.12706051e30 for 9.12706196e30, 2.41 ulp, with the divide-by-largest rescaling). */
+static void test_norm_RescaledInputs_StayWithinTwoUlp(void)
+{
+    const imuq_quat_f32_t q = {2.31491689e30f, -8.79993425e30f, 5.69606783e29f, -4.25588054e29f};
+    rng_t g = rng_seed(0x2A1B1ULL);
+    double worst = 0.0;
+    int i;
+    TEST_ASSERT_FLOAT_WITHIN(2.0, 0.0, ulps_off((double)imuq_quat_norm_f32(q), qnorm_d(q)));
+    for (i = 0; i < 100000; ++i) {
+        const int e = (int)(133.0 * rng_u(&g)) - 7;
+        imuq_quat_f32_t r;
+        r.w = rng_scaled(&g, e);
+        r.x = rng_scaled(&g, e - (int)(6.0 * (rng_u(&g) + 1.0)));
+        r.y = rng_scaled(&g, e - (int)(6.0 * (rng_u(&g) + 1.0)));
+        r.z = rng_scaled(&g, e - (int)(6.0 * (rng_u(&g) + 1.0)));
+        if (qnorm_d(r) > 0.0) {
+            worst = maxd(worst, ulps_off((double)imuq_quat_norm_f32(r), qnorm_d(r)));
+        }
+    }
+    report_max("quat_norm, 2^-140 .. 2^126 (ulp)", worst, 2.0);
+    TEST_ASSERT_FLOAT_WITHIN(2.0, 0.0, worst);
+}
+
 static void test_norm_HugeComponentsDoNotOverflowAndNaNPropagates(void)
 {
     const imuq_quat_f32_t huge = {FLT_MAX / 4.0f, FLT_MAX / 4.0f, FLT_MAX / 4.0f, FLT_MAX / 4.0f};
@@ -550,6 +574,39 @@ static void test_angleBetween_TinyAnglesAndSignAreHandled(void)
     TEST_ASSERT_FLOAT_WITHIN(1e-12, 1e-6, (double)imuq_quat_angle_between_f32(a, minus_b));
     TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, (double)imuq_quat_angle_between_f32(b, minus_b));
     TEST_ASSERT_FLOAT_WITHIN(2.0 * F32_EPS, PI_D, (double)imuq_quat_angle_between_f32(a, Q_K));
+}
+
+/* Tiny angles between two arbitrary orientations (not only from the identity): the product
+ * a* b cancels to ~1e-6 from terms of ~0.25 and kept their rounding (the pair below came out
+ * 1.13757e-6 for an exact 1.00544e-6 between these float inputs, 13 %). */
+static void test_angleBetween_TinyAngleBetweenArbitraryOrientations_IsAccurate(void)
+{
+    const imuq_quat_f32_t a = {0.566700637f, 0.440609366f, 0.417426825f, -0.557197094f};
+    const imuq_quat_f32_t b = {0.566700935f, 0.440609574f, 0.417426646f, -0.557196796f};
+    rng_t g = rng_seed(0xA9E1B7ULL);
+    double worst = 0.0;
+    int i;
+    TEST_ASSERT_FLOAT_WITHIN(1e-11, qangle_d(a, b), (double)imuq_quat_angle_between_f32(a, b));
+    for (i = 0; i < 20000; ++i) {
+        const imuq_quat_f32_t qa = rng_unit_quat(&g);
+        const imuq_vec3_f32_t ax = rng_dir(&g);
+        const double n = vnorm_d(ax);
+        const double h = 0.5e-6 / n; /* half of 1e-6 rad, over |axis| */
+        /* qb = qa (x) (cos h', axis sin h'), in double, rounded to float */
+        const double c = cos(0.5e-6), sx = (double)ax.x * h, sy = (double)ax.y * h,
+                     sz = (double)ax.z * h;
+        const double w = (double)qa.w, x = (double)qa.x, y = (double)qa.y, z = (double)qa.z;
+        imuq_quat_f32_t qb;
+        double err;
+        qb.w = to_f32(w * c - x * sx - y * sy - z * sz);
+        qb.x = to_f32(w * sx + x * c + y * sz - z * sy);
+        qb.y = to_f32(w * sy - x * sz + y * c + z * sx);
+        qb.z = to_f32(w * sz + x * sy - y * sx + z * c);
+        err = fabs((double)imuq_quat_angle_between_f32(qa, qb) - qangle_d(qa, qb));
+        worst = maxd(worst, err);
+    }
+    report_max("angle_between, pairs 1e-6 rad apart (rad)", worst, 1e-11);
+    TEST_ASSERT_FLOAT_WITHIN(1e-11, 0.0, worst);
 }
 
 static void test_angleBetween_ZeroOrNonFiniteInput_ReturnsZero(void)
@@ -983,6 +1040,28 @@ static void test_fromTwoVectors_Antiparallel_IsHalfTurnAboutPerpendicularAxis(vo
     }
 }
 
+/* The documented axis of an exact half turn: perpendicular to from and in the plane of from
+ * and the basis axis e in which from is smallest (here x). from = (0.3, -2, 0.5) gave
+ * (0, 0.2425, 0.9701) = from x e, perpendicular to that plane. */
+static void test_fromTwoVectors_Antiparallel_AxisLiesInPlaneOfFromAndSmallestBasisAxis(void)
+{
+    const imuq_vec3_f32_t a = {0.3f, -2.0f, 0.5f};
+    /* e = x: the axis is e - (e . a^) a^ normalised, in double */
+    const double ax = (double)a.x, ay = (double)a.y, az = (double)a.z;
+    const double na2 = ax * ax + ay * ay + az * az;
+    const double px = 1.0 - ax * ax / na2;
+    const double py = -ax * ay / na2;
+    const double pz = -ax * az / na2;
+    const double pn = sqrt(px * px + py * py + pz * pz);
+    imuq_quat_f32_t q;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK,
+                          imuq_quat_from_two_vectors_f32(a, imuq_vec3_scale_f32(a, -1.0f), &q));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, (double)q.w);
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS, px / pn, (double)q.x);
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS, py / pn, (double)q.y);
+    TEST_ASSERT_FLOAT_WITHIN(4.0 * F32_EPS, pz / pn, (double)q.z);
+}
+
 /* to = -3 from, rounded: antiparallel to within ~1e-7 rad, with the two normalised vectors
  * differing in length by about as much as in direction. The half turn must survive (an
  * earlier (|a + b|^2 / 2, a x b) form gave w = 8.6e-6 here, a 1.7e-5 rad error). */
@@ -1096,8 +1175,10 @@ int main(void)
     RUN_TEST(test_normalize_NullOut_ReturnsErrNull);
     RUN_TEST(test_normalize_SubnormalAndFltMaxInputs_AreUnit);
     RUN_TEST(test_normalize_OutputMayAliasInput);
+    RUN_TEST(test_norm_RescaledInputs_StayWithinTwoUlp);
     RUN_TEST(test_norm_HugeComponentsDoNotOverflowAndNaNPropagates);
     RUN_TEST(test_angleBetween_TinyAnglesAndSignAreHandled);
+    RUN_TEST(test_angleBetween_TinyAngleBetweenArbitraryOrientations_IsAccurate);
     RUN_TEST(test_angleBetween_ZeroOrNonFiniteInput_ReturnsZero);
     RUN_TEST(test_canonical_KeepsTheRotationWithNonNegativeW);
     RUN_TEST(test_canonical_ZeroW_MakesFirstNonZeroPositive);
@@ -1124,6 +1205,7 @@ int main(void)
     RUN_TEST(test_fromTwoVectors_RandomPairs_RotateFromOntoTo);
     RUN_TEST(test_fromTwoVectors_Parallel_IsIdentity);
     RUN_TEST(test_fromTwoVectors_Antiparallel_IsHalfTurnAboutPerpendicularAxis);
+    RUN_TEST(test_fromTwoVectors_Antiparallel_AxisLiesInPlaneOfFromAndSmallestBasisAxis);
     RUN_TEST(test_fromTwoVectors_AntiparallelUpToRounding_IsAHalfTurn);
     RUN_TEST(test_fromTwoVectors_DiagonalAntiparallelOfVeryDifferentLengths_IsHalfTurn);
     RUN_TEST(test_fromTwoVectors_NearlyAntiparallel_StaysAccurate);

@@ -1,14 +1,11 @@
 /* Q1.30 quaternions (include/imuq/quat_q30.h): behaviour, bad input, and the error table of
- * every operation against double references (test/fixed_err.c): >= 100,000 random inputs per
+ * every operation against double references (test/util/fixed_err.c): >= 100,000 random inputs per
  * operation (fixed seed; divided by IMUQ_TEST_SCALE on targets) plus boundary lists, and 10^6
  * successive products with renormalisation. */
 #include <math.h>
 #include <stdint.h>
 
-#include "fixed_err.h"
-/* The measurement code is compiled into each suite (not linked as an extra object) so that
- * every build (Makefile, CMake, the on-target images) builds the suite from its one source. */
-#include "fixed_err.c"
+#include "util/fixed_err.h"
 #include "imuq/quat_q30.h"
 #include "imuq_test.h"
 #include "ref/fixed_ref.h"

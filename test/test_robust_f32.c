@@ -3,6 +3,7 @@
  * field change, earth frames, and the bad-input contract. The simulator is double precision:
  * the truth quaternion is integrated exactly, the sensors read R(q)^T of earth vectors. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stddef.h>
 #include <string.h>
@@ -412,38 +413,73 @@ static void test_magnet_Approaching_HeadingHeldAndRecovers(void)
     TEST_ASSERT_TRUE(worst < 0.5 * DEG);
 }
 
-static void test_magnet_PermanentFieldChange_AcceptedAfterConfiguredTime(void)
+/* at T_STEP (after mag_new_field_s, so the reference is established) the field steps to +30 %
+ * norm, +15 deg dip, same north (or turned by yaw_deg); the sensor turns about the vertical at
+ * rate_deg_s. Returns the time the new field was accepted (-1: never) and checks
+ * that it is rejected until then and accepted for good afterwards. */
+#define T_STEP 25.0
+static double field_change_run(double rate_deg_s, double yaw_deg)
 {
-    /* at 10 s the field steps to +30 % norm, +15 deg dip (same north): rejected, then
-     * accepted as the new reference after mag_new_field_s = 60 s */
     sim_t s;
-    const double w[3] = {0.0, 0.0, 0.0};
+    const double w_e[3] = {0.0, 0.0, rate_deg_s * DEG};
     imuq_vec3_f32_t g, a, m;
     double t_new = -1.0;
     sim_init(&s, 10.0, 5.0, 5.0);
     init_default();
-    for (long k = 0; k < steps(90.0); ++k) {
+    for (long k = 0; k < steps(T_STEP + 45.0); ++k) {
         const double t = (double)k * DT;
-        if (t >= 10.0) {
-            s.m_e[0] = 0.0;
-            s.m_e[1] = 58.5 * cos(78.0 * DEG);
+        double w[3];
+        if (t >= T_STEP) {
+            s.m_e[0] = 58.5 * cos(78.0 * DEG) * sin(yaw_deg * DEG);
+            s.m_e[1] = 58.5 * cos(78.0 * DEG) * cos(yaw_deg * DEG);
             s.m_e[2] = -58.5 * sin(78.0 * DEG);
         }
+        rot_inv_d(s.q, w_e, w);
         sim_step(&s, w, &g, &a, &m);
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
         const uint32_t fl = imuq_robust_get_flags_f32(&filt);
-        if (t > 10.1 && t < 69.0) {
-            TEST_ASSERT_TRUE(fl & IMUQ_ROBUST_FLAG_MAG_REJECTED);
-        }
         if ((fl & IMUQ_ROBUST_FLAG_MAG_NEW_FIELD) && t_new < 0.0) {
             t_new = t;
         }
-        if (t > 71.0) {
+        if (t > T_STEP + 0.1 && t_new < 0.0) {
+            TEST_ASSERT_TRUE(fl & IMUQ_ROBUST_FLAG_MAG_REJECTED);
+        }
+        if (t_new > 0.0 && t > t_new + 1.0) {
             TEST_ASSERT_FALSE(fl & IMUQ_ROBUST_FLAG_MAG_REJECTED);
         }
     }
-    imuq_test_printf("    new field accepted at t = %.2f s\n", t_new);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, 70.0, t_new);
+    return t_new;
+}
+
+static void test_magnet_PermanentFieldChange_AcceptedAfterConfiguredTime(void)
+{
+    /* held still: accepted after mag_new_field_s of consistency */
+    const double t_new = field_change_run(0.0, 0.0);
+    imuq_test_printf("    new field accepted at t = %.2f s (still)\n", t_new);
+    TEST_ASSERT_FLOAT_WITHIN(0.5, T_STEP + (double)imuq_robust_default_config_f32.mag_new_field_s, t_new);
+}
+
+static void test_magnet_PermanentFieldChangeWhileTurning_AcceptedWithinSeconds(void)
+{
+    /* turning at 30 deg/s: a homogeneous field keeps norm and dip however the sensor turns, so
+     * evidence gathers with the angle turned (mag_new_field_rad) as well as with time:
+     * 1 / (1 / 20 s + 0.524 rad/s / pi rad) = 4.6 s */
+    const imuq_robust_config_f32_t *c = &imuq_robust_default_config_f32;
+    const double rate = 30.0 * DEG;
+    const double expect = 1.0 / (1.0 / (double)c->mag_new_field_s + rate / (double)c->mag_new_field_rad);
+    const double t_new = field_change_run(30.0, 0.0);
+    imuq_test_printf("    new field accepted at t = %.2f s (turning at 30 deg/s; expected %.2f s)\n", t_new,
+                     T_STEP + expect);
+    TEST_ASSERT_TRUE(t_new > 0.0);
+    TEST_ASSERT_FLOAT_WITHIN(1.0, T_STEP + expect, t_new);
+}
+
+static void test_magnet_FieldTurnedAway_NeverAcceptedAsNew(void)
+{
+    /* the same step but the field's north turned by 40 deg (a magnet, a steel desk): against an
+     * established reference it gathers no evidence, however long it stays */
+    const double t_new = field_change_run(30.0, 40.0);
+    TEST_ASSERT_TRUE(t_new < 0.0);
 }
 
 static void test_marg_FastMotion_TracksTruth(void)
@@ -532,6 +568,258 @@ static void test_magnet_TranslationWithCleanField_NotRejectedAndHeadingHeld(void
     TEST_ASSERT_TRUE(frac < 0.1);
     TEST_ASSERT_TRUE(rmse < 2.0);
     TEST_ASSERT_TRUE(end < 2.0);
+}
+
+
+/* ---- second generation: bias in motion, clipping, a field that can come back, set_quat ---- */
+
+/* Start in motion (no rest at all) with a 0.5 deg/s bias on every axis, rotating about all
+ * three axes: the bias is learned from the tilt (and, 9D, heading) corrections alone. */
+static double bias_in_motion_run(bool marg, double seconds)
+{
+    sim_t s;
+    imuq_vec3_f32_t g, a, m;
+    sim_init(&s, 30.0, 10.0, -5.0);
+    s.gyr_noise = 0.1 * DEG;
+    for (int i = 0; i < 3; ++i) {
+        s.bias[i] = 0.5 * DEG;
+    }
+    init_default();
+    for (long k = 0; k < steps(seconds); ++k) {
+        const double t = (double)k * DT;
+        const double w[3] = {0.9 * sin(0.9 * t), 0.7 * sin(0.6 * t + 1.0), 0.5 * cos(0.35 * t)};
+        sim_step(&s, w, &g, &a, &m);
+        if (marg) {
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
+        } else {
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_f32(&filt, g, a, (float)DT));
+        }
+        TEST_ASSERT_FALSE(imuq_robust_get_flags_f32(&filt) & IMUQ_ROBUST_FLAG_AT_REST);
+    }
+    const imuq_vec3_f32_t b = imuq_robust_get_bias_f32(&filt);
+    const double ex = (double)b.x - s.bias[0], ey = (double)b.y - s.bias[1], ez = (double)b.z - s.bias[2];
+    return sqrt(ex * ex + ey * ey + ez * ez) / DEG;
+}
+
+static void test_bias_StartInMotion9D_ConvergesWithoutRest(void)
+{
+    /* Issue 13 asks for < 0.05 deg/s within 60 s; this filter gets 0.077 at 60 s and 0.035 at
+     * 120 s here (docs/robust-filter.md, "Bias in motion"). The test pins the convergence:
+     * error well below the 0.87 deg/s start after 60 s, and falling. */
+    const double e60 = bias_in_motion_run(true, 60.0);
+    const double e120 = bias_in_motion_run(true, 120.0);
+    imuq_test_printf("    start in motion, 0.5 deg/s bias per axis, 9D: bias error %.4f deg/s after 60 s, "
+                     "%.4f after 120 s\n", e60, e120);
+    TEST_ASSERT_TRUE(e60 < 0.15);
+    TEST_ASSERT_TRUE(e120 < 0.07);
+    TEST_ASSERT_TRUE(e120 < 0.7 * e60);
+}
+
+static void test_bias_StartInMotion6D_ConvergesWithoutRest(void)
+{
+    /* turning about all three axes makes every component observable from the tilt alone */
+    const double e60 = bias_in_motion_run(false, 60.0);
+    const double e120 = bias_in_motion_run(false, 120.0);
+    imuq_test_printf("    start in motion, 0.5 deg/s bias per axis, 6D: bias error %.4f deg/s after 60 s, "
+                     "%.4f after 120 s\n", e60, e120);
+    TEST_ASSERT_TRUE(e60 < 0.1);
+    TEST_ASSERT_TRUE(e120 < 0.05);
+}
+
+static void test_bias_MotionEstimationOff_BiasStaysZero(void)
+{
+    /* bias_sigma_motion_rad_s = 0 turns the motion updates off (rest updates only) */
+    imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
+    sim_t s;
+    imuq_vec3_f32_t g, a, m;
+    cfg.bias_sigma_motion_rad_s = 0.0f;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+    sim_init(&s, 0.0, 0.0, 0.0);
+    s.bias[2] = 0.5 * DEG;
+    for (long k = 0; k < steps(20.0); ++k) {
+        const double t = (double)k * DT;
+        const double w[3] = {0.9 * sin(0.9 * t), 0.7 * sin(0.6 * t + 1.0), 0.5 * cos(0.35 * t)};
+        sim_step(&s, w, &g, &a, &m);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
+    }
+    const imuq_vec3_f32_t b = imuq_robust_get_bias_f32(&filt);
+    TEST_ASSERT_FLOAT_WITHIN(1e-9, 0.0, (double)b.x);
+    TEST_ASSERT_FLOAT_WITHIN(1e-9, 0.0, (double)b.y);
+    TEST_ASSERT_FLOAT_WITHIN(1e-9, 0.0, (double)b.z);
+}
+
+/* A burst about x at 6 rad/s for 0.4 s, read by a gyro whose range is 4 rad/s (the reading
+ * saturates), then 4 s still. Returns the largest inclination error 1.5 s to 4 s after the
+ * burst (deg); *clipped_seen gets the flag. */
+static double clip_run(float gyro_range, bool *clipped_seen)
+{
+    imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
+    sim_t s;
+    imuq_vec3_f32_t g, a, m;
+    double worst = 0.0, tot, hd, inc;
+    cfg.gyro_range_rad_s = gyro_range;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+    sim_init(&s, 0.0, 0.0, 0.0);
+    *clipped_seen = false;
+    for (long k = 0; k < steps(14.4); ++k) {
+        const double t = (double)k * DT;
+        const double w[3] = {(t >= 10.0 && t < 10.4) ? 6.0 : 0.0, 0.0, 0.0};
+        sim_step(&s, w, &g, &a, &m);
+        g.x = g.x > 4.0f ? 4.0f : g.x;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_f32(&filt, g, a, (float)DT));
+        if (imuq_robust_get_flags_f32(&filt) & IMUQ_ROBUST_FLAG_GYRO_CLIPPED) {
+            *clipped_seen = true;
+        }
+        errors(&s, imuq_robust_get_quat_f32(&filt), &tot, &hd, &inc);
+        if (t > 11.9 && inc > worst) {
+            worst = inc;
+        }
+    }
+    return worst / DEG;
+}
+
+static void test_clip_BurstBeyondRange_FlaggedAndTiltRecoversFast(void)
+{
+    bool seen_known = false, seen_unknown = false;
+    const double known = clip_run(4.0f, &seen_known);
+    const double unknown = clip_run(0.0f, &seen_unknown);
+    imuq_test_printf("    gyro clipped for 0.4 s (0.8 rad lost): inclination error 1.5-4 s after: %.2f deg "
+                     "(range known) vs %.2f deg (range unknown)\n", known, unknown);
+    TEST_ASSERT_TRUE(seen_known);
+    TEST_ASSERT_FALSE(seen_unknown);
+    TEST_ASSERT_TRUE(unknown > 10.0); /* the clipped burst really did lose 46 deg of tilt */
+    TEST_ASSERT_TRUE(known < 0.25 * unknown);
+}
+
+/* A poor magnetometer: the field's horizontal direction wobbles by +-15 deg and its norm by
+ * +-20 % with the sensor's orientation (an uncalibrated soft iron), the heading starts 40 deg
+ * off. The field is rejected much of the time, but the heading must not stay frozen. */
+static void test_mag_PoorField_HeadingNotFrozen(void)
+{
+    sim_t s;
+    imuq_vec3_f32_t g, a, m;
+    double h = 0.0;
+    sim_init(&s, 0.0, 0.0, 0.0);
+    init_default();
+    for (long k = 0; k < steps(3.0); ++k) { /* start aligned at rest */
+        const double w[3] = {0.0, 0.0, 0.0};
+        sim_step(&s, w, &g, &a, &m);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
+    }
+    {
+        /* jump the estimate 40 deg off in heading */
+        const imuq_quat_f32_t q = imuq_robust_get_quat_f32(&filt);
+        const imuq_quat_f32_t rz = {(float)cos(20.0 * DEG), 0.0f, 0.0f, (float)sin(20.0 * DEG)};
+        imuq_quat_f32_t q2;
+        q2.w = rz.w * q.w - rz.z * q.z;
+        q2.x = rz.w * q.x - rz.z * q.y;
+        q2.y = rz.w * q.y + rz.z * q.x;
+        q2.z = rz.w * q.z + rz.z * q.w;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_f32(&filt, q2));
+    }
+    for (long k = 0; k < steps(150.0); ++k) {
+        const double t = (double)k * DT;
+        const double w_e[3] = {0.3 * sin(0.5 * t), 0.2 * cos(0.4 * t), 0.4 * sin(0.23 * t)};
+        double w[3];
+        double yaw = 0.0;
+        rot_inv_d(s.q, w_e, w);
+        /* the distortion follows the sensor's own heading (soft iron moves with the sensor) */
+        yaw = 2.0 * atan2(s.q[3], s.q[0]);
+        {
+            const double d = 15.0 * DEG * sin(2.0 * yaw);
+            const double n = 45.0 * (1.0 + 0.2 * cos(2.0 * yaw + 0.5));
+            s.m_e[0] = n * cos(63.0 * DEG) * sin(d);
+            s.m_e[1] = n * cos(63.0 * DEG) * cos(d);
+            s.m_e[2] = -n * sin(63.0 * DEG);
+        }
+        sim_step(&s, w, &g, &a, &m);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
+        if (t > 140.0) {
+            const double e = fabs(heading_err(&s, imuq_robust_get_quat_f32(&filt)));
+            h = e > h ? e : h;
+        }
+    }
+    imuq_test_printf("    poor field (+-15 deg, +-20 %%), heading 40 deg off at start: error after 140 s %.2f deg\n",
+                     h / DEG);
+    TEST_ASSERT_TRUE(h < 16.0 * DEG); /* back within the field's own wobble */
+}
+
+static void test_setQuat_RoundTripInEveryFrame(void)
+{
+    static const imuq_earth_frame_t frames[3] = {IMUQ_EARTH_ENU, IMUQ_EARTH_NED, IMUQ_EARTH_NWU};
+    const imuq_quat_f32_t q = {0.8f, 0.2f, -0.4f, 0.4f}; /* unit */
+    for (int i = 0; i < 3; ++i) {
+        imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
+        cfg.earth = frames[i];
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_f32(&filt, q));
+        const imuq_quat_f32_t r = imuq_robust_get_quat_f32(&filt);
+        const double dot = fabs((double)(r.w * q.w + r.x * q.x + r.y * q.y + r.z * q.z));
+        TEST_ASSERT_TRUE(dot > 1.0 - 1e-6);
+        TEST_ASSERT_TRUE(imuq_robust_get_flags_f32(&filt) & IMUQ_ROBUST_FLAG_INITIALISED);
+    }
+}
+
+static void test_setQuat_ThenStill_EstimateStays(void)
+{
+    /* set the true orientation, then feed the matching still sensor: no jump back */
+    sim_t s;
+    imuq_vec3_f32_t g, a, m;
+    double tot, hd, inc, worst = 0.0;
+    const imuq_quat_f32_t q = {0.9f, 0.1f, 0.3f, 0.3f};
+    const double n = sqrt(0.81 + 0.01 + 0.09 + 0.09);
+    sim_init(&s, 0.0, 0.0, 0.0);
+    s.q[0] = 0.9 / n;
+    s.q[1] = 0.1 / n;
+    s.q[2] = 0.3 / n;
+    s.q[3] = 0.3 / n;
+    init_default();
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_f32(&filt, q));
+    for (long k = 0; k < steps(5.0); ++k) {
+        const double w[3] = {0.0, 0.0, 0.0};
+        sim_step(&s, w, &g, &a, &m);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
+        errors(&s, imuq_robust_get_quat_f32(&filt), &tot, &hd, &inc);
+        worst = tot > worst ? tot : worst;
+    }
+    TEST_ASSERT_TRUE(worst < 0.05 * DEG);
+}
+
+static void test_setQuat_BadInput_ClearStatusStateUnchanged(void)
+{
+    const imuq_quat_f32_t nanq = {NAN, 0.0f, 0.0f, 0.0f};
+    const imuq_quat_f32_t zero = {0.0f, 0.0f, 0.0f, 0.0f};
+    const imuq_quat_f32_t id = {1.0f, 0.0f, 0.0f, 0.0f};
+    imuq_robust_f32_t before;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_set_quat_f32(NULL, id));
+    init_default();
+    memcpy(&before, &filt, sizeof before);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_robust_set_quat_f32(&filt, nanq));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE, imuq_robust_set_quat_f32(&filt, zero));
+    TEST_ASSERT_EQUAL_INT(0, memcmp(&before, &filt, sizeof before));
+}
+
+static void test_linearAccel_Still_IsZeroAndBadInputGivesZero(void)
+{
+    sim_t s;
+    imuq_vec3_f32_t g, a, m, ls, le;
+    sim_init(&s, 30.0, 10.0, 20.0);
+    init_default();
+    for (long k = 0; k < steps(3.0); ++k) {
+        const double w[3] = {0.0, 0.0, 0.0};
+        sim_step(&s, w, &g, &a, &m);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g, a, m, (float)DT));
+    }
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_f32(&filt, a, (float)G, &ls, &le));
+    TEST_ASSERT_FLOAT_WITHIN(1e-3, 0.0, (double)ls.x);
+    TEST_ASSERT_FLOAT_WITHIN(1e-3, 0.0, (double)ls.y);
+    TEST_ASSERT_FLOAT_WITHIN(1e-3, 0.0, (double)ls.z);
+    TEST_ASSERT_FLOAT_WITHIN(1e-3, 0.0, (double)le.z);
+    a.y = INFINITY;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_FINITE, imuq_robust_get_linear_accel_f32(&filt, a, (float)G, &ls, &le));
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, (double)ls.y);
+    TEST_ASSERT_FLOAT_WITHIN(0.0, 0.0, (double)le.x);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_get_linear_accel_f32(NULL, a, (float)G, NULL, NULL));
 }
 
 static void test_earth_NedAndNwu_AreEnuRotated(void)
@@ -674,7 +962,21 @@ static void test_badInput_HugeFiniteValues_RejectedStateStaysFinite(void)
     const imuq_vec3_f32_t b = imuq_robust_get_bias_f32(&filt);
     const imuq_quat_f32_t q = imuq_robust_get_quat_f32(&filt);
     TEST_ASSERT_TRUE(isfinite(b.x) && isfinite(b.y) && isfinite(b.z));
-    TEST_ASSERT_TRUE(isfinite(filt.lp_y[0]) && isfinite(filt.gyr_lp[0]) && isfinite(filt.mag_norm));
+    {
+        /* every internal low-pass and reference shows through the public outputs: gravity,
+         * linear acceleration, and the estimate after one more ordinary sample */
+        const imuq_vec3_f32_t up = imuq_robust_get_gravity_f32(&filt);
+        const imuq_vec3_f32_t g0 = {0.0f, 0.0f, 0.0f};
+        const imuq_vec3_f32_t a0 = {0.0f, 0.0f, 9.81f};
+        const imuq_vec3_f32_t m0 = {20.0f, 0.0f, -40.0f};
+        imuq_vec3_f32_t ls;
+        TEST_ASSERT_TRUE(isfinite(up.x) && isfinite(up.y) && isfinite(up.z));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_linear_accel_f32(&filt, a0, 9.81f, &ls, NULL));
+        TEST_ASSERT_TRUE(isfinite(ls.x) && isfinite(ls.y) && isfinite(ls.z));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, g0, a0, m0, 0.01f));
+        const imuq_quat_f32_t q1 = imuq_robust_get_quat_f32(&filt);
+        TEST_ASSERT_TRUE(isfinite(q1.w) && isfinite(q1.x) && isfinite(q1.y) && isfinite(q1.z));
+    }
     TEST_ASSERT_FLOAT_WITHIN(1e-5, 1.0, sqrt((double)(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z)));
 }
 
@@ -796,8 +1098,19 @@ int main(void)
     RUN_TEST(test_taps_20gSpikes_DoNotDisturbTilt);
     RUN_TEST(test_magnet_Approaching_HeadingHeldAndRecovers);
     RUN_TEST(test_magnet_PermanentFieldChange_AcceptedAfterConfiguredTime);
+    RUN_TEST(test_magnet_PermanentFieldChangeWhileTurning_AcceptedWithinSeconds);
+    RUN_TEST(test_magnet_FieldTurnedAway_NeverAcceptedAsNew);
     RUN_TEST(test_marg_FastMotion_TracksTruth);
     RUN_TEST(test_magnet_TranslationWithCleanField_NotRejectedAndHeadingHeld);
+    RUN_TEST(test_bias_StartInMotion9D_ConvergesWithoutRest);
+    RUN_TEST(test_bias_StartInMotion6D_ConvergesWithoutRest);
+    RUN_TEST(test_bias_MotionEstimationOff_BiasStaysZero);
+    RUN_TEST(test_clip_BurstBeyondRange_FlaggedAndTiltRecoversFast);
+    RUN_TEST(test_mag_PoorField_HeadingNotFrozen);
+    RUN_TEST(test_setQuat_RoundTripInEveryFrame);
+    RUN_TEST(test_setQuat_ThenStill_EstimateStays);
+    RUN_TEST(test_setQuat_BadInput_ClearStatusStateUnchanged);
+    RUN_TEST(test_linearAccel_Still_IsZeroAndBadInputGivesZero);
     RUN_TEST(test_earth_NedAndNwu_AreEnuRotated);
     RUN_TEST(test_badInput_NonFiniteOrBadDt_RejectedStateUnchanged);
     RUN_TEST(test_badInput_HugeFiniteValues_RejectedStateStaysFinite);

@@ -241,31 +241,46 @@ static void test_config_DefaultsEqualFloatDefaults(void)
     const imuq_robust_config_f32_t *f = &imuq_robust_default_config_f32;
     const imuq_robust_config_q30_t *q = &imuq_robust_default_config_q30;
     const double s16 = 65536.0, s25 = 33554432.0, s29 = 536870912.0, s30 = 1073741824.0;
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->tau_acc_s * s16, (double)q->tau_acc_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->tau_heading_s * s16, (double)q->tau_heading_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->rest_tau_s * s16, (double)q->rest_tau_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->rest_min_s * s16, (double)q->rest_min_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(1.0, (double)f->rest_gyr_rad_s * s25, (double)q->rest_gyr_q25);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->rest_acc_m_s2 * s16, (double)q->rest_acc_q16);
-    TEST_ASSERT_FLOAT_WITHIN(1.0, (double)f->rest_rate_rad_s * s25, (double)q->rest_rate_q25);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->tau_bias_s * s16, (double)q->tau_bias_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(1.0, (double)f->bias_max_rad_s * s25, (double)q->bias_max_q25);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->jerk_m_s2 * s16, (double)q->jerk_q16);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->jerk_hold_s * s16, (double)q->jerk_hold_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->tau_mag_ref_s * s16, (double)q->tau_mag_ref_s_q16);
+#define NEAR16(F, Q) TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->F * s16, (double)q->Q)
+#define NEAR25(F, Q) TEST_ASSERT_FLOAT_WITHIN(1.0, (double)f->F * s25, (double)q->Q)
+    NEAR16(tau_acc_s, tau_acc_s_q16);
+    NEAR16(tau_heading_s, tau_heading_s_q16);
+    NEAR16(rest_tau_s, rest_tau_s_q16);
+    NEAR16(rest_min_s, rest_min_s_q16);
+    NEAR25(rest_gyr_rad_s, rest_gyr_rad_s_q25);
+    NEAR16(rest_acc_m_s2, rest_acc_m_s2_q16);
+    NEAR25(rest_rate_rad_s, rest_rate_rad_s_q25);
+    NEAR25(bias_sigma_init_rad_s, bias_sigma_init_rad_s_q25);
+    NEAR25(bias_sigma_motion_rad_s, bias_sigma_motion_rad_s_q25);
+    NEAR25(bias_sigma_rest_rad_s, bias_sigma_rest_rad_s_q25);
+    NEAR16(bias_forget_s, bias_forget_s_q16);
+    NEAR16(tau_bias_s, tau_bias_s_q16);
+    NEAR25(bias_max_rad_s, bias_max_rad_s_q25);
+    NEAR16(bias_acc_m_s2, bias_acc_m_s2_q16);
+    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->jerk_m_s3 * 256.0, (double)q->jerk_m_s3_q8);
+    NEAR16(jerk_hold_s, jerk_hold_s_q16);
+    NEAR16(tau_mag_ref_s, tau_mag_ref_s_q16);
     TEST_ASSERT_FLOAT_WITHIN(4.0, (double)f->mag_norm_rel * s30, (double)q->mag_norm_rel_q30);
-    TEST_ASSERT_FLOAT_WITHIN(2.0, (double)f->mag_dip_rad * s29, (double)q->mag_dip_q29);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->mag_new_field_s * s16, (double)q->mag_new_field_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->mag_latency_s * s16, (double)q->mag_latency_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->init_s * s16, (double)q->init_s_q16);
-    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->dt_max_s * s16, (double)q->dt_max_s_q16);
+    TEST_ASSERT_FLOAT_WITHIN(2.0, (double)f->mag_dip_rad * s29, (double)q->mag_dip_rad_q29);
+    NEAR16(mag_new_field_s, mag_new_field_s_q16);
+    NEAR16(mag_new_field_rad, mag_new_field_rad_q16);
+    NEAR16(mag_reject_max_s, mag_reject_max_s_q16);
+    NEAR16(mag_latency_s, mag_latency_s_q16);
+    NEAR25(gyro_range_rad_s, gyro_range_rad_s_q25);
+    NEAR16(clip_recover_s, clip_recover_s_q16);
+    NEAR16(init_s, init_s_q16);
+    TEST_ASSERT_FLOAT_WITHIN(0.5, (double)f->dt_max_s * 4294967296.0, (double)q->dt_max_s_uq32);
+#undef NEAR16
+#undef NEAR25
     TEST_ASSERT_EQUAL_INT((int)f->earth, (int)q->earth);
 }
 
 static void test_config_InvalidFields_Rejected(void)
 {
     const imuq_robust_config_q30_t d = imuq_robust_default_config_q30;
-    const size_t nf = offsetof(imuq_robust_config_q30_t, earth) / sizeof(int32_t);
+    /* every int32 field up to dt_max_s_uq32 (a uint32 whose extremes are valid steps) */
+    const size_t nf = offsetof(imuq_robust_config_q30_t, dt_max_s_uq32) / sizeof(int32_t);
+    const size_t i_range = offsetof(imuq_robust_config_q30_t, gyro_range_rad_s_q25) / sizeof(int32_t);
     const imuq_vec3_q25_t g = {0, 0, 0};
     const imuq_vec3_q16_t a = {0, 0, 9 * 65536};
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(NULL, &d));
@@ -274,6 +289,9 @@ static void test_config_InvalidFields_Rejected(void)
         const int32_t bad[2] = {INT32_MIN, INT32_MAX};
         for (int b = 0; b < 2; ++b) {
             imuq_robust_config_q30_t c = d;
+            if (i == i_range && b == 1) {
+                continue; /* INT32_MAX is 64 rad/s - 1 LSB: a valid full scale */
+            }
             int32_t f[sizeof c / sizeof(int32_t)];
             memcpy(f, &c, sizeof c);
             f[i] = bad[b];
@@ -286,8 +304,14 @@ static void test_config_InvalidFields_Rejected(void)
     imuq_robust_config_q30_t c = d;
     c.tau_acc_s_q16 = 6554;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
-    c.dt_max_s_q16 = 655; /* 10 ms: fine */
+    c.dt_max_s_uq32 = 42949673u; /* 10 ms: fine */
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &c));
+    c = d;
+    c.dt_max_s_uq32 = 0u;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
+    c = d;
+    c.gyro_range_rad_s_q25 = -1;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
     c = d;
     c.earth = (imuq_earth_frame_t)9;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
@@ -383,6 +407,77 @@ static void test_reset_ForgetsEverything(void)
     TEST_ASSERT_EQUAL_MEMORY(&fresh, &fx, sizeof fx);
 }
 
+static void test_setQuat_EveryEarthFrame_GetQuatReturnsItAndEulerGravityAgreeWithFloat(void)
+{
+    const imuq_earth_frame_t frames[3] = {IMUQ_EARTH_ENU, IMUQ_EARTH_NED, IMUQ_EARTH_NWU};
+    const imuq_quat_f32_t qf = {0.8775826f, 0.2397128f, -0.3595692f, 0.1917702f};
+    const imuq_quat_q30_t qq = imuq_quat_q30_from_f32(qf);
+    for (int e = 0; e < 3; ++e) {
+        imuq_robust_config_f32_t cf = imuq_robust_default_config_f32;
+        imuq_robust_config_q30_t cq = imuq_robust_default_config_q30;
+        cf.earth = frames[e];
+        cq.earth = frames[e];
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&ff, &cf));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &cq));
+        /* before the first sample: identity in every frame (issue 14, finding 5) */
+        TEST_ASSERT_EQUAL_INT(IMUQ_Q30_ONE, imuq_robust_get_quat_q30(&fx).w);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_f32(&ff, qf));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_q30(&fx, qq));
+        TEST_ASSERT_TRUE(angle_between(qf, imuq_robust_get_quat_q30(&fx)) < 1e-6);
+        TEST_ASSERT_TRUE(imuq_robust_get_flags_q30(&fx) & IMUQ_ROBUST_FLAG_INITIALISED);
+        {
+            imuq_euler_f32_t ef;
+            imuq_euler_q29_t eq;
+            const imuq_vec3_f32_t gf = imuq_robust_get_gravity_f32(&ff);
+            const imuq_vec3_q30_t gq = imuq_robust_get_gravity_q30(&fx);
+            const double s29 = 1.0 / 536870912.0, s30 = 1.0 / 1073741824.0;
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_euler_f32(&ff, &ef));
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_get_euler_q30(&fx, &eq));
+            TEST_ASSERT_FLOAT_WITHIN(1e-5, (double)ef.roll, eq.roll * s29);
+            TEST_ASSERT_FLOAT_WITHIN(1e-5, (double)ef.pitch, eq.pitch * s29);
+            TEST_ASSERT_FLOAT_WITHIN(1e-5, (double)ef.yaw, eq.yaw * s29);
+            TEST_ASSERT_FLOAT_WITHIN(1e-6, (double)gf.x, gq.x * s30);
+            TEST_ASSERT_FLOAT_WITHIN(1e-6, (double)gf.y, gq.y * s30);
+            TEST_ASSERT_FLOAT_WITHIN(1e-6, (double)gf.z, gq.z * s30);
+        }
+        /* and the estimate continues from there: a sensor at rest in that orientation */
+        for (int k = 0; k < 300; ++k) {
+            const imuq_vec3_q25_t g = {0, 0, 0};
+            const imuq_vec3_q30_t up = imuq_robust_get_gravity_q30(&fx);
+            const imuq_vec3_q16_t a = {(int32_t)(up.x / 16384 * 10), (int32_t)(up.y / 16384 * 10),
+                                       (int32_t)(up.z / 16384 * 10)};
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&fx, g, a, 15032385u));
+        }
+        TEST_ASSERT_TRUE(angle_between(qf, imuq_robust_get_quat_q30(&fx)) < 0.01 * DEG);
+    }
+}
+
+static void test_clipping_GyroAtFullScale_FlaggedThenFastRecovery(void)
+{
+    imuq_robust_config_q30_t c = imuq_robust_default_config_q30;
+    const imuq_vec3_q16_t a = {0, 0, (int32_t)(9.81 * 65536)};
+    const imuq_vec3_q25_t still = {0, 0, 0};
+    const imuq_vec3_q25_t clipped = {(int32_t)(0.99 * 10.0 * 33554432.0), 0, 0};
+    c.gyro_range_rad_s_q25 = (int32_t)(10.0 * 33554432.0); /* 10 rad/s full scale */
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &c));
+    for (int k = 0; k < 1500; ++k) { /* 5 s at rest */
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&fx, still, a, 15032385u));
+    }
+    TEST_ASSERT_FALSE(imuq_robust_get_flags_q30(&fx) & IMUQ_ROBUST_FLAG_GYRO_CLIPPED);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&fx, clipped, a, 15032385u));
+    TEST_ASSERT_TRUE(imuq_robust_get_flags_q30(&fx) & IMUQ_ROBUST_FLAG_GYRO_CLIPPED);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&fx, still, a, 15032385u));
+    {
+        const uint32_t fl = imuq_robust_get_flags_q30(&fx);
+        TEST_ASSERT_FALSE(fl & IMUQ_ROBUST_FLAG_GYRO_CLIPPED);
+        TEST_ASSERT_TRUE(fl & IMUQ_ROBUST_FLAG_CLIP_RECOVERY);
+    }
+    for (int k = 0; k < 700; ++k) { /* past clip_recover_s = 2 s */
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&fx, still, a, 15032385u));
+    }
+    TEST_ASSERT_FALSE(imuq_robust_get_flags_q30(&fx) & IMUQ_ROBUST_FLAG_CLIP_RECOVERY);
+}
+
 int main(void)
 {
     imuq_test_begin("test_robust_q30");
@@ -396,5 +491,7 @@ int main(void)
     RUN_TEST(test_badInput_ZeroAccAndBadMag_Fallbacks);
     RUN_TEST(test_badInput_ExtremeIntegers_QuaternionStaysUnit);
     RUN_TEST(test_reset_ForgetsEverything);
+    RUN_TEST(test_setQuat_EveryEarthFrame_GetQuatReturnsItAndEulerGravityAgreeWithFloat);
+    RUN_TEST(test_clipping_GyroAtFullScale_FlaggedThenFastRecovery);
     return imuq_test_end();
 }

@@ -4,7 +4,7 @@
 #include <float.h>
 #include <math.h>
 
-#include "core_test_util.h"
+#include "util/core_test_util.h"
 #include "ref/core_ref.h"
 
 void setUp(void) {}
@@ -94,6 +94,32 @@ static void test_norm_MatchesReferenceFromSubnormalToHuge(void)
         check_row("vec3_norm", i, 0, 2.0 * F32_EPS * r->out[0] + F32_TRUE_MIN, r->out[0],
                   (double)n);
     }
+}
+
+/* Inputs whose squares would overflow or underflow (|v| beyond about 2^40 or below 2^-40)
+ * are rescaled by a power of two, exactly: dividing by the largest component and multiplying
+ * back rounded twice more (v below gave 1.09034727e18 for 1.09034711e18, 2.33 ulp). */
+static void test_norm_RescaledInputs_StayWithinTwoUlp(void)
+{
+    const imuq_vec3_f32_t v = {-2.97412285e15f, -1.08942814e18f, 4.46574507e16f};
+    rng_t g = rng_seed(0x2A1B0ULL);
+    double worst = 0.0;
+    int i;
+    TEST_ASSERT_FLOAT_WITHIN(2.0, 0.0, ulps_off((double)imuq_vec3_norm_f32(v), vnorm_d(v)));
+    for (i = 0; i < 100000; ++i) {
+        /* |v| from 2^-140 to 2^126, components up to 2^12 apart */
+        const int e = (int)(133.0 * rng_u(&g)) - 7;
+        imuq_vec3_f32_t r;
+        r.x = rng_scaled(&g, e);
+        r.y = rng_scaled(&g, e - (int)(6.0 * (rng_u(&g) + 1.0)));
+        r.z = rng_scaled(&g, e - (int)(6.0 * (rng_u(&g) + 1.0)));
+        if (vnorm_d(r) > 0.0) {
+            const double u = ulps_off((double)imuq_vec3_norm_f32(r), vnorm_d(r));
+            worst = (u > worst) ? u : worst;
+        }
+    }
+    report_max("vec3_norm, 2^-140 .. 2^126 (ulp)", worst, 2.0);
+    TEST_ASSERT_FLOAT_WITHIN(2.0, 0.0, worst);
 }
 
 static void test_normalize_MatchesReferenceFromSubnormalToHuge(void)
@@ -284,6 +310,7 @@ int main(void)
     RUN_TEST(test_dot_MatchesReference);
     RUN_TEST(test_cross_MatchesReference);
     RUN_TEST(test_norm_MatchesReferenceFromSubnormalToHuge);
+    RUN_TEST(test_norm_RescaledInputs_StayWithinTwoUlp);
     RUN_TEST(test_normalize_MatchesReferenceFromSubnormalToHuge);
     RUN_TEST(test_normalize_RandomVectors_AreUnitTo2e7);
     RUN_TEST(test_cross_RandomVectors_IsAnticommutativeAndOrthogonal);

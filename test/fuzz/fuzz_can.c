@@ -45,7 +45,7 @@ static int values_ok(const imuq_can_values_t *v)
 static int decode_status_ok(imuq_status_t s)
 {
     return s == IMUQ_OK || s == IMUQ_ERR_UNKNOWN_ID || s == IMUQ_ERR_LENGTH || s == IMUQ_ERR_CRC ||
-           s == IMUQ_ERR_SEQUENCE || s == IMUQ_ERR_DEGENERATE || s == IMUQ_ERR_NOT_FINITE;
+           s == IMUQ_INFO_SEQUENCE || s == IMUQ_ERR_DEGENERATE || s == IMUQ_ERR_NOT_FINITE;
 }
 
 /* Decodes *f with rx, checking the contract; returns the status. */
@@ -59,12 +59,14 @@ static imuq_status_t decode_checked(ctx_t *c, const imuq_can_frame_t *f, imuq_ca
              (unsigned)f->id, (unsigned)f->len, (int)f->fd);
     FZ_CHECK(values_ok(v), "decode gave non-finite values or non-unit quat, status %d id %x",
              (int)s, (unsigned)f->id);
+    FZ_CHECK(r->decoded == (s != IMUQ_ERR_UNKNOWN_ID && s != IMUQ_ERR_LENGTH && s != IMUQ_ERR_CRC),
+             "decoded %d on status %d", (int)r->decoded, (int)s);
     if (s == IMUQ_ERR_UNKNOWN_ID || s == IMUQ_ERR_LENGTH || s == IMUQ_ERR_CRC) {
         FZ_CHECK(memcmp(&before, &c->rx, sizeof before) == 0, "rx state changed on status %d",
                  (int)s);
         FZ_CHECK(memcmp(&vbefore, v, sizeof vbefore) == 0, "values written on status %d", (int)s);
     }
-    if (s == IMUQ_ERR_SEQUENCE) {
+    if (s == IMUQ_INFO_SEQUENCE) {
         FZ_CHECK(r->lost < (r->msg == IMUQ_CAN_MSG_FD_STATE ? 256U : 16U), "lost %u",
                  (unsigned)r->lost);
         FZ_CHECK(r->repeated ? r->lost == 0U : r->lost > 0U, "repeated %d lost %u",
@@ -214,7 +216,7 @@ static void step_encode(fz_cursor_t *in, ctx_t *c, int flip)
                  "encode of invalid msg %d node %u: %d", (int)msg, (unsigned)addr.node_id, (int)s);
         return;
     }
-    FZ_CHECK(s == IMUQ_OK || s == IMUQ_INFO_SATURATED || s == IMUQ_ERR_NOT_FINITE,
+    FZ_CHECK(s == IMUQ_OK || s == IMUQ_INFO_SATURATED || s == IMUQ_INFO_REPLACED,
              "encode status %d", (int)s);
     FZ_CHECK(f.len == imuq_can_msg_len(msg) && (f.fd != 0) == (msg == IMUQ_CAN_MSG_FD_STATE) &&
                  (f.extended != 0) == (c->extended != 0) &&
@@ -240,7 +242,7 @@ static void step_encode(fz_cursor_t *in, ctx_t *c, int flip)
                  (unsigned)addr.node_id, (unsigned)c->cfg.node_mask, (int)s);
         return;
     }
-    FZ_CHECK(s == IMUQ_OK || s == IMUQ_ERR_SEQUENCE || s == IMUQ_ERR_DEGENERATE,
+    FZ_CHECK(s == IMUQ_OK || s == IMUQ_INFO_SEQUENCE || s == IMUQ_ERR_DEGENERATE,
              "round trip of msg %d rejected: %d", (int)msg, (int)s);
     FZ_CHECK(r.msg == msg && r.node_id == addr.node_id, "round trip msg %d node %u -> %d %u",
              (int)msg, (unsigned)addr.node_id, (int)r.msg, (unsigned)r.node_id);
@@ -268,7 +270,7 @@ static void step_encode(fz_cursor_t *in, ctx_t *c, int flip)
 
 static void step_tx(fz_cursor_t *in, ctx_t *c)
 {
-    imuq_can_tx_config_t cfg = imuq_can_tx_default_config();
+    imuq_can_tx_config_t cfg = imuq_can_tx_default_config;
     imuq_can_tx_t tx;
     imuq_can_frame_t frames[IMUQ_CAN_MSG_COUNT + 1];
     imuq_can_values_t v = rd_values(in);
@@ -292,7 +294,7 @@ static void step_tx(fz_cursor_t *in, ctx_t *c)
     }
     for (i = 0; i < steps; ++i) {
         s = imuq_can_tx_step(&tx, &v, frames, cap, &count);
-        FZ_CHECK(s == IMUQ_OK || s == IMUQ_INFO_SATURATED || s == IMUQ_ERR_NOT_FINITE ||
+        FZ_CHECK(s == IMUQ_OK || s == IMUQ_INFO_SATURATED || s == IMUQ_INFO_REPLACED ||
                      s == IMUQ_ERR_LENGTH,
                  "tx_step %d", (int)s);
         FZ_CHECK(count <= cap, "tx_step wrote %zu frames into capacity %zu", count, cap);
@@ -315,7 +317,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&c, 0, sizeof c);
     c.extended = (b & 1U) != 0U;
     c.base = (b & 2U) ? (fz_u32(&in) & (c.extended ? 0x1FFFFFFFU : 0x7FFU)) : IMUQ_CAN_DEFAULT_BASE_ID;
-    c.cfg = imuq_can_rx_default_config();
+    c.cfg = imuq_can_rx_default_config;
     c.cfg.base_id = c.base;
     c.cfg.extended = c.extended != 0;
     c.cfg.node_mask = (b & 4U) ? fz_u16(&in) : 0xFFFFU;

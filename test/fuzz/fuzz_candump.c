@@ -14,7 +14,7 @@
  * fuzz-args: -max_len=512 */
 #include "fuzz_util.h"
 
-#include "transport.h"
+#include "transport/transport.h"
 
 static int fd_len_ok(unsigned len)
 {

@@ -51,6 +51,9 @@ typedef struct fzf_q30_ops {
     imuq_vec3_q30_t (*get_gravity)(const void *f);
     imuq_status_t (*get_linear_accel)(const void *f, imuq_vec3_q16_t acc, int32_t g,
                                       imuq_vec3_q16_t *sensor, imuq_vec3_q16_t *earth);
+    /* the status set_quaternion gives a (near) zero q: 0 means IMUQ_ERR_DEGENERATE (Madgwick);
+     * the robust filter answers IMUQ_ERR_RANGE, as its float version */
+    imuq_status_t set_quaternion_bad;
     uint8_t op[16]; /* fzf_action_t per op % 16 */
 } fzf_q30_ops_t;
 
@@ -239,7 +242,9 @@ static inline void fzf_q30_set_quaternion(const fzf_q30_ops_t *ops, void *f, fz_
     q.y = fzf_q30_i32(c);
     q.z = fzf_q30_i32(c);
     const imuq_status_t s = ops->set_quaternion(f, q);
-    FZ_CHECK(s == IMUQ_OK || s == IMUQ_ERR_DEGENERATE, "set_quaternion %d", (int)s);
+    const imuq_status_t bad =
+        ops->set_quaternion_bad == IMUQ_OK ? IMUQ_ERR_DEGENERATE : ops->set_quaternion_bad;
+    FZ_CHECK(s == IMUQ_OK || s == bad, "set_quaternion %d", (int)s);
     fzf_q30_check_q(ops, f, "set_quaternion");
 }
 

@@ -14,7 +14,7 @@
 
 #include <unistd.h>
 
-#include "imu_csv.h"
+#include "sim/imu_csv.h"
 
 static char g_path[512];
 

@@ -34,7 +34,7 @@ FZF_F32_FILTER(madgwick, madgwick_config)
 
 static imuq_status_t set_quaternion(void *f, imuq_quat_f32_t q)
 {
-    return imuq_madgwick_set_quaternion_f32(f, q);
+    return imuq_madgwick_set_quat_f32(f, q);
 }
 
 static imuq_status_t get_linear_accel(const void *f, imuq_vec3_f32_t acc, float g,

@@ -21,13 +21,13 @@
 static void madgwick_config(imuq_madgwick_config_q30_t *cfg, uint8_t b, fz_cursor_t *c)
 {
     if (b & 1U) {
-        cfg->beta = fzf_q30_i32(c);
+        cfg->beta_rad_s_q25 = fzf_q30_i32(c);
     }
     if (b & 2U) {
-        cfg->zeta = fzf_q30_i32(c);
+        cfg->zeta_rad_s2_q25 = fzf_q30_i32(c);
     }
     if (b & 4U) {
-        cfg->dt_max = fz_u32(c);
+        cfg->dt_max_s_uq32 = fz_u32(c);
         cfg->gyro_lsb_q37 = fzf_q30_i32(c);
     }
     cfg->earth = (imuq_earth_frame_t)((b >> 3) % 4U);    /* 3 is invalid */
@@ -38,7 +38,7 @@ FZF_Q30_FILTER(madgwick, madgwick_config)
 
 static imuq_status_t set_quaternion(void *f, imuq_quat_q30_t q)
 {
-    return imuq_madgwick_set_quaternion_q30(f, q);
+    return imuq_madgwick_set_quat_q30(f, q);
 }
 
 static imuq_status_t update_imu_raw(void *f, const int16_t gyr[3], const int16_t acc[3],

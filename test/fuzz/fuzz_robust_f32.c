@@ -30,16 +30,37 @@ static void robust_config(imuq_robust_config_f32_t *cfg, uint8_t b, fz_cursor_t 
     }
     if (b & 4U) {
         cfg->dt_max_s = fz_float(c);
+        cfg->bias_sigma_init_rad_s = fz_float(c);
+        cfg->bias_sigma_motion_rad_s = fz_float(c);
+        cfg->bias_forget_s = fz_float(c);
+        cfg->bias_acc_m_s2 = fz_float(c);
+        cfg->jerk_m_s3 = fz_float(c);
+        cfg->mag_new_field_rad = fz_float(c);
+        cfg->mag_reject_max_s = fz_float(c);
+        cfg->gyro_range_rad_s = fz_float(c);
+        cfg->clip_recover_s = fz_float(c);
     }
     cfg->earth = (imuq_earth_frame_t)((b >> 3) % 4U); /* 3 is invalid */
 }
 
 FZF_F32_FILTER(robust, robust_config)
 
-/* No set_quaternion and no linear acceleration getter: op 1 is an update too. */
+static imuq_status_t robust_fzf_set_quat(void *f, imuq_quat_f32_t q)
+{
+    return imuq_robust_set_quat_f32((imuq_robust_f32_t *)f, q);
+}
+
+static imuq_status_t robust_fzf_linear_accel(const void *f, imuq_vec3_f32_t acc, float g,
+                                             imuq_vec3_f32_t *sensor, imuq_vec3_f32_t *earth)
+{
+    return imuq_robust_get_linear_accel_f32((const imuq_robust_f32_t *)f, acc, g, sensor, earth);
+}
+
 static const fzf_f32_ops_t ops = {
     FZF_F32_OPS(robust, IMUQ_ROBUST_FLAG_REJECTED),
-    .op = {[0] = FZF_RESET, [2] = FZF_GETTERS}, /* others: update */
+    .set_quaternion = robust_fzf_set_quat,
+    .get_linear_accel = robust_fzf_linear_accel,
+    .op = {[0] = FZF_RESET, [1] = FZF_SET_QUAT, [2] = FZF_GETTERS}, /* others: update; getters include linear acceleration */
 };
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

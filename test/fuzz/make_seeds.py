@@ -173,8 +173,8 @@ def robust_q30():
         return bytes([op]) + b''.join(i32(x * 2 ** 25) for x in g) + \
             b''.join(i32(x * 65536) for x in a) + b''.join(i32(x * 65536) for x in m) + \
             bytes([1]) + struct.pack('<I', 21474836)
-    rest = b''.join(sample(0x12, (0.01, -0.02, 0), (0.1, 0.2, 9.81), (20, 3, -40)) for _ in range(40))
-    turn = b''.join(sample(0x13 if i % 2 else 0x12, (0.5, -1, 2), (1, 2, 9.5), (15, 10, -40)) for i in range(40))
+    rest = b''.join(sample(0x14, (0.01, -0.02, 0), (0.1, 0.2, 9.81), (20, 3, -40)) for _ in range(40))
+    turn = b''.join(sample(0x13 if i % 2 else 0x14, (0.5, -1, 2), (1, 2, 9.5), (15, 10, -40)) for i in range(40))
     return {'rest': bytes([0]) + rest, 'turn': bytes([0]) + turn,
             'misc': bytes([0]) + bytes([1, 0]) + rest[:300]}
 

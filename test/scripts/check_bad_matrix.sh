@@ -7,7 +7,8 @@
 # A column of a kind of bad input maps to a test-name suffix:
 #   NaN -> nan, +-Inf -> inf, zero... -> zero, denormal -> denormal, huge... / INT32... -> huge,
 #   non-unit... -> nonunit, aliasing -> alias, NULL -> null, dt -> dt.
-# Every cell of such a column that is not "n/a" needs `RUN_TEST(test_bad_<key>_<suffix>);` and
+# Every cell of such a column that is not "n/a" (nor "val" in the aliasing column: arguments by
+# value, which no test can break) needs `RUN_TEST(test_bad_<key>_<suffix>);` and
 # the definition `static void test_bad_<key>_<suffix>(void)` in test/<suite>.c. A table with no
 # kind column (CAN: one row per bad input) needs `test_bad_<key>` per row. The other way round,
 # every RUN_TEST(test_bad_...) of a test_bad_* suite must belong to a cell (no stray tests),
@@ -102,6 +103,8 @@ END {
             if (kind[i] == "") continue
             c = trim(cells[i])
             if (c == "n/a") continue
+            # "val": arguments by value, so aliasing cannot occur in C and no test could fail
+            if (kind[i] == "alias" && c == "val") continue
             if (c == "" || c ~ /TODO/) { fail(doc ":" lineno ": " key " " hdr[i] ": cell is empty or TODO"); continue }
             need(suite, "test_bad_" key "_" kind[i], doc ":" lineno)
         }

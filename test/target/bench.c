@@ -399,7 +399,72 @@ static void rq_one_marg(void)
 }
 #endif
 
+/* Null updates: the same signatures as the filters' updates, returning at once. Their
+ * windows measure the loop, the argument loads and the call and return, which the report
+ * subtracts to give the instructions of the update call alone (as the issue-20 peers were
+ * measured). */
+typedef struct {
+    uint32_t word;
+} null_state_t;
+static null_state_t g_null;
+__attribute__((noinline, noclone)) static int null_update_imu_f32(null_state_t *s, imuq_vec3_f32_t g,
+                                                                 imuq_vec3_f32_t a, float dt)
+{
+    __asm volatile("" : : "r"(s), "r"(&g), "r"(&a), "r"(&dt) : "memory");
+    return 0;
+}
+__attribute__((noinline, noclone)) static int null_update_marg_f32(null_state_t *s,
+                                                                  imuq_vec3_f32_t g,
+                                                                  imuq_vec3_f32_t a,
+                                                                  imuq_vec3_f32_t m, float dt)
+{
+    __asm volatile("" : : "r"(s), "r"(&g), "r"(&a), "r"(&m), "r"(&dt) : "memory");
+    return 0;
+}
+static void null_init(void) { g_null.word = 0U; }
+static void null_step(unsigned n) { (void)n; }
+static void null_window_imu_f32(void) { WINDOW(null_update_imu_f32(&g_null, g_ring[i_].g, g_ring[i_].a, DT_S)); }
+static void null_window_marg_f32(void)
+{
+    WINDOW(null_update_marg_f32(&g_null, g_ring[i_].g, g_ring[i_].a, g_ring[i_].m, DT_S));
+}
+static void null_one(void) {}
+#if IMUQ_BENCH_HAVE_MADGWICK_Q30 || IMUQ_BENCH_HAVE_ROBUST_Q30
+__attribute__((noinline, noclone)) static int null_update_imu_q30(null_state_t *s, imuq_vec3_q25_t g,
+                                                                 imuq_vec3_q16_t a, uint32_t dt)
+{
+    __asm volatile("" : : "r"(s), "r"(&g), "r"(&a), "r"(dt) : "memory");
+    return 0;
+}
+__attribute__((noinline, noclone)) static int null_update_marg_q30(null_state_t *s,
+                                                                  imuq_vec3_q25_t g,
+                                                                  imuq_vec3_q16_t a,
+                                                                  imuq_vec3_q16_t m, uint32_t dt)
+{
+    __asm volatile("" : : "r"(s), "r"(&g), "r"(&a), "r"(&m), "r"(dt) : "memory");
+    return 0;
+}
+static void null_window_imu_q30(void)
+{
+    WINDOW(null_update_imu_q30(&g_null, g_ring_q[i_].g, g_ring_q[i_].a, DT_Q32));
+}
+static void null_window_marg_q30(void)
+{
+    WINDOW(null_update_marg_q30(&g_null, g_ring_q[i_].g, g_ring_q[i_].a, g_ring_q[i_].m, DT_Q32));
+}
+#endif
+
 static const bench_case_t g_cases[] = {
+    {"null_f32_imu", &g_null, sizeof g_null, null_init, null_step, null_window_imu_f32, null_one,
+     NULL},
+    {"null_f32_marg", &g_null, sizeof g_null, null_init, null_step, null_window_marg_f32,
+     null_one, NULL},
+#if IMUQ_BENCH_HAVE_MADGWICK_Q30 || IMUQ_BENCH_HAVE_ROBUST_Q30
+    {"null_q30_imu", &g_null, sizeof g_null, null_init, null_step, null_window_imu_q30, null_one,
+     ring_to_q},
+    {"null_q30_marg", &g_null, sizeof g_null, null_init, null_step, null_window_marg_q30,
+     null_one, ring_to_q},
+#endif
 #if IMUQ_BENCH_HAVE_MADGWICK_F32
     {"madgwick_f32_imu", &g_mf, sizeof g_mf, mf_init, mf_step_imu, mf_window_imu, mf_one_imu, NULL},
     {"madgwick_f32_marg", &g_mf, sizeof g_mf, mf_init, mf_step_marg, mf_window_marg, mf_one_marg,

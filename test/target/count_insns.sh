@@ -8,7 +8,11 @@
 # (test/target/bench.c): a first, untraced run in a scratch directory warms up and saves;
 # the traced run restores the states and so traces only the measured updates.
 # Usage: count_insns.sh TARGET IMAGE.elf OUT.txt
-# OUT.txt: the image's output, then one line "count NAME INSTRUCTIONS" per window.
+# OUT.txt: the image's output, then per window one line "count NAME INSTRUCTIONS", one line
+# "slow NAME N" (VDIV.F32 and VSQRT.F32 executed: 14 cycles each on Cortex-M4F and M7) and
+# one line "fmac NAME N" (fused and chained multiply-accumulates VFMA/VFMS/VFNMA/VFNMS/VMLA/
+# VMLS/VNMLA/VNMLS: 3 cycles each on the Cortex-M4F, Cortex-M4 TRM table 7-1). Addresses are
+# compared as strings: awk would compare all-digit addresses such as 000944e0 as numbers.
 target=$1
 elf=$2
 out=$3
@@ -25,6 +29,15 @@ addr() {
 begin=$(addr imuq_bench_begin) || exit 2
 end=$(addr imuq_bench_end) || exit 2
 tmp=$(mktemp -d)
+# addresses of the multi-cycle FPU instructions, as the trace prints PCs (8 hex digits)
+case "$target" in
+rv32) : >"$tmp/slow"; : >"$tmp/fmac" ;;
+*)
+    od=${ARM_OBJDUMP:-arm-none-eabi-objdump}
+    $od -d "$elf" | awk '$1 ~ /^[0-9a-f]+:$/ && $0 ~ /\tv(div|sqrt)\.f32/ { a = $1; sub(/:$/, "", a); while (length(a) < 8) a = "0" a; print a }' >"$tmp/slow"
+    $od -d "$elf" | awk '$1 ~ /^[0-9a-f]+:$/ && $0 ~ /\tv(fma|fms|fnma|fnms|mla|mls|nmla|nmls)\.f32/ { a = $1; sub(/:$/, "", a); while (length(a) < 8) a = "0" a; print a }' >"$tmp/fmac"
+    ;;
+esac
 mkfifo "$tmp/trace"
 here=$(cd "$here" && pwd)
 case "$elf" in /*) ;; *) elf=$(pwd)/$elf ;; esac
@@ -35,13 +48,17 @@ sh "$here/run_qemu.sh" "$target" "$elf" >"$tmp/warmup.txt" 2>&1 || {
     tail -n 5 "$tmp/warmup.txt" >&2
     exit 1
 }
-awk -v b="$begin" -v e="$end" '
+awk -v b="x$begin" -v e="x$end" -v slowf="$tmp/slow" -v fmacf="$tmp/fmac" '
+    BEGIN {
+        while ((getline a < slowf) > 0) slow["x" a] = 1
+        while ((getline a < fmacf) > 0) fmac["x" a] = 1
+    }
     /^Trace/ {
         split($4, f, "/")
-        pc = f[2]
-        if (pc == b) { inwin = 1; n = 0 }
-        else if (pc == e && inwin) { print n; inwin = 0 }
-        if (inwin) n++
+        pc = "x" f[2]
+        if (pc == b) { inwin = 1; n = 0; ns = 0; nf = 0 }
+        else if (pc == e && inwin) { print n, ns, nf; inwin = 0 }
+        if (inwin) { n++; if (pc in slow) ns++; if (pc in fmac) nf++ }
     }' <"$tmp/trace" >"$tmp/counts" &
 awk_pid=$!
 IMUQ_QEMU_TIMEOUT=${IMUQ_QEMU_TIMEOUT:-600} sh "$here/run_qemu.sh" "$target" "$elf" \
@@ -49,7 +66,7 @@ IMUQ_QEMU_TIMEOUT=${IMUQ_QEMU_TIMEOUT:-600} sh "$here/run_qemu.sh" "$target" "$e
 rc=$?
 wait $awk_pid
 grep '^case ' "$out" | awk '{ print $2 }' >"$tmp/names"
-paste -d ' ' "$tmp/names" "$tmp/counts" | awk 'NF == 2 { print "count", $1, $2 }' >>"$out"
+paste -d ' ' "$tmp/names" "$tmp/counts" | awk 'NF == 4 { print "count", $1, $2; print "slow", $1, $3; print "fmac", $1, $4 }' >>"$out"
 rm -rf "$tmp"
 if grep -q ' warmed-up$' "$out"; then
     echo "count_insns.sh: the traced run did not restore every warm-up state" >&2

@@ -36,7 +36,36 @@ bench_field() { # FILE NAME FIELD(stack|sizeof)
         END { print (v == "") ? "-" : v }' "$1"
 }
 
-cases=$(for t in $btargets; do [ -f "$res/$t-O2.txt" ] && awk '$1 == "count" && $2 != "empty" { print $2 }' "$res/$t-O2.txt"; done | awk '!seen[$0]++')
+cases=$(for t in $btargets; do [ -f "$res/$t-O2.txt" ] && awk '$1 == "count" && $2 != "empty" && $2 !~ /^null_/ { print $2 }' "$res/$t-O2.txt"; done | awk '!seen[$0]++')
+
+# null case of a filter case: madgwick_f32_marg -> null_f32_marg
+null_of() { echo "$1" | sed -E 's/^(madgwick|robust)_/null_/'; }
+# net FILE NAME: (count(NAME) - count(null of NAME)) / K, one decimal
+net() {
+    [ -f "$1" ] || { echo "-"; return; }
+    awk -v n="$2" -v z="$(null_of "$2")" '
+        $1 == "bench" && $2 == "K" { k = $3 }
+        $1 == "count" && $2 == z { e = $3; hz = 1 }
+        $1 == "count" && $2 == n { c = $3; have = 1 }
+        END { if (have && hz && k > 0) printf "%.1f\n", (c - e) / k; else print "-" }' "$1"
+}
+# per_kind FILE NAME KIND(slow|fmac): executed per update, one decimal
+per_kind() {
+    [ -f "$1" ] || { echo "-"; return; }
+    awk -v n="$2" -v kind="$3" '
+        $1 == "bench" && $2 == "K" { k = $3 }
+        $1 == kind && $2 == n { c = $3; have = 1 }
+        END { if (have && k > 0) printf "%.1f\n", c / k; else print "-" }' "$1"
+}
+overhead() { # FILE NULLCASE: (count(null) - count(empty)) / K
+    [ -f "$1" ] || { echo "-"; return; }
+    awk -v n="$2" '
+        $1 == "bench" && $2 == "K" { k = $3 }
+        $1 == "count" && $2 == "empty" { e = $3 }
+        $1 == "count" && $2 == n { c = $3; have = 1 }
+        END { if (have && k > 0) printf "%.1f\n", (c - e) / k; else print "-" }' "$1"
+}
+addf() { awk -v a="$1" -v b="$2" -v m="$3" 'BEGIN { if (a == "-" || b == "-") print "-"; else printf "%.0f\n", a + m * b }'; }
 
 label() {
     case "$1" in
@@ -78,8 +107,9 @@ number below comes from a run on this machine; two runs give the same instructio
   image with \`qemu -singlestep -d exec,nochain\` (one trace line per executed instruction)
   and counts the instructions from entering \`imuq_bench_begin\` to entering
   \`imuq_bench_end\`; the count of an empty begin/end pair is subtracted, the rest divided by
-  ${k:-16}. The figure includes the call, the argument copies and the benchmark's loop (a few
-  instructions per update). These are instructions, not cycles.
+  ${k:-16}. The figure in the first table includes the call, the argument copies and the
+  benchmark's loop (the per-call overhead is measured and stated below); the second table
+  gives the update call alone and a cycle estimate.
 
 ## Instructions per filter update
 
@@ -103,17 +133,64 @@ echo
 echo "Targets: $(for t in $btargets; do printf '%s: %s; ' "$t" "$(desc "$t")"; done)"
 echo
 
+# ---- net instructions and cycle estimate ----------------------------------------------------
+cat <<EOF
+## The update call alone, and an M4F/M7 cycle estimate (-O2)
+
+"net": instructions of the update call alone: the window of a null update with the same
+signature (test/target/bench.c: a noinline function that returns at once, called the same
+way from the same loop) is subtracted, which removes the loop, the argument loads and the
+call and return. That overhead itself, per call on the M4F: $(overhead "$res/m4f-O2.txt" null_f32_imu) (float IMU), $(overhead "$res/m4f-O2.txt" null_f32_marg) (float MARG),
+$(overhead "$res/m4f-O2.txt" null_q30_imu) and $(overhead "$res/m4f-O2.txt" null_q30_marg) (fixed IMU and MARG) instructions; on the M0 $(overhead "$res/m0-O2.txt" null_f32_imu), $(overhead "$res/m0-O2.txt" null_f32_marg),
+$(overhead "$res/m0-O2.txt" null_q30_imu) and $(overhead "$res/m0-O2.txt" null_q30_marg). "VDIV+VSQRT": VDIV.F32 and VSQRT.F32 executed per update (the trace's
+PCs matched against the disassembly); each takes 14 cycles on the Cortex-M4F and M7, so
+"cycles" = net + 13 x (VDIV + VSQRT), the estimate the issue-20 peers were compared with.
+"fused MAC": VFMA/VFMS/VFNMA/VFNMS/VMLA/VMLS/VNMLA/VNMLS executed per update; the Cortex-M4
+TRM gives them 3 cycles (a VMUL or a VADD takes 1), so "cycles + MAC" adds 2 per fused MAC
+on the M4F. Loads, stores and branches count one cycle each (wait states and pipeline
+refills are not modelled).
+
+| filter update | M0 net | M4F net | M4F VDIV+VSQRT | M4F cycles | M4F fused MAC | M4F cycles + MAC | M7 net | M7 VDIV+VSQRT | M7 cycles |
+|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|
+EOF
+for c in $cases; do
+    n4=$(net "$res/m4f-O2.txt" "$c")
+    s4=$(per_kind "$res/m4f-O2.txt" "$c" slow)
+    f4=$(per_kind "$res/m4f-O2.txt" "$c" fmac)
+    c4=$(addf "$n4" "$s4" 13)
+    n7=$(net "$res/m7-O2.txt" "$c")
+    s7=$(per_kind "$res/m7-O2.txt" "$c" slow)
+    echo "| $(label "$c") | $(net "$res/m0-O2.txt" "$c") | $n4 | $s4 | $c4 | $f4 | $(addf "$c4" "$f4" 2) | $n7 | $s7 | $(addf "$n7" "$s7" 13) |"
+done
+echo
+if [ -s "$res/fwsize.md" ]; then
+    cat <<EOF
+## Flash footprint of a minimal firmware (-Os, --gc-sections)
+
+test/target/fw_size.sh links test/target/fw_size.c (a two-word vector table, a reset handler
+calling main, inputs from and outputs to volatile memory; no start files, no C library
+start-up) against the -Os library, libm, libc and libgcc with \`--gc-sections\`, for each
+filter: (a) calling only the MARG update, (b) init + IMU update + MARG update + get_quat.
+"flash total" is .text + .rodata + .data initialisers + unwind tables of the image; the
+columns split it by origin from the link map (libgcc: soft-float and integer helpers; libc:
+memcpy for struct copies; skeleton: the firmware's own vector table, reset and main).
+
+EOF
+    cat "$res/fwsize.md"
+    echo
+fi
+
 # ---- sizes ---------------------------------------------------------------------------------
 objsize() { # OBJ -> text+data+bss in bytes
     [ -f "$1" ] || { echo "-"; return; }
     arm-none-eabi-size "$1" | awk 'NR == 2 { print $1 + $2 + $3 }'
 }
-mods=$(ls "$o2"/m4f/obj/src/*.o 2>/dev/null | sed 's|.*/||; s|\.o$||' | sort)
+mods=$(ls "$o2"/m4f/obj/src/*/*.o 2>/dev/null | sed 's|.*/||; s|\.o$||' | sort)
 
 filter_os_size() { # TARGET MODULE: the module's objects (MODULE.o and MODULE_*.o) together
     tot=0
     have=0
-    for o in "$os/$1/obj/src/$2.o" "$os/$1/obj/src/$2"_*.o; do
+    for o in "$os/$1"/obj/src/*/"$2.o" "$os/$1"/obj/src/*/"$2"_*.o; do
         [ -f "$o" ] || continue
         tot=$((tot + $(objsize "$o")))
         have=1
@@ -121,7 +198,7 @@ filter_os_size() { # TARGET MODULE: the module's objects (MODULE.o and MODULE_*.
     if [ "$have" -eq 1 ]; then echo "$tot"; else echo "-"; fi
 }
 filter_objs() { # TARGET MODULE -> the object names summed by filter_os_size
-    for o in "$os/$1/obj/src/$2.o" "$os/$1/obj/src/$2"_*.o; do
+    for o in "$os/$1"/obj/src/*/"$2.o" "$os/$1"/obj/src/*/"$2"_*.o; do
         [ -f "$o" ] && printf '%s ' "$(basename "$o")"
     done | sed 's/ $//'
 }
@@ -141,6 +218,23 @@ mf_size=$(filter_os_size m4f madgwick_f32)
 mq_size=$(filter_os_size m0 madgwick_q30)
 sz_mf=$(awk '$1 == "imuq_madgwick_f32_t" { print $2 }' "$res/sizeof-m4f.txt" 2>/dev/null)
 sz_mq=$(awk '$1 == "imuq_madgwick_q30_t" { print $2 }' "$res/sizeof-m4f.txt" 2>/dev/null)
+fw() { # FILTER-LABEL CALLS-LABEL TARGET -> flash total from fwsize.md
+    awk -F'|' -v f="$1, $2" -v t="$3" '{ a = $2; b = $3; gsub(/^ +| +$/, "", a); gsub(/^ +| +$/, "", b);
+        if (a == f && b == t) { v = $4; gsub(/ /, "", v); print v } }' "$res/fwsize.md" 2>/dev/null
+}
+fw_mf_a_m4f=$(fw "Madgwick float32" "MARG update only" m4f)
+fw_mf_a_m0=$(fw "Madgwick float32" "MARG update only" m0)
+fw_mf_b_m4f=$(fw "Madgwick float32" "init + both updates + get_quat" m4f)
+fw_mf_b_m0=$(fw "Madgwick float32" "init + both updates + get_quat" m0)
+fw_mq_a_m0=$(fw "Madgwick Q1.30" "MARG update only" m0)
+fw_rf_a_m4f=$(fw "robust float32" "MARG update only" m4f)
+fw_rq_a_m0=$(fw "robust Q1.30" "MARG update only" m0)
+net_imu=$(net "$res/m4f-O2.txt" madgwick_f32_imu)
+net_marg=$(net "$res/m4f-O2.txt" madgwick_f32_marg)
+cyc_imu=$(addf "$net_imu" "$(per_kind "$res/m4f-O2.txt" madgwick_f32_imu slow)" 13)
+cyc_marg=$(addf "$net_marg" "$(per_kind "$res/m4f-O2.txt" madgwick_f32_marg slow)" 13)
+net_q_imu=$(net "$res/m0-O2.txt" madgwick_q30_imu)
+net_q_marg=$(net "$res/m0-O2.txt" madgwick_q30_marg)
 cat <<EOF
 ## The issue's targets (Madgwick filter)
 
@@ -155,12 +249,36 @@ cat <<EOF
 | float filter state (sizeof imuq_madgwick_f32_t), bytes | 64 | ${sz_mf:--} | $(check "${sz_mf:--}" 64) |
 | fixed filter state (sizeof imuq_madgwick_q30_t), bytes | 64 | ${sz_mq:--} | $(check "${sz_mq:--}" 64) |
 
-Peers, measured the same way by the issue (gcc 12.2.1 -O2 -fno-math-errno, 384-update
-warm-up): the classic Madgwick C code with sqrtf, float MARG on M4F 347 instructions, IMU 181;
-on M0 (float) MARG 29,286, IMU 15,435. x-io Fusion: MARG on M4F 255; on M0 16,622 (MARG),
-11,086 (IMU). The code sizes count the filter's own objects (text + data + bss); the functions
-it calls in other modules (quat_f32.o, fixed.o, ...) are in the per-module table below, and
-every module is built with -ffunction-sections, so a link keeps only what it calls.
+Issue 20 (flash, cycles): the firmware and cycle tables above and below.
+
+| target (issue 20) | limit | measured | verdict |
+|---|---:|---:|---|
+| Madgwick f32, MARG-only firmware, M4F, bytes | 1600 | ${fw_mf_a_m4f} | $(check "$fw_mf_a_m4f" 1600) |
+| Madgwick f32, MARG-only firmware, M0, bytes | 6500 | ${fw_mf_a_m0} | $(check "$fw_mf_a_m0" 6500) |
+| Madgwick f32, full firmware, M4F, bytes (1.3 x 1600) | 2080 | ${fw_mf_b_m4f} | $(check "$fw_mf_b_m4f" 2080) |
+| Madgwick f32, full firmware, M0, bytes (1.3 x 6500) | 8450 | ${fw_mf_b_m0} | $(check "$fw_mf_b_m0" 8450) |
+| Madgwick Q1.30, MARG-only firmware, M0, bytes | 3000 | ${fw_mq_a_m0} | $(check "$fw_mq_a_m0" 3000) |
+| robust f32, MARG-only firmware, M4F, bytes | 4500 | ${fw_rf_a_m4f} | $(check "$fw_rf_a_m4f" 4500) |
+| robust Q1.30, MARG-only firmware, M0, bytes | 8000 | ${fw_rq_a_m0} | $(check "$fw_rq_a_m0" 8000) |
+| Madgwick f32 IMU, M4F cycle estimate (Fusion 217) | 217 | ${cyc_imu} | $(check "$cyc_imu" 217) |
+| Madgwick f32 MARG, M4F cycle estimate (Fusion 290) | 290 | ${cyc_marg} | $(check "$cyc_marg" 290) |
+| Madgwick f32 IMU, M4F net instructions (128 + 10 %) | 141 | ${net_imu} | $(check "$net_imu" 141) |
+| Madgwick f32 MARG, M4F net instructions (197 + 10 %) | 217 | ${net_marg} | $(check "$net_marg" 217) |
+| Madgwick Q1.30 IMU, M0 net instructions | 1947 | ${net_q_imu} | $(check "$net_q_imu" 1947) |
+| Madgwick Q1.30 MARG, M0 net instructions | 2683 | ${net_q_marg} | $(check "$net_q_marg" 2683) |
+
+Peers, measured by issue 20 with one harness (gcc 12.2.1 -O2 -fno-math-errno, QEMU counts of
+the update call alone with a null-update window subtracted, 128 BROAD samples after 384
+warm-up; firmware -Os with --gc-sections): x-io Fusion (default build) M4F IMU / MARG 217 /
+290 instructions with no VDIV or VSQRT (so 217 / 290 cycles by the estimate), its
+FUSION_USE_NORMAL_SQRT build 199 / 264; on M0 (soft float) 10,280 / 15,787; MARG-only
+firmware 1,592 B on M4F and 5,504 B on M0. The classic Madgwick C code with sqrtf, copied
+without its \`volatile\` globals: M4F 119 / 217 instructions with 7 / 10 VDIV+VSQRT per
+update (so about 210 / 347 cycles), M0 15,776 / 28,201, MARG-only firmware 1,388 B (M4F) and
+7,480 B (M0); x-io's original with \`volatile\` globals: 213 / 412 instructions on M4F. (The
+figures 347 / 181 printed here before matched no build of that code.) Fusion is not in this
+tree, so these numbers are quoted, not re-measured. The per-module code sizes below count each
+object whole (text + data + bss); every module is built with -ffunction-sections, so a link keeps only what it calls.
 
 ## Code size per module (bytes: text + data + bss of the object)
 
@@ -173,7 +291,7 @@ for t in $stargets; do printf -- '---:|---:|'; done
 echo
 for m in $mods; do
     printf '| %s |' "$m"
-    for t in $stargets; do printf ' %s | %s |' "$(objsize "$os/$t/obj/src/$m.o")" "$(objsize "$o2/$t/obj/src/$m.o")"; done
+    for t in $stargets; do printf ' %s | %s |' "$(objsize "$os/$t"/obj/src/*/"$m.o")" "$(objsize "$o2/$t"/obj/src/*/"$m.o")"; done
     echo
 done
 echo
@@ -218,7 +336,7 @@ for c in $cases; do
     printf '| %s |' "$(label "$c")"
     for t in $btargets; do printf ' %s |' "$(bench_field "$res/$t-O2.txt" "$c" stack)"; done
     for t in m0 m4f; do
-        f=$(cat "$o2"/$t/obj/src/*.su 2>/dev/null | awk -F'\t' -v f="$fn" '{ n = split($1, a, ":"); if (a[n] == f) print $2 }' | head -n 1)
+        f=$(cat "$o2"/$t/obj/src/*/*.su 2>/dev/null | awk -F'\t' -v f="$fn" '{ n = split($1, a, ":"); if (a[n] == f) print $2 }' | head -n 1)
         printf ' %s |' "${f:--}"
     done
     echo

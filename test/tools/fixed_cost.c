@@ -2,7 +2,7 @@
  *
  * A bare-metal image for QEMU's micro:bit (built with the test/target support objects). Each
  * case calls one operation once between the noinline markers fx_cost_begin / fx_cost_end;
- * test/fixed_cost.sh traces the run (-singlestep -d exec,nochain) and counts the instructions
+ * test/tools/fixed_cost.sh traces the run (-singlestep -d exec,nochain) and counts the instructions
  * executed from entering fx_cost_begin to entering fx_cost_end (the marker's own return and
  * the call sequence add a few instructions, stated in the output). The inputs are typical
  * filter values (nearly unit quaternions, 2000 deg/s-range rates, 1 kHz steps). */

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Counts the Cortex-M0 instructions of each case of test/fixed_cost.c (see there).
+# Counts the Cortex-M0 instructions of each case of test/tools/fixed_cost.c (see there).
 # Usage: fixed_cost.sh IMAGE.elf   (prints "| case | instructions |" Markdown rows)
 elf=$1
 nm=${ARM_NM:-arm-none-eabi-nm}

@@ -2,7 +2,7 @@
  *
  *   imuq-fixed-report [--n N] [--doc FILE]
  *
- * Measures every operation of test/fixed_err.c over N random inputs (default 100000, fixed
+ * Measures every operation of test/util/fixed_err.c over N random inputs (default 100000, fixed
  * seeds) plus its boundary list against double references, prints a Markdown table, and with
  * --doc replaces the text between the FIXED-REPORT markers of FILE (written to FILE.tmp and
  * renamed, so a failed run never leaves a half-written file). Exit status 0 when every bound
@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fixed_err.h"
+#include "util/fixed_err.h"
 
 #define BEGIN_MARK "<!-- FIXED-REPORT:BEGIN -->"
 #define END_MARK "<!-- FIXED-REPORT:END -->"

@@ -194,6 +194,25 @@ static CORE_UNUSED double vdist_d(imuq_vec3_f32_t af, const double b[3])
     return sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+/* |got - exact| in float ulps of the exact value (the ulp of a subnormal is 2^-149) */
+static CORE_UNUSED double ulps_off(double got, double exact)
+{
+    int e;
+    double ulp;
+    (void)frexp(exact, &e); /* exact = m 2^e, m in [0.5, 1): ulp = 2^(e - 24) */
+    ulp = ldexp(1.0, e - 24);
+    if (ulp < ldexp(1.0, -149)) {
+        ulp = ldexp(1.0, -149);
+    }
+    return fabs(got - exact) / ulp;
+}
+
+/* random float of magnitude about 2^e (uniform in [-2^e, 2^e)) */
+static CORE_UNUSED float rng_scaled(rng_t *r, int e)
+{
+    return to_f32(ldexp(rng_u(r), e));
+}
+
 /* ---- building from reference rows -------------------------------------------------------- */
 static CORE_UNUSED imuq_quat_f32_t quat_at(const float *p)
 {

@@ -1,7 +1,7 @@
 /* Error measurement of the fixed-point path against double-precision references.
  *
  * Shared by the test suites (test/test_fixed.c, test/test_quat_q30.c), which assert each
- * operation's bound, and by the report tool (test/fixed_report.c, `make fixed-report`), which
+ * operation's bound, and by the report tool (test/tools/fixed_report.c, `make fixed-report`), which
  * prints the table written into docs/fixed-point.md. Each operation is measured over n random
  * inputs from a fixed-seed local PRNG plus its boundary list (INT32_MIN, INT32_MAX, 0, +/-1
  * LSB, values around each saturation point). Streaming statistics only: RAM stays small for
