@@ -9,6 +9,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "imuq/fixed_conv.h"
 #include "imuq/imuq.h"
 #include "imuq_test.h"
 #include "util/bad_input_util.h"
@@ -1014,6 +1015,68 @@ static void test_bad_madgwick_q30_linear_accel_huge(void)
     TEST_ASSERT_EQUAL_INT(INT32_MAX, s.z);
 }
 
+/* get_residual_q30 with a zero acc or mag: DEGENERATE, *out = 0 (not the old value) */
+static void test_bad_madgwick_q30_residual_zero(void)
+{
+    imuq_madgwick_q30_t f;
+    imuq_q16_t r = 77;
+    ready_q(&f, &imuq_madgwick_default_config_q30);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
+                          imuq_madgwick_get_residual_q30(&f, v16(0, 0, 0), k_mag_q, &r));
+    TEST_ASSERT_EQUAL_INT(0, r);
+    r = 77;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_DEGENERATE,
+                          imuq_madgwick_get_residual_q30(&f, k_acc_q, v16(0, 0, 0), &r));
+    TEST_ASSERT_EQUAL_INT(0, r);
+}
+
+/* INT32 extremes are directions like any other scale: the residual equals that of the same
+ * directions at unit scale, and the float filter's at the same estimate */
+static void test_bad_madgwick_q30_residual_huge(void)
+{
+    imuq_madgwick_q30_t f;
+    imuq_madgwick_f32_t g;
+    imuq_q16_t r_big = -1;
+    imuq_q16_t r_unit = -1;
+    float r_f = -1.0f;
+    ready_q(&f, &imuq_madgwick_default_config_q30);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_q30(
+                                       &f, v16(INT32_MAX, INT32_MIN, INT32_MAX),
+                                       v16(INT32_MIN, INT32_MIN, INT32_MAX), &r_big));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_get_residual_q30(
+                                       &f, v16(65536, -65536, 65536),
+                                       v16(-65536, -65536, 65536), &r_unit));
+    TEST_ASSERT_TRUE(r_big > 0 && r_big <= 321126); /* (0, 4.9] in Q15.16 */
+    TEST_ASSERT_TRUE(r_big - r_unit <= 4 && r_unit - r_big <= 4);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK,
+                          imuq_madgwick_init_f32(&g, &imuq_madgwick_default_config_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK,
+                          imuq_madgwick_set_quat_f32(&g, imuq_quat_q30_to_f32(
+                                                             imuq_madgwick_get_quat_q30(&f))));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK,
+                          imuq_madgwick_get_residual_f32(&g, v3(1.0f, -1.0f, 1.0f),
+                                                         v3(-1.0f, -1.0f, 1.0f), &r_f));
+    TEST_ASSERT_FLOAT_WITHIN(2e-4, (double)r_f, (double)r_big / 65536.0);
+}
+
+/* NULL self or out: ERR_NULL, *out = 0 when out is given; before init: NOT_INIT, *out = 0 */
+static void test_bad_madgwick_q30_residual_null(void)
+{
+    imuq_madgwick_q30_t f;
+    imuq_q16_t r = 77;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
+                          imuq_madgwick_get_residual_q30(NULL, k_acc_q, k_mag_q, &r));
+    TEST_ASSERT_EQUAL_INT(0, r);
+    ready_q(&f, &imuq_madgwick_default_config_q30);
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL,
+                          imuq_madgwick_get_residual_q30(&f, k_acc_q, k_mag_q, NULL));
+    memset(&f, 0, sizeof f);
+    r = 77;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT,
+                          imuq_madgwick_get_residual_q30(&f, k_acc_q, k_mag_q, &r));
+    TEST_ASSERT_EQUAL_INT(0, r);
+}
+
 static void test_bad_madgwick_q30_linear_accel_null(void)
 {
     imuq_madgwick_q30_t f;
@@ -1103,5 +1166,8 @@ int main(void)
     RUN_TEST(test_bad_madgwick_q30_linear_accel_zero);
     RUN_TEST(test_bad_madgwick_q30_linear_accel_huge);
     RUN_TEST(test_bad_madgwick_q30_linear_accel_null);
+    RUN_TEST(test_bad_madgwick_q30_residual_zero);
+    RUN_TEST(test_bad_madgwick_q30_residual_huge);
+    RUN_TEST(test_bad_madgwick_q30_residual_null);
     return imuq_test_end();
 }
