@@ -1,7 +1,7 @@
 /* Filter-update benchmark image for QEMU (make bench-target; test support, not library).
  *
  * For each filter that exists in this build (IMUQ_BENCH_HAVE_* from mk/target.mk), float
- * and fixed, IMU and MARG: init with the default config, 384 warm-up updates on a synthetic
+ * and fixed, IMU and MARG: init with the default config, WARMUP (2,500) updates on a synthetic
  * rotating-body signal (100 Hz, 0.6 rad/s about a tilted axis, gravity and an ENU magnetic
  * field with small deterministic noise), then IMUQ_BENCH_K updates between the marker
  * functions imuq_bench_begin() and imuq_bench_end(). test/target/count_insns.sh counts the
@@ -39,7 +39,13 @@
 #ifndef IMUQ_BENCH_K
 #define IMUQ_BENCH_K 16
 #endif
-#define WARMUP 384
+/* Samples before the counted window: past every filter's start-up, so that the counts are of
+ * the steady state. The robust filter's motion bias updates start once its tilt low-pass has
+ * settled (init_s + 2 tau_acc = 7 s with the defaults) and its heading bias update once the
+ * heading's growing memory has reached tau_heading (2 tau_heading = 20 s); 25 s at 100 Hz is
+ * past both. (With 384 samples the window fell inside the start-up and left out the three
+ * Kalman updates, about a quarter of the steady-state cost.) */
+#define WARMUP 2500
 #define DT_S 0.01f
 
 int main(void);
