@@ -185,6 +185,12 @@ typedef struct imuq_robust_f32 {
     float ref_e;      ///< Evidence for the reference field, 0..1.
     float clip_t;     ///< s: remaining clip-recovery time.
     float t;          ///< s: time since start-up (saturates at init_s + tau_acc_s).
+    float bk_t;       ///< s: time in the current bias-update block.
+    float bk_w;       ///< s: block sum of the tilt-measurement weights.
+    float bk_e[2];    ///< rad/s s: block sums of the weighted tilt innovations (earth x, y).
+    float bk_hw;      ///< s: block sum of the heading-measurement weights.
+    float bk_he;      ///< rad/s s: block sum of the weighted heading innovations.
+    float bk_h[3];    ///< s: block sum of the weighted vertical rows of R.
     imuq_robust_params_f32_t par; ///< From the validated config.
     uint32_t flags;   ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t rejected; ///< Samples rejected since init/reset (saturates).

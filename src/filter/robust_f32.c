@@ -30,6 +30,8 @@
 #define ACC_MIN_SQ 1e-6f
 /* sin^2(0.6 deg): a field closer than this to vertical carries no heading. */
 #define MAG_HORIZ_MIN_SQ 1.0966e-4f
+/* s: the bias measurement updates run once per this much time (bias_block) */
+#define BIAS_BLOCK_S 0.1f
 
 const imuq_robust_config_f32_t imuq_robust_default_config_f32 = {
     .tau_acc_s = 3.0f,
@@ -351,6 +353,15 @@ static void reset_state(imuq_robust_f32_t *s)
     s->rl_ok = 0u;
     s->flags = 0u;
     s->rejected = 0u;
+    s->bk_t = 0.0f;
+    s->bk_w = 0.0f;
+    s->bk_hw = 0.0f;
+    s->bk_he = 0.0f;
+    for (int i = 0; i < 3; ++i) {
+        s->bk_h[i] = 0.0f;
+    }
+    s->bk_e[0] = 0.0f;
+    s->bk_e[1] = 0.0f;
 }
 
 imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_config_f32_t *cfg)
@@ -443,26 +454,30 @@ static void sym_mul(const float p[6], const float h[3], float out[3])
     out[2] = FMA(p[5], h[2], FMA(p[4], h[1], p[2] * h[0]));
 }
 
-/* One scalar measurement y = h . b + noise of variance r (sequential updates with a diagonal
- * measurement covariance equal the joint update). The innovation is clipped to the bias
- * clip, so one wild sample cannot throw the estimate. */
-static void bias_update1(imuq_robust_f32_t *s, const float h[3], float innov, float r)
+/* One scalar measurement of the bias in integrated form: per sample, y = h . b + noise of
+ * variance r / w (w: the sample's weight in seconds, dt or dt times a field weight); a block of
+ * samples with the same row h carries the information W / r, W = sum w, and the weighted
+ * innovation sum E = sum w (y - h . b^). The update is then K = P h W / (h P h W + r),
+ * b^ += K E / W, P -= K (P h)^T: one update per block equals the per-sample sequential updates
+ * while h and P change little within the block. */
+static void bias_update1(imuq_robust_f32_t *s, const float h[3], float e_sum, float w_sum,
+                         float r)
 {
     float ph[3];
     sym_mul(s->bias_p, h, ph);
-    const float sv = FMA(ph[2], h[2], FMA(ph[1], h[1], FMA(ph[0], h[0], r)));
+    const float sv = FMA(w_sum, FMA(ph[2], h[2], FMA(ph[1], h[1], ph[0] * h[0])), r);
     if (!(sv > 0.0f)) {
         return;
     }
     const float inv = 1.0f / sv;
-    const float k0 = ph[0] * inv;
-    const float k1 = ph[1] * inv;
-    const float k2 = ph[2] * inv;
-    const float e = s->par.bias_max > 0.0f ? clampf(innov, s->par.bias_max) : innov;
-    s->bias[0] = FMA(k0, e, s->bias[0]);
-    s->bias[1] = FMA(k1, e, s->bias[1]);
-    s->bias[2] = FMA(k2, e, s->bias[2]);
-    /* P -= k (P h)^T, symmetric */
+    const float ke = e_sum * inv;
+    s->bias[0] = FMA(ph[0], ke, s->bias[0]);
+    s->bias[1] = FMA(ph[1], ke, s->bias[1]);
+    s->bias[2] = FMA(ph[2], ke, s->bias[2]);
+    /* P -= k (P h)^T, symmetric, k = P h W / sv */
+    const float k0 = ph[0] * w_sum * inv;
+    const float k1 = ph[1] * w_sum * inv;
+    const float k2 = ph[2] * w_sum * inv;
     s->bias_p[0] = FMA(-k0, ph[0], s->bias_p[0]);
     s->bias_p[1] = FMA(-k0, ph[1], s->bias_p[1]);
     s->bias_p[2] = FMA(-k0, ph[2], s->bias_p[2]);
@@ -484,6 +499,20 @@ static void bias_clip(imuq_robust_f32_t *s)
     s->bias_p[0] = s->bias_p[0] > 0.0f ? s->bias_p[0] : 0.0f;
     s->bias_p[3] = s->bias_p[3] > 0.0f ? s->bias_p[3] : 0.0f;
     s->bias_p[5] = s->bias_p[5] > 0.0f ? s->bias_p[5] : 0.0f;
+}
+
+/* Empties the block sums (start, reset, set_quat, and after each block). */
+static void bias_block_clear(imuq_robust_f32_t *s)
+{
+    s->bk_t = 0.0f;
+    s->bk_w = 0.0f;
+    s->bk_hw = 0.0f;
+    s->bk_he = 0.0f;
+    for (int i = 0; i < 3; ++i) {
+        s->bk_h[i] = 0.0f;
+    }
+    s->bk_e[0] = 0.0f;
+    s->bk_e[1] = 0.0f;
 }
 
 /* Rest detection and the rest bias update; returns the flags it sets. */
@@ -692,14 +721,22 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float
     if (at_rest || !(c->bias_r_motion > 0.0f) || s->clip_t > 0.0f || s->t < c->settle_s) {
         return fl;
     }
-    const float inv_dt = 1.0f / dt;
     /* noise-aware: the correction rate is the noisier the more linear acceleration the
-     * accelerometer carries (its deviation from the rest low-pass, a band-limited measure) */
-    const float r = c->bias_r_motion * inv_dt * FMA(dev_a2, c->inv_bias_acc_sq, 1.0f);
-    /* a drift R (b - b^) about earth x is undone by a correction of the opposite sign */
-    bias_update1(s, &s->rl_y[0], -cx * inv_dt, r);
-    bias_update1(s, &s->rl_y[3], -cy * inv_dt, r);
-    bias_clip(s);
+     * accelerometer carries (its deviation from the rest low-pass, a band-limited measure):
+     * the sample's weight is dt / (1 + dev^2 / bias_acc^2). The innovation -c / dt, clipped to
+     * bias_max, enters the block sums as w (-c / dt). */
+    const float inv_f = 1.0f / FMA(dev_a2, c->inv_bias_acc_sq, 1.0f);
+    const float w = dt * inv_f;
+    float ex = -cx * inv_f;
+    float ey = -cy * inv_f;
+    if (c->bias_max > 0.0f) {
+        const float lim = c->bias_max * w;
+        ex = clampf(ex, lim);
+        ey = clampf(ey, lim);
+    }
+    s->bk_e[0] += ex;
+    s->bk_e[1] += ey;
+    s->bk_w += w;
     return fl | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
 }
 
@@ -838,13 +875,48 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
      * (start-up, a new field) still pulls the heading in, the correction is that initial
      * error, not a drift */
     if (bias_ok && c->bias_r_motion > 0.0f && wt > 0.0f && kn <= kh) {
-        /* the heading correction rate corr / dt undoes a vertical drift R_z (b - b^) */
+        /* the heading correction rate corr / dt undoes a vertical drift R_z (b - b^); weight
+         * dt wt, row R_z weighted into the block's mean row */
         float h[3];
         rot_row2(q6, h);
-        bias_update1(s, h, -corr / dt, c->bias_r_head / (dt * wt));
-        bias_clip(s);
+        const float wh = dt * wt;
+        float e = -corr * wt;
+        if (c->bias_max > 0.0f) {
+            e = clampf(e, c->bias_max * wh);
+        }
+        s->bk_he += e;
+        s->bk_hw += wh;
+        for (int i = 0; i < 3; ++i) {
+            s->bk_h[i] = FMA(wh, h[i], s->bk_h[i]);
+        }
     }
     return fl;
+}
+
+/* The bias measurement updates run once per block of BIAS_BLOCK_S: the samples' information
+ * is summed (bias_update1) and applied in one update per measurement row: the tilt rows of the
+ * low-passed rotation (which change slowly by construction; taken at the block's end) and the
+ * weighted mean of the vertical row of the heading updates. A block is time, not a count of
+ * samples: below 1 / BIAS_BLOCK_S every sample is its own block. */
+static void bias_block(imuq_robust_f32_t *s, float dt)
+{
+    s->bk_t += dt;
+    if (s->bk_t < BIAS_BLOCK_S) {
+        return;
+    }
+    if (s->bk_w > 0.0f) {
+        bias_update1(s, &s->rl_y[0], s->bk_e[0], s->bk_w, s->par.bias_r_motion);
+        bias_update1(s, &s->rl_y[3], s->bk_e[1], s->bk_w, s->par.bias_r_motion);
+    }
+    if (s->bk_hw > 0.0f) {
+        const float inv = 1.0f / s->bk_hw;
+        const float h[3] = {s->bk_h[0] * inv, s->bk_h[1] * inv, s->bk_h[2] * inv};
+        bias_update1(s, h, s->bk_he, s->bk_hw, s->par.bias_r_head);
+    }
+    if (s->bk_w > 0.0f || s->bk_hw > 0.0f) {
+        bias_clip(s);
+    }
+    bias_block_clear(s);
 }
 
 // NOLINTNEXTLINE(readability-function-cognitive-complexity): the bad-input contract of both updates in one place (docs/reliability.md)
@@ -920,6 +992,7 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
             fl |= IMUQ_ROBUST_FLAG_IMU_ONLY;
         }
     }
+    bias_block(self, dt);
     if (self->t < self->par.settle_s) {
         self->t += dt;
     }
@@ -1021,6 +1094,7 @@ imuq_status_t imuq_robust_set_quat_f32(imuq_robust_f32_t *self, imuq_quat_f32_t 
         self->t = self->par.init_s; /* an orientation is given: no initial alignment */
     }
     self->rl_ok = 0u;
+    bias_block_clear(self);
     self->mag_n = 0u;
     self->flags |= IMUQ_ROBUST_FLAG_INITIALISED;
     return IMUQ_OK;

@@ -8,6 +8,8 @@
 #include <stddef.h>
 
 #define ONE_Q30 ((int32_t)0x40000000)
+/* Q12.20 s: the bias measurement updates run once per 0.1 s (bias_block) */
+#define BIAS_BLOCK_T 104858u
 #define TWO_PI_Q29 ((int64_t)3373259426) /* round(2 pi 2^29) */
 #define SQRT2_Q30 ((int64_t)1518500250)
 #define SQRT_HALF_Q30 ((int32_t)759250125)
@@ -655,6 +657,21 @@ static uint64_t var_to_pf(uint64_t v_q50, unsigned pf)
     return mul_pow2_sat(v_q50, 1u, (int)pf - 50);
 }
 
+/* Empties the bias-update block sums (start, reset, set_quat, after each block). */
+static void bias_block_clear(imuq_robust_q30_t *s)
+{
+    s->bk_t = 0u;
+    s->bk_w = 0u;
+    s->bk_hw = 0u;
+    s->bk_he = 0;
+    for (int i = 0; i < 3; ++i) {
+        s->bk_h[i] = 0;
+    }
+    s->bk_e[0] = 0;
+    s->bk_e[1] = 0;
+    s->bk_reserved = 0u;
+}
+
 static void reset_state(imuq_robust_q30_t *s)
 {
     for (int i = 0; i < 3; ++i) {
@@ -703,6 +720,7 @@ static void reset_state(imuq_robust_q30_t *s)
     s->lp_kp = 0;
     s->lp_ke_m = 0;
     s->lp_ke_sh = 0u;
+    bias_block_clear(s);
 }
 
 static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q30_t *cfg)
@@ -1277,22 +1295,22 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     if (at_rest || c->bias_r_motion == 0u || s->clip_t > 0u || s->t < c->settle) {
         return fl;
     }
-    /* noise density times (1 + |acc - rest low-pass|^2 / bias_acc^2), Q16 factor */
+    /* the sample's weight dt / f, f = 1 + |acc - rest low-pass|^2 / bias_acc^2 (Q16), and
+     * the innovation -c (LP[R b^] = LP[R] b^, as the float filter) times 1 / f, clipped to
+     * bias_max times the weight: into the block sums (bias_block) */
     const uint64_t f = 65536u + ((umul64(dev_a2, c->inv_bias_acc_sq)) >> 20);
-    const uint64_t r = mul_pow2_sat(c->bias_r_motion, f > (uint64_t)INT32_MAX ? (uint32_t)INT32_MAX : (uint32_t)f, -16);
-    /* innovation times dt: -c (LP[R b^] = LP[R] b^, as the float filter), clipped to
-     * bias_max dt */
-    const int32_t bmdt = mul_dt(c->bias_max, dt);
+    const uint32_t inv_f = UINT32_MAX / (f > (uint64_t)INT32_MAX ? (uint32_t)INT32_MAX : (uint32_t)f);
+    const uint32_t dtw = (uint32_t)(umul64(dt, inv_f) >> 16);
+    const int32_t bmdt = mul_dt(c->bias_max, dtw);
     const int32_t c01[2] = {cx, cy};
     for (int j = 0; j < 2; ++j) {
-        const int32_t *h = &s->rl_y[(size_t)3u * (size_t)j];
-        int32_t e = sat32(-(int64_t)c01[j]);
+        int32_t e = mulq(sat32(-(int64_t)c01[j]), (int32_t)inv_f, 16);
         if (c->bias_max > 0) {
             e = clamp_abs(e, bmdt);
         }
-        bias_update1(s, h, e, dt, r);
+        s->bk_e[j] = sat32((int64_t)s->bk_e[j] + e);
     }
-    bias_clip(s);
+    s->bk_w = add_sat_u32(s->bk_w, dtw);
     return fl | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
 }
 
@@ -1464,10 +1482,42 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         }
         const uint32_t dtw = (uint32_t)(umul64(dt, (uint32_t)wt) >> 30);
         const int32_t e_dtw = mulq(sat32(2 * (int64_t)e29), wt, 30);
-        bias_update1(s, h, e_dtw, dtw, c->bias_r_head);
-        bias_clip(s);
+        /* into the block sums, the vertical row weighted by dtw (Q1.30 s) */
+        s->bk_he = sat32((int64_t)s->bk_he + e_dtw);
+        s->bk_hw = add_sat_u32(s->bk_hw, dtw);
+        for (int i = 0; i < 3; ++i) {
+            s->bk_h[i] = sat32((int64_t)s->bk_h[i] + (mul64su(h[i], dtw) >> 32));
+        }
     }
     return fl;
+}
+
+/* The bias measurement updates once per block of BIAS_BLOCK_T (as the float filter's
+ * bias_block): the tilt rows of the low-passed rotation at the block's end, and the weighted
+ * mean of the heading updates' vertical rows (sum / weight: one reciprocal per block). */
+static void bias_block(imuq_robust_q30_t *s, uint32_t dt_t)
+{
+    s->bk_t = add_sat_u32(s->bk_t, dt_t);
+    if (s->bk_t < BIAS_BLOCK_T) {
+        return;
+    }
+    if (s->bk_w > 0u) {
+        bias_update1(s, &s->rl_y[0], s->bk_e[0], s->bk_w, s->par.bias_r_motion);
+        bias_update1(s, &s->rl_y[3], s->bk_e[1], s->bk_w, s->par.bias_r_motion);
+    }
+    if (s->bk_hw > 0u) {
+        int e;
+        const uint32_t m = recip(s->bk_hw, &e);
+        int32_t h[3];
+        for (int i = 0; i < 3; ++i) {
+            h[i] = shift_sat32(mul64su(s->bk_h[i], m), e - 32);
+        }
+        bias_update1(s, h, s->bk_he, s->bk_hw, s->par.bias_r_head);
+    }
+    if (s->bk_w > 0u || s->bk_hw > 0u) {
+        bias_clip(s);
+    }
+    bias_block_clear(s);
 }
 
 static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_vec3_q16_t acc,
@@ -1536,6 +1586,7 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
             fl |= IMUQ_ROBUST_FLAG_IMU_ONLY;
         }
     }
+    bias_block(self, k.dt_t);
     if (self->t < c->settle) {
         self->t = add_sat_u32(self->t, k.dt_t);
     }
@@ -1662,6 +1713,7 @@ imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t 
         self->t = 1u;
     }
     self->rl_ok = 0u;
+    bias_block_clear(self);
     self->mag_n = 0u;
     self->flags |= IMUQ_ROBUST_FLAG_INITIALISED;
     return IMUQ_OK;

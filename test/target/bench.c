@@ -181,7 +181,7 @@ typedef struct {
     void (*prepare)(void);    /* after the ring is ready (fixed point: convert it) */
 } bench_case_t;
 
-#define BLOB_MAX 1024U
+#define BLOB_MAX 2048U
 static unsigned char g_blob[BLOB_MAX];
 
 static unsigned pack(const bench_case_t *c, int out)
