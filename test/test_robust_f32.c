@@ -603,7 +603,7 @@ static double bias_in_motion_run(bool marg, double seconds)
 
 static void test_bias_StartInMotion9D_ConvergesWithoutRest(void)
 {
-    /* Issue 13 asks for < 0.05 deg/s within 60 s; this filter gets 0.077 at 60 s and 0.035 at
+    /* Issue 13 asks for < 0.05 deg/s within 60 s; this filter gets 0.081 at 60 s and 0.037 at
      * 120 s here (docs/robust-filter.md, "Bias in motion"). The test pins the convergence:
      * error well below the 0.87 deg/s start after 60 s, and falling. */
     const double e60 = bias_in_motion_run(true, 60.0);
