@@ -190,7 +190,8 @@ typedef struct imuq_robust_f32 {
     float bk_e[2];    ///< rad/s s: block sums of the weighted tilt innovations (earth x, y).
     float bk_hw;      ///< s: block sum of the heading-measurement weights.
     float bk_he;      ///< rad/s s: block sum of the weighted heading innovations.
-    float bk_h[3];    ///< s: block sum of the weighted vertical rows of R.
+    imuq_quat_f32_t bk_q; ///< s: block sum of q(t) dt (the block's mean rotation).
+    float bk_qt;      ///< s: time summed in bk_q.
     imuq_robust_params_f32_t par; ///< From the validated config.
     uint32_t flags;   ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t rejected; ///< Samples rejected since init/reset (saturates).

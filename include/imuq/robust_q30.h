@@ -157,13 +157,17 @@ typedef struct imuq_robust_q30 {
     uint32_t flags;       ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t lp_dt;       ///< UQ0.32 s: the dt of the cached low-pass gains (0: none).
     int32_t lp_kp;        ///< Cached low-pass gain k_p, Q1.30.
-    uint32_t bk_t;        ///< Q12.20 s in the current bias-update block.
+    uint32_t bk_t;        ///< UQ0.32 s in the current bias-update block.
     uint32_t bk_w;        ///< UQ0.32 s: block sum of the tilt-measurement weights.
     int32_t bk_e[2];      ///< Q1.30 rad: block sums of the weighted tilt innovations (x, y).
     uint32_t bk_hw;       ///< UQ0.32 s: block sum of the heading-measurement weights.
     int32_t bk_he;        ///< Q1.30 rad: block sum of the weighted heading innovations.
-    int32_t bk_h[3];      ///< Q1.30 s: block sum of the weighted vertical rows of R.
-    uint32_t bk_reserved; ///< 0 (keeps the struct free of padding before par).
+    int32_t bk_q[4];      ///< Q1.30 s: block sum of q(t) dt (the block's mean rotation).
+    uint32_t bk_qt;       ///< UQ0.32 s: time summed in bk_q.
+    uint32_t gk_dt;       ///< UQ0.32 s: the dt of the cached gains below (0: none).
+    int32_t gk_k1[4];     ///< Cached first-order gains dt / tau, Q1.30 (rest, bias, ref, heading).
+    uint32_t gk_dt_t;     ///< Cached dt, Q12.20 s.
+    uint32_t gk_dt_t16;   ///< Cached dt, Q16.16 s.
     imuq_robust_params_q30_t par; ///< From the validated config.
     uint32_t rejected;    ///< Rejected samples (saturates).
     int32_t lp_ke_m;      ///< Cached k_e = lp_ke_m 2^-lp_ke_sh.

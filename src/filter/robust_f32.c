@@ -357,11 +357,10 @@ static void reset_state(imuq_robust_f32_t *s)
     s->bk_w = 0.0f;
     s->bk_hw = 0.0f;
     s->bk_he = 0.0f;
-    for (int i = 0; i < 3; ++i) {
-        s->bk_h[i] = 0.0f;
-    }
     s->bk_e[0] = 0.0f;
     s->bk_e[1] = 0.0f;
+    s->bk_q = (imuq_quat_f32_t){0.0f, 0.0f, 0.0f, 0.0f};
+    s->bk_qt = 0.0f;
 }
 
 imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_config_f32_t *cfg)
@@ -508,11 +507,13 @@ static void bias_block_clear(imuq_robust_f32_t *s)
     s->bk_w = 0.0f;
     s->bk_hw = 0.0f;
     s->bk_he = 0.0f;
-    for (int i = 0; i < 3; ++i) {
-        s->bk_h[i] = 0.0f;
-    }
     s->bk_e[0] = 0.0f;
     s->bk_e[1] = 0.0f;
+    s->bk_q.w = 0.0f;
+    s->bk_q.x = 0.0f;
+    s->bk_q.y = 0.0f;
+    s->bk_q.z = 0.0f;
+    s->bk_qt = 0.0f;
 }
 
 /* Rest detection and the rest bias update; returns the flags it sets. */
@@ -700,21 +701,24 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float
     const imuq_quat_f32_t q6 = qmul(s->qa, s->qg);
     *q6_out = q6;
     if (!lp_ran) {
-        s->rl_ok = 0u; /* restart the rotation low-passes with the tilt low-pass */
+        /* restart the rotation low-passes with the tilt low-pass */
+        s->rl_ok = 0u;
+        s->bk_q = (imuq_quat_f32_t){0.0f, 0.0f, 0.0f, 0.0f};
+        s->bk_qt = 0.0f;
+        s->bk_e[0] = 0.0f;
+        s->bk_e[1] = 0.0f;
+        s->bk_w = 0.0f;
         return fl;
     }
-    float r6[6];
-    rot_rows01(q6, r6);
+    /* the rotation's mean over the block (low-passed at the block rate in bias_block: a
+     * boxcar before the block-rate sampling, so no rotation frequency aliases to zero) */
+    s->bk_q.w = FMA(dt, q6.w, s->bk_q.w);
+    s->bk_q.x = FMA(dt, q6.x, s->bk_q.x);
+    s->bk_q.y = FMA(dt, q6.y, s->bk_q.y);
+    s->bk_q.z = FMA(dt, q6.z, s->bk_q.z);
+    s->bk_qt += dt;
     if (s->rl_ok == 0u) {
-        for (int i = 0; i < 6; ++i) {
-            s->rl_y[i] = r6[i];
-            s->rl_p[i] = 0.0f;
-        }
-        s->rl_ok = 1u;
-        return fl;
-    }
-    for (int i = 0; i < 6; ++i) {
-        lp2_step_x(k_e, k_p, &s->rl_y[i], &s->rl_p[i], r6[i]);
+        return fl; /* the rows start at this block's end */
     }
     /* no motion updates while the tilt low-pass still settles from its start (a start in
      * motion leaves a tilt error that decays with tau_acc: it would read as bias) */
@@ -876,9 +880,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
      * error, not a drift */
     if (bias_ok && c->bias_r_motion > 0.0f && wt > 0.0f && kn <= kh) {
         /* the heading correction rate corr / dt undoes a vertical drift R_z (b - b^); weight
-         * dt wt, row R_z weighted into the block's mean row */
-        float h[3];
-        rot_row2(q6, h);
+         * dt wt; the row R_z is that of the block's mean rotation (bias_block) */
         const float wh = dt * wt;
         float e = -corr * wt;
         if (c->bias_max > 0.0f) {
@@ -886,9 +888,6 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
         }
         s->bk_he += e;
         s->bk_hw += wh;
-        for (int i = 0; i < 3; ++i) {
-            s->bk_h[i] = FMA(wh, h[i], s->bk_h[i]);
-        }
     }
     return fl;
 }
@@ -904,13 +903,45 @@ static void bias_block(imuq_robust_f32_t *s, float dt)
     if (s->bk_t < BIAS_BLOCK_S) {
         return;
     }
+    /* the random walk of the block's duration (nothing between reads the covariance but the
+     * rest blend, which moves it towards a target anyway) */
+    bias_predict(s, s->bk_t);
+    /* the block's mean rotation (the current one if the tilt low-pass did not run) */
+    imuq_quat_f32_t qm = qmul(s->qa, s->qg);
+    const float n2 = FMA(s->bk_q.z, s->bk_q.z,
+                         FMA(s->bk_q.y, s->bk_q.y, FMA(s->bk_q.x, s->bk_q.x, s->bk_q.w * s->bk_q.w)));
+    if (s->bk_qt > 0.0f && n2 > 0.0f) {
+        const float inv = 1.0f / IMUQ_SQRTF(n2);
+        qm.w = s->bk_q.w * inv;
+        qm.x = s->bk_q.x * inv;
+        qm.y = s->bk_q.y * inv;
+        qm.z = s->bk_q.z * inv;
+        /* rows 0, 1 of R of the block's mean rotation, through the tilt low-pass at the
+         * block's duration */
+        float r6[6];
+        rot_rows01(qm, r6);
+        if (s->rl_ok == 0u) {
+            for (int i = 0; i < 6; ++i) {
+                s->rl_y[i] = r6[i];
+                s->rl_p[i] = 0.0f;
+            }
+            s->rl_ok = 1u;
+        } else {
+            float k_e;
+            float k_p;
+            lp2_gains(s->par.half_wc, s->bk_qt, &k_e, &k_p);
+            for (int i = 0; i < 6; ++i) {
+                lp2_step_x(k_e, k_p, &s->rl_y[i], &s->rl_p[i], r6[i]);
+            }
+        }
+    }
     if (s->bk_w > 0.0f) {
         bias_update1(s, &s->rl_y[0], s->bk_e[0], s->bk_w, s->par.bias_r_motion);
         bias_update1(s, &s->rl_y[3], s->bk_e[1], s->bk_w, s->par.bias_r_motion);
     }
     if (s->bk_hw > 0.0f) {
-        const float inv = 1.0f / s->bk_hw;
-        const float h[3] = {s->bk_h[0] * inv, s->bk_h[1] * inv, s->bk_h[2] * inv};
+        float h[3];
+        rot_row2(qm, h);
         bias_update1(s, h, s->bk_he, s->bk_hw, s->par.bias_r_head);
     }
     if (s->bk_w > 0.0f || s->bk_hw > 0.0f) {
@@ -969,7 +1000,6 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
     } else {
         /* no clipping */
     }
-    bias_predict(self, dt);
     float dev_a2 = 0.0f;
     const uint32_t rest_fl = rest_step(self, dt, g, a, acc_ok, &dev_a2);
     fl |= rest_fl;

@@ -8,8 +8,8 @@
 #include <stddef.h>
 
 #define ONE_Q30 ((int32_t)0x40000000)
-/* Q12.20 s: the bias measurement updates run once per 0.1 s (bias_block) */
-#define BIAS_BLOCK_T 104858u
+/* UQ0.32 s: the bias measurement updates run once per 0.1 s (bias_block) */
+#define BIAS_BLOCK_T 429496730u
 #define TWO_PI_Q29 ((int64_t)3373259426) /* round(2 pi 2^29) */
 #define SQRT2_Q30 ((int64_t)1518500250)
 #define SQRT_HALF_Q30 ((int32_t)759250125)
@@ -664,12 +664,12 @@ static void bias_block_clear(imuq_robust_q30_t *s)
     s->bk_w = 0u;
     s->bk_hw = 0u;
     s->bk_he = 0;
-    for (int i = 0; i < 3; ++i) {
-        s->bk_h[i] = 0;
+    for (int i = 0; i < 4; ++i) {
+        s->bk_q[i] = 0;
     }
+    s->bk_qt = 0u;
     s->bk_e[0] = 0;
     s->bk_e[1] = 0;
-    s->bk_reserved = 0u;
 }
 
 static void reset_state(imuq_robust_q30_t *s)
@@ -721,6 +721,12 @@ static void reset_state(imuq_robust_q30_t *s)
     s->lp_ke_m = 0;
     s->lp_ke_sh = 0u;
     bias_block_clear(s);
+    s->gk_dt = 0u; /* no gains cached (dt 0 is never accepted) */
+    for (int i = 0; i < 4; ++i) {
+        s->gk_k1[i] = 0;
+    }
+    s->gk_dt_t = 0u;
+    s->gk_dt_t16 = 0u;
 }
 
 static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q30_t *cfg)
@@ -1272,25 +1278,27 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     int32_t cx;
     int32_t cy;
     tilt_step(s, &cx, &cy);
-    /* bias in motion: rows 0, 1 of R(q_a q_g) and R b through the tilt low-pass */
-    int32_t q6[4];
-    int32_t r6[6];
-    qmul_coarse(s->qa, s->qg, q6);
-    rot_rows(q6, r6, false);
+    /* bias in motion: the rotation's mean over the block, whose rows 0, 1 go through the tilt
+     * low-pass at the block rate (bias_block) */
     if (!lp_ran) {
         s->rl_ok = 0u;
-        return fl;
-    }
-    if (s->rl_ok == 0u) {
-        for (int i = 0; i < 6; ++i) {
-            s->rl_y[i] = r6[i];
-            s->rl_p[i] = 0;
+        for (int i = 0; i < 4; ++i) {
+            s->bk_q[i] = 0;
         }
-        s->rl_ok = 1u;
+        s->bk_qt = 0u;
+        s->bk_e[0] = 0;
+        s->bk_e[1] = 0;
+        s->bk_w = 0u;
         return fl;
     }
-    for (int i = 0; i < 6; ++i) {
-        lp_step_x(&g, &s->rl_y[i], &s->rl_p[i], r6[i]);
+    int32_t q6[4];
+    qmul_coarse(s->qa, s->qg, q6);
+    for (int i = 0; i < 4; ++i) {
+        s->bk_q[i] = sat32((int64_t)s->bk_q[i] + asr64(mul64su(q6[i], dt), 32));
+    }
+    s->bk_qt = add_sat_u32(s->bk_qt, dt);
+    if (s->rl_ok == 0u) {
+        return fl; /* the rows start at this block's end */
     }
     if (at_rest || c->bias_r_motion == 0u || s->clip_t > 0u || s->t < c->settle) {
         return fl;
@@ -1474,20 +1482,15 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     if (bias_ok && c->bias_r_motion > 0u && wt > 0 && kn <= kh) {
         /* the heading correction rate corr / dt undoes a vertical drift; innovation -corr / dt
          * clipped to bias_max, in the integrated form times dt w */
-        int32_t h[6];
-        rot_rows(q6, h, true);
         int32_t e29 = -corr;
         if (c->bias_max > 0) {
             e29 = clamp_abs(e29, asr32(mul_dt(c->bias_max, dt), 1));
         }
         const uint32_t dtw = (uint32_t)(umul64(dt, (uint32_t)wt) >> 30);
         const int32_t e_dtw = mulq(sat32(2 * (int64_t)e29), wt, 30);
-        /* into the block sums, the vertical row weighted by dtw (Q1.30 s) */
+        /* into the block sums; the vertical row is that of the block's mean rotation */
         s->bk_he = sat32((int64_t)s->bk_he + e_dtw);
         s->bk_hw = add_sat_u32(s->bk_hw, dtw);
-        for (int i = 0; i < 3; ++i) {
-            s->bk_h[i] = sat32((int64_t)s->bk_h[i] + (mul64su(h[i], dtw) >> 32));
-        }
     }
     return fl;
 }
@@ -1495,23 +1498,44 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
 /* The bias measurement updates once per block of BIAS_BLOCK_T (as the float filter's
  * bias_block): the tilt rows of the low-passed rotation at the block's end, and the weighted
  * mean of the heading updates' vertical rows (sum / weight: one reciprocal per block). */
-static void bias_block(imuq_robust_q30_t *s, uint32_t dt_t)
+static void bias_block(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
 {
-    s->bk_t = add_sat_u32(s->bk_t, dt_t);
+    s->bk_t = add_sat_u32(s->bk_t, dt);
     if (s->bk_t < BIAS_BLOCK_T) {
         return;
+    }
+    bias_predict(s, s->bk_t); /* the random walk of the block's duration */
+    /* the block's mean rotation (the current one if the tilt low-pass did not run) */
+    int32_t qm[4];
+    qmul_coarse(s->qa, s->qg, qm);
+    int32_t qb[4] = {s->bk_q[0], s->bk_q[1], s->bk_q[2], s->bk_q[3]};
+    if (s->bk_qt > 0u && unitize(qb, 4)) {
+        for (int i = 0; i < 4; ++i) {
+            qm[i] = qb[i];
+        }
+        int32_t r6[6];
+        rot_rows(qm, r6, false);
+        if (s->rl_ok == 0u) {
+            for (int i = 0; i < 6; ++i) {
+                s->rl_y[i] = r6[i];
+                s->rl_p[i] = 0;
+            }
+            s->rl_ok = 1u;
+        } else {
+            lp_gains_t g;
+            lp_gains(s->par.half_wc_q24, s->bk_qt, &g);
+            for (int i = 0; i < 6; ++i) {
+                lp_step_x(&g, &s->rl_y[i], &s->rl_p[i], r6[i]);
+            }
+        }
     }
     if (s->bk_w > 0u) {
         bias_update1(s, &s->rl_y[0], s->bk_e[0], s->bk_w, s->par.bias_r_motion);
         bias_update1(s, &s->rl_y[3], s->bk_e[1], s->bk_w, s->par.bias_r_motion);
     }
     if (s->bk_hw > 0u) {
-        int e;
-        const uint32_t m = recip(s->bk_hw, &e);
-        int32_t h[3];
-        for (int i = 0; i < 3; ++i) {
-            h[i] = shift_sat32(mul64su(s->bk_h[i], m), e - 32);
-        }
+        int32_t h[6];
+        rot_rows(qm, h, true);
         bias_update1(s, h, s->bk_he, s->bk_hw, s->par.bias_r_head);
     }
     if (s->bk_w > 0u || s->bk_hw > 0u) {
@@ -1538,8 +1562,24 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
         return IMUQ_ERR_RANGE;
     }
     const imuq_robust_params_q30_t *c = &self->par;
+    /* the dt-dependent gains: computed again only when dt changes (fixed-rate sampling, the
+     * usual case, pays for them once) */
     gains_t k;
-    make_gains(c, dt, &k);
+    if (dt != self->gk_dt) {
+        make_gains(c, dt, &k);
+        for (int i = 0; i < 4; ++i) {
+            self->gk_k1[i] = k.k1[i];
+        }
+        self->gk_dt_t = k.dt_t;
+        self->gk_dt_t16 = k.dt_t16;
+        self->gk_dt = dt;
+    } else {
+        for (int i = 0; i < 4; ++i) {
+            k.k1[i] = self->gk_k1[i];
+        }
+        k.dt_t = self->gk_dt_t;
+        k.dt_t16 = self->gk_dt_t16;
+    }
     const int32_t g30[3] = {shl_sat(gyr.x, 5), shl_sat(gyr.y, 5), shl_sat(gyr.z, 5)};
     const int32_t a20[3] = {shl_sat(acc.x, 4), shl_sat(acc.y, 4), shl_sat(acc.z, 4)};
     uint64_t an2 = 0u;
@@ -1564,7 +1604,6 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
     } else {
         /* no clipping */
     }
-    bias_predict(self, dt);
     uint32_t dev_a2 = 0u;
     const uint32_t rest_fl = rest_step(self, &k, dt, g30, a20, acc_ok, &dev_a2);
     fl |= rest_fl;
@@ -1586,7 +1625,7 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
             fl |= IMUQ_ROBUST_FLAG_IMU_ONLY;
         }
     }
-    bias_block(self, k.dt_t);
+    bias_block(self, dt);
     if (self->t < c->settle) {
         self->t = add_sat_u32(self->t, k.dt_t);
     }
