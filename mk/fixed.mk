@@ -15,16 +15,23 @@ $(BUILD)/bin/imuq-fixed-report: test/tools/fixed_report.c $(IMUQ_TEST_UTIL_LIB) 
 fixed-report: $(BUILD)/bin/imuq-fixed-report
 	$(BUILD)/bin/imuq-fixed-report --doc docs/fixed-point.md
 
-# The Cortex-M0 multiply-by-parts path of src/math/fixed_internal.h, tested on the host: both
-# suites (and test_bad_fixed) rebuilt with IMUQ_FIXED_TEST_MUL_BY_PARTS (and UBSan) into build/fixed-parts.
+# The Cortex-M0 multiply-by-parts path of src/math/fixed_internal.h (fx_umul64, fx_mulq),
+# tested on the host: the fixed-point core and filter suites and their bad-input suites rebuilt
+# with IMUQ_FIXED_TEST_MUL_BY_PARTS (and UBSan) into build/fixed-parts.
 .PHONY: fixed-parts-test
 fixed-parts-test:
 	$(MAKE) BUILD=$(BUILD)/fixed-parts EXTRA_CFLAGS="-DIMUQ_FIXED_TEST_MUL_BY_PARTS -fsanitize=undefined -fno-sanitize-recover=all" \
 	    EXTRA_LDFLAGS=-fsanitize=undefined $(BUILD)/fixed-parts/test/test_fixed $(BUILD)/fixed-parts/test/test_quat_q30 \
-	    $(BUILD)/fixed-parts/test/test_bad_fixed
+	    $(BUILD)/fixed-parts/test/test_bad_fixed $(BUILD)/fixed-parts/test/test_madgwick_q30 \
+	    $(BUILD)/fixed-parts/test/test_robust_q30 $(BUILD)/fixed-parts/test/test_bad_filter \
+	    $(BUILD)/fixed-parts/test/test_bad_robust
 	$(BUILD)/fixed-parts/test/test_fixed
 	$(BUILD)/fixed-parts/test/test_quat_q30
 	$(BUILD)/fixed-parts/test/test_bad_fixed
+	$(BUILD)/fixed-parts/test/test_madgwick_q30
+	$(BUILD)/fixed-parts/test/test_robust_q30
+	$(BUILD)/fixed-parts/test/test_bad_filter
+	$(BUILD)/fixed-parts/test/test_bad_robust
 
 # Cortex-M0 instruction counts of the fixed-point operations under QEMU (micro:bit), linked
 # with the on-target support objects of mk/target.mk (issue 7) and the fixed-path sources

@@ -15,32 +15,11 @@
 #define SQRT_HALF_Q30 ((int32_t)759250125)
 
 /* ---- integer helpers --------------------------------------------------------------------- */
-/* floor(x / 2^n): the one signed arithmetic shift of the fixed-point code (fixed_internal.h,
- * where its MISRA 10.1 deviation is documented). */
+/* Shifts, rounding, saturation and the 32 x 32 -> 64 products are the math layer's
+ * (fixed_internal.h: one multiply rule per core; one SMULL on ARMv7-M, four MULS on ARMv6-M). */
 static inline int32_t asr(int32_t x, unsigned n)
 {
     return fx_asr32(x, n);
-}
-
-static inline int64_t asr64(int64_t x, unsigned n)
-{
-    return fx_asr64(x, n);
-}
-
-/* round(x / 2^n), n >= 1, for |x| well inside the type (all callers: |x| < 2^62). The half
- * is formed unsigned and named before the conversion (MISRA 10.1, 10.8). */
-static inline int64_t rshr64(int64_t x, unsigned n)
-{
-    const unsigned s = n - 1u;
-    const uint64_t half = (uint64_t)1u << s;
-    return asr64(x + (int64_t)half, n);
-}
-
-static inline int32_t rshr(int32_t x, unsigned n)
-{
-    const unsigned s = n - 1u;
-    const uint32_t half = (uint32_t)1u << s;
-    return asr(x + (int32_t)half, n);
 }
 
 /* round(a b / 2^14), round(a b / 2^15) for |a b| < 2^31 - 2^14 */
@@ -52,45 +31,6 @@ static inline int32_t mul14(int32_t a, int32_t b)
 static inline int32_t mul15(int32_t a, int32_t b)
 {
     return asr(a * b + 0x4000, 15);
-}
-
-/* Exact a * b for int32 a, b, from four 16 x 16 products: 32-bit MULS only, no call (on
- * ARMv6-M the compiler's 64-bit product is a call to __aeabi_lmul, ~50 instructions).
- * a = ah 2^16 + al with al in [0, 2^16): |ah bh| <= 2^30, |ah bl| < 2^31, al bl < 2^32. */
-static inline int64_t smul64(int32_t a, int32_t b)
-{
-    /* every partial product is named before it is widened (MISRA 10.8: the 32-bit products
-     * are the point, so the casts must not move inside them) */
-    const int32_t ah = asr(a, 16);
-    const int32_t bh = asr(b, 16);
-    const uint32_t alu = (uint32_t)a & 0xFFFFu;
-    const uint32_t blu = (uint32_t)b & 0xFFFFu;
-    const int32_t al = (int32_t)alu;
-    const int32_t bl = (int32_t)blu;
-    const int32_t m1 = ah * bl;
-    const int32_t m2 = bh * al;
-    const int32_t hh = ah * bh;
-    const uint32_t ll = alu * blu;
-    const int64_t mid = (int64_t)m1 + (int64_t)m2;
-    return (int64_t)hh * 4294967296 + mid * 65536 + (int64_t)ll;
-}
-
-/* Exact a * b for int32 a and uint32 b (same method; bh is unsigned here: |ah bh| and
- * |ah bl| <= 2^15 (2^16 - 1) < 2^31, and bh al < 2^32 is formed in uint32). */
-static inline int64_t smulu64(int32_t a, uint32_t b)
-{
-    const int32_t ah = asr(a, 16);
-    const uint32_t bhu = b >> 16;
-    const uint32_t alu = (uint32_t)a & 0xFFFFu;
-    const uint32_t blu = b & 0xFFFFu;
-    const int32_t bh = (int32_t)bhu;
-    const int32_t bl = (int32_t)blu;
-    const int32_t m1 = ah * bl;
-    const uint32_t m2 = bhu * alu;
-    const int32_t hh = ah * bh;
-    const uint32_t ll = alu * blu;
-    const int64_t mid = (int64_t)m1 + (int64_t)m2;
-    return (int64_t)hh * 4294967296 + mid * 65536 + (int64_t)ll;
 }
 
 /* round(a b / 2^30) within 2 LSB, in 32-bit arithmetic, for |a| < 1.75 2^30 (a Q1.30
@@ -106,11 +46,6 @@ static inline int32_t mulq30s(int32_t a, int32_t b)
     const int32_t al = (int32_t)alu;
     const int32_t bl = (int32_t)blu;
     return ah * bh + asr(ah * bl + 0x4000, 15) + asr(al * bh + 0x4000, 15);
-}
-
-static inline int32_t sat32(int64_t x)
-{
-    return (x > INT32_MAX) ? INT32_MAX : (x < INT32_MIN) ? INT32_MIN : (int32_t)x;
 }
 
 /* ---- state helpers ----------------------------------------------------------------------- */

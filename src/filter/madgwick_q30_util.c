@@ -68,9 +68,9 @@ void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a1
 static imuq_vec3_q25_t gyro_from_raw(const imuq_madgwick_q30_t *self, const int16_t *g)
 {
     imuq_vec3_q25_t r;
-    r.x = sat32(rshr64(smul64(g[0], self->gyro_lsb_q37), 12));
-    r.y = sat32(rshr64(smul64(g[1], self->gyro_lsb_q37), 12));
-    r.z = sat32(rshr64(smul64(g[2], self->gyro_lsb_q37), 12));
+    r.x = fx_sat32(fx_rshr64_lim(fx_mul64_inl(g[0], self->gyro_lsb_q37), 12));
+    r.y = fx_sat32(fx_rshr64_lim(fx_mul64_inl(g[1], self->gyro_lsb_q37), 12));
+    r.z = fx_sat32(fx_rshr64_lim(fx_mul64_inl(g[2], self->gyro_lsb_q37), 12));
     return r;
 }
 

@@ -66,128 +66,13 @@ const imuq_robust_config_q30_t imuq_robust_default_config_q30 = {
 };
 
 /* ---- integer helpers --------------------------------------------------------------------
- * The hot path avoids library calls: on ARMv6-M (Cortex-M0) a 64-bit product is a call to
- * __aeabi_lmul (64 x 64 bits, ~40 instructions) and imuq_rshr_i64 a call as well; the inline
- * forms below cost a third of that. */
-static int32_t sat32(int64_t x)
-{
-    return x > INT32_MAX ? INT32_MAX : (x < INT32_MIN ? INT32_MIN : (int32_t)x);
-}
-
-/* |a| as uint32 (INT32_MIN gives 2^31) */
-static inline uint32_t uabs32(int32_t a)
-{
-    return a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
-}
-
-/* exact a * b for uint32 operands */
-static inline uint64_t umul64(uint32_t a, uint32_t b)
-{
-#if defined(__ARM_ARCH_6M__)
-    /* four 16 x 16 -> 32 MULS (ARMv6-M has no long multiply) */
-    const uint32_t al = a & 0xFFFFu;
-    const uint32_t ah = a >> 16;
-    const uint32_t bl = b & 0xFFFFu;
-    const uint32_t bh = b >> 16;
-    const uint32_t ll = al * bl;
-    const uint32_t m1 = al * bh;
-    const uint32_t m2 = ah * bl;
-    uint32_t hi = ah * bh;
-    const uint32_t lo1 = ll + (m1 << 16);
-    hi += (m1 >> 16) + (lo1 < ll ? 1u : 0u);
-    const uint32_t lo2 = lo1 + (m2 << 16);
-    hi += (m2 >> 16) + (lo2 < lo1 ? 1u : 0u);
-    return ((uint64_t)hi << 32) | lo2;
-#else
-    return (uint64_t)a * b;
-#endif
-}
-
-/* exact a * b for int32 operands (|result| <= 2^62) */
-static inline int64_t mul64(int32_t a, int32_t b)
-{
-    const int64_t r = (int64_t)umul64(uabs32(a), uabs32(b));
-    return (a < 0) != (b < 0) ? -r : r;
-}
-
-/* exact a * b for an int32 and a uint32 (|result| < 2^63) */
-static inline int64_t mul64su(int32_t a, uint32_t b)
-{
-    const int64_t r = (int64_t)umul64(uabs32(a), b);
-    return a < 0 ? -r : r;
-}
-
-/* floor(x / 2^n): the one signed arithmetic shift of the fixed-point code (fixed_internal.h,
- * where its MISRA 10.1 deviation is documented). */
-static inline int64_t asr64(int64_t x, unsigned n)
-{
-    return fx_asr64(x, n);
-}
-
-static inline int32_t asr32(int32_t x, unsigned n)
-{
-    return fx_asr32(x, n);
-}
-
-/* round(x / 2^n) (ties up) for |x| < 2^62, 1 <= n <= 62 */
-static inline int64_t rsh64(int64_t x, unsigned n)
-{
-    const unsigned s = n - 1u;
-    const uint64_t half = (uint64_t)1u << s;
-    return asr64(x + (int64_t)half, n);
-}
-
-/* round(a * b / 2^n), saturated to int32. Exact where the core has a 32 x 32 -> 64 multiply.
- * On ARMv6-M (no long multiply: a 64-bit product is a call to __aeabi_lmul) it is built from
- * four 16 x 16 -> 32 MULS in 32-bit arithmetic, |error| <= 1 LSB, for 18 <= n <= 31 (other n
- * take the exact path). */
-static inline int32_t mulq(int32_t a, int32_t b, unsigned n)
-{
-#if defined(__ARM_ARCH_6M__)
-    if (n >= 18u && n <= 31u) {
-        const int32_t ah = asr32(a, 16);
-        const int32_t bh = asr32(b, 16);
-        const uint32_t alu = (uint32_t)a & 0xFFFFu;
-        const uint32_t blu = (uint32_t)b & 0xFFFFu;
-        const int32_t al = (int32_t)alu;
-        const int32_t bl = (int32_t)blu;
-        /* a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl. The middle terms in units of 2^17:
-         * each half is below 2^30 and (al bl) / 2^17 below 2^15, so the sum fits int32. */
-        const int32_t mid = asr32(ah * bl, 1) + asr32(al * bh, 1) +
-                            (int32_t)(((uint32_t)al * (uint32_t)bl) >> 17);
-        const unsigned k = n - 17u;
-        const uint32_t rbit = ((uint32_t)mid >> (k - 1u)) & 1u; /* rounding bit */
-        const int32_t lo = asr32(mid, k) + (int32_t)rbit;
-        const int32_t hh = ah * bh; /* |hh| <= 2^30 */
-        const uint32_t limu = 0x3FFFFFFFu >> (31u - n); /* hh 2^(32-n) within int32 */
-        const int32_t lim = (int32_t)limu;
-        if (hh > lim || hh < -lim) {
-            return hh > 0 ? INT32_MAX : INT32_MIN;
-        }
-        const uint32_t scale = (uint32_t)1u << (32u - n);
-        const int32_t hi = hh * (int32_t)scale;
-        if (lo > 0 && hi > INT32_MAX - lo) {
-            return INT32_MAX;
-        }
-        if (lo < 0 && hi < INT32_MIN - lo) {
-            return INT32_MIN;
-        }
-        return hi + lo;
-    }
-#endif
-    return sat32(rsh64(mul64(a, b), n));
-}
-
-/* round(x / 2^n), saturated to int32 */
-static inline int32_t rsh32(int64_t x, unsigned n)
-{
-    return sat32(rsh64(x, n));
-}
-
+ * Products, shifts and saturation are the math layer's (fixed_internal.h: one multiply rule
+ * per core, its inline forms on the hot path, fx_mulq for the products of two fixed-point
+ * numbers); what follows is specific to this filter. */
 static int32_t shl_sat(int32_t x, unsigned n)
 {
     const uint32_t p = (uint32_t)1u << n; /* n <= 5 */
-    return sat32(mul64(x, (int32_t)p));
+    return fx_sat32(fx_mul64_inl(x, (int32_t)p));
 }
 
 static int64_t iabs64(int64_t x)
@@ -206,10 +91,10 @@ static void qmul(const int32_t a[4], const int32_t b[4], int32_t out[4])
     const int32_t b1 = b[1];
     const int32_t b2 = b[2];
     const int32_t b3 = b[3];
-    out[0] = sat32((int64_t)mulq(a0, b0, 30) - mulq(a1, b1, 30) - mulq(a2, b2, 30) - mulq(a3, b3, 30));
-    out[1] = sat32((int64_t)mulq(a0, b1, 30) + mulq(a1, b0, 30) + mulq(a2, b3, 30) - mulq(a3, b2, 30));
-    out[2] = sat32((int64_t)mulq(a0, b2, 30) - mulq(a1, b3, 30) + mulq(a2, b0, 30) + mulq(a3, b1, 30));
-    out[3] = sat32((int64_t)mulq(a0, b3, 30) + mulq(a1, b2, 30) - mulq(a2, b1, 30) + mulq(a3, b0, 30));
+    out[0] = fx_sat32((int64_t)fx_mulq(a0, b0, 30) - fx_mulq(a1, b1, 30) - fx_mulq(a2, b2, 30) - fx_mulq(a3, b3, 30));
+    out[1] = fx_sat32((int64_t)fx_mulq(a0, b1, 30) + fx_mulq(a1, b0, 30) + fx_mulq(a2, b3, 30) - fx_mulq(a3, b2, 30));
+    out[2] = fx_sat32((int64_t)fx_mulq(a0, b2, 30) - fx_mulq(a1, b3, 30) + fx_mulq(a2, b0, 30) + fx_mulq(a3, b1, 30));
+    out[3] = fx_sat32((int64_t)fx_mulq(a0, b3, 30) + fx_mulq(a1, b2, 30) - fx_mulq(a2, b1, 30) + fx_mulq(a3, b0, 30));
 }
 
 /* v / |v| in Q1.30 for an int32 vector of any format (n components); false if zero. */
@@ -218,15 +103,15 @@ static bool unitize(int32_t *v, int n)
     uint64_t n2 = 0u;
     int e;
     for (int i = 0; i < n; ++i) {
-        n2 += umul64(uabs32(v[i]), uabs32(v[i]));
+        n2 += fx_umul64_inl(fx_uabs32(v[i]), fx_uabs32(v[i]));
     }
     if (n2 == 0u) {
         return false;
     }
     const uint32_t m = imuq_rsqrt_u64(n2, &e); /* 1/sqrt(n2) = m 2^-30 2^-e, m <= 2^31 */
     for (int i = 0; i < n; ++i) {
-        const int64_t p = (int64_t)umul64(uabs32(v[i]), m);
-        const int32_t r = rsh32(p, (unsigned)e);
+        const int64_t p = (int64_t)fx_umul64_inl(fx_uabs32(v[i]), m);
+        const int32_t r = fx_rshr_sat32(p, (unsigned)e);
         v[i] = v[i] < 0 ? -r : r;
     }
     return true;
@@ -237,13 +122,13 @@ static bool unitize(int32_t *v, int n)
  * otherwise exactly; zero becomes the identity. */
 static void qnormalize(int32_t q[4])
 {
-    const int64_t n2 = (int64_t)mulq(q[0], q[0], 30) + mulq(q[1], q[1], 30) +
-                       mulq(q[2], q[2], 30) + mulq(q[3], q[3], 30);
+    const int64_t n2 = (int64_t)fx_mulq(q[0], q[0], 30) + fx_mulq(q[1], q[1], 30) +
+                       fx_mulq(q[2], q[2], 30) + fx_mulq(q[3], q[3], 30);
     const int64_t d = n2 - ONE_Q30;
     if (iabs64(d) < P2_20_I64) {
-        const int32_t f = (int32_t)(ONE_Q30 - asr64(d, 1));
+        const int32_t f = (int32_t)(ONE_Q30 - fx_asr64(d, 1));
         for (int i = 0; i < 4; ++i) {
-            q[i] = mulq(q[i], f, 30);
+            q[i] = fx_mulq(q[i], f, 30);
         }
     } else if (!unitize(q, 4)) {
         q[0] = ONE_Q30;
@@ -263,10 +148,10 @@ static inline int32_t mul15(int32_t q15, int32_t v)
 {
     const int32_t lim = P2_15;
     const int32_t q = q15 > lim ? lim : (q15 < -lim ? -lim : q15);
-    const int32_t vh = asr32(v, 16); /* |vh| < 2^14 */
+    const int32_t vh = fx_asr32(v, 16); /* |vh| < 2^14 */
     const uint32_t vlu = (uint32_t)v & 0xFFFFu;
     const int32_t vl = (int32_t)vlu;
-    return q * vh * 2 + asr32(q * vl + 16384, 15);
+    return q * vh * 2 + fx_asr32(q * vl + 16384, 15);
 }
 
 static inline int32_t clamp27(int32_t v)
@@ -282,10 +167,10 @@ static inline int32_t clamp27(int32_t v)
  * |t_i| <= 2 sqrt(3) 2^27 < 2^30 and every sum below stays under 2^27 + 3 2^29 < 2^31. */
 static void qrotate(const int32_t q[4], const int32_t v[3], int32_t out[3])
 {
-    const int32_t w = rsh32(q[0], 15);
-    const int32_t x = rsh32(q[1], 15);
-    const int32_t y = rsh32(q[2], 15);
-    const int32_t z = rsh32(q[3], 15);
+    const int32_t w = fx_rshr_sat32(q[0], 15);
+    const int32_t x = fx_rshr_sat32(q[1], 15);
+    const int32_t y = fx_rshr_sat32(q[2], 15);
+    const int32_t z = fx_rshr_sat32(q[3], 15);
     const int32_t vx = clamp27(v[0]);
     const int32_t vy = clamp27(v[1]);
     const int32_t vz = clamp27(v[2]);
@@ -302,14 +187,14 @@ static void qrotate(const int32_t q[4], const int32_t v[3], int32_t out[3])
  * magnetometer (qrotate rounds it to Q1.15 anyway). Sixteen 16 x 16 MULS. */
 static void qmul_coarse(const int32_t a[4], const int32_t b[4], int32_t out[4])
 {
-    const int32_t a0 = rsh32(a[0], 15);
-    const int32_t a1 = rsh32(a[1], 15);
-    const int32_t a2 = rsh32(a[2], 15);
-    const int32_t a3 = rsh32(a[3], 15);
-    const int32_t b0 = rsh32(b[0], 15);
-    const int32_t b1 = rsh32(b[1], 15);
-    const int32_t b2 = rsh32(b[2], 15);
-    const int32_t b3 = rsh32(b[3], 15);
+    const int32_t a0 = fx_rshr_sat32(a[0], 15);
+    const int32_t a1 = fx_rshr_sat32(a[1], 15);
+    const int32_t a2 = fx_rshr_sat32(a[2], 15);
+    const int32_t a3 = fx_rshr_sat32(a[3], 15);
+    const int32_t b0 = fx_rshr_sat32(b[0], 15);
+    const int32_t b1 = fx_rshr_sat32(b[1], 15);
+    const int32_t b2 = fx_rshr_sat32(b[2], 15);
+    const int32_t b3 = fx_rshr_sat32(b[3], 15);
     /* |a_i b_j| <= 2^30: each product fits int32 (named before widening: MISRA 10.8), the sum
      * of four does not */
     const int32_t p00 = a0 * b0;
@@ -328,10 +213,10 @@ static void qmul_coarse(const int32_t a[4], const int32_t b[4], int32_t out[4])
     const int32_t p31 = a3 * b1;
     const int32_t p32 = a3 * b2;
     const int32_t p33 = a3 * b3;
-    out[0] = sat32((int64_t)p00 - (int64_t)p11 - (int64_t)p22 - (int64_t)p33);
-    out[1] = sat32((int64_t)p01 + (int64_t)p10 + (int64_t)p23 - (int64_t)p32);
-    out[2] = sat32((int64_t)p02 - (int64_t)p13 + (int64_t)p20 + (int64_t)p31);
-    out[3] = sat32((int64_t)p03 + (int64_t)p12 - (int64_t)p21 + (int64_t)p30);
+    out[0] = fx_sat32((int64_t)p00 - (int64_t)p11 - (int64_t)p22 - (int64_t)p33);
+    out[1] = fx_sat32((int64_t)p01 + (int64_t)p10 + (int64_t)p23 - (int64_t)p32);
+    out[2] = fx_sat32((int64_t)p02 - (int64_t)p13 + (int64_t)p20 + (int64_t)p31);
+    out[3] = fx_sat32((int64_t)p03 + (int64_t)p12 - (int64_t)p21 + (int64_t)p30);
 }
 
 /* corr (x) a for a tilt correction corr = (1 + d0, c1, c2, 0) (unit, Q1.30) as
@@ -342,14 +227,14 @@ static void qcorrect(const int32_t corr[4], const int32_t a[4], int32_t out[4])
     const int32_t d0 = corr[0] - ONE_Q30;
     const int32_t c1 = corr[1];
     const int32_t c2 = corr[2];
-    const int32_t a0 = rsh32(a[0], 15);
-    const int32_t a1 = rsh32(a[1], 15);
-    const int32_t a2 = rsh32(a[2], 15);
-    const int32_t a3 = rsh32(a[3], 15);
-    const int32_t o0 = sat32((int64_t)a[0] + mul15(a0, d0) - mul15(a1, c1) - mul15(a2, c2));
-    const int32_t o1 = sat32((int64_t)a[1] + mul15(a1, d0) + mul15(a0, c1) + mul15(a3, c2));
-    const int32_t o2 = sat32((int64_t)a[2] + mul15(a2, d0) - mul15(a3, c1) + mul15(a0, c2));
-    const int32_t o3 = sat32((int64_t)a[3] + mul15(a3, d0) + mul15(a2, c1) - mul15(a1, c2));
+    const int32_t a0 = fx_rshr_sat32(a[0], 15);
+    const int32_t a1 = fx_rshr_sat32(a[1], 15);
+    const int32_t a2 = fx_rshr_sat32(a[2], 15);
+    const int32_t a3 = fx_rshr_sat32(a[3], 15);
+    const int32_t o0 = fx_sat32((int64_t)a[0] + mul15(a0, d0) - mul15(a1, c1) - mul15(a2, c2));
+    const int32_t o1 = fx_sat32((int64_t)a[1] + mul15(a1, d0) + mul15(a0, c1) + mul15(a3, c2));
+    const int32_t o2 = fx_sat32((int64_t)a[2] + mul15(a2, d0) - mul15(a3, c1) + mul15(a0, c2));
+    const int32_t o3 = fx_sat32((int64_t)a[3] + mul15(a3, d0) + mul15(a2, c1) - mul15(a1, c2));
     out[0] = o0;
     out[1] = o1;
     out[2] = o2;
@@ -395,8 +280,8 @@ static int32_t cordic_atan2(int32_t y, int32_t x, int32_t *mag)
     int32_t xi;
     int32_t yi;
     if (sh > 0) {
-        xi = (int32_t)rsh64(X, (unsigned)sh);
-        yi = (int32_t)rsh64(Y, (unsigned)sh);
+        xi = (int32_t)fx_rshr64_lim(X, (unsigned)sh);
+        yi = (int32_t)fx_rshr64_lim(Y, (unsigned)sh);
     } else {
         /* |X|, |Y| < 2^28 here: the scaled values fit int32 */
         const uint64_t upu = (uint64_t)1u << (unsigned)(-sh);
@@ -405,8 +290,8 @@ static int32_t cordic_atan2(int32_t y, int32_t x, int32_t *mag)
         yi = (int32_t)(Y * up);
     }
     for (unsigned i = 0u; i < CORDIC_ITER; ++i) {
-        const int32_t dx = asr32(yi, i);
-        const int32_t dy = asr32(xi, i);
+        const int32_t dx = fx_asr32(yi, i);
+        const int32_t dy = fx_asr32(xi, i);
         if (yi > 0) {
             xi += dx;
             yi -= dy;
@@ -417,12 +302,12 @@ static int32_t cordic_atan2(int32_t y, int32_t x, int32_t *mag)
             z -= k_atan_q29[i];
         }
     }
-    const int64_t r = mulq(xi, CORDIC_INV_GAIN_Q30, 30);
+    const int64_t r = fx_mulq(xi, CORDIC_INV_GAIN_Q30, 30);
     if (sh >= 0) {
         const uint64_t up = (uint64_t)1u << (unsigned)sh;
-        *mag = sat32(r * (int64_t)up);
+        *mag = fx_sat32(r * (int64_t)up);
     } else {
-        *mag = rsh32(r, (unsigned)(-sh));
+        *mag = fx_rshr_sat32(r, (unsigned)(-sh));
     }
     const int64_t a = (int64_t)z + off;
     return a > IMUQ_ANGLE_Q29_PI ? (int32_t)(a - TWO_PI_Q29) : (int32_t)a;
@@ -437,7 +322,7 @@ static int32_t wrap_q29(int64_t a)
     } else {
         /* within (-pi, pi] */
     }
-    return sat32(a);
+    return fx_sat32(a);
 }
 
 
@@ -477,7 +362,7 @@ static uint64_t mul_pow2_sat(uint64_t a, uint32_t b, int sh)
         x >>= 1;
         ++e;
     }
-    uint64_t p = umul64((uint32_t)x, b);
+    uint64_t p = fx_umul64_inl((uint32_t)x, b);
     const uint64_t lim = (uint64_t)1u << 62;
     if (p == 0u) {
         return 0u;
@@ -521,7 +406,7 @@ static int32_t shift_sat32(int64_t x, int n)
         return 0;
     }
     if (n > 0) {
-        return rsh32(x, (unsigned)n);
+        return fx_rshr_sat32(x, (unsigned)n);
     }
     int64_t v = x;
     for (int i = 0; i < -n; ++i) {
@@ -530,7 +415,7 @@ static int32_t shift_sat32(int64_t x, int n)
         }
         v *= 2;
     }
-    return sat32(v);
+    return fx_sat32(v);
 }
 
 /* ---- gains -------------------------------------------------------------------------------- */
@@ -552,45 +437,45 @@ typedef struct {
  * recovery is clamped to it). */
 static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, lp_gains_t *g)
 {
-    uint64_t x40 = umul64(half_wc_q24, dt) >> 16; /* Q56 -> Q40 */
+    uint64_t x40 = fx_umul64_inl(half_wc_q24, dt) >> 16; /* Q56 -> Q40 */
     const uint64_t xmax = (uint64_t)1u << 38;   /* 0.25 */
     if (x40 > xmax) {
         x40 = xmax;
     }
     const int32_t x30 = (int32_t)(x40 >> 10);
-    const int32_t x2_30 = mulq(x30, x30, 30);
-    const int32_t x3_30 = mulq(x2_30, x30, 30);
-    const int64_t c40 = (int64_t)x40 + rsh64(mul64(x3_30, 1431655765), 32) * 1024; /* + x^3/3 */
+    const int32_t x2_30 = fx_mulq(x30, x30, 30);
+    const int32_t x3_30 = fx_mulq(x2_30, x30, 30);
+    const int64_t c40 = (int64_t)x40 + fx_rshr64_lim(fx_mul64_inl(x3_30, 1431655765), 32) * 1024; /* + x^3/3 */
     unsigned sh = 0u;
     int64_t cm = c40;
     while (cm >= P2_31_I64) {
-        cm = asr64(cm, 1);
+        cm = fx_asr64(cm, 1);
         ++sh;
     }
-    const int32_t c30 = (int32_t)rsh64(c40, 10);
-    const int32_t c2_30 = mulq(c30, c30, 30);
-    const int32_t d = mulq((int32_t)SQRT2_Q30, c30, 30) + c2_30; /* D - 1, Q30 */
-    int32_t r = ONE_Q30 - d + mulq(d, d, 30);                    /* 1/D to O(d^3) */
+    const int32_t c30 = (int32_t)fx_rshr64_lim(c40, 10);
+    const int32_t c2_30 = fx_mulq(c30, c30, 30);
+    const int32_t d = fx_mulq((int32_t)SQRT2_Q30, c30, 30) + c2_30; /* D - 1, Q30 */
+    int32_t r = ONE_Q30 - d + fx_mulq(d, d, 30);                    /* 1/D to O(d^3) */
     int iters = 3;
     if (d < P2_24) {
         iters = 1; /* d < 2^-6: d^3 is already < 4 LSB */
     }
     for (int i = 0; i < iters; ++i) {
-        const int32_t dr = mulq(ONE_Q30 + d, r, 30); /* D r, Q30 */
-        r = mulq(r, sat32(2 * (int64_t)ONE_Q30 - dr), 30); /* 2 - D r ~ 1 */
+        const int32_t dr = fx_mulq(ONE_Q30 + d, r, 30); /* D r, Q30 */
+        r = fx_mulq(r, fx_sat32(2 * (int64_t)ONE_Q30 - dr), 30); /* 2 - D r ~ 1 */
     }
     /* k_e = cm^2 2^(2 sh - 80) r 2^-30, kept as a 31-bit mantissa: k_e = ke_m 2^-(49 - 2 sh) */
-    const int32_t c2m = (int32_t)rsh64(mul64((int32_t)cm, (int32_t)cm), 31);
-    g->ke_m = mulq(c2m, r, 30);
+    const int32_t c2m = (int32_t)fx_rshr64_lim(fx_mul64_inl((int32_t)cm, (int32_t)cm), 31);
+    g->ke_m = fx_mulq(c2m, r, 30);
     g->ke_sh = 49u - 2u * sh;
-    const int32_t kp0 = mulq((int32_t)SQRT2_Q30, c30, 29) + 2 * c2_30; /* Q30 */
-    g->kp = mulq(kp0, r, 30);
+    const int32_t kp0 = fx_mulq((int32_t)SQRT2_Q30, c30, 29) + 2 * c2_30; /* Q30 */
+    g->kp = fx_mulq(kp0, r, 30);
 }
 
 static void make_gains(const imuq_robust_params_q30_t *p, imuq_dt_q32_t dt, gains_t *g)
 {
     for (int i = 0; i < 4; ++i) {
-        const uint64_t k = umul64(dt, p->inv_tau_q16[i]) >> 18; /* Q48 -> Q30 */
+        const uint64_t k = fx_umul64_inl(dt, p->inv_tau_q16[i]) >> 18; /* Q48 -> Q30 */
         const uint64_t lim = i == 2 ? (uint64_t)INT32_MAX : (uint64_t)ONE_Q30;
         g->k1[i] = k > lim ? (int32_t)lim : (int32_t)k;
     }
@@ -640,7 +525,7 @@ static bool config_valid(const imuq_robust_config_q30_t *c)
     }
     /* low-pass step x = dt_max sqrt(2) / (2 tau_acc) <= 0.25 (the gain formulas' range):
      * dt sqrt(2) (Q62, >> 16: Q46) <= tau / 2 (Q16 << 29: Q46) */
-    return (umul64(c->dt_max_s_uq32, (uint32_t)SQRT2_Q30) >> 16) <=
+    return (fx_umul64_inl(c->dt_max_s_uq32, (uint32_t)SQRT2_Q30) >> 16) <=
            ((uint64_t)(uint32_t)c->tau_acc_s_q16 << 29);
 }
 
@@ -743,14 +628,14 @@ static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q3
     p->rest_min = (uint32_t)cfg->rest_min_s_q16 << 4;
     p->tau_bias = (uint32_t)cfg->tau_bias_s_q16 << 4;
     p->rest_hold = p->rest_min + p->tau_bias;
-    p->rest_gyr_sq = (uint32_t)rsh32((int64_t)cfg->rest_gyr_rad_s_q25 * cfg->rest_gyr_rad_s_q25, 20);
-    p->rest_rate_sq = (uint32_t)rsh32((int64_t)cfg->rest_rate_rad_s_q25 * cfg->rest_rate_rad_s_q25, 20);
-    p->rest_acc_sq = (uint32_t)rsh32((int64_t)cfg->rest_acc_m_s2_q16 * cfg->rest_acc_m_s2_q16, 12);
+    p->rest_gyr_sq = (uint32_t)fx_rshr_sat32((int64_t)cfg->rest_gyr_rad_s_q25 * cfg->rest_gyr_rad_s_q25, 20);
+    p->rest_rate_sq = (uint32_t)fx_rshr_sat32((int64_t)cfg->rest_rate_rad_s_q25 * cfg->rest_rate_rad_s_q25, 20);
+    p->rest_acc_sq = (uint32_t)fx_rshr_sat32((int64_t)cfg->rest_acc_m_s2_q16 * cfg->rest_acc_m_s2_q16, 12);
     /* bias Kalman filter (robust_f32.c): variances in Q50 (rad/s)^2, stored at the scale 2^-pf
      * chosen so that the largest variance, max(P0, P_rest), is at most 2^28 LSB */
-    const uint64_t si2 = umul64((uint32_t)cfg->bias_sigma_init_rad_s_q25, (uint32_t)cfg->bias_sigma_init_rad_s_q25);
-    const uint64_t sm2 = umul64((uint32_t)cfg->bias_sigma_motion_rad_s_q25, (uint32_t)cfg->bias_sigma_motion_rad_s_q25);
-    const uint64_t sr2 = umul64((uint32_t)cfg->bias_sigma_rest_rad_s_q25, (uint32_t)cfg->bias_sigma_rest_rad_s_q25);
+    const uint64_t si2 = fx_umul64_inl((uint32_t)cfg->bias_sigma_init_rad_s_q25, (uint32_t)cfg->bias_sigma_init_rad_s_q25);
+    const uint64_t sm2 = fx_umul64_inl((uint32_t)cfg->bias_sigma_motion_rad_s_q25, (uint32_t)cfg->bias_sigma_motion_rad_s_q25);
+    const uint64_t sr2 = fx_umul64_inl((uint32_t)cfg->bias_sigma_rest_rad_s_q25, (uint32_t)cfg->bias_sigma_rest_rad_s_q25);
     const uint64_t vmax = si2 > sr2 ? si2 : sr2;
     unsigned pf = 28u;
     while (pf < 77u && vmax <= ((uint64_t)1u << (77u - pf))) {
@@ -793,7 +678,7 @@ static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q3
     }
     p->bias_max = shl_sat(cfg->bias_max_rad_s_q25, 5);
     if (cfg->bias_acc_m_s2_q16 > 0) {
-        const uint64_t b2 = umul64((uint32_t)cfg->bias_acc_m_s2_q16, (uint32_t)cfg->bias_acc_m_s2_q16); /* Q32 */
+        const uint64_t b2 = fx_umul64_inl((uint32_t)cfg->bias_acc_m_s2_q16, (uint32_t)cfg->bias_acc_m_s2_q16); /* Q32 */
         const uint64_t inv = ((uint64_t)1u << 48) / b2;
         p->inv_bias_acc_sq = inv > UINT32_MAX ? UINT32_MAX : (uint32_t)inv;
     } else {
@@ -811,7 +696,7 @@ static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q3
     p->reject_max = (uint32_t)cfg->mag_reject_max_s_q16;
     p->latency_q16 = cfg->mag_latency_s_q16;
     /* 0.98 gyro_range, rounded */
-    p->clip_q25 = (int32_t)((umul64((uint32_t)cfg->gyro_range_rad_s_q25, 1052266988u) + 0x20000000u) >> 30);
+    p->clip_q25 = (int32_t)((fx_umul64_inl((uint32_t)cfg->gyro_range_rad_s_q25, 1052266988u) + 0x20000000u) >> 30);
     p->clip_recover = (uint32_t)cfg->clip_recover_s_q16 << 4;
     p->init = (uint32_t)cfg->init_s_q16 << 4;
     p->settle = p->init + ((uint32_t)cfg->tau_acc_s_q16 << 5); /* init + 2 tau_acc, 2^-20 s */
@@ -853,7 +738,7 @@ imuq_status_t imuq_robust_reset_q30(imuq_robust_q30_t *self)
 static void bias_predict(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
 {
     const imuq_robust_params_q30_t *c = &s->par;
-    const uint64_t qd = umul64(c->bias_q_m, dt) >> c->bias_q_sh;
+    const uint64_t qd = fx_umul64_inl(c->bias_q_m, dt) >> c->bias_q_sh;
     const int64_t q = qd > (uint64_t)INT32_MAX ? INT32_MAX : (int64_t)qd;
     static const int diag[3] = {0, 3, 5};
     for (int i = 0; i < 3; ++i) {
@@ -882,12 +767,12 @@ static void bias_update1(imuq_robust_q30_t *s, const int32_t h[3], int32_t e_dtw
     const int32_t *p = s->bias_p;
     /* P h and h P h with h rounded to Q1.15 (relative 3e-5, for a gain): 16 x 16 products.
      * |P| <= 2^28 (the scale pf), so |P h| < 2^30 as mul15 requires. */
-    const int32_t h15[3] = {rsh32(h[0], 15), rsh32(h[1], 15), rsh32(h[2], 15)};
+    const int32_t h15[3] = {fx_rshr_sat32(h[0], 15), fx_rshr_sat32(h[1], 15), fx_rshr_sat32(h[2], 15)};
     const int32_t ph[3] = {mul15(h15[0], p[0]) + mul15(h15[1], p[1]) + mul15(h15[2], p[2]),
                            mul15(h15[0], p[1]) + mul15(h15[1], p[3]) + mul15(h15[2], p[4]),
                            mul15(h15[0], p[2]) + mul15(h15[1], p[4]) + mul15(h15[2], p[5])};
     const int64_t hph = (int64_t)mul15(h15[0], ph[0]) + mul15(h15[1], ph[1]) + mul15(h15[2], ph[2]);
-    const uint64_t hphd = hph > 0 ? umul64((uint32_t)sat32(hph), dtw) >> 32 : 0u;
+    const uint64_t hphd = hph > 0 ? fx_umul64_inl((uint32_t)fx_sat32(hph), dtw) >> 32 : 0u;
     const uint64_t sv = hphd + r;
     if (sv == 0u) {
         return;
@@ -896,13 +781,13 @@ static void bias_update1(imuq_robust_q30_t *s, const int32_t h[3], int32_t e_dtw
     const uint32_t m = recip(sv, &e);
     for (int i = 0; i < 3; ++i) {
         /* gain per unit of e dtw, Q8.24 1/s: ph m 2^-e */
-        const int32_t kb = shift_sat32(mul64su(ph[i], m), e - 24);
-        s->bias[i] = sat32((int64_t)s->bias[i] + mulq(kb, e_dtw, 24));
+        const int32_t kb = shift_sat32(fx_mul64_su_inl(ph[i], m), e - 24);
+        s->bias[i] = fx_sat32((int64_t)s->bias[i] + fx_mulq(kb, e_dtw, 24));
         /* the Kalman gain kb dtw, Q3.28; P -= k (P h)^T (the upper triangle) */
-        const int32_t k = rsh32(mul64su(kb, dtw), 28);
+        const int32_t k = fx_rshr_sat32(fx_mul64_su_inl(kb, dtw), 28);
         const int lo = i == 0 ? 0 : (i == 1 ? 3 : 5);
         for (int j = i; j < 3; ++j) {
-            s->bias_p[lo + j - i] = sat32((int64_t)s->bias_p[lo + j - i] - mulq(k, ph[j], 28));
+            s->bias_p[lo + j - i] = fx_sat32((int64_t)s->bias_p[lo + j - i] - fx_mulq(k, ph[j], 28));
         }
     }
     s->bias_p[0] = s->bias_p[0] > 0 ? s->bias_p[0] : 0;
@@ -919,7 +804,7 @@ static uint32_t sq_small(int64_t d, unsigned sh, int64_t lim, bool *huge)
         *huge = true;
         return 0u;
     }
-    const int32_t r = (int32_t)rsh64(d, sh);
+    const int32_t r = (int32_t)fx_rshr64_lim(d, sh);
     const int32_t r2 = r * r; /* |r| < 2^15 */
     return (uint32_t)r2;
 }
@@ -927,7 +812,7 @@ static uint32_t sq_small(int64_t d, unsigned sh, int64_t lim, bool *huge)
 /* x + k (target - x), k in Q1.30; the difference saturates at the int32 range */
 static int32_t follow(int32_t x, int32_t k, int32_t target)
 {
-    return sat32((int64_t)x + mulq(k, sat32((int64_t)target - x), 30));
+    return fx_sat32((int64_t)x + fx_mulq(k, fx_sat32((int64_t)target - x), 30));
 }
 
 static uint32_t add_sat_u32(uint32_t a, uint32_t b)
@@ -959,9 +844,9 @@ static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t 
         dg2 += sq_small((int64_t)g30[i] - gl, 15, P2_30_I64, &huge);
         dr2 += sq_small((int64_t)gl - s->bias[i], 15, P2_30_I64, &huge);
         if (acc_ok) {
-            const int32_t da = sat32((int64_t)a20[i] - s->acc_lp[i]);
+            const int32_t da = fx_sat32((int64_t)a20[i] - s->acc_lp[i]);
             s->acc_lp[i] = follow(s->acc_lp[i], k->k1[0], a20[i]);
-            da2 += umul64(uabs32(da), uabs32(da)) >> 20;
+            da2 += fx_umul64_inl(fx_uabs32(da), fx_uabs32(da)) >> 20;
         }
     }
     *dev_a2 = da2 > (uint64_t)INT32_MAX ? (uint32_t)INT32_MAX : (uint32_t)da2;
@@ -1005,26 +890,26 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
     int32_t a30[3];
     unsigned halvings = 0u;
     for (int i = 0; i < 3; ++i) {
-        a64[i] = rsh64(mul64su(w25[i], dt), 27); /* Q57 -> Q30 of w dt */
-        a30[i] = sat32(a64[i]);
+        a64[i] = fx_rshr64_lim(fx_mul64_su_inl(w25[i], dt), 27); /* Q57 -> Q30 of w dt */
+        a30[i] = fx_sat32(a64[i]);
     }
     {
         const int32_t *pa = s->theta_prev; /* Q25 */
-        const int32_t cx = sat32((int64_t)mulq(pa[1], a30[2], 25) - mulq(pa[2], a30[1], 25));
-        const int32_t cy = sat32((int64_t)mulq(pa[2], a30[0], 25) - mulq(pa[0], a30[2], 25));
-        const int32_t cz = sat32((int64_t)mulq(pa[0], a30[1], 25) - mulq(pa[1], a30[0], 25));
+        const int32_t cx = fx_sat32((int64_t)fx_mulq(pa[1], a30[2], 25) - fx_mulq(pa[2], a30[1], 25));
+        const int32_t cy = fx_sat32((int64_t)fx_mulq(pa[2], a30[0], 25) - fx_mulq(pa[0], a30[2], 25));
+        const int32_t cz = fx_sat32((int64_t)fx_mulq(pa[0], a30[1], 25) - fx_mulq(pa[1], a30[0], 25));
         const int32_t cone[3] = {cx, cy, cz};
         for (int i = 0; i < 3; ++i) {
             /* 1/12 = round(2^31 / 12) 2^-31 */
-            h64[i] = rsh64(a64[i] + mulq(cone[i], 178956971, 31), 1);
-            s->theta_prev[i] = rsh32(a64[i], 5);
+            h64[i] = fx_rshr64_lim(a64[i] + fx_mulq(cone[i], 178956971, 31), 1);
+            s->theta_prev[i] = fx_rshr_sat32(a64[i], 5);
         }
     }
     /* up to 32 rad per step: halve until every component is below 0.5 rad */
     while ((iabs64(h64[0]) | iabs64(h64[1]) | iabs64(h64[2])) >= P2_29_I64 &&
            halvings < 16u) {
         for (int i = 0; i < 3; ++i) {
-            h64[i] = rsh64(h64[i], 1);
+            h64[i] = fx_rshr64_lim(h64[i], 1);
         }
         ++halvings;
     }
@@ -1033,24 +918,24 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
     }
     int32_t p2;
     for (;;) {
-        p2 = sat32((int64_t)mulq(h[0], h[0], 30) + mulq(h[1], h[1], 30) + mulq(h[2], h[2], 30));
+        p2 = fx_sat32((int64_t)fx_mulq(h[0], h[0], 30) + fx_mulq(h[1], h[1], 30) + fx_mulq(h[2], h[2], 30));
         if (p2 <= (ONE_Q30 / 4) || halvings >= 16u) {
             break;
         }
         for (int i = 0; i < 3; ++i) {
-            h[i] = (int32_t)rsh64(h[i], 1);
+            h[i] = (int32_t)fx_rshr64_lim(h[i], 1);
         }
         ++halvings;
     }
-    const int32_t p4 = mulq(p2, p2, 30);
-    const int32_t p6 = mulq(p4, p2, 30);
+    const int32_t p4 = fx_mulq(p2, p2, 30);
+    const int32_t p6 = fx_mulq(p4, p2, 30);
     /* divisions by constants as multiplications by round(2^31 / n) */
-    const int64_t cs = (int64_t)ONE_Q30 - asr32(p2, 1) + mulq(p4, 89478485, 31) -
-                       mulq(p6, 2982616, 31);
-    const int32_t sc = sat32((int64_t)ONE_Q30 - mulq(p2, 357913941, 31) + mulq(p4, 17895697, 31) -
-                             mulq(p6, 426088, 31));
-    int32_t dq[4] = {sat32(cs), mulq(sc, h[0], 30), mulq(sc, h[1], 30),
-                     mulq(sc, h[2], 30)};
+    const int64_t cs = (int64_t)ONE_Q30 - fx_asr32(p2, 1) + fx_mulq(p4, 89478485, 31) -
+                       fx_mulq(p6, 2982616, 31);
+    const int32_t sc = fx_sat32((int64_t)ONE_Q30 - fx_mulq(p2, 357913941, 31) + fx_mulq(p4, 17895697, 31) -
+                             fx_mulq(p6, 426088, 31));
+    int32_t dq[4] = {fx_sat32(cs), fx_mulq(sc, h[0], 30), fx_mulq(sc, h[1], 30),
+                     fx_mulq(sc, h[2], 30)};
     for (unsigned i = 0u; i < halvings; ++i) {
         qmul(dq, dq, dq);
     }
@@ -1063,12 +948,12 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
  * format with |v| < 2^30, out saturated. */
 static void qrotate_fine(const int32_t q[4], const int32_t v[3], int32_t out[3])
 {
-    const int32_t tx = sat32(2 * ((int64_t)mulq(q[2], v[2], 30) - mulq(q[3], v[1], 30)));
-    const int32_t ty = sat32(2 * ((int64_t)mulq(q[3], v[0], 30) - mulq(q[1], v[2], 30)));
-    const int32_t tz = sat32(2 * ((int64_t)mulq(q[1], v[1], 30) - mulq(q[2], v[0], 30)));
-    out[0] = sat32((int64_t)v[0] + mulq(q[0], tx, 30) + mulq(q[2], tz, 30) - mulq(q[3], ty, 30));
-    out[1] = sat32((int64_t)v[1] + mulq(q[0], ty, 30) + mulq(q[3], tx, 30) - mulq(q[1], tz, 30));
-    out[2] = sat32((int64_t)v[2] + mulq(q[0], tz, 30) + mulq(q[1], ty, 30) - mulq(q[2], tx, 30));
+    const int32_t tx = fx_sat32(2 * ((int64_t)fx_mulq(q[2], v[2], 30) - fx_mulq(q[3], v[1], 30)));
+    const int32_t ty = fx_sat32(2 * ((int64_t)fx_mulq(q[3], v[0], 30) - fx_mulq(q[1], v[2], 30)));
+    const int32_t tz = fx_sat32(2 * ((int64_t)fx_mulq(q[1], v[1], 30) - fx_mulq(q[2], v[0], 30)));
+    out[0] = fx_sat32((int64_t)v[0] + fx_mulq(q[0], tx, 30) + fx_mulq(q[2], tz, 30) - fx_mulq(q[3], ty, 30));
+    out[1] = fx_sat32((int64_t)v[1] + fx_mulq(q[0], ty, 30) + fx_mulq(q[3], tx, 30) - fx_mulq(q[1], tz, 30));
+    out[2] = fx_sat32((int64_t)v[2] + fx_mulq(q[0], tz, 30) + fx_mulq(q[1], ty, 30) - fx_mulq(q[2], tx, 30));
 }
 
 /* vz^2 > 16 (vx^2 + vy^2) on Q15 parts: |xs|, |ys| < h15 <= 32767 first, so the squares and
@@ -1087,9 +972,9 @@ static bool small_tilt(int32_t xs, int32_t ys, int32_t h15)
 static void tilt_step(imuq_robust_q30_t *s, int32_t *cx, int32_t *cy)
 {
     /* y in Q8.23 (|y| < 2^30: the low-pass input is clamped to 221 m/s^2 per axis) */
-    const int32_t y23[3] = {clamp_abs(rsh32(s->lp_y[0], 17), 0x3FFFFFFF),
-                            clamp_abs(rsh32(s->lp_y[1], 17), 0x3FFFFFFF),
-                            clamp_abs(rsh32(s->lp_y[2], 17), 0x3FFFFFFF)};
+    const int32_t y23[3] = {clamp_abs(fx_rshr_sat32(s->lp_y[0], 17), 0x3FFFFFFF),
+                            clamp_abs(fx_rshr_sat32(s->lp_y[1], 17), 0x3FFFFFFF),
+                            clamp_abs(fx_rshr_sat32(s->lp_y[2], 17), 0x3FFFFFFF)};
     int32_t v[3];
     qrotate_fine(s->qa, y23, v);
     int32_t corr[4] = {ONE_Q30, 0, 0, 0};
@@ -1101,23 +986,23 @@ static void tilt_step(imuq_robust_q30_t *s, int32_t *cx, int32_t *cy)
      * order in the angle (|v| = vz (1 + O(theta^2))), and 1/vz to 2^-14 is plenty: one 32-bit
      * division instead of a square root. Larger corrections take the exact path. */
     if (v[2] > P2_14) {
-        const int32_t h15 = asr32(v[2], 15);
-        const int32_t xs = asr32(v[0], 15);
-        const int32_t ys = asr32(v[1], 15);
+        const int32_t h15 = fx_asr32(v[2], 15);
+        const int32_t xs = fx_asr32(v[0], 15);
+        const int32_t ys = fx_asr32(v[1], 15);
         if (small_tilt(xs, ys, h15)) {
-            const int32_t vz11 = asr32(v[2], 11) > 0 ? asr32(v[2], 11) : 1;
+            const int32_t vz11 = fx_asr32(v[2], 11) > 0 ? fx_asr32(v[2], 11) : 1;
             const uint32_t ru = 0x40000000u / (uint32_t)vz11; /* 2^30 / vz11 */
             const int32_t r = (int32_t)ru; /* 2^41 / vz */
             /* vy / (2 vz) in Q30: vy r 2^-12 */
-            corr[1] = mulq(v[1], r, 12);
-            corr[2] = -mulq(v[0], r, 12);
+            corr[1] = fx_mulq(v[1], r, 12);
+            corr[2] = -fx_mulq(v[0], r, 12);
             have = true;
         }
     }
     if (!have) {
         uint64_t n2 = 0u;
         for (int i = 0; i < 3; ++i) {
-            n2 += umul64(uabs32(v[i]), uabs32(v[i]));
+            n2 += fx_umul64_inl(fx_uabs32(v[i]), fx_uabs32(v[i]));
         }
         if (n2 > (ACC_MIN_SQ_Q40 << 6) && unitize(v, 3)) { /* Q46 */
             if (v[2] > VZ_FLIP_Q30) {
@@ -1134,8 +1019,8 @@ static void tilt_step(imuq_robust_q30_t *s, int32_t *cx, int32_t *cy)
         }
     }
     if (have) {
-        *cx = sat32(2 * (int64_t)corr[1]);
-        *cy = sat32(2 * (int64_t)corr[2]);
+        *cx = fx_sat32(2 * (int64_t)corr[1]);
+        *cy = fx_sat32(2 * (int64_t)corr[2]);
         if (corr[0] > (ONE_Q30 / 2) && corr[1] < P2_26 && corr[1] > -P2_26 && corr[2] < P2_26 &&
             corr[2] > -P2_26) {
             qcorrect(corr, s->qa, s->qa); /* every step: a small correction */
@@ -1149,10 +1034,10 @@ static void tilt_step(imuq_robust_q30_t *s, int32_t *cx, int32_t *cy)
 /* Rows 0 and 1 (r[0..5]) or row 2 (r[0..2]) of R(q), Q1.30, from q to Q1.15. */
 static void rot_rows(const int32_t q[4], int32_t r[6], bool row2_only)
 {
-    const int32_t w = clamp_abs(rsh32(q[0], 15), P2_15);
-    const int32_t x = clamp_abs(rsh32(q[1], 15), P2_15);
-    const int32_t y = clamp_abs(rsh32(q[2], 15), P2_15);
-    const int32_t z = clamp_abs(rsh32(q[3], 15), P2_15);
+    const int32_t w = clamp_abs(fx_rshr_sat32(q[0], 15), P2_15);
+    const int32_t x = clamp_abs(fx_rshr_sat32(q[1], 15), P2_15);
+    const int32_t y = clamp_abs(fx_rshr_sat32(q[2], 15), P2_15);
+    const int32_t z = clamp_abs(fx_rshr_sat32(q[3], 15), P2_15);
     /* |component| <= 2^15 (rsh32 of a Q1.30 value near unit): each product fits int32 (named
      * before widening), the sums do not */
     const int32_t xx = x * x;
@@ -1162,40 +1047,40 @@ static void rot_rows(const int32_t q[4], int32_t r[6], bool row2_only)
     const int32_t yz = y * z;
     const int32_t wx = w * x;
     if (row2_only) {
-        r[0] = sat32(2 * ((int64_t)xz - wy));
-        r[1] = sat32(2 * ((int64_t)yz + wx));
-        r[2] = sat32(ONE_Q30 - 2 * ((int64_t)xx + yy));
+        r[0] = fx_sat32(2 * ((int64_t)xz - wy));
+        r[1] = fx_sat32(2 * ((int64_t)yz + wx));
+        r[2] = fx_sat32(ONE_Q30 - 2 * ((int64_t)xx + yy));
         return;
     }
     const int32_t zz = z * z;
     const int32_t xy = x * y;
     const int32_t wz = w * z;
-    r[0] = sat32(ONE_Q30 - 2 * ((int64_t)yy + zz));
-    r[1] = sat32(2 * ((int64_t)xy - wz));
-    r[2] = sat32(2 * ((int64_t)xz + wy));
-    r[3] = sat32(2 * ((int64_t)xy + wz));
-    r[4] = sat32(ONE_Q30 - 2 * ((int64_t)xx + zz));
-    r[5] = sat32(2 * ((int64_t)yz - wx));
+    r[0] = fx_sat32(ONE_Q30 - 2 * ((int64_t)yy + zz));
+    r[1] = fx_sat32(2 * ((int64_t)xy - wz));
+    r[2] = fx_sat32(2 * ((int64_t)xz + wy));
+    r[3] = fx_sat32(2 * ((int64_t)xy + wz));
+    r[4] = fx_sat32(ONE_Q30 - 2 * ((int64_t)xx + zz));
+    r[5] = fx_sat32(2 * ((int64_t)yz - wx));
 }
 
 
 /* round(a dt) for a Q-any int32 and dt UQ0.32 */
 static int32_t mul_dt(int32_t a, uint32_t dt)
 {
-    return rsh32(mul64su(a, dt), 32);
+    return fx_rshr_sat32(fx_mul64_su_inl(a, dt), 32);
 }
 
 /* One step of a rotation-matrix low-pass channel (current input twice): y Q1.30, p Q34. */
 static void lp_step_x(const lp_gains_t *g, int32_t *y, int32_t *p, int32_t x)
 {
-    const int32_t diff = sat32((int64_t)x - *y);
+    const int32_t diff = fx_sat32((int64_t)x - *y);
     /* 2 k_e diff in Q34: ke_m diff 2^-(ke_sh - 5), as a product rounded at 2^-31 and a shift
      * (mulq stays on the M0's 16 x 16 path; the double rounding costs at most 1 LSB) */
     const unsigned n = g->ke_sh - 5u;
-    const int32_t ked = n <= 31u ? mulq(g->ke_m, diff, n) : rsh32(mulq(g->ke_m, diff, 31), n - 31u);
-    const int64_t dp = (int64_t)ked - mulq(g->kp, *p, 30);
-    *y = sat32((int64_t)*y + rsh64(2 * (int64_t)*p + dp, 4));
-    *p = sat32((int64_t)*p + dp);
+    const int32_t ked = n <= 31u ? fx_mulq(g->ke_m, diff, n) : fx_rshr_sat32(fx_mulq(g->ke_m, diff, 31), n - 31u);
+    const int64_t dp = (int64_t)ked - fx_mulq(g->kp, *p, 30);
+    *y = fx_sat32((int64_t)*y + fx_rshr64_lim(2 * (int64_t)*p + dp, 4));
+    *p = fx_sat32((int64_t)*p + dp);
 }
 
 // NOLINTNEXTLINE(readability-function-cognitive-complexity): the fixed-point twin of robust_f32.c acc_step, step for step
@@ -1214,13 +1099,13 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         uint64_t d2 = 0u;
         for (int i = 0; i < 3; ++i) {
             const int32_t d = ai[i] - s->lp_u[i]; /* |ai|, |lp_u| < 2^29 */
-            d2 += umul64(uabs32(d), uabs32(d));
+            d2 += fx_umul64_inl(fx_uabs32(d), fx_uabs32(d));
         }
-        uint64_t jdt = umul64(c->jerk_q8, dt) >> 20; /* Q20 m/s^2 */
+        uint64_t jdt = fx_umul64_inl(c->jerk_q8, dt) >> 20; /* Q20 m/s^2 */
         if (jdt > ((uint64_t)1u << 30)) {
             jdt = (uint64_t)1u << 30;
         }
-        if (s->acc_n > 0u && d2 > umul64((uint32_t)jdt, (uint32_t)jdt)) {
+        if (s->acc_n > 0u && d2 > fx_umul64_inl((uint32_t)jdt, (uint32_t)jdt)) {
             s->gate_t = c->jerk_hold;
         }
     }
@@ -1263,9 +1148,9 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
             const int64_t y = s->lp_y[i];
             const int64_t e0 = (int64_t)s->lp_u[i] * P2_20_I64 - y;
             const int64_t e1 = (int64_t)ai[i] * P2_20_I64 - y;
-            const int32_t sum22 = rsh32(e0 + e1, 18);
-            const int32_t p36 = rsh32(s->lp_p[i], 4);
-            const int64_t dp = (int64_t)mulq(g.ke_m, sum22, ke_shift) - mulq(g.kp, p36, 26);
+            const int32_t sum22 = fx_rshr_sat32(e0 + e1, 18);
+            const int32_t p36 = fx_rshr_sat32(s->lp_p[i], 4);
+            const int64_t dp = (int64_t)fx_mulq(g.ke_m, sum22, ke_shift) - fx_mulq(g.kp, p36, 26);
             s->lp_y[i] = y + 2 * s->lp_p[i] + dp;
             s->lp_p[i] += dp;
             s->lp_u[i] = ai[i];
@@ -1294,7 +1179,7 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     int32_t q6[4];
     qmul_coarse(s->qa, s->qg, q6);
     for (int i = 0; i < 4; ++i) {
-        s->bk_q[i] = sat32((int64_t)s->bk_q[i] + asr64(mul64su(q6[i], dt), 32));
+        s->bk_q[i] = fx_sat32((int64_t)s->bk_q[i] + fx_asr64(fx_mul64_su_inl(q6[i], dt), 32));
     }
     s->bk_qt = add_sat_u32(s->bk_qt, dt);
     if (s->rl_ok == 0u) {
@@ -1306,17 +1191,17 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     /* the sample's weight dt / f, f = 1 + |acc - rest low-pass|^2 / bias_acc^2 (Q16), and
      * the innovation -c (LP[R b^] = LP[R] b^, as the float filter) times 1 / f, clipped to
      * bias_max times the weight: into the block sums (bias_block) */
-    const uint64_t f = 65536u + ((umul64(dev_a2, c->inv_bias_acc_sq)) >> 20);
+    const uint64_t f = 65536u + ((fx_umul64_inl(dev_a2, c->inv_bias_acc_sq)) >> 20);
     const uint32_t inv_f = UINT32_MAX / (f > (uint64_t)INT32_MAX ? (uint32_t)INT32_MAX : (uint32_t)f);
-    const uint32_t dtw = (uint32_t)(umul64(dt, inv_f) >> 16);
+    const uint32_t dtw = (uint32_t)(fx_umul64_inl(dt, inv_f) >> 16);
     const int32_t bmdt = mul_dt(c->bias_max, dtw);
     const int32_t c01[2] = {cx, cy};
     for (int j = 0; j < 2; ++j) {
-        int32_t e = mulq(sat32(-(int64_t)c01[j]), (int32_t)inv_f, 16);
+        int32_t e = fx_mulq(fx_sat32(-(int64_t)c01[j]), (int32_t)inv_f, 16);
         if (c->bias_max > 0) {
             e = clamp_abs(e, bmdt);
         }
-        s->bk_e[j] = sat32((int64_t)s->bk_e[j] + e);
+        s->bk_e[j] = fx_sat32((int64_t)s->bk_e[j] + e);
     }
     s->bk_w = add_sat_u32(s->bk_w, dtw);
     return fl | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
@@ -1325,7 +1210,7 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
 /* (num / (rel ref)) in Q15, saturated to +-2^21 (64); ref > 0 expected (else saturated) */
 static int32_t rel_dev_q15(int32_t num, int32_t ref, int32_t rel)
 {
-    const int32_t den = mulq(rel, ref, 30);
+    const int32_t den = fx_mulq(rel, ref, 30);
     const int32_t big = 2097152;
     if (den <= 0) {
         return num >= 0 ? big : -big;
@@ -1335,8 +1220,8 @@ static int32_t rel_dev_q15(int32_t num, int32_t ref, int32_t rel)
         int32_t nn = num;
         int32_t dd16 = den;
         while (dd16 >= P2_16) {
-            dd16 = asr32(dd16, 1);
-            nn = asr32(nn, 1);
+            dd16 = fx_asr32(dd16, 1);
+            nn = fx_asr32(nn, 1);
         }
         return nn * 32768 / dd16;
     }
@@ -1347,19 +1232,19 @@ static int32_t rel_dev_q15(int32_t num, int32_t ref, int32_t rel)
 /* (x / 2^15)^2 in Q30 (int64) */
 static int64_t sq_q15(int32_t x)
 {
-    return mul64(x, x);
+    return fx_mul64_inl(x, x);
 }
 
 /* New-field evidence of one sample, Q1.30: dt (|w| / new_field_rad + 1 / new_field_s), |w|
  * from w to Q15 (saturated) */
 static int32_t evidence(const imuq_robust_params_q30_t *c, const int32_t w25[3], imuq_dt_q32_t dt)
 {
-    const int32_t w15[3] = {rsh32(w25[0], 10), rsh32(w25[1], 10), rsh32(w25[2], 10)};
-    const uint64_t n2 = umul64(uabs32(w15[0]), uabs32(w15[0])) +
-                        umul64(uabs32(w15[1]), uabs32(w15[1])) +
-                        umul64(uabs32(w15[2]), uabs32(w15[2]));
-    const uint64_t rate = ((umul64(isqrt64(n2), c->inv_nf_rad_q16) + 16384u) >> 15) + c->inv_nf_s_q16;
-    const uint64_t e64 = (rate > UINT32_MAX ? (uint64_t)UINT32_MAX * dt : umul64((uint32_t)rate, dt)) >> 18;
+    const int32_t w15[3] = {fx_rshr_sat32(w25[0], 10), fx_rshr_sat32(w25[1], 10), fx_rshr_sat32(w25[2], 10)};
+    const uint64_t n2 = fx_umul64_inl(fx_uabs32(w15[0]), fx_uabs32(w15[0])) +
+                        fx_umul64_inl(fx_uabs32(w15[1]), fx_uabs32(w15[1])) +
+                        fx_umul64_inl(fx_uabs32(w15[2]), fx_uabs32(w15[2]));
+    const uint64_t rate = ((fx_umul64_inl(isqrt64(n2), c->inv_nf_rad_q16) + 16384u) >> 15) + c->inv_nf_s_q16;
+    const uint64_t e64 = (rate > UINT32_MAX ? (uint64_t)UINT32_MAX * dt : fx_umul64_inl((uint32_t)rate, dt)) >> 18;
     return e64 > (uint64_t)INT32_MAX ? INT32_MAX : (int32_t)e64;
 }
 
@@ -1370,11 +1255,11 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     const imuq_robust_params_q30_t *c = &s->par;
     int32_t m[3] = {mag.x, mag.y, mag.z};
     if (c->latency_q16 != 0) {
-        const int32_t cr[3] = {rsh32(mul64(mag.y, w25[2]) - mul64(mag.z, w25[1]), 25),
-                               rsh32(mul64(mag.z, w25[0]) - mul64(mag.x, w25[2]), 25),
-                               rsh32(mul64(mag.x, w25[1]) - mul64(mag.y, w25[0]), 25)};
+        const int32_t cr[3] = {fx_rshr_sat32(fx_mul64_inl(mag.y, w25[2]) - fx_mul64_inl(mag.z, w25[1]), 25),
+                               fx_rshr_sat32(fx_mul64_inl(mag.z, w25[0]) - fx_mul64_inl(mag.x, w25[2]), 25),
+                               fx_rshr_sat32(fx_mul64_inl(mag.x, w25[1]) - fx_mul64_inl(mag.y, w25[0]), 25)};
         for (int i = 0; i < 3; ++i) {
-            m[i] = sat32((int64_t)m[i] + rsh64(mul64(c->latency_q16, cr[i]), 16));
+            m[i] = fx_sat32((int64_t)m[i] + fx_rshr64_lim(fx_mul64_inl(c->latency_q16, cr[i]), 16));
         }
     }
     int32_t q6[4];
@@ -1385,7 +1270,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     int32_t norm;
     const int32_t heading = cordic_atan2(me[0], me[1], &hn);
     const int32_t dip = cordic_atan2(me[2], hn, &norm);
-    if (norm == 0 || mul64(hn, ONE_Q30) <= mul64(norm, MAG_SIN_MIN_Q30)) {
+    if (norm == 0 || fx_mul64_inl(hn, ONE_Q30) <= fx_mul64_inl(norm, MAG_SIN_MIN_Q30)) {
         return IMUQ_ROBUST_FLAG_IMU_ONLY;
     }
     const int32_t err = wrap_q29((int64_t)heading - s->delta);
@@ -1404,23 +1289,23 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         s->mag_dip = follow(s->mag_dip, k_ref, dip);
         s->cand_norm = s->mag_norm;
         s->cand_dip = s->mag_dip;
-        s->delta = wrap_q29((int64_t)s->delta + mulq(k_head, err, 30));
+        s->delta = wrap_q29((int64_t)s->delta + fx_mulq(k_head, err, 30));
         return 0u;
     }
     /* evidence per sample, Q1.30: dt (|w| / new_field_rad + 1 / new_field_s); |w| only when
      * it is used */
     int32_t ev = -1;
-    const int32_t dn = rel_dev_q15(sat32((int64_t)norm - s->mag_norm), s->mag_norm, c->norm_rel);
-    const int64_t dd30 = rsh64(mul64(sat32((int64_t)dip - s->mag_dip), c->inv_dip_q16), 15);
+    const int32_t dn = rel_dev_q15(fx_sat32((int64_t)norm - s->mag_norm), s->mag_norm, c->norm_rel);
+    const int64_t dd30 = fx_rshr64_lim(fx_mul64_inl(fx_sat32((int64_t)dip - s->mag_dip), c->inv_dip_q16), 15);
     const int32_t dd = (int32_t)(iabs64(dd30) >= ((int64_t)1 << 36) ? (dd30 < 0 ? -2097152 : 2097152)
-                                                                   : rsh64(dd30, 15)); /* Q15 */
+                                                                   : fx_rshr64_lim(dd30, 15)); /* Q15 */
     int32_t wt = 0;
     if (dn < 32768 && dn > -32768 && iabs64(dd30) < ONE_Q30) {
         const int32_t dn30 = dn * 32768;
-        const int32_t wn = ONE_Q30 - mulq(dn30, dn30, 30);
-        const int32_t wd = ONE_Q30 - mulq((int32_t)dd30, (int32_t)dd30, 30);
-        wt = mulq(wn, wd, 30);
-        const int32_t kr = mulq(k_ref, wt, 30);
+        const int32_t wn = ONE_Q30 - fx_mulq(dn30, dn30, 30);
+        const int32_t wd = ONE_Q30 - fx_mulq((int32_t)dd30, (int32_t)dd30, 30);
+        wt = fx_mulq(wn, wd, 30);
+        const int32_t kr = fx_mulq(k_ref, wt, 30);
         s->mag_norm = follow(s->mag_norm, kr, norm);
         s->mag_dip = follow(s->mag_dip, kr, dip);
         s->cand_norm = norm;
@@ -1429,7 +1314,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         s->cand_t = 0;
         if (s->ref_e < ONE_Q30) {
             ev = evidence(c, w25, dt);
-            s->ref_e = sat32((int64_t)s->ref_e + mulq(wt, ev, 30));
+            s->ref_e = fx_sat32((int64_t)s->ref_e + fx_mulq(wt, ev, 30));
         } else {
             s->ref_e = ONE_Q30;
         }
@@ -1438,15 +1323,15 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         if (s->reject_t < c->reject_max) {
             s->reject_t = add_sat_u32(s->reject_t, k->dt_t16);
         }
-        const int32_t cn = rel_dev_q15(sat32((int64_t)norm - s->cand_norm), s->cand_norm, c->norm_rel);
-        const int64_t cd30 = rsh64(mul64(sat32((int64_t)dip - s->cand_dip), c->inv_dip_q16), 15);
+        const int32_t cn = rel_dev_q15(fx_sat32((int64_t)norm - s->cand_norm), s->cand_norm, c->norm_rel);
+        const int64_t cd30 = fx_rshr64_lim(fx_mul64_inl(fx_sat32((int64_t)dip - s->cand_dip), c->inv_dip_q16), 15);
         const int32_t cd = (int32_t)(iabs64(cd30) >= ((int64_t)1 << 36) ? (cd30 < 0 ? -2097152 : 2097152)
-                                                                       : rsh64(cd30, 15));
+                                                                       : fx_rshr64_lim(cd30, 15));
         const int64_t cs = sq_q15(cn) + sq_q15(cd); /* Q30 */
         /* against an established reference the candidate must point where the heading says
          * north is: |err| / mag_dip < 1 (err Q29, inv_dip Q16: the product is Q45) */
         const bool agrees = s->ref_e < ONE_Q30 ||
-                            iabs64(mul64(err, c->inv_dip_q16)) < ((int64_t)1 << 45);
+                            iabs64(fx_mul64_inl(err, c->inv_dip_q16)) < ((int64_t)1 << 45);
         if (cs < ONE_Q30 && !agrees) {
             s->cand_norm = follow(s->cand_norm, k->k1[0], norm);
             s->cand_dip = follow(s->cand_dip, k->k1[0], dip);
@@ -1456,7 +1341,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
             if (ev < 0) {
                 ev = evidence(c, w25, dt);
             }
-            s->cand_t = sat32((int64_t)s->cand_t + mulq((int32_t)(ONE_Q30 - cs), ev, 30));
+            s->cand_t = fx_sat32((int64_t)s->cand_t + fx_mulq((int32_t)(ONE_Q30 - cs), ev, 30));
             if (s->cand_t >= ONE_Q30 || s->cand_t > s->ref_e) {
                 s->mag_norm = s->cand_norm;
                 s->mag_dip = s->cand_dip;
@@ -1477,19 +1362,19 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
             wt = (int32_t)(((uint64_t)1u << 59) / den);
         }
     }
-    const int32_t corr = mulq(mulq(k_head, wt, 30), err, 30); /* Q29 rad */
+    const int32_t corr = fx_mulq(fx_mulq(k_head, wt, 30), err, 30); /* Q29 rad */
     s->delta = wrap_q29((int64_t)s->delta + corr);
     if (bias_ok && c->bias_r_motion > 0u && wt > 0 && kn <= kh) {
         /* the heading correction rate corr / dt undoes a vertical drift; innovation -corr / dt
          * clipped to bias_max, in the integrated form times dt w */
         int32_t e29 = -corr;
         if (c->bias_max > 0) {
-            e29 = clamp_abs(e29, asr32(mul_dt(c->bias_max, dt), 1));
+            e29 = clamp_abs(e29, fx_asr32(mul_dt(c->bias_max, dt), 1));
         }
-        const uint32_t dtw = (uint32_t)(umul64(dt, (uint32_t)wt) >> 30);
-        const int32_t e_dtw = mulq(sat32(2 * (int64_t)e29), wt, 30);
+        const uint32_t dtw = (uint32_t)(fx_umul64_inl(dt, (uint32_t)wt) >> 30);
+        const int32_t e_dtw = fx_mulq(fx_sat32(2 * (int64_t)e29), wt, 30);
         /* into the block sums; the vertical row is that of the block's mean rotation */
-        s->bk_he = sat32((int64_t)s->bk_he + e_dtw);
+        s->bk_he = fx_sat32((int64_t)s->bk_he + e_dtw);
         s->bk_hw = add_sat_u32(s->bk_hw, dtw);
     }
     return fl;
@@ -1584,7 +1469,7 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
     const int32_t a20[3] = {shl_sat(acc.x, 4), shl_sat(acc.y, 4), shl_sat(acc.z, 4)};
     uint64_t an2 = 0u;
     for (int i = 0; i < 3; ++i) {
-        an2 += umul64(uabs32(a20[i]), uabs32(a20[i]));
+        an2 += fx_umul64_inl(fx_uabs32(a20[i]), fx_uabs32(a20[i]));
     }
     const bool acc_ok = an2 > ACC_MIN_SQ_Q40;
     uint32_t fl = keep;
@@ -1595,8 +1480,8 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
         }
     }
     const int32_t clip = c->clip_q25;
-    if (clip > 0 && (uabs32(gyr.x) >= (uint32_t)clip || uabs32(gyr.y) >= (uint32_t)clip ||
-                     uabs32(gyr.z) >= (uint32_t)clip)) {
+    if (clip > 0 && (fx_uabs32(gyr.x) >= (uint32_t)clip || fx_uabs32(gyr.y) >= (uint32_t)clip ||
+                     fx_uabs32(gyr.z) >= (uint32_t)clip)) {
         fl |= IMUQ_ROBUST_FLAG_GYRO_CLIPPED;
         self->clip_t = c->clip_recover;
     } else if (self->clip_t > 0u) {
@@ -1607,9 +1492,9 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
     uint32_t dev_a2 = 0u;
     const uint32_t rest_fl = rest_step(self, &k, dt, g30, a20, acc_ok, &dev_a2);
     fl |= rest_fl;
-    const int32_t w25[3] = {sat32((int64_t)gyr.x - rsh64(self->bias[0], 5)),
-                            sat32((int64_t)gyr.y - rsh64(self->bias[1], 5)),
-                            sat32((int64_t)gyr.z - rsh64(self->bias[2], 5))};
+    const int32_t w25[3] = {fx_sat32((int64_t)gyr.x - fx_rshr64_lim(self->bias[0], 5)),
+                            fx_sat32((int64_t)gyr.y - fx_rshr64_lim(self->bias[1], 5)),
+                            fx_sat32((int64_t)gyr.z - fx_rshr64_lim(self->bias[2], 5))};
     strapdown(self, w25, dt);
     if (acc_ok) {
         fl |= acc_step(self, &k, dt, a20, dev_a2, rest_fl != 0u);
@@ -1707,10 +1592,10 @@ imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t 
         return IMUQ_ERR_NOT_INIT;
     }
     /* halved components: the sum of four squares fits uint64 */
-    int32_t v[4] = {asr32(q.w, 1), asr32(q.x, 1), asr32(q.y, 1), asr32(q.z, 1)};
+    int32_t v[4] = {fx_asr32(q.w, 1), fx_asr32(q.x, 1), fx_asr32(q.y, 1), fx_asr32(q.z, 1)};
     uint64_t n2 = 0u;
     for (int i = 0; i < 4; ++i) {
-        n2 += umul64(uabs32(v[i]), uabs32(v[i]));
+        n2 += fx_umul64_inl(fx_uabs32(v[i]), fx_uabs32(v[i]));
     }
     if (n2 <= ((uint64_t)1u << 18)) { /* |q|^2 <= 2^-40 */
         return IMUQ_ERR_RANGE;
@@ -1731,8 +1616,8 @@ imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t 
     /* the tilt low-pass restarts at the orientation's gravity */
     uint64_t g2 = 0u;
     for (int i = 0; i < 3; ++i) {
-        const int32_t y20 = rsh32(self->lp_y[i], 20);
-        g2 += umul64(uabs32(y20), uabs32(y20));
+        const int32_t y20 = fx_rshr_sat32(self->lp_y[i], 20);
+        g2 += fx_umul64_inl(fx_uabs32(y20), fx_uabs32(y20));
     }
     const int32_t gref = g2 > ((uint64_t)1u << 40) ? (int32_t)isqrt64(g2) : 10286531; /* 9.81 */
     for (int i = 0; i < 3; ++i) {
@@ -1781,10 +1666,10 @@ imuq_vec3_q30_t imuq_robust_get_gravity_q30(const imuq_robust_q30_t *self)
     int32_t r[3];
     quat_enu(self, q);
     /* R(q)^T (0, 0, 1): the third row of R(q) */
-    r[0] = sat32(2 * ((int64_t)mulq(q[1], q[3], 30) - mulq(q[0], q[2], 30)));
-    r[1] = sat32(2 * ((int64_t)mulq(q[2], q[3], 30) + mulq(q[0], q[1], 30)));
-    r[2] = sat32((int64_t)mulq(q[0], q[0], 30) - mulq(q[1], q[1], 30) - mulq(q[2], q[2], 30) +
-                 mulq(q[3], q[3], 30));
+    r[0] = fx_sat32(2 * ((int64_t)fx_mulq(q[1], q[3], 30) - fx_mulq(q[0], q[2], 30)));
+    r[1] = fx_sat32(2 * ((int64_t)fx_mulq(q[2], q[3], 30) + fx_mulq(q[0], q[1], 30)));
+    r[2] = fx_sat32((int64_t)fx_mulq(q[0], q[0], 30) - fx_mulq(q[1], q[1], 30) - fx_mulq(q[2], q[2], 30) +
+                 fx_mulq(q[3], q[3], 30));
     up.x = r[0];
     up.y = r[1];
     up.z = r[2];
@@ -1795,9 +1680,9 @@ imuq_vec3_q25_t imuq_robust_get_bias_q30(const imuq_robust_q30_t *self)
 {
     imuq_vec3_q25_t b = {0, 0, 0};
     if (self != NULL && self->ready == 1u) {
-        b.x = rsh32(self->bias[0], 5);
-        b.y = rsh32(self->bias[1], 5);
-        b.z = rsh32(self->bias[2], 5);
+        b.x = fx_rshr_sat32(self->bias[0], 5);
+        b.y = fx_rshr_sat32(self->bias[1], 5);
+        b.z = fx_rshr_sat32(self->bias[2], 5);
     }
     return b;
 }

@@ -28,13 +28,9 @@ void imuq_fx_sincos_half_q30(imuq_angle_q29_t angle, imuq_q30_t *s, imuq_q30_t *
 #define FX_MUL_BY_PARTS 0
 #endif
 
-/* Exact 32x32 -> 64 unsigned product. On the by-parts path it is kept out of line (one copy
- * per object) so that the 16 products of a quaternion product do not each expand to ~25
- * instructions of code: it costs a call (~6 instructions) and saves ~10 KB of Cortex-M0 text. */
-#if FX_MUL_BY_PARTS && defined(__GNUC__)
-__attribute__((noinline))
-#endif
-static uint64_t fx_umul64(uint32_t a, uint32_t b)
+/* Exact 32x32 -> 64 unsigned product: the one multiply rule of the fixed-point code. Inline
+ * form, for the filters' hot paths. */
+static inline uint64_t fx_umul64_inl(uint32_t a, uint32_t b)
 {
 #if FX_MUL_BY_PARTS
     const uint32_t al = a & 0xFFFFu;
@@ -60,18 +56,39 @@ static uint64_t fx_umul64(uint32_t a, uint32_t b)
 #endif
 }
 
+/* fx_umul64_inl out of line on the by-parts path (one copy per object), so that the 16
+ * products of a quaternion product in the core do not each expand to ~25 instructions of code:
+ * it costs a call (~6 instructions) and saves ~10 KB of Cortex-M0 text. */
+#if FX_MUL_BY_PARTS && defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static uint64_t fx_umul64(uint32_t a, uint32_t b)
+{
+    return fx_umul64_inl(a, b);
+}
+
 /* |x| as uint32 (|INT32_MIN| = 2^31 is representable). */
 static inline uint32_t fx_uabs32(int32_t x)
 {
     return x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
 }
 
-/* Exact 32x32 -> 64 signed product. */
+/* Exact 32x32 -> 64 signed product (|a| |b| <= 2^62 fits int64, so the sign is applied
+ * without any conversion issue); _inl: with the inline multiply. */
 static inline int64_t fx_mul64(int32_t a, int32_t b)
 {
 #if FX_MUL_BY_PARTS
-    /* |a| |b| <= 2^62 fits int64, so the sign is applied without any conversion issue. */
     const int64_t m = (int64_t)fx_umul64(fx_uabs32(a), fx_uabs32(b));
+    return ((a < 0) != (b < 0)) ? -m : m;
+#else
+    return (int64_t)a * (int64_t)b;
+#endif
+}
+
+static inline int64_t fx_mul64_inl(int32_t a, int32_t b)
+{
+#if FX_MUL_BY_PARTS
+    const int64_t m = (int64_t)fx_umul64_inl(fx_uabs32(a), fx_uabs32(b));
     return ((a < 0) != (b < 0)) ? -m : m;
 #else
     return (int64_t)a * (int64_t)b;
@@ -82,6 +99,12 @@ static inline int64_t fx_mul64(int32_t a, int32_t b)
 static inline int64_t fx_mul64_su(int32_t a, uint32_t b)
 {
     const int64_t m = (int64_t)fx_umul64(fx_uabs32(a), b);
+    return a < 0 ? -m : m;
+}
+
+static inline int64_t fx_mul64_su_inl(int32_t a, uint32_t b)
+{
+    const int64_t m = (int64_t)fx_umul64_inl(fx_uabs32(a), b);
     return a < 0 ? -m : m;
 }
 
@@ -117,6 +140,16 @@ static inline int32_t fx_rshr32(int32_t x, unsigned n)
     return fx_asr32(x, n) + (int32_t)half_bit;
 }
 
+/* round(x / 2^n) to nearest, ties up, for |x| <= 2^62 and 1 <= n <= 62: the same result as
+ * fx_rshr64 in one 64-bit addition and one shift (the filters' hot paths, whose operands are
+ * bounded by construction). */
+static inline int64_t fx_rshr64_lim(int64_t x, unsigned n)
+{
+    const unsigned s = n - 1u;
+    const uint64_t half = (uint64_t)1u << s;
+    return fx_asr64(x + (int64_t)half, n);
+}
+
 static inline int32_t fx_sat32(int64_t x)
 {
     return x > INT32_MAX ? INT32_MAX : (x < INT32_MIN ? INT32_MIN : (int32_t)x);
@@ -129,6 +162,53 @@ static inline int64_t fx_shl64(int64_t x, unsigned n)
     const uint64_t p = (uint64_t)1 << n;
     const int64_t sp = (int64_t)p;
     return x * sp;
+}
+
+/* round(x / 2^n) saturated to int32, |x| <= 2^62, 1 <= n <= 62. */
+static inline int32_t fx_rshr_sat32(int64_t x, unsigned n)
+{
+    return fx_sat32(fx_rshr64_lim(x, n));
+}
+
+/* round(a * b / 2^n), saturated to int32: the filters' product of two fixed-point numbers.
+ * Exact where the core has a 32 x 32 -> 64 multiply. On the by-parts path it is built from
+ * four 16 x 16 -> 32 MULS in 32-bit arithmetic, |error| <= 1 LSB, for 18 <= n <= 31 (other n
+ * take the exact path). */
+static inline int32_t fx_mulq(int32_t a, int32_t b, unsigned n)
+{
+#if FX_MUL_BY_PARTS
+    if (n >= 18u && n <= 31u) {
+        const int32_t ah = fx_asr32(a, 16);
+        const int32_t bh = fx_asr32(b, 16);
+        const uint32_t alu = (uint32_t)a & 0xFFFFu;
+        const uint32_t blu = (uint32_t)b & 0xFFFFu;
+        const int32_t al = (int32_t)alu;
+        const int32_t bl = (int32_t)blu;
+        /* a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl. The middle terms in units of 2^17:
+         * each half is below 2^30 and (al bl) / 2^17 below 2^15, so the sum fits int32. */
+        const int32_t mid = fx_asr32(ah * bl, 1) + fx_asr32(al * bh, 1) +
+                            (int32_t)(((uint32_t)al * (uint32_t)bl) >> 17);
+        const unsigned k = n - 17u;
+        const uint32_t rbit = ((uint32_t)mid >> (k - 1u)) & 1u; /* rounding bit */
+        const int32_t lo = fx_asr32(mid, k) + (int32_t)rbit;
+        const int32_t hh = ah * bh; /* |hh| <= 2^30 */
+        const uint32_t limu = 0x3FFFFFFFu >> (31u - n); /* hh 2^(32-n) within int32 */
+        const int32_t lim = (int32_t)limu;
+        if (hh > lim || hh < -lim) {
+            return hh > 0 ? INT32_MAX : INT32_MIN;
+        }
+        const uint32_t scale = (uint32_t)1u << (32u - n);
+        const int32_t hi = hh * (int32_t)scale;
+        if (lo > 0 && hi > INT32_MAX - lo) {
+            return INT32_MAX;
+        }
+        if (lo < 0 && hi < INT32_MIN - lo) {
+            return INT32_MIN;
+        }
+        return hi + lo;
+    }
+#endif
+    return fx_rshr_sat32(fx_mul64_inl(a, b), n);
 }
 
 /* Number of leading zero bits of a non-zero uint32 / uint64 (portable, no builtins). */
