@@ -4,6 +4,7 @@
 
 #include <stddef.h>
 
+#include "../math/imuq_f32_util.h"
 #include "../math/imuq_math.h"
 
 /* The filter is written for fused multiply-add: on cores with a single-precision FMA
@@ -16,7 +17,6 @@
 #define DEG_F (IMUQ_PI_F / 180.0f)
 #define SQRT2_F 1.41421356237309505f
 #define SQRT_HALF_F 0.70710678118654752f
-#define TWO_PI_F 6.28318530717958648f
 /* Largest accepted input norms (squared): 1000 rad/s, 1e4 m/s^2 (1000 g), 1e12 in the
  * magnetometer's unit. Beyond them a sample is rejected (IMUQ_ERR_RANGE): no sensor reads
  * that, and every square and low-pass state stays far from FLT_MAX. */
@@ -64,110 +64,7 @@ const imuq_robust_config_f32_t imuq_robust_default_config_f32 = {
     .earth = IMUQ_EARTH_ENU,
 };
 
-/* ---- small private helpers (quaternions w, x, y, z) ------------------------------------- */
-static imuq_quat_f32_t qmul(imuq_quat_f32_t a, imuq_quat_f32_t b)
-{
-    imuq_quat_f32_t o;
-    o.w = FMA(-a.z, b.z, FMA(-a.y, b.y, FMA(-a.x, b.x, a.w * b.w)));
-    o.x = FMA(-a.z, b.y, FMA(a.y, b.z, FMA(a.x, b.w, a.w * b.x)));
-    o.y = FMA(a.z, b.x, FMA(a.y, b.w, FMA(-a.x, b.z, a.w * b.y)));
-    o.z = FMA(a.z, b.w, FMA(-a.y, b.x, FMA(a.x, b.y, a.w * b.z)));
-    return o;
-}
-
-/* a (x) b for a with a.z == 0 (the tilt correction has no vertical part) */
-static imuq_quat_f32_t qmul_z0(imuq_quat_f32_t a, imuq_quat_f32_t b)
-{
-    imuq_quat_f32_t o;
-    o.w = FMA(-a.y, b.y, FMA(-a.x, b.x, a.w * b.w));
-    o.x = FMA(a.y, b.z, FMA(a.x, b.w, a.w * b.x));
-    o.y = FMA(a.y, b.w, FMA(-a.x, b.z, a.w * b.y));
-    o.z = FMA(-a.y, b.x, FMA(a.x, b.y, a.w * b.z));
-    return o;
-}
-
-/* q normalised; a degenerate q (cannot happen from unit inputs) becomes identity. */
-static imuq_quat_f32_t qnormalize(imuq_quat_f32_t q)
-{
-    const float n2 = FMA(q.z, q.z, FMA(q.y, q.y, FMA(q.x, q.x, q.w * q.w)));
-    imuq_quat_f32_t o = {1.0f, 0.0f, 0.0f, 0.0f};
-    if (n2 > 1e-12f && n2 < 1e12f) {
-        const float inv = 1.0f / IMUQ_SQRTF(n2);
-        o.w = q.w * inv;
-        o.x = q.x * inv;
-        o.y = q.y * inv;
-        o.z = q.z * inv;
-    }
-    return o;
-}
-
-/* q renormalised after a product of unit quaternions: |q|^2 = 1 + e with |e| ~ 1e-7, so one
- * Newton step of 1/sqrt, (3 - |q|^2) / 2, is exact to ~e^2 and needs no square root or
- * division. Anything further from unit (cannot happen from unit inputs) takes the exact path. */
-static imuq_quat_f32_t qrenorm(imuq_quat_f32_t q)
-{
-    const float n2 = FMA(q.z, q.z, FMA(q.y, q.y, FMA(q.x, q.x, q.w * q.w)));
-    if (!(IMUQ_FABSF(n2 - 1.0f) < 1e-3f)) {
-        return qnormalize(q);
-    }
-    const float f = FMA(-0.5f, n2, 1.5f);
-    imuq_quat_f32_t o;
-    o.w = q.w * f;
-    o.x = q.x * f;
-    o.y = q.y * f;
-    o.z = q.z * f;
-    return o;
-}
-
-/* out = R(q) v for unit q: v + 2w (u x v) + 2 u x (u x v); out may alias v. */
-static void qrotate(imuq_quat_f32_t q, const float v[3], float out[3])
-{
-    const float vx = v[0];
-    const float vy = v[1];
-    const float vz = v[2];
-    const float tx = 2.0f * FMA(q.y, vz, -q.z * vy);
-    const float ty = 2.0f * FMA(q.z, vx, -q.x * vz);
-    const float tz = 2.0f * FMA(q.x, vy, -q.y * vx);
-    out[0] = FMA(q.w, tx, vx) + FMA(q.y, tz, -q.z * ty);
-    out[1] = FMA(q.w, ty, vy) + FMA(q.z, tx, -q.x * tz);
-    out[2] = FMA(q.w, tz, vz) + FMA(q.x, ty, -q.y * tx);
-}
-
-/* atan2 with |error| < 1.2e-5 rad, odd in y and exact at 0, so a feedback loop driving it to
- * zero has no bias. (0, 0) gives 0. */
-static float atan2_approx(float y, float x)
-{
-    const float ax = IMUQ_FABSF(x);
-    const float ay = IMUQ_FABSF(y);
-    const float mx = ax > ay ? ax : ay;
-    const float mn = ax > ay ? ay : ax;
-    if (!(mx > 1e-30f)) {
-        return 0.0f;
-    }
-    const float a = mn / mx;
-    const float s = a * a;
-    float r = FMA(FMA(FMA(-0.0464964749f, s, 0.15931422f), s, -0.327622764f) * s, a, a);
-    if (ay > ax) {
-        r = IMUQ_HALF_PI_F - r;
-    }
-    if (x < 0.0f) {
-        r = IMUQ_PI_F - r;
-    }
-    return y < 0.0f ? -r : r;
-}
-
-static float wrap_pi(float a)
-{
-    if (a > IMUQ_PI_F) {
-        a -= TWO_PI_F;
-    } else if (a < -IMUQ_PI_F) {
-        a += TWO_PI_F;
-    } else {
-        /* within [-pi, pi] */
-    }
-    return a;
-}
-
+/* ---- small private helpers (the quaternion ones are the math layer's, imuq_f32_util.h) - */
 /* x - x is 0 for finite x and NaN for NaN or +-Inf (IEEE 754; imuq is never built with
  * -ffinite-math-only): summing the probes checks many values with one comparison. */
 static float probe3(imuq_vec3_f32_t v)
@@ -585,19 +482,8 @@ static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
     s->theta_prev[0] = ax;
     s->theta_prev[1] = ay;
     s->theta_prev[2] = az;
-    const float p2 = FMA(hz, hz, FMA(hy, hy, hx * hx));
-    float cs;
-    float sc;
-    if (p2 < 0.01f) {
-        cs = FMA(-p2, FMA(-p2, FMA(-p2, 1.0f / 720.0f, 1.0f / 24.0f), 0.5f), 1.0f);
-        sc = FMA(-p2, FMA(-p2, FMA(-p2, 1.0f / 5040.0f, 1.0f / 120.0f), 1.0f / 6.0f), 1.0f);
-    } else {
-        const float p = IMUQ_SQRTF(p2);
-        cs = IMUQ_COSF(p);
-        sc = IMUQ_SINF(p) / p;
-    }
-    const imuq_quat_f32_t dq = {cs, sc * hx, sc * hy, sc * hz};
-    s->qg = qrenorm(qmul(s->qg, dq));
+    const imuq_quat_f32_t dq = imuq_f32_exp_half(hx, hy, hz);
+    s->qg = imuq_f32_qrenorm(imuq_f32_qmul(s->qg, dq));
 }
 
 /* Rows 0 and 1 of R(q) (earth x and y components of the sensor axes). */
@@ -626,7 +512,7 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float
     float k_e = 0.0f;
     float k_p = 0.0f;
     bool lp_ran = false;
-    qrotate(s->qg, a, ai);
+    imuq_f32_qrotate3(s->qg, a, ai);
     /* a tap: jerk |da/dt| (a derivative in m/s^3, not a difference of samples, so the
      * threshold means the same at every rate; at low rates the sensor's own averaging leaves
      * less of a tap, and the gate fires less, as it should). Taken in the quasi-inertial frame,
@@ -675,7 +561,7 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float
     float v[3];
     float cx = 0.0f;
     float cy = 0.0f;
-    qrotate(s->qa, s->lp_y, v);
+    imuq_f32_qrotate3(s->qa, s->lp_y, v);
     const float n2 = FMA(v[2], v[2], FMA(v[1], v[1], v[0] * v[0]));
     if (n2 > ACC_MIN_SQ) {
         const float inv = 1.0f / IMUQ_SQRTF(n2);
@@ -690,7 +576,7 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float
         }
         cx = 2.0f * corr.x;
         cy = 2.0f * corr.y;
-        s->qa = qrenorm(qmul_z0(corr, s->qa));
+        s->qa = imuq_f32_qrenorm(imuq_f32_qmul_z0(corr, s->qa));
     }
     /* Bias in motion. The tilt correction turns the estimate at the rate c (earth frame,
      * horizontal); a residual bias b - b^ drifts the quasi-inertial frame at R (b - b^), seen
@@ -698,7 +584,7 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float
      * tau_acc, so LP[R b^] = LP[R] b^). The rows of LP[R] are the measurement rows and -c the
      * innovation (VQF, Laidig & Seel 2023, uses the same model; the filter here is our own:
      * continuous-time noise, sequential scalar updates). */
-    const imuq_quat_f32_t q6 = qmul(s->qa, s->qg);
+    const imuq_quat_f32_t q6 = imuq_f32_qmul(s->qa, s->qg);
     *q6_out = q6;
     if (!lp_ran) {
         /* restart the rotation low-passes with the tilt low-pass */
@@ -775,7 +661,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
         m[2] = FMA(td, FMA(m_in[0], w[1], -m_in[1] * w[0]), m[2]);
     }
     float me[3];
-    qrotate(q6, m, me);
+    imuq_f32_qrotate3(q6, m, me);
     const float h2 = FMA(me[1], me[1], me[0] * me[0]);
     const float n2 = FMA(me[2], me[2], h2);
     if (!(n2 > 1e-20f) || !(h2 > MAG_HORIZ_MIN_SQ * n2)) {
@@ -783,8 +669,8 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
     }
     const float hn = IMUQ_SQRTF(h2);
     const float norm = IMUQ_SQRTF(n2);
-    const float dip = atan2_approx(me[2], hn);
-    const float err = wrap_pi(atan2_approx(me[0], me[1]) - s->delta);
+    const float dip = imuq_f32_atan2_fast(me[2], hn);
+    const float err = imuq_f32_wrap_pi(imuq_f32_atan2_fast(me[0], me[1]) - s->delta);
     uint32_t fl = 0u;
     /* Growing memory: the references and the heading are means of everything seen, weighted
      * in proportion to time (gain 2 / (n + 1): sample i of n weighs i), until that is slower
@@ -804,7 +690,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
         s->mag_dip = FMA(k_ref, dip - s->mag_dip, s->mag_dip);
         s->cand_norm = s->mag_norm;
         s->cand_dip = s->mag_dip;
-        s->delta = wrap_pi(FMA(k_head, err, s->delta));
+        s->delta = imuq_f32_wrap_pi(FMA(k_head, err, s->delta));
         return 0u;
     }
     const float dn = (norm - s->mag_norm) * c->inv_norm_rel / s->mag_norm;
@@ -874,7 +760,7 @@ static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float 
         }
     }
     const float corr = k_head * wt * err;
-    s->delta = wrap_pi(s->delta + corr);
+    s->delta = imuq_f32_wrap_pi(s->delta + corr);
     /* only once the heading loop runs at its own time constant: while the growing memory
      * (start-up, a new field) still pulls the heading in, the correction is that initial
      * error, not a drift */
@@ -907,7 +793,7 @@ static void bias_block(imuq_robust_f32_t *s, float dt)
      * rest blend, which moves it towards a target anyway) */
     bias_predict(s, s->bk_t);
     /* the block's mean rotation (the current one if the tilt low-pass did not run) */
-    imuq_quat_f32_t qm = qmul(s->qa, s->qg);
+    imuq_quat_f32_t qm = imuq_f32_qmul(s->qa, s->qg);
     const float n2 = FMA(s->bk_q.z, s->bk_q.z,
                          FMA(s->bk_q.y, s->bk_q.y, FMA(s->bk_q.x, s->bk_q.x, s->bk_q.w * s->bk_q.w)));
     if (s->bk_qt > 0.0f && n2 > 0.0f) {
@@ -1011,7 +897,7 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
         fl |= IMUQ_ROBUST_FLAG_INITIALISED;
     } else {
         fl |= IMUQ_ROBUST_FLAG_GYRO_ONLY;
-        q6 = qmul(self->qa, self->qg);
+        q6 = imuq_f32_qmul(self->qa, self->qg);
     }
     if (mag != NULL) {
         const float m[3] = {mag->x, mag->y, mag->z};
@@ -1068,7 +954,7 @@ static imuq_quat_f32_t quat_enu(const imuq_robust_f32_t *s)
 {
     const float h = 0.5f * s->delta;
     const imuq_quat_f32_t qz = {IMUQ_COSF(h), 0.0f, 0.0f, IMUQ_SINF(h)};
-    return qnormalize(qmul(qz, qmul(s->qa, s->qg)));
+    return imuq_f32_qnormalise(imuq_f32_qmul(qz, imuq_f32_qmul(s->qa, s->qg)));
 }
 
 imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self)
@@ -1079,7 +965,7 @@ imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self)
          * earth frame (as the Madgwick filters) */
         return out;
     }
-    return qnormalize(qmul(frame_rot(self->earth), quat_enu(self)));
+    return imuq_f32_qnormalise(imuq_f32_qmul(frame_rot(self->earth), quat_enu(self)));
 }
 
 imuq_status_t imuq_robust_set_quat_f32(imuq_robust_f32_t *self, imuq_quat_f32_t q)
@@ -1103,7 +989,7 @@ imuq_status_t imuq_robust_set_quat_f32(imuq_robust_f32_t *self, imuq_quat_f32_t 
     rc.y = -rc.y;
     rc.z = -rc.z;
     const imuq_quat_f32_t id = {1.0f, 0.0f, 0.0f, 0.0f};
-    self->qg = qnormalize(qmul(rc, qn));
+    self->qg = imuq_f32_qnormalise(imuq_f32_qmul(rc, qn));
     self->qa = id;
     self->delta = 0.0f;
     /* R(q_g) a_S of a sensor at rest in that orientation is "up" times g */
@@ -1208,7 +1094,7 @@ imuq_status_t imuq_robust_get_linear_accel_f32(const imuq_robust_f32_t *self, im
     }
     if (earth != NULL) {
         float le[3] = {lin.x, lin.y, lin.z};
-        qrotate(imuq_robust_get_quat_f32(self), le, le);
+        imuq_f32_qrotate3(imuq_robust_get_quat_f32(self), le, le);
         earth->x = le[0];
         earth->y = le[1];
         earth->z = le[2];

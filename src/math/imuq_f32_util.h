@@ -88,4 +88,84 @@ static inline imuq_vec3_f32_t imuq_f32_qrotate(imuq_quat_f32_t q, imuq_vec3_f32_
                     IMUQ_FMAF(q.w, tz, v.z) + IMUQ_FMAF(q.x, ty, -q.y * tx));
 }
 
+/* q renormalised after a product of unit quaternions: |q|^2 = 1 + e with |e| ~ 1e-7, so one
+ * Newton step of 1/sqrt, (3 - |q|^2) / 2, is exact to ~e^2 and needs no square root or
+ * division. Anything further from unit (cannot happen from unit inputs) takes
+ * imuq_f32_qnormalise. */
+static inline imuq_quat_f32_t imuq_f32_qrenorm(imuq_quat_f32_t q)
+{
+    const float n2 = IMUQ_FMAF(q.z, q.z, IMUQ_FMAF(q.y, q.y, IMUQ_FMAF(q.x, q.x, q.w * q.w)));
+    if (!(IMUQ_FABSF(n2 - 1.0f) < 1e-3f)) {
+        return imuq_f32_qnormalise(q);
+    }
+    const float f = IMUQ_FMAF(-0.5f, n2, 1.5f);
+    return quat_make(q.w * f, q.x * f, q.y * f, q.z * f);
+}
+
+/* imuq_f32_qrotate on float[3]: out = R(q) v for unit q; out may alias v. */
+static inline void imuq_f32_qrotate3(imuq_quat_f32_t q, const float v[3], float out[3])
+{
+    const imuq_vec3_f32_t r = imuq_f32_qrotate(q, vec_make(v[0], v[1], v[2]));
+    out[0] = r.x;
+    out[1] = r.y;
+    out[2] = r.z;
+}
+
+/* exp((0, h)) for a half rotation vector h: (cos |h|, sin |h| h / |h|). Below |h|^2 = 0.01
+ * (0.1 rad) the series, whose truncation error there is below 3e-13; above, IMUQ_COSF and
+ * IMUQ_SINF. The exact exponential map of the strapdown integration. */
+static inline imuq_quat_f32_t imuq_f32_exp_half(float hx, float hy, float hz)
+{
+    const float p2 = IMUQ_FMAF(hz, hz, IMUQ_FMAF(hy, hy, hx * hx));
+    float cs;
+    float sc;
+    if (p2 < 0.01f) {
+        cs = IMUQ_FMAF(-p2, IMUQ_FMAF(-p2, IMUQ_FMAF(-p2, 1.0f / 720.0f, 1.0f / 24.0f), 0.5f), 1.0f);
+        sc = IMUQ_FMAF(-p2, IMUQ_FMAF(-p2, IMUQ_FMAF(-p2, 1.0f / 5040.0f, 1.0f / 120.0f), 1.0f / 6.0f),
+                       1.0f);
+    } else {
+        const float p = IMUQ_SQRTF(p2);
+        cs = IMUQ_COSF(p);
+        sc = IMUQ_SINF(p) / p;
+    }
+    return quat_make(cs, sc * hx, sc * hy, sc * hz);
+}
+
+/* a wrapped into [-pi, pi] for a in [-3 pi, 3 pi] (a difference of two wrapped angles). */
+static inline float imuq_f32_wrap_pi(float a)
+{
+    if (a > IMUQ_PI_F) {
+        a -= 2.0f * IMUQ_PI_F;
+    } else if (a < -IMUQ_PI_F) {
+        a += 2.0f * IMUQ_PI_F;
+    } else {
+        /* within [-pi, pi] */
+    }
+    return a;
+}
+
+/* atan2 with |error| < 1.2e-5 rad, odd in y and exact at 0, so a feedback loop driving it to
+ * zero has no bias; (0, 0) gives 0. The filters' heading and dip (imuq_atan2f, the public
+ * trigonometry, is the accurate one). */
+static inline float imuq_f32_atan2_fast(float y, float x)
+{
+    const float ax = IMUQ_FABSF(x);
+    const float ay = IMUQ_FABSF(y);
+    const float mx = ax > ay ? ax : ay;
+    const float mn = ax > ay ? ay : ax;
+    if (!(mx > 1e-30f)) {
+        return 0.0f;
+    }
+    const float a = mn / mx;
+    const float s = a * a;
+    float r = IMUQ_FMAF(IMUQ_FMAF(IMUQ_FMAF(-0.0464964749f, s, 0.15931422f), s, -0.327622764f) * s, a, a);
+    if (ay > ax) {
+        r = IMUQ_HALF_PI_F - r;
+    }
+    if (x < 0.0f) {
+        r = IMUQ_PI_F - r;
+    }
+    return y < 0.0f ? -r : r;
+}
+
 #endif /* IMUQ_INTERNAL_F32_UTIL_H */
