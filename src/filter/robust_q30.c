@@ -1429,6 +1429,43 @@ static void bias_block(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
     bias_block_clear(s);
 }
 
+/* The dt-dependent gains: computed again only when dt changes (fixed-rate sampling, the usual
+ * case, pays for them once). */
+static void cached_gains(imuq_robust_q30_t *s, imuq_dt_q32_t dt, gains_t *k)
+{
+    if (dt != s->gk_dt) {
+        make_gains(&s->par, dt, k);
+        for (int i = 0; i < 4; ++i) {
+            s->gk_k1[i] = k->k1[i];
+        }
+        s->gk_dt_t = k->dt_t;
+        s->gk_dt_t16 = k->dt_t16;
+        s->gk_dt = dt;
+    } else {
+        for (int i = 0; i < 4; ++i) {
+            k->k1[i] = s->gk_k1[i];
+        }
+        k->dt_t = s->gk_dt_t;
+        k->dt_t16 = s->gk_dt_t16;
+    }
+}
+
+/* Gyro clipping: an axis at or beyond the threshold flags the sample and starts the recovery
+ * time; otherwise the recovery time runs down. Returns the flag it sets. */
+static uint32_t clip_step(imuq_robust_q30_t *s, imuq_vec3_q25_t gyr, uint32_t dt_t)
+{
+    const int32_t clip = s->par.clip_q25;
+    if (clip > 0 && (fx_uabs32(gyr.x) >= (uint32_t)clip || fx_uabs32(gyr.y) >= (uint32_t)clip ||
+                     fx_uabs32(gyr.z) >= (uint32_t)clip)) {
+        s->clip_t = s->par.clip_recover;
+        return IMUQ_ROBUST_FLAG_GYRO_CLIPPED;
+    }
+    if (s->clip_t > 0u) {
+        s->clip_t = sub_sat_u32(s->clip_t, dt_t);
+    }
+    return 0u;
+}
+
 static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_vec3_q16_t acc,
                             const imuq_vec3_q16_t *mag, imuq_dt_q32_t dt)
 {
@@ -1447,24 +1484,8 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
         return IMUQ_ERR_RANGE;
     }
     const imuq_robust_params_q30_t *c = &self->par;
-    /* the dt-dependent gains: computed again only when dt changes (fixed-rate sampling, the
-     * usual case, pays for them once) */
     gains_t k;
-    if (dt != self->gk_dt) {
-        make_gains(c, dt, &k);
-        for (int i = 0; i < 4; ++i) {
-            self->gk_k1[i] = k.k1[i];
-        }
-        self->gk_dt_t = k.dt_t;
-        self->gk_dt_t16 = k.dt_t16;
-        self->gk_dt = dt;
-    } else {
-        for (int i = 0; i < 4; ++i) {
-            k.k1[i] = self->gk_k1[i];
-        }
-        k.dt_t = self->gk_dt_t;
-        k.dt_t16 = self->gk_dt_t16;
-    }
+    cached_gains(self, dt, &k);
     const int32_t g30[3] = {shl_sat(gyr.x, 5), shl_sat(gyr.y, 5), shl_sat(gyr.z, 5)};
     const int32_t a20[3] = {shl_sat(acc.x, 4), shl_sat(acc.y, 4), shl_sat(acc.z, 4)};
     uint64_t an2 = 0u;
@@ -1479,16 +1500,7 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
             self->acc_lp[i] = a20[i];
         }
     }
-    const int32_t clip = c->clip_q25;
-    if (clip > 0 && (fx_uabs32(gyr.x) >= (uint32_t)clip || fx_uabs32(gyr.y) >= (uint32_t)clip ||
-                     fx_uabs32(gyr.z) >= (uint32_t)clip)) {
-        fl |= IMUQ_ROBUST_FLAG_GYRO_CLIPPED;
-        self->clip_t = c->clip_recover;
-    } else if (self->clip_t > 0u) {
-        self->clip_t = sub_sat_u32(self->clip_t, k.dt_t);
-    } else {
-        /* no clipping */
-    }
+    fl |= clip_step(self, gyr, k.dt_t);
     uint32_t dev_a2 = 0u;
     const uint32_t rest_fl = rest_step(self, &k, dt, g30, a20, acc_ok, &dev_a2);
     fl |= rest_fl;
