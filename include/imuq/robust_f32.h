@@ -113,7 +113,8 @@ typedef struct imuq_robust_config_f32 {
     float clip_recover_s;     ///< s, [0, 100]: after clipping, the tilt follows the quiet
                               ///< accelerometer 10x faster for this long.
     float init_s;             ///< s, [0, 10]: initial alignment window (acc running mean;
-                              ///< field samples are not tested for disturbance).
+                              ///< no heading bias update before its end). Only the first field
+                              ///< sample is taken untested (there is no reference before it).
     float dt_max_s;           ///< s, (0, 10]: a sample with a larger dt is rejected.
     imuq_earth_frame_t earth; ///< Earth frame of every output and of set_quat.
 } imuq_robust_config_f32_t;
@@ -155,7 +156,7 @@ typedef struct imuq_robust_params_f32 {
     float clip_rad_s;    ///< rad/s: clipping threshold (0: off).
     float clip_recover_s; ///< s.
     float init_s;        ///< s.
-    float settle_s;      ///< s: init_s + tau_acc: the tilt low-pass has settled.
+    float settle_s;      ///< s: init_s + 2 tau_acc: the tilt low-pass has settled.
     float dt_max_s;      ///< s.
 } imuq_robust_params_f32_t;
 
@@ -184,7 +185,7 @@ typedef struct imuq_robust_f32 {
     float cand_t;     ///< Evidence for the candidate field, 0..1 (accepted at 1).
     float ref_e;      ///< Evidence for the reference field, 0..1.
     float clip_t;     ///< s: remaining clip-recovery time.
-    float t;          ///< s: time since start-up (saturates at init_s + tau_acc_s).
+    float t;          ///< s: time since start-up (saturates at settle_s).
     float bk_t;       ///< s: time in the current bias-update block.
     float bk_w;       ///< s: block sum of the tilt-measurement weights.
     float bk_e[2];    ///< rad/s s: block sums of the weighted tilt innovations (earth x, y).

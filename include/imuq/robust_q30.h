@@ -11,7 +11,7 @@
 /// checks the Cortex-M0 object). Every product is formed in int64_t; values that cannot fit
 /// saturate.
 ///
-/// State lives in a caller-owned imuq_robust_q30_t (440 bytes; no globals, no allocation).
+/// State lives in a caller-owned imuq_robust_q30_t (496 bytes; no globals, no allocation).
 ///
 /// Bad-input contract (every int32 is a number, so there is no NaN case):
 /// - NULL self: IMUQ_ERR_NULL. Before a successful init: IMUQ_ERR_NOT_INIT.
@@ -121,7 +121,7 @@ typedef struct imuq_robust_params_q30 {
     int32_t clip_q25;       ///< Q6.25 rad/s: clipping threshold (0: off).
     uint32_t clip_recover;  ///< s.
     uint32_t init;          ///< s.
-    uint32_t settle;        ///< s: init + tau_acc.
+    uint32_t settle;        ///< s: init + 2 tau_acc.
     uint32_t dt_max;        ///< UQ0.32 s.
     uint8_t pf;             ///< fraction bits of the bias covariance (30 + exponent).
     uint8_t bias_q_sh;
@@ -153,7 +153,7 @@ typedef struct imuq_robust_q30 {
     int32_t cand_t;       ///< Q1.30 evidence for the candidate field (accepted at 1).
     int32_t ref_e;        ///< Q1.30 evidence for the reference field.
     uint32_t clip_t;      ///< Q12.20 s of clip recovery left.
-    uint32_t t;           ///< Q12.20 s since start-up (saturates at init + tau_acc).
+    uint32_t t;           ///< Q12.20 s since start-up (saturates at settle).
     uint32_t flags;       ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t lp_dt;       ///< UQ0.32 s: the dt of the cached low-pass gains (0: none).
     int32_t lp_kp;        ///< Cached low-pass gain k_p, Q1.30.
