@@ -126,7 +126,7 @@ static bool block15(const int32_t *v, int32_t *w, int n)
     sh = block15_shift(m);
     for (i = 0; i < n; ++i) {
         if (sh > 0) {
-            w[i] = fx_rshr32(v[i], (unsigned)sh);
+            w[i] = fx_rshr32_lim(v[i], (unsigned)sh);
             if (w[i] > 0x7FFF) { /* rounding up to 2^15 */
                 w[i] = 0x7FFF;
             } else if (w[i] < -0x7FFF) {
@@ -168,7 +168,7 @@ static bool unit15(const int32_t *v, int32_t *out, int n)
     }
     /* out = w / sqrt(n2) * 2^15 = w (r / 2) / 2^15; |w (r / 2)| <= 2^30 */
     for (i = 0; i < n; ++i) {
-        out[i] = fx_rshr32(w[i] * (int32_t)(r >> 1), 15);
+        out[i] = fx_rshr32_lim(w[i] * (int32_t)(r >> 1), 15);
     }
     return true;
 }
@@ -270,10 +270,10 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
     if (sh != NULL && self->zeta > 0) {
         /* Madgwick eqs. (47)-(48): w_e = 2 q* (x) s_hat (Q15 q and s_hat: Q30, |w_e / 2| <= 1);
          * b += zeta dt w_e */
-        const int32_t a0 = fx_rshr32(q0, 15);
-        const int32_t a1 = fx_rshr32(q1, 15);
-        const int32_t a2 = fx_rshr32(q2, 15);
-        const int32_t a3 = fx_rshr32(q3, 15);
+        const int32_t a0 = fx_rshr32_lim(q0, 15);
+        const int32_t a1 = fx_rshr32_lim(q1, 15);
+        const int32_t a2 = fx_rshr32_lim(q2, 15);
+        const int32_t a3 = fx_rshr32_lim(q3, 15);
         int32_t we[3];
         const int64_t kz = fx_mul64_su_inl(self->zeta, dt); /* zeta dt, Q57 */
         const int32_t kz25 = (int32_t)fx_rshr64_lim(kz, 32);          /* Q25, <= 16 */
@@ -423,10 +423,10 @@ static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, i
                      int32_t *s)
 {
     int32_t g[6];
-    const int32_t q0 = fx_rshr32(q15[0], 1);
-    const int32_t q1 = fx_rshr32(q15[1], 1);
-    const int32_t q2 = fx_rshr32(q15[2], 1);
-    const int32_t q3 = fx_rshr32(q15[3], 1);
+    const int32_t q0 = fx_rshr32_lim(q15[0], 1);
+    const int32_t q1 = fx_rshr32_lim(q15[1], 1);
+    const int32_t q2 = fx_rshr32_lim(q15[2], 1);
+    const int32_t q3 = fx_rshr32_lim(q15[3], 1);
     if (!block15(f, g, nf)) {
         s[0] = 0;
         s[1] = 0;
@@ -439,8 +439,8 @@ static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, i
     s[2] = asr(-q0 * g[0], 4) + asr(q3 * g[1], 4) - asr(q2 * g[2], 3);
     s[3] = asr(q1 * g[0], 4) + asr(q2 * g[1], 4);
     if (nf == 6) {
-        const int32_t bx14 = fx_rshr32(bx, 1);
-        const int32_t bz14 = fx_rshr32(bz, 1);
+        const int32_t bx14 = fx_rshr32_lim(bx, 1);
+        const int32_t bz14 = fx_rshr32_lim(bz, 1);
         const int32_t bxq0 = mul14(bx14, q0);
         const int32_t bxq1 = mul14(bx14, q1);
         const int32_t bxq2 = mul14(bx14, q2);
@@ -471,7 +471,7 @@ static void q15_of(const imuq_madgwick_q30_t *self, int32_t *q)
 {
     int i;
     for (i = 0; i < 4; ++i) {
-        q[i] = fx_rshr32(self->q[i], 15);
+        q[i] = fx_rshr32_lim(self->q[i], 15);
     }
 }
 
@@ -566,11 +566,11 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
     q3q3 = mul15(q[3], q[3]);
     /* h = R(q) m, summed as (R m) / 2 in Q30 (each row of R has unit norm, so every partial
      * sum stays below 2^29 * sqrt(2)), then Q15 */
-    hx = fx_rshr32(asr(m[0] * (q0q0 + q1q1 - q2q2 - q3q3), 1) + m[1] * (q1q2 - q0q3) +
+    hx = fx_rshr32_lim(asr(m[0] * (q0q0 + q1q1 - q2q2 - q3q3), 1) + m[1] * (q1q2 - q0q3) +
                   m[2] * (q1q3 + q0q2), 14);
-    hy = fx_rshr32(m[0] * (q1q2 + q0q3) + asr(m[1] * (q0q0 - q1q1 + q2q2 - q3q3), 1) +
+    hy = fx_rshr32_lim(m[0] * (q1q2 + q0q3) + asr(m[1] * (q0q0 - q1q1 + q2q2 - q3q3), 1) +
                   m[2] * (q2q3 - q0q1), 14);
-    hz = fx_rshr32(m[0] * (q1q3 - q0q2) + m[1] * (q2q3 + q0q1) +
+    hz = fx_rshr32_lim(m[0] * (q1q3 - q0q2) + m[1] * (q2q3 + q0q1) +
                   asr(m[2] * (q0q0 - q1q1 - q2q2 + q3q3), 1), 14);
     hx2 = hx * hx; /* < 2^30 each: the signed products are exact */
     hy2 = hy * hy;
@@ -585,9 +585,9 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
     /* objective f (Q15, |f_i| <= 2); (b_x, b_z) dotted with a unit-norm pair of entries of R
      * stays <= 2^30 */
     gravity_residual(q, a, f);
-    f[3] = fx_rshr32(bx * (0x8000 - 2 * (q2q2 + q3q3)) + bz * 2 * (q1q3 - q0q2), 15) - m[0];
-    f[4] = fx_rshr32(bx * 2 * (q1q2 - q0q3) + bz * 2 * (q0q1 + q2q3), 15) - m[1];
-    f[5] = fx_rshr32(bx * 2 * (q0q2 + q1q3) + bz * (0x8000 - 2 * (q1q1 + q2q2)), 15) - m[2];
+    f[3] = fx_rshr32_lim(bx * (0x8000 - 2 * (q2q2 + q3q3)) + bz * 2 * (q1q3 - q0q2), 15) - m[0];
+    f[4] = fx_rshr32_lim(bx * 2 * (q1q2 - q0q3) + bz * 2 * (q0q1 + q2q3), 15) - m[1];
+    f[5] = fx_rshr32_lim(bx * 2 * (q0q2 + q1q3) + bz * (0x8000 - 2 * (q1q1 + q2q2)), 15) - m[2];
     gradient(q, f, 6, bx, bz, s);
     (void)unit15(s, sh, 4);
     return integrate(self, gyr, dt, sh, IMUQ_MADGWICK_FLAG_INITIALISED);

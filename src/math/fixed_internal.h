@@ -140,6 +140,15 @@ static inline int32_t fx_rshr32(int32_t x, unsigned n)
     return fx_asr32(x, n) + (int32_t)half_bit;
 }
 
+/* round(x / 2^n) to nearest, ties up, for x <= INT32_MAX - 2^(n-1) and 1 <= n <= 31: the
+ * same result as fx_rshr32 in one addition and one shift (hot paths with bounded operands). */
+static inline int32_t fx_rshr32_lim(int32_t x, unsigned n)
+{
+    const unsigned s = n - 1u;
+    const uint32_t half = (uint32_t)1u << s;
+    return fx_asr32(x + (int32_t)half, n);
+}
+
 /* round(x / 2^n) to nearest, ties up, for |x| <= 2^62 and 1 <= n <= 62: the same result as
  * fx_rshr64 in one 64-bit addition and one shift (the filters' hot paths, whose operands are
  * bounded by construction). */
