@@ -12,7 +12,7 @@
  *   three Newton steps in 32-bit arithmetic (relative error ~2^-15);
  * - renormalisation of q uses the series 1/sqrt(1 + e) = 1 - e/2 + 3e^2/8 for |e| < 2^-7
  *   (the filter case), else the general imuq_quat_normalize_q30.
- * No float, no double, no division. Right shifts of signed values go through asr(), which is
+ * No float, no double, no division. Right shifts of signed values go through fx_asr32(), which is
  * defined for negative values (complement trick) and compiles to one arithmetic shift.
  * The rarely used API (start-up from the first sample, set_quat, the raw-count updates,
  * Euler, gravity, linear acceleration) is in madgwick_q30_util.c, so an application links
@@ -298,10 +298,10 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         th[i] = (int32_t)t;
     }
     /* q (x) (0, th) in Q1.30 (|th| <= 2^28: 32-bit partial products); |d_i| <= 0.44 */
-    d[0] = -mulq30s(q1, th[0]) - mulq30s(q2, th[1]) - mulq30s(q3, th[2]);
-    d[1] = mulq30s(q0, th[0]) + mulq30s(q2, th[2]) - mulq30s(q3, th[1]);
-    d[2] = mulq30s(q0, th[1]) - mulq30s(q1, th[2]) + mulq30s(q3, th[0]);
-    d[3] = mulq30s(q0, th[2]) + mulq30s(q1, th[1]) - mulq30s(q2, th[0]);
+    d[0] = -fx_mulq30_small(q1, th[0]) - fx_mulq30_small(q2, th[1]) - fx_mulq30_small(q3, th[2]);
+    d[1] = fx_mulq30_small(q0, th[0]) + fx_mulq30_small(q2, th[2]) - fx_mulq30_small(q3, th[1]);
+    d[2] = fx_mulq30_small(q0, th[1]) - fx_mulq30_small(q1, th[2]) + fx_mulq30_small(q3, th[0]);
+    d[3] = fx_mulq30_small(q0, th[2]) + fx_mulq30_small(q1, th[1]) - fx_mulq30_small(q2, th[0]);
     if (sh != NULL) {
         /* k = beta dt: Q25 x UQ0.32 = Q57 -> Q30 (>> 27), limited to 0.25; k s_hat (Q15):
          * k = kh 2^15 + kl, |kh s| <= 2^28, kl s < 2^30 */
@@ -314,11 +314,11 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
             k64 = STEP_LIMIT_Q30;
         }
         k = (int32_t)k64;
-        kh = asr(k, 15);
+        kh = fx_asr32(k, 15);
         klu = (uint32_t)k & 0x7FFFu;
         kl = (int32_t)klu;
         for (i = 0; i < 4; ++i) {
-            d[i] -= kh * sh[i] + asr(kl * sh[i] + 0x4000, 15);
+            d[i] -= kh * sh[i] + fx_asr32(kl * sh[i] + 0x4000, 15);
         }
     }
     n[0] = q0 + d[0];
@@ -331,12 +331,12 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
         uint32_t sq = 0u;
         int32_t cross = 0;
         for (i = 0; i < 4; ++i) {
-            const int32_t nh = asr(n[i], 15);
+            const int32_t nh = fx_asr32(n[i], 15);
             const uint32_t nlu = (uint32_t)n[i] & 0x7FFFu;
             const int32_t nl = (int32_t)nlu;
             const uint32_t ah = (nh < 0) ? (uint32_t)-nh : (uint32_t)nh;
             sq += ah * ah;
-            cross += asr(nh * nl + 0x2000, 14);
+            cross += fx_asr32(nh * nl + 0x2000, 14);
         }
         if (sq > 0x40000000u - 0x800000u && sq < 0x40000000u + 0x800000u) {
             /* 1 / sqrt(1 + e) = 1 - delta, |e| < 2^-7: q = n - n delta */
@@ -351,11 +351,11 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
                 eps = -(int32_t)below;
             }
             eps += cross;
-            e2 = asr(asr(eps, 8) * asr(eps, 8), 14); /* e^2 in Q30, < 2^17 */
+            e2 = fx_asr32(fx_asr32(eps, 8) * fx_asr32(eps, 8), 14); /* e^2 in Q30, < 2^17 */
             /* delta = e/2 - 3 e^2/8 + 5 e^3/16 (truncation 35 e^4 / 128 < 2^-29 e) */
-            delta = asr(eps, 1) - asr(3 * e2, 3) + asr(5 * mulq30s(e2, eps), 4);
+            delta = fx_asr32(eps, 1) - fx_asr32(3 * e2, 3) + fx_asr32(5 * fx_mulq30_small(e2, eps), 4);
             for (i = 0; i < 4; ++i) {
-                self->q[i] = n[i] - mulq30s(n[i], delta);
+                self->q[i] = n[i] - fx_mulq30_small(n[i], delta);
             }
         } else {
             imuq_quat_q30_t qn;
@@ -434,37 +434,37 @@ static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, i
         s[3] = 0;
         return;
     }
-    s[0] = asr(-q2 * g[0], 4) + asr(q1 * g[1], 4);
-    s[1] = asr(q3 * g[0], 4) + asr(q0 * g[1], 4) - asr(q1 * g[2], 3);
-    s[2] = asr(-q0 * g[0], 4) + asr(q3 * g[1], 4) - asr(q2 * g[2], 3);
-    s[3] = asr(q1 * g[0], 4) + asr(q2 * g[1], 4);
+    s[0] = fx_asr32(-q2 * g[0], 4) + fx_asr32(q1 * g[1], 4);
+    s[1] = fx_asr32(q3 * g[0], 4) + fx_asr32(q0 * g[1], 4) - fx_asr32(q1 * g[2], 3);
+    s[2] = fx_asr32(-q0 * g[0], 4) + fx_asr32(q3 * g[1], 4) - fx_asr32(q2 * g[2], 3);
+    s[3] = fx_asr32(q1 * g[0], 4) + fx_asr32(q2 * g[1], 4);
     if (nf == 6) {
         const int32_t bx14 = fx_rshr32_lim(bx, 1);
         const int32_t bz14 = fx_rshr32_lim(bz, 1);
-        const int32_t bxq0 = mul14(bx14, q0);
-        const int32_t bxq1 = mul14(bx14, q1);
-        const int32_t bxq2 = mul14(bx14, q2);
-        const int32_t bxq3 = mul14(bx14, q3);
-        const int32_t bzq0 = mul14(bz14, q0);
-        const int32_t bzq1 = mul14(bz14, q1);
-        const int32_t bzq2 = mul14(bz14, q2);
-        const int32_t bzq3 = mul14(bz14, q3);
-        s[0] += asr(-bzq2 * g[3], 4) + asr((bzq1 - bxq3) * g[4], 4) + asr(bxq2 * g[5], 4);
-        s[1] += asr(bzq3 * g[3], 4) + asr((bxq2 + bzq0) * g[4], 4) +
-                asr((bxq3 - 2 * bzq1) * g[5], 4);
-        s[2] += asr((-2 * bxq2 - bzq0) * g[3], 4) + asr((bxq1 + bzq3) * g[4], 4) +
-                asr((bxq0 - 2 * bzq2) * g[5], 4);
-        s[3] += asr((-2 * bxq3 + bzq1) * g[3], 4) + asr((bzq2 - bxq0) * g[4], 4) +
-                asr(bxq1 * g[5], 4);
+        const int32_t bxq0 = fx_mul_rshr32(bx14, q0, 14u);
+        const int32_t bxq1 = fx_mul_rshr32(bx14, q1, 14u);
+        const int32_t bxq2 = fx_mul_rshr32(bx14, q2, 14u);
+        const int32_t bxq3 = fx_mul_rshr32(bx14, q3, 14u);
+        const int32_t bzq0 = fx_mul_rshr32(bz14, q0, 14u);
+        const int32_t bzq1 = fx_mul_rshr32(bz14, q1, 14u);
+        const int32_t bzq2 = fx_mul_rshr32(bz14, q2, 14u);
+        const int32_t bzq3 = fx_mul_rshr32(bz14, q3, 14u);
+        s[0] += fx_asr32(-bzq2 * g[3], 4) + fx_asr32((bzq1 - bxq3) * g[4], 4) + fx_asr32(bxq2 * g[5], 4);
+        s[1] += fx_asr32(bzq3 * g[3], 4) + fx_asr32((bxq2 + bzq0) * g[4], 4) +
+                fx_asr32((bxq3 - 2 * bzq1) * g[5], 4);
+        s[2] += fx_asr32((-2 * bxq2 - bzq0) * g[3], 4) + fx_asr32((bxq1 + bzq3) * g[4], 4) +
+                fx_asr32((bxq0 - 2 * bzq2) * g[5], 4);
+        s[3] += fx_asr32((-2 * bxq3 + bzq1) * g[3], 4) + fx_asr32((bzq2 - bxq0) * g[4], 4) +
+                fx_asr32(bxq1 * g[5], 4);
     }
 }
 
 /* gravity residual f_1..f_3 (Q15) from Q15 q and the Q15 unit acc */
 static void gravity_residual(const int32_t *q, const int32_t *a, int32_t *f)
 {
-    f[0] = 2 * (mul15(q[1], q[3]) - mul15(q[0], q[2])) - a[0];
-    f[1] = 2 * (mul15(q[0], q[1]) + mul15(q[2], q[3])) - a[1];
-    f[2] = 0x8000 - 2 * (mul15(q[1], q[1]) + mul15(q[2], q[2])) - a[2];
+    f[0] = 2 * (fx_mul_rshr32(q[1], q[3], 15u) - fx_mul_rshr32(q[0], q[2], 15u)) - a[0];
+    f[1] = 2 * (fx_mul_rshr32(q[0], q[1], 15u) + fx_mul_rshr32(q[2], q[3], 15u)) - a[1];
+    f[2] = 0x8000 - 2 * (fx_mul_rshr32(q[1], q[1], 15u) + fx_mul_rshr32(q[2], q[2], 15u)) - a[2];
 }
 
 static void q15_of(const imuq_madgwick_q30_t *self, int32_t *q)
@@ -554,24 +554,24 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
                            IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
     }
     /* products of Q15 unit-bounded values: Q15, each |.| <= 2^15 */
-    q0q0 = mul15(q[0], q[0]);
-    q0q1 = mul15(q[0], q[1]);
-    q0q2 = mul15(q[0], q[2]);
-    q0q3 = mul15(q[0], q[3]);
-    q1q1 = mul15(q[1], q[1]);
-    q1q2 = mul15(q[1], q[2]);
-    q1q3 = mul15(q[1], q[3]);
-    q2q2 = mul15(q[2], q[2]);
-    q2q3 = mul15(q[2], q[3]);
-    q3q3 = mul15(q[3], q[3]);
+    q0q0 = fx_mul_rshr32(q[0], q[0], 15u);
+    q0q1 = fx_mul_rshr32(q[0], q[1], 15u);
+    q0q2 = fx_mul_rshr32(q[0], q[2], 15u);
+    q0q3 = fx_mul_rshr32(q[0], q[3], 15u);
+    q1q1 = fx_mul_rshr32(q[1], q[1], 15u);
+    q1q2 = fx_mul_rshr32(q[1], q[2], 15u);
+    q1q3 = fx_mul_rshr32(q[1], q[3], 15u);
+    q2q2 = fx_mul_rshr32(q[2], q[2], 15u);
+    q2q3 = fx_mul_rshr32(q[2], q[3], 15u);
+    q3q3 = fx_mul_rshr32(q[3], q[3], 15u);
     /* h = R(q) m, summed as (R m) / 2 in Q30 (each row of R has unit norm, so every partial
      * sum stays below 2^29 * sqrt(2)), then Q15 */
-    hx = fx_rshr32_lim(asr(m[0] * (q0q0 + q1q1 - q2q2 - q3q3), 1) + m[1] * (q1q2 - q0q3) +
+    hx = fx_rshr32_lim(fx_asr32(m[0] * (q0q0 + q1q1 - q2q2 - q3q3), 1) + m[1] * (q1q2 - q0q3) +
                   m[2] * (q1q3 + q0q2), 14);
-    hy = fx_rshr32_lim(m[0] * (q1q2 + q0q3) + asr(m[1] * (q0q0 - q1q1 + q2q2 - q3q3), 1) +
+    hy = fx_rshr32_lim(m[0] * (q1q2 + q0q3) + fx_asr32(m[1] * (q0q0 - q1q1 + q2q2 - q3q3), 1) +
                   m[2] * (q2q3 - q0q1), 14);
     hz = fx_rshr32_lim(m[0] * (q1q3 - q0q2) + m[1] * (q2q3 + q0q1) +
-                  asr(m[2] * (q0q0 - q1q1 - q2q2 + q3q3), 1), 14);
+                  fx_asr32(m[2] * (q0q0 - q1q1 - q2q2 + q3q3), 1), 14);
     hx2 = hx * hx; /* < 2^30 each: the signed products are exact */
     hy2 = hy * hy;
     hxy = (uint32_t)hx2 + (uint32_t)hy2; /* Q30 */

@@ -14,39 +14,7 @@
 #define MAG_HORIZ_SQ_MIN_Q30 107374
 #define SQRT_HALF_Q30 ((int32_t)759250125)
 
-/* ---- integer helpers --------------------------------------------------------------------- */
-/* Shifts, rounding, saturation and the 32 x 32 -> 64 products are the math layer's
- * (fixed_internal.h: one multiply rule per core; one SMULL on ARMv7-M, four MULS on ARMv6-M). */
-static inline int32_t asr(int32_t x, unsigned n)
-{
-    return fx_asr32(x, n);
-}
-
-/* round(a b / 2^14), round(a b / 2^15) for |a b| < 2^31 - 2^14 */
-static inline int32_t mul14(int32_t a, int32_t b)
-{
-    return asr(a * b + 0x2000, 14);
-}
-
-static inline int32_t mul15(int32_t a, int32_t b)
-{
-    return asr(a * b + 0x4000, 15);
-}
-
-/* round(a b / 2^30) within 2 LSB, in 32-bit arithmetic, for |a| < 1.75 2^30 (a Q1.30
- * component) and |b| <= 2^28 (a small Q1.30 increment). a = ah 2^15 + al, b = bh 2^15 + bl
- * (al, bl in [0, 2^15)): |ah bh| < 2^29, |ah bl| < 1.75 2^30, al bh < 2^28; al bl / 2^30 < 1
- * is dropped. */
-static inline int32_t mulq30s(int32_t a, int32_t b)
-{
-    const int32_t ah = asr(a, 15);
-    const int32_t bh = asr(b, 15);
-    const uint32_t alu = (uint32_t)a & 0x7FFFu;
-    const uint32_t blu = (uint32_t)b & 0x7FFFu;
-    const int32_t al = (int32_t)alu;
-    const int32_t bl = (int32_t)blu;
-    return ah * bh + asr(ah * bl + 0x4000, 15) + asr(al * bh + 0x4000, 15);
-}
+/* ---- integer helpers: the math layer's (fixed_internal.h) ------------------------------ */
 
 /* ---- state helpers ----------------------------------------------------------------------- */
 static inline imuq_quat_q30_t frame_from_nwu(uint8_t earth)

@@ -51,7 +51,7 @@ void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a1
         if (imuq_mul_q30(h.x, h.x) + imuq_mul_q30(h.y, h.y) > MAG_HORIZ_SQ_MIN_Q30) {
             imuq_quat_q30_t qz;
             /* rotate about up by -heading: half angle -atan2(h_y, h_x) / 2 */
-            const imuq_angle_q29_t half = -asr(imuq_atan2_q29(h.y, h.x), 1);
+            const imuq_angle_q29_t half = -fx_asr32(imuq_atan2_q29(h.y, h.x), 1);
             imuq_sincos_q30(half, &qz.z, &qz.w);
             qz.x = 0;
             qz.y = 0;

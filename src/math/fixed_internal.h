@@ -149,6 +149,28 @@ static inline int32_t fx_rshr32_lim(int32_t x, unsigned n)
     return fx_asr32(x + (int32_t)half, n);
 }
 
+/* round(a b / 2^n), 1 <= n <= 31, for |a b| < 2^31 - 2^(n-1) (small fixed-point factors whose
+ * product fits int32). */
+static inline int32_t fx_mul_rshr32(int32_t a, int32_t b, unsigned n)
+{
+    return fx_rshr32_lim(a * b, n);
+}
+
+/* round(a b / 2^30) within 2 LSB, in 32-bit arithmetic, for |a| < 1.75 2^30 (a Q1.30
+ * component) and |b| <= 2^28 (a small Q1.30 increment). a = ah 2^15 + al, b = bh 2^15 + bl
+ * (al, bl in [0, 2^15)): |ah bh| < 2^29, |ah bl| < 1.75 2^30, al bh < 2^28; al bl / 2^30 < 1
+ * is dropped. */
+static inline int32_t fx_mulq30_small(int32_t a, int32_t b)
+{
+    const int32_t ah = fx_asr32(a, 15);
+    const int32_t bh = fx_asr32(b, 15);
+    const uint32_t alu = (uint32_t)a & 0x7FFFu;
+    const uint32_t blu = (uint32_t)b & 0x7FFFu;
+    const int32_t al = (int32_t)alu;
+    const int32_t bl = (int32_t)blu;
+    return ah * bh + fx_asr32(ah * bl + 0x4000, 15) + fx_asr32(al * bh + 0x4000, 15);
+}
+
 /* round(x / 2^n) to nearest, ties up, for |x| <= 2^62 and 1 <= n <= 62: the same result as
  * fx_rshr64 in one 64-bit addition and one shift (the filters' hot paths, whose operands are
  * bounded by construction). */
