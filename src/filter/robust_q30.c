@@ -331,27 +331,6 @@ static int32_t clamp_abs(int32_t v, int32_t lim)
     return v > lim ? lim : (v < -lim ? -lim : v);
 }
 
-/* floor(sqrt(n)) for a uint64 (bit by bit) */
-static uint32_t isqrt64(uint64_t n)
-{
-    uint64_t rem = n;
-    uint64_t root = 0u;
-    uint64_t bit = (uint64_t)1u << 62;
-    while (bit > rem) {
-        bit >>= 2;
-    }
-    while (bit != 0u) {
-        if (rem >= root + bit) {
-            rem -= root + bit;
-            root = (root >> 1) + bit;
-        } else {
-            root >>= 1;
-        }
-        bit >>= 2;
-    }
-    return (uint32_t)root;
-}
-
 /* a * b * 2^sh (sh may be negative), saturated at 2^62; a is reduced to 32 bits first
  * (relative precision 2^-31, for the noise densities) */
 static uint64_t mul_pow2_sat(uint64_t a, uint32_t b, int sh)
@@ -1243,7 +1222,7 @@ static int32_t evidence(const imuq_robust_params_q30_t *c, const int32_t w25[3],
     const uint64_t n2 = fx_umul64_inl(fx_uabs32(w15[0]), fx_uabs32(w15[0])) +
                         fx_umul64_inl(fx_uabs32(w15[1]), fx_uabs32(w15[1])) +
                         fx_umul64_inl(fx_uabs32(w15[2]), fx_uabs32(w15[2]));
-    const uint64_t rate = ((fx_umul64_inl(isqrt64(n2), c->inv_nf_rad_q16) + 16384u) >> 15) + c->inv_nf_s_q16;
+    const uint64_t rate = ((fx_umul64_inl(imuq_isqrt_u64(n2), c->inv_nf_rad_q16) + 16384u) >> 15) + c->inv_nf_s_q16;
     const uint64_t e64 = (rate > UINT32_MAX ? (uint64_t)UINT32_MAX * dt : fx_umul64_inl((uint32_t)rate, dt)) >> 18;
     return e64 > (uint64_t)INT32_MAX ? INT32_MAX : (int32_t)e64;
 }
@@ -1631,7 +1610,7 @@ imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t 
         const int32_t y20 = fx_rshr_sat32(self->lp_y[i], 20);
         g2 += fx_umul64_inl(fx_uabs32(y20), fx_uabs32(y20));
     }
-    const int32_t gref = g2 > ((uint64_t)1u << 40) ? (int32_t)isqrt64(g2) : 10286531; /* 9.81 */
+    const int32_t gref = g2 > ((uint64_t)1u << 40) ? (int32_t)imuq_isqrt_u64(g2) : 10286531; /* 9.81 */
     for (int i = 0; i < 3; ++i) {
         self->lp_y[i] = 0;
         self->lp_p[i] = 0;
