@@ -514,6 +514,43 @@ static void test_sim_SummaryAndCsv_HoldTheFigures(void)
     imuq_sim_result_free(&res);
 }
 
+/* The built-in run reports the filter's gyro bias estimate beside the scenario's bias (a
+ * replay has no true bias and reports none): here rotation only from a 2 s rest, 20 s, the
+ * default filter; the rest alone takes the error from 0.85 to below 0.1 deg/s. */
+static void test_sim_GyroBias_ReportedAgainstTheScenario(void)
+{
+    imuq_sim_config_t cfg = imuq_sim_default_config();
+    imuq_sim_result_t res;
+    char err[IMUQ_SIM_ERR_LEN] = "";
+    char *buf = NULL;
+    size_t len = 0U;
+    FILE *f;
+    double e2 = 0.0;
+    int a;
+    cfg.scenario.translate = false;
+    for (a = 0; a < 3; ++a) {
+        cfg.scenario.gyro_bias_rad_s[a] = 0.5 * 3.14159265358979323846 / 180.0;
+    }
+    TEST_ASSERT_EQUAL_INT(0, imuq_sim_run(&cfg, NULL, 0U, &res, err, sizeof err));
+    TEST_ASSERT_TRUE(res.has_bias);
+    for (a = 0; a < 3; ++a) {
+        const double d = res.bias_est_rad_s[a] - res.bias_true_rad_s[a];
+        TEST_ASSERT_FLOAT_WITHIN(1e-12, cfg.scenario.gyro_bias_rad_s[a], res.bias_true_rad_s[a]);
+        e2 += d * d;
+    }
+    imuq_test_printf("    built-in scenario, 0.5 deg/s per axis: bias error %.4f deg/s after 20 s\n",
+                     sqrt(e2) * 180.0 / 3.14159265358979323846);
+    TEST_ASSERT_TRUE(sqrt(e2) * 180.0 / 3.14159265358979323846 < 0.1);
+    f = open_memstream(&buf, &len);
+    TEST_ASSERT_NOT_NULL(f);
+    imuq_sim_print_summary(f, &res);
+    fclose(f);
+    TEST_ASSERT_NOT_NULL(strstr(buf, "gyro bias         estimate ("));
+    TEST_ASSERT_NOT_NULL(strstr(buf, "true (0.500, 0.500, 0.500)"));
+    free(buf);
+    imuq_sim_result_free(&res);
+}
+
 static void test_sim_ReplayCsv_GivesTheSameEstimateAsTheBuiltInRun(void)
 {
     imuq_sim_config_t cfg = imuq_sim_default_config();
@@ -570,6 +607,8 @@ static void test_sim_ReplayCsv_GivesTheSameEstimateAsTheBuiltInRun(void)
     imuq_test_printf("replay vs built-in: largest estimate difference %.2e deg\n", worst);
     TEST_ASSERT_TRUE(worst < 1e-3);
     TEST_ASSERT_FLOAT_WITHIN(1e-3, built_in.after_warmup.rms_deg, replayed.after_warmup.rms_deg);
+    TEST_ASSERT_TRUE(built_in.has_bias);
+    TEST_ASSERT_FALSE(replayed.has_bias);
     imuq_sim_result_free(&built_in);
     imuq_sim_result_free(&replayed);
     imuq_imu_data_free(&data);
@@ -727,6 +766,7 @@ int main(void)
     RUN_TEST(test_sim_EndToEndThroughMemoryBus_AllFramesValidNoneLost);
     RUN_TEST(test_sim_EndToEndWithFdAndTranslation_AllFramesValidNoneLost);
     RUN_TEST(test_sim_SummaryAndCsv_HoldTheFigures);
+    RUN_TEST(test_sim_GyroBias_ReportedAgainstTheScenario);
     RUN_TEST(test_sim_ReplayCsv_GivesTheSameEstimateAsTheBuiltInRun);
     RUN_TEST(test_sim_UnknownFilterOrBadConfig_IsAClearError);
     RUN_TEST(test_viewer_Page_EmbedsTheDataAndDecimatesLongRuns);

@@ -27,6 +27,8 @@ static void usage(FILE *out)
             "  --rate HZ          built-in scenario sample rate (default 200 Hz)\n"
             "  --seed N           noise seed (default 1)\n"
             "  --still            no translation, rotation only\n"
+            "  --gyro-bias D      gyro bias D deg/s on every axis (default 0.57, -0.40, 0.23;\n"
+            "                     the summary compares the filter's estimate at the end)\n"
             "  --in FILE.csv      replay a CSV (t,gx,gy,gz,ax,ay,az[,mx,my,mz][,qw,qx,qy,qz,moving])\n"
             "filter:\n"
             "  --filter NAME      filter adapter (default robust, else madgwick); --list-filters\n"
@@ -188,6 +190,21 @@ static bool parse_string(sim_opts_t *o, const char *a, const char *v)
     return false;
 }
 
+/* --gyro-bias D: D deg/s on every axis of the scenario's gyro. Returns NULL, or what the value
+ * must be. */
+static const char *parse_gyro_bias(sim_opts_t *o, const char *v)
+{
+    char *end = NULL;
+    const double d = strtod(v, &end);
+    if (end == v || *end != '\0' || !(d >= -100.0 && d <= 100.0)) {
+        return "a bias in deg/s within +-100";
+    }
+    for (int k = 0; k < 3; ++k) {
+        o->cfg.scenario.gyro_bias_rad_s[k] = d * 3.14159265358979323846 / 180.0;
+    }
+    return NULL;
+}
+
 /* Scenario options with a number. Returns 0 (done), -1 (bad value: message printed),
  * 1 (not one of them). */
 static int parse_scenario_number(sim_opts_t *o, const char *a, const char *v)
@@ -210,6 +227,8 @@ static int parse_scenario_number(sim_opts_t *o, const char *a, const char *v)
         if (parse_pos_double(v, &o->cfg.scenario.rate_hz) != 0) {
             what = "a positive rate in Hz";
         }
+    } else if (strcmp(a, "--gyro-bias") == 0) {
+        what = parse_gyro_bias(o, v);
     } else if (strcmp(a, "--mount") == 0) {
         if (imuq_align_from_name(v, &o->cfg.mount) != IMUQ_OK) {
             what = "one of the 24 mountings such as +X+Y+Z or +Y-X+Z";

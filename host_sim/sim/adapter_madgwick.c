@@ -95,9 +95,15 @@ static uint32_t flags_f32(const void *state)
     return imuq_madgwick_get_flags_f32(&a->f);
 }
 
+static imuq_vec3_f32_t bias_f32(const void *state)
+{
+    const madgwick_f32_adapter_t *a = state;
+    return imuq_madgwick_get_bias_f32(&a->f);
+}
+
 const imuq_filter_adapter_t imuq_adapter_madgwick = {
     "madgwick", "Madgwick gradient-descent filter, float32 (corrected magnetic reference)",
-    create_f32, destroy, update_f32, quat_f32, flags_f32};
+    create_f32, destroy, update_f32, quat_f32, flags_f32, bias_f32};
 
 /* ---- fixed point --------------------------------------------------------------------------- */
 typedef struct {
@@ -164,6 +170,17 @@ static uint32_t flags_q30(const void *state)
     return imuq_madgwick_get_flags_q30(&a->f);
 }
 
+static imuq_vec3_f32_t bias_q30(const void *state)
+{
+    const madgwick_q30_adapter_t *a = state;
+    const imuq_vec3_q25_t b = imuq_madgwick_get_bias_q30(&a->f);
+    imuq_vec3_f32_t v;
+    v.x = imuq_rate_q25_to_f32(b.x);
+    v.y = imuq_rate_q25_to_f32(b.y);
+    v.z = imuq_rate_q25_to_f32(b.z);
+    return v;
+}
+
 const imuq_filter_adapter_t imuq_adapter_madgwick_fixed = {
     "madgwick-fixed", "Madgwick filter, integer-only fixed point (Q1.30 state)",
-    create_q30, destroy, update_q30, quat_q30, flags_q30};
+    create_q30, destroy, update_q30, quat_q30, flags_q30, bias_q30};

@@ -88,9 +88,15 @@ static uint32_t flags_f32(const void *state)
     return imuq_robust_get_flags_f32(&a->f);
 }
 
+static imuq_vec3_f32_t bias_f32(const void *state)
+{
+    const robust_f32_adapter_t *a = state;
+    return imuq_robust_get_bias_f32(&a->f);
+}
+
 const imuq_filter_adapter_t imuq_adapter_robust = {
     "robust", "imuq robust filter, float32 (rest bias, inertial-frame tilt, robust heading)",
-    create_f32, destroy, update_f32, quat_f32, flags_f32};
+    create_f32, destroy, update_f32, quat_f32, flags_f32, bias_f32};
 
 /* ---- fixed point: physical units converted to the filter's formats (gyro Q6.25 rad/s, acc
  * and mag Q15.16, dt UQ0.32 s), output converted back to float ---------------------------- */
@@ -148,6 +154,17 @@ static uint32_t flags_q30(const void *state)
     return imuq_robust_get_flags_q30(&a->f);
 }
 
+static imuq_vec3_f32_t bias_q30(const void *state)
+{
+    const robust_q30_adapter_t *a = state;
+    const imuq_vec3_q25_t b = imuq_robust_get_bias_q30(&a->f);
+    imuq_vec3_f32_t v;
+    v.x = imuq_rate_q25_to_f32(b.x);
+    v.y = imuq_rate_q25_to_f32(b.y);
+    v.z = imuq_rate_q25_to_f32(b.z);
+    return v;
+}
+
 const imuq_filter_adapter_t imuq_adapter_robust_fixed = {
     "robust-fixed", "imuq robust filter, integer-only fixed point (Q1.30 state)", create_q30,
-    destroy, update_q30, quat_q30, flags_q30};
+    destroy, update_q30, quat_q30, flags_q30, bias_q30};

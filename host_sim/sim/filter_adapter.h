@@ -9,6 +9,7 @@
 
 #include "imuq/conventions.h"
 #include "imuq/quat_f32.h"
+#include "imuq/vec3_f32.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -43,6 +44,8 @@ typedef struct imuq_filter_adapter {
     imuq_quat_f32_t (*quat)(const void *state);
     /* The filter's flags word (filter-specific bits). */
     uint32_t (*flags)(const void *state);
+    /* The filter's gyro bias estimate, rad/s, sensor frame. */
+    imuq_vec3_f32_t (*bias)(const void *state);
 } imuq_filter_adapter_t;
 
 /* The adapter called name, or NULL. */

@@ -586,6 +586,16 @@ int imuq_sim_run(const imuq_sim_config_t *cfg, imuq_transport_t *const *sinks, s
     res->duration_s = (double)res->samples / res->rate_hz;
     acc_finish(&r.acc_all, &res->all);
     acc_finish(&r.acc_warm, &res->after_warmup);
+    if (cfg->replay == NULL && r.ad->bias != NULL) {
+        const imuq_vec3_f32_t b = r.ad->bias(r.fstate);
+        res->has_bias = true;
+        res->bias_est_rad_s[0] = (double)b.x;
+        res->bias_est_rad_s[1] = (double)b.y;
+        res->bias_est_rad_s[2] = (double)b.z;
+        for (m = 0U; m < 3U; ++m) {
+            res->bias_true_rad_s[m] = cfg->scenario.gyro_bias_rad_s[m];
+        }
+    }
     r.ad->destroy(r.fstate);
     return rc;
 }
@@ -596,6 +606,27 @@ double imuq_sim_bus_load_pct(const imuq_sim_result_t *res, double bitrate_bps)
         return 0.0;
     }
     return 100.0 * (double)res->bits_worst / (res->duration_s * bitrate_bps);
+}
+
+/* The summary's gyro bias line (a built-in run: the estimate against the scenario's bias). */
+static void print_bias(FILE *out, const imuq_sim_result_t *res)
+{
+    if (!res->has_bias) {
+        return;
+    }
+    double e[3];
+    double n2 = 0.0;
+    double mx = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        e[a] = (res->bias_est_rad_s[a] - res->bias_true_rad_s[a]) * RAD2DEG;
+        n2 += e[a] * e[a];
+        mx = fabs(e[a]) > mx ? fabs(e[a]) : mx;
+    }
+    (void)fprintf(out, "  gyro bias         estimate (%.3f, %.3f, %.3f) deg/s, true (%.3f, %.3f, %.3f); "
+                 "error %.3f deg/s (largest axis %.3f)\n",
+            res->bias_est_rad_s[0] * RAD2DEG, res->bias_est_rad_s[1] * RAD2DEG,
+            res->bias_est_rad_s[2] * RAD2DEG, res->bias_true_rad_s[0] * RAD2DEG,
+            res->bias_true_rad_s[1] * RAD2DEG, res->bias_true_rad_s[2] * RAD2DEG, sqrt(n2), mx);
 }
 
 void imuq_sim_print_summary(FILE *out, const imuq_sim_result_t *res)
@@ -651,6 +682,7 @@ void imuq_sim_print_summary(FILE *out, const imuq_sim_result_t *res)
     } else {
         (void)fprintf(out, "  orientation error n/a (the input has no truth)\n");
     }
+    print_bias(out, res);
     if (res->magcal.samples > 0U || res->magcal_t_s >= 0.0) {
         (void)fprintf(out, "  magnetometer      %s: %u parameters, fit error %.2f %%, coverage %.0f %%, "
                      "field %.1f uT, first solution at %.1f s\n",

@@ -97,6 +97,11 @@ typedef struct imuq_sim_result {
     imuq_sim_error_stats_t all;
     imuq_sim_error_stats_t after_warmup;
     double final_err_deg;
+    /* the built-in scenario: the filter's gyro bias estimate at the end against the
+     * scenario's bias (rad/s, sensor frame); has_bias false for a replay */
+    bool has_bias;
+    double bias_est_rad_s[3];
+    double bias_true_rad_s[3];
     imuq_sim_record_t *rec; /* samples entries when cfg.record (malloc) */
     size_t nrec;
 } imuq_sim_result_t;
