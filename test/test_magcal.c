@@ -106,9 +106,18 @@ static void test_magcal_SoftAndHardIron_DirectionsWithin0p3DegRms(void)
     imuq_test_printf("  worst rms over 10 distortions: %.3f deg\n", worst);
 }
 
-/* Issue target 0.1 deg; measured 0.05-0.14 deg: with one sample kept per bin (96) the centre
- * is noise-limited (0.5 % noise: sigma 0.044 uT per axis), see docs/calibration.md. */
-static void test_magcal_HardIronOnly_FourParamWithin0p15Deg(void)
+/* Issue target 0.1 deg: each bin's field strength is a running mean (up to 8 samples), so the
+ * centre is no longer limited by one noisy sample per bin (measured 0.025-0.080 deg; 0.055-0.136
+ * with the newest sample alone), see docs/calibration.md. */
+/* the issue's 0.1 deg holds from the default 96 bins up; 54 bins (GRID 3, the small-state
+ * option) keep fewer points: 0.04-0.11 deg */
+#if IMUQ_MAGCAL_GRID >= 4
+#define FOUR_PARAM_MAX_DEG 0.1
+#else
+#define FOUR_PARAM_MAX_DEG 0.15
+#endif
+
+static void test_magcal_HardIronOnly_FourParamWithin0p1Deg(void)
 {
     uint64_t seed;
     imuq_magcal_config_f32_t cfg = imuq_magcal_default_config_f32;
@@ -134,7 +143,7 @@ static void test_magcal_HardIronOnly_FourParamWithin0p15Deg(void)
         TEST_ASSERT_EQUAL_INT(4, info.params);
         e = rms_deg(&r, &d, FIELD_UT);
         imuq_test_printf("  seed %u: %.4f deg\n", (unsigned)seed, e);
-        TEST_ASSERT_TRUE(e <= 0.15);
+        TEST_ASSERT_TRUE(e <= FOUR_PARAM_MAX_DEG);
     }
 }
 
@@ -252,7 +261,10 @@ static void test_magcal_StoredExactModel_NotReplacedByNoWorseFit(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_magcal_get_info_f32(&cal, &info));
     TEST_ASSERT_EQUAL_UINT(0u, info.accepted);
     TEST_ASSERT_TRUE(info.solves > 0u);
-    TEST_ASSERT_TRUE(info.fit_error_pct > 0.2f && info.fit_error_pct < 1.0f); /* re-evaluated */
+    /* re-evaluated on the samples: no longer the 0.5 % given to set_model, and what the 0.5 %
+     * noise leaves after the bins' averaging (0.1-0.5 % at GRID 3-5) */
+    TEST_ASSERT_TRUE(fabs((double)info.fit_error_pct - 0.5) > 1e-4);
+    TEST_ASSERT_TRUE(info.fit_error_pct > 0.05f && info.fit_error_pct < 1.0f);
 }
 
 /* a solve is spread over calls: accumulate, solve and evaluate phases take several steps */
@@ -332,7 +344,7 @@ int main(void)
 {
     imuq_test_begin("test_magcal");
     RUN_TEST(test_magcal_SoftAndHardIron_DirectionsWithin0p3DegRms);
-    RUN_TEST(test_magcal_HardIronOnly_FourParamWithin0p15Deg);
+    RUN_TEST(test_magcal_HardIronOnly_FourParamWithin0p1Deg);
     RUN_TEST(test_magcal_OnePlane_NeverAccepted);
     RUN_TEST(test_magcal_OneCone_NeverAccepted);
     RUN_TEST(test_magcal_OneDirection_NeverAccepted);

@@ -30,16 +30,20 @@
 /// degree of freedom, so that models of 4, 7 and 10 parameters compare fairly (with 0.5 %
 /// sensor noise it reads about 0.5 %). Coverage (%): the fraction of bins holding a sample.
 ///
-/// State: sizeof(imuq_magcal_f32_t) is 12 IMUQ_MAGCAL_BINS + 372 bytes on 32-bit targets: GRID 3
-/// (54 bins) 1,016 bytes, GRID 4 (96, the default) 1,524 bytes, checked at compile time to
-/// stay below 2 KB, GRID 5 (150) 2,180 bytes. The bin count is the trade-off: more bins keep
-/// more samples (lower noise in the fit, finer coverage) and cost 12 bytes and about 300
-/// Cortex-M4F instructions of solve each (docs/calibration.md). Set IMUQ_MAGCAL_GRID (3..5,
-/// default 4) in the IMUQ_CONFIG_HEADER; make magcal-grid-test runs test_magcal at 3 and 5.
+/// State: sizeof(imuq_magcal_f32_t) is 17 IMUQ_MAGCAL_BINS + 372 bytes on 32-bit targets (plus
+/// alignment): GRID 3 (54 bins) 1,288 bytes, GRID 4 (96, the default) 2,004 bytes, checked at
+/// compile time to stay below 2 KB, GRID 5 (150) 2,932 bytes. The bin count is the trade-off:
+/// more bins keep more samples (lower noise in the fit, finer coverage) and cost 17 bytes and
+/// about 300 Cortex-M4F instructions of solve each (docs/calibration.md). Set IMUQ_MAGCAL_GRID
+/// (3..5, default 4) in the IMUQ_CONFIG_HEADER; make magcal-grid-test runs test_magcal at 3 and
+/// 5. Once the model has all the parameters the configuration allows, each bin keeps its newest
+/// sample's direction at the running mean of the bin's calibrated field strengths (up to 8
+/// samples), which averages the radial noise that moves a fit.
 ///
-/// Cost (make bench-magcal, Cortex-M4F, -O2): sample step 209 instructions; one complete
-/// 10-parameter solve 37,337 instructions over 14 step calls (1 start, 6 accumulate of about
-/// 3,000, 1-3 solve attempts, the 10-parameter one 6,471, 6 evaluate of about 1,900).
+/// Cost (make bench-magcal, Cortex-M4F, -O2): sample step 289 instructions; one complete
+/// 10-parameter solve 37,377 instructions over 14 step calls (1 start, 6 accumulate of about
+/// 3,000, 1-3 solve attempts, the 10-parameter one 6,471, 6 evaluate of about 1,900; an
+/// accepted model re-expresses the 96 bin means, about 2,400 more in that call).
 ///
 /// Bad input: a sample with NaN/Inf, or with a component beyond 8 field_max_ut, is rejected
 /// (counted in rejected, state otherwise unchanged); nothing here writes NaN. Pointers must not
@@ -108,7 +112,11 @@ typedef struct imuq_magcal_info {
 /// Calibrator state: caller-owned, initialise with imuq_magcal_init_f32. Private by contract.
 typedef struct imuq_magcal_f32 {
     imuq_magcal_config_f32_t cfg;
-    float bin[IMUQ_MAGCAL_BINS][3];                   ///< newest raw sample per bin, uT
+    float bin[IMUQ_MAGCAL_BINS][3];                   ///< newest raw sample per bin, uT (at
+                                                      ///< the bin's mean field strength once
+                                                      ///< a full model exists)
+    float bin_r[IMUQ_MAGCAL_BINS];                    ///< that mean, |W^-1 (u - V)|, uT
+    uint8_t bin_n[IMUQ_MAGCAL_BINS];                  ///< samples in the mean (0: none yet)
     uint32_t filled[(IMUQ_MAGCAL_BINS + 31) / 32];    ///< bit per bin
     imuq_vec3_f32_t lo;                               ///< per-axis minimum of raw samples
     imuq_vec3_f32_t hi;                               ///< per-axis maximum

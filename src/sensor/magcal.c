@@ -47,6 +47,8 @@ static void clear(imuq_magcal_f32_t *s)
         s->bin[i][0] = 0.0f;
         s->bin[i][1] = 0.0f;
         s->bin[i][2] = 0.0f;
+        s->bin_r[i] = 0.0f;
+        s->bin_n[i] = 0u;
     }
     s->lo.x = s->lo.y = s->lo.z = 0.0f;
     s->hi.x = s->hi.y = s->hi.z = 0.0f;
@@ -194,6 +196,51 @@ static int bin_of(imuq_vec3_f32_t d)
     return (face * IMUQ_MAGCAL_GRID + i) * IMUQ_MAGCAL_GRID + j;
 }
 
+/* Samples in a bin's mean field strength at the most: a running mean over the last ~8
+ * samples of a direction (the radial noise of the bin's point falls by up to sqrt(8)), still
+ * following a distortion that changes. */
+#define BIN_AVG_MAX 8u
+
+/* Writes sample u (d = u - the centre the bin was chosen with) into bin k. Until the model has
+ * all the parameters the configuration allows, the bin keeps the newest sample as it is (the
+ * field's shape is not known well enough to average on). Then the bin keeps the newest sample's
+ * direction from the model's centre at the running mean of the bin's calibrated field strengths
+ * |W^-1 (u - V)|: the noise that moves a fit, the radial one, is averaged, and averaging
+ * strengths rather than points does not pull the point inside the field's surface (the mean of
+ * points on a curved surface lies inside it). A new model re-expresses the means in its own
+ * units (rebase_bins). */
+static void bin_put(imuq_magcal_f32_t *s, unsigned k, imuq_vec3_f32_t u, imuq_vec3_f32_t d)
+{
+    static const float k_inv[BIN_AVG_MAX + 1u] = {0.0f, 1.0f, 0.5f, 1.0f / 3.0f, 0.25f, 0.2f,
+                                                  1.0f / 6.0f, 1.0f / 7.0f, 0.125f};
+    const float *wi = s->model.soft_inv;
+    unsigned n = s->bin_n[k];
+    float m0;
+    float m1;
+    float m2;
+    float ru;
+    float r;
+    float f;
+    if (s->model_params < s->cfg.max_params) {
+        s->bin[k][0] = u.x;
+        s->bin[k][1] = u.y;
+        s->bin[k][2] = u.z;
+        return;
+    }
+    m0 = wi[0] * d.x + wi[1] * d.y + wi[2] * d.z;
+    m1 = wi[3] * d.x + wi[4] * d.y + wi[5] * d.z;
+    m2 = wi[6] * d.x + wi[7] * d.y + wi[8] * d.z;
+    ru = IMUQ_SQRTF(m0 * m0 + m1 * m1 + m2 * m2);
+    n = (n < BIN_AVG_MAX) ? n + 1u : BIN_AVG_MAX;
+    s->bin_n[k] = (uint8_t)n;
+    r = s->bin_r[k] + k_inv[n] * (ru - s->bin_r[k]); /* n = 1: r = ru */
+    s->bin_r[k] = r;
+    f = (ru > 0.0f) ? r / ru : 1.0f;
+    s->bin[k][0] = s->model.hard_iron.x + d.x * f;
+    s->bin[k][1] = s->model.hard_iron.y + d.y * f;
+    s->bin[k][2] = s->model.hard_iron.z + d.z * f;
+}
+
 imuq_status_t imuq_magcal_add_f32(imuq_magcal_f32_t *self, imuq_vec3_f32_t raw_ut)
 {
     const imuq_vec3_f32_t u = raw_ut;
@@ -240,9 +287,7 @@ imuq_status_t imuq_magcal_add_f32(imuq_magcal_f32_t *self, imuq_vec3_f32_t raw_u
             self->filled[w] |= bit;
             self->n_filled++;
         }
-        self->bin[k][0] = u.x;
-        self->bin[k][1] = u.y;
-        self->bin[k][2] = u.z;
+        bin_put(self, (unsigned)k, u, d);
         if (self->changed < 0xFFFFu) {
             self->changed++;
         }
@@ -295,6 +340,27 @@ static float rel_err(const imuq_mag_model_f32_t *m, float inv_b2, const float *u
     return 0.5f * ((v0 * v0 + v1 * v1 + v2 * v2) * inv_b2 - 1.0f);
 }
 
+/* A new model: the bins' mean field strengths were in the old model's calibrated units; each
+ * becomes the new model's strength of the bin's point (which sits at the old mean), so the
+ * means carry on (96 products of W^-1, once per accepted model). */
+static void rebase_bins(imuq_magcal_f32_t *s)
+{
+    const float *wi = s->model.soft_inv;
+    const imuq_vec3_f32_t c = s->model.hard_iron;
+    unsigned k;
+    for (k = 0u; k < (unsigned)IMUQ_MAGCAL_BINS; k++) {
+        if (s->bin_n[k] != 0u) {
+            const float dx = s->bin[k][0] - c.x;
+            const float dy = s->bin[k][1] - c.y;
+            const float dz = s->bin[k][2] - c.z;
+            const float m0 = wi[0] * dx + wi[1] * dy + wi[2] * dz;
+            const float m1 = wi[3] * dx + wi[4] * dy + wi[5] * dz;
+            const float m2 = wi[6] * dx + wi[7] * dy + wi[8] * dz;
+            s->bin_r[k] = IMUQ_SQRTF(m0 * m0 + m1 * m1 + m2 * m2);
+        }
+    }
+}
+
 static void decide(imuq_magcal_f32_t *s)
 {
     /* residual rms per degree of freedom: a fit with p parameters over n samples absorbs p of
@@ -330,6 +396,7 @@ static void decide(imuq_magcal_f32_t *s)
         s->model_fit_pct = fit_c;
         s->model_n = s->acc_n;
         s->accepted++;
+        rebase_bins(s);
     }
     s->phase = PH_IDLE;
 }
