@@ -74,6 +74,11 @@ typedef struct imuq_madgwick_q30 {
     uint8_t start;        ///< imuq_madgwick_start_t.
     uint8_t ready;        ///< Init marker.
     uint8_t reserved;
+    /// Start-up from the first sample (set by init for START_FIRST_SAMPLE, else NULL): called
+    /// through this pointer so that the update functions do not reference it and a firmware
+    /// links the start-up code (CORDIC, Euler, normalisation) only through init.
+    void (*startup)(struct imuq_madgwick_q30 *self, const int32_t *a15, const int32_t *m15,
+                    uint8_t use_mag);
 } imuq_madgwick_q30_t;
 
 /// Validates cfg and initialises self (orientation per cfg->start, zero bias). beta = 0 and

@@ -223,6 +223,8 @@ imuq_status_t imuq_madgwick_init_q30(imuq_madgwick_q30_t *self,
     self->gyro_lsb_q37 = cfg->gyro_lsb_q37;
     self->earth = (uint8_t)cfg->earth;
     self->start = (uint8_t)cfg->start;
+    self->startup = (cfg->start == IMUQ_MADGWICK_START_FIRST_SAMPLE) ? imuq_madgwick_first_sample_q30
+                                                                     : NULL;
     restart(self);
     self->ready = READY_MARK;
     return IMUQ_OK;
@@ -238,6 +240,22 @@ imuq_status_t imuq_madgwick_reset_q30(imuq_madgwick_q30_t *self)
     }
     restart(self);
     return IMUQ_OK;
+}
+
+#if defined(__GNUC__)
+#define COLD __attribute__((noinline, cold))
+#else
+#define COLD
+#endif
+
+/* The first sample through self->startup (NULL for START_IDENTITY, which never gets here).
+ * Out of line and cold: the indirect call then leaves the update's register allocation alone. */
+static COLD void start_up(imuq_madgwick_q30_t *self, const int32_t *a15, const int32_t *m15,
+                          uint8_t use_mag)
+{
+    if (self->startup != NULL) {
+        self->startup(self, a15, m15, use_mag);
+    }
 }
 
 static imuq_status_t reject(imuq_madgwick_q30_t *self)
@@ -406,7 +424,7 @@ static int prologue(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, imuq_vec3_q16_
         return 0;
     }
     if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) == 0u) {
-        imuq_madgwick_first_sample_q30(self, a15, m15, mag != NULL && *mag_ok);
+        start_up(self, a15, m15, (mag != NULL && *mag_ok) ? 1u : 0u);
         if (mag != NULL && !*mag_ok) {
             self->flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
         }

@@ -29,9 +29,11 @@ imuq_status_t imuq_madgwick_set_quat_q30(imuq_madgwick_q30_t *self, imuq_quat_q3
 }
 
 /* First valid sample (as the float filter: imuq_quat_from_gravity_f32 with yaw 0, then the
- * heading from the magnetometer). a15, m15: Q15 unit vectors; use_mag false for IMU. */
+ * heading from the magnetometer). a15, m15: Q15 unit vectors; use_mag 0 for IMU. Called
+ * through self->startup (init sets it for START_FIRST_SAMPLE): the updates do not reference
+ * it, so a firmware links it only through init. */
 void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a15,
-                                    const int32_t *m15, bool use_mag)
+                                    const int32_t *m15, uint8_t use_mag)
 {
     imuq_euler_q29_t e;
     imuq_quat_q30_t qt;
@@ -41,7 +43,7 @@ void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a1
     e.roll = imuq_atan2_q29(a15[1], a15[2]);
     e.pitch = imuq_atan2_q29(-a15[0], (int32_t)imuq_isqrt_u32(yz));
     qt = imuq_quat_from_euler_q30(e);
-    if (use_mag) {
+    if (use_mag != 0u) {
         imuq_vec3_q30_t m;
         imuq_vec3_q30_t h;
         m.x = m15[0] * 32768; /* Q15 -> Q30 (|m15| <= 2^15) */
