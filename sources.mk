@@ -27,7 +27,7 @@ IMUQ_HDRS := include/imuq/imuq.h include/imuq/config.h include/imuq/status.h inc
 # Host test suites: each NAME is test/NAME.c linked with the harness and libimuq.
 IMUQ_TESTS_CORE := test_harness test_f32_util test_trig_f32 test_vec3_f32 test_quat_f32 test_convert_f32 test_interp_f32 test_bad_core
 IMUQ_TESTS_DUALQUAT := test_dualquat_f32 test_bad_dualquat
-IMUQ_TESTS_FIXED := test_fixed test_quat_q30 test_bad_fixed
+IMUQ_TESTS_FIXED := test_fixed test_fixed_util test_quat_q30 test_bad_fixed
 IMUQ_TESTS_FILTER := test_madgwick_f32 test_madgwick_q30 test_madgwick_broad test_bad_filter
 IMUQ_TESTS_CAN := test_can test_bad_can test_can_q30
 IMUQ_TESTS_BUS := test_dronecan test_canopen test_bad_bus

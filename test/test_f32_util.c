@@ -1,5 +1,6 @@
 /* The float32 math layer's inline helpers (src/math/imuq_f32_util.h: the FMA-rule quaternion
- * product, the product with a.z = 0, normalisation, rotation) against double references over
+ * product, the product with a.z = 0, normalisation and renormalisation, rotation, the exact
+ * exponential map, the fast atan2 and the angle wrap) against double references over
  * random inputs, and the degenerate cases of the normalisation. White-box: the helpers are
  * internal, shared by the core and the filters. */
 #include <math.h>
@@ -133,6 +134,93 @@ static void test_qnormalise_DegenerateOrNotFinite_GivesIdentity(void)
     TEST_ASSERT_FLOAT_WITHIN(1e-7f, 1.0f, small.x);
 }
 
+/* qrenorm: one Newton step for |q|^2 within 1e-3 of 1 (the state of a filter after a product
+ * of unit quaternions), else the exact normalisation; qrotate3 is qrotate on float[3] and may
+ * write over its input. */
+static void test_qrenorm_NearUnitAndFar_UnitAndSameDirection(void)
+{
+    double worst = 0.0;
+    for (unsigned long i = 0UL; i < N_RANDOM; i++) {
+        const imuq_quat_f32_t u = rnd_unit();
+        const float s = (float)(1.0 + 4e-4 * rnd()); /* |q|^2 within 1e-3 of 1 */
+        const imuq_quat_f32_t n = imuq_f32_qrenorm(quat_make(u.w * s, u.x * s, u.y * s, u.z * s));
+        const double n2 = (double)n.w * (double)n.w + (double)n.x * (double)n.x +
+                          (double)n.y * (double)n.y + (double)n.z * (double)n.z;
+        const double e = fabs(sqrt(n2) - 1.0);
+        worst = e > worst ? e : worst;
+        TEST_ASSERT_FLOAT_WITHIN(5e-7f, u.w, n.w);
+        TEST_ASSERT_FLOAT_WITHIN(5e-7f, u.z, n.z);
+    }
+    imuq_test_printf("    qrenorm: largest | |q| - 1 | after one Newton step %.2e\n", worst);
+    TEST_ASSERT_TRUE(worst < 4e-7);
+    /* far from unit: the exact path */
+    const imuq_quat_f32_t far = imuq_f32_qrenorm(quat_make(0.0f, 3.0f, 4.0f, 0.0f));
+    TEST_ASSERT_FLOAT_WITHIN(1e-7f, 0.6f, far.x);
+    TEST_ASSERT_FLOAT_WITHIN(1e-7f, 0.8f, far.y);
+    const imuq_quat_f32_t zero = imuq_f32_qrenorm(quat_make(0.0f, 0.0f, 0.0f, 0.0f));
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, zero.w);
+    /* qrotate3, in place */
+    const imuq_quat_f32_t q = rnd_unit();
+    float v[3] = {0.3f, -0.7f, 0.2f};
+    const imuq_vec3_f32_t r = imuq_f32_qrotate(q, vec_make(v[0], v[1], v[2]));
+    imuq_f32_qrotate3(q, v, v);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, r.x, v[0]);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, r.y, v[1]);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, r.z, v[2]);
+}
+
+/* exp_half(h) = (cos |h|, sin |h| h / |h|) on both sides of the series' 0.1 rad limit */
+static void test_expHalf_SeriesAndTrig_MatchDouble(void)
+{
+    double worst = 0.0;
+    for (unsigned long i = 0UL; i < N_RANDOM; i++) {
+        const double scale = (i % 2UL == 0UL) ? 0.0577 : 1.5; /* |h| below 0.1 rad, and beyond */
+        const float h[3] = {(float)(scale * rnd()), (float)(scale * rnd()), (float)(scale * rnd())};
+        const double p = sqrt((double)h[0] * (double)h[0] + (double)h[1] * (double)h[1] +
+                              (double)h[2] * (double)h[2]);
+        const double c = cos(p);
+        const double k = p > 0.0 ? sin(p) / p : 1.0;
+        const imuq_quat_f32_t e = imuq_f32_exp_half(h[0], h[1], h[2]);
+        const double d[4] = {fabs((double)e.w - c), fabs((double)e.x - k * (double)h[0]),
+                             fabs((double)e.y - k * (double)h[1]), fabs((double)e.z - k * (double)h[2])};
+        for (int j = 0; j < 4; j++) {
+            worst = d[j] > worst ? d[j] : worst;
+        }
+    }
+    imuq_test_printf("    exp_half: largest component error %.2e\n", worst);
+    TEST_ASSERT_TRUE(worst < 1e-6);
+    const imuq_quat_f32_t id = imuq_f32_exp_half(0.0f, 0.0f, 0.0f);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 1.0f, id.w);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.0f, id.x);
+}
+
+/* atan2_fast: |error| < 2.1e-4 rad over every quadrant (the polynomial's error at a = 1 is
+ * 2.03e-4; the comment once promised 1.2e-5), odd in y, exact on the axes, (0, 0)
+ * gives 0; wrap_pi brings [-3 pi, 3 pi] into [-pi, pi] */
+static void test_atan2Fast_AndWrap_Bounds(void)
+{
+    double worst = 0.0;
+    for (unsigned long i = 0UL; i < N_RANDOM; i++) {
+        const float y = (float)rnd();
+        const float x = (float)rnd();
+        const double e = fabs((double)imuq_f32_atan2_fast(y, x) - atan2((double)y, (double)x));
+        worst = e > worst ? e : worst;
+        TEST_ASSERT_FLOAT_WITHIN(0.0f, -imuq_f32_atan2_fast(y, x), imuq_f32_atan2_fast(-y, x));
+    }
+    imuq_test_printf("    atan2_fast: largest error %.2e rad\n", worst);
+    TEST_ASSERT_TRUE(worst < 2.1e-4);
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.0f, imuq_f32_atan2_fast(0.0f, 0.0f));
+    TEST_ASSERT_FLOAT_WITHIN(0.0f, 0.0f, imuq_f32_atan2_fast(0.0f, 2.0f));
+    TEST_ASSERT_FLOAT_WITHIN(1e-7f, IMUQ_HALF_PI_F, imuq_f32_atan2_fast(2.0f, 0.0f));
+    TEST_ASSERT_FLOAT_WITHIN(1e-7f, IMUQ_PI_F, imuq_f32_atan2_fast(0.0f, -2.0f));
+    for (int k = -30; k <= 30; k++) {
+        const float a = (float)k * 0.1f * IMUQ_PI_F;
+        const float w = imuq_f32_wrap_pi(a);
+        TEST_ASSERT_TRUE(w >= -IMUQ_PI_F && w <= IMUQ_PI_F);
+        TEST_ASSERT_FLOAT_WITHIN(2e-6f, 0.0f, sinf(0.5f * (w - a)) * cosf(0.5f * (w - a)));
+    }
+}
+
 int main(void)
 {
     imuq_test_begin("test_f32_util");
@@ -140,5 +228,8 @@ int main(void)
     RUN_TEST(test_qrotate_RandomUnit_MatchesDoubleRotation);
     RUN_TEST(test_qnormalise_RandomScale_UnitAndSameDirection);
     RUN_TEST(test_qnormalise_DegenerateOrNotFinite_GivesIdentity);
+    RUN_TEST(test_qrenorm_NearUnitAndFar_UnitAndSameDirection);
+    RUN_TEST(test_expHalf_SeriesAndTrig_MatchDouble);
+    RUN_TEST(test_atan2Fast_AndWrap_Bounds);
     return imuq_test_end();
 }

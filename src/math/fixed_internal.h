@@ -201,6 +201,18 @@ static inline int32_t fx_rshr_sat32(int64_t x, unsigned n)
     return fx_sat32(fx_rshr64_lim(x, n));
 }
 
+/* fx_mulq's exact form, out of line (and cold) on the by-parts path so that its rare use near
+ * saturation leaves the hot path alone. */
+#if FX_MUL_BY_PARTS
+#if defined(__GNUC__)
+__attribute__((noinline, cold, unused))
+#endif
+static int32_t fx_mulq_exact(int32_t a, int32_t b, unsigned n)
+{
+    return fx_rshr_sat32(fx_mul64_inl(a, b), n);
+}
+#endif
+
 /* round(a * b / 2^n), saturated to int32: the filters' product of two fixed-point numbers.
  * Exact where the core has a 32 x 32 -> 64 multiply. On the by-parts path it is built from
  * four 16 x 16 -> 32 MULS in 32-bit arithmetic, |error| <= 1 LSB, for 18 <= n <= 31 (other n
@@ -226,7 +238,9 @@ static inline int32_t fx_mulq(int32_t a, int32_t b, unsigned n)
         const uint32_t limu = 0x3FFFFFFFu >> (31u - n); /* hh 2^(32-n) within int32 */
         const int32_t lim = (int32_t)limu;
         if (hh > lim || hh < -lim) {
-            return hh > 0 ? INT32_MAX : INT32_MIN;
+            /* hh 2^(32-n) alone leaves int32, but lo (up to 2^(48-n)) may bring the sum
+             * back: near saturation, the exact product (rare; test_fixed_util) */
+            return fx_mulq_exact(a, b, n);
         }
         const uint32_t scale = (uint32_t)1u << (32u - n);
         const int32_t hi = hh * (int32_t)scale;

@@ -144,8 +144,8 @@ static inline float imuq_f32_wrap_pi(float a)
     return a;
 }
 
-/* atan2 with |error| < 1.2e-5 rad, odd in y and exact at 0, so a feedback loop driving it to
- * zero has no bias; (0, 0) gives 0. The filters' heading and dip (imuq_atan2f, the public
+/* atan2 with |error| < 2.1e-4 rad (0.012 deg, largest where |y| = |x|; test_f32_util), odd in y
+ * and exact at 0, so a feedback loop driving it to zero has no bias; (0, 0) gives 0. The filters' heading and dip (imuq_atan2f, the public
  * trigonometry, is the accurate one). */
 static inline float imuq_f32_atan2_fast(float y, float x)
 {
