@@ -486,20 +486,6 @@ static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
     s->qg = imuq_f32_qrenorm(imuq_f32_qmul(s->qg, dq));
 }
 
-/* Rows 0 and 1 of R(q) (earth x and y components of the sensor axes). */
-static void rot_rows01(imuq_quat_f32_t q, float r[6])
-{
-    const float xx = q.x * q.x;
-    const float yy = q.y * q.y;
-    const float zz = q.z * q.z;
-    r[0] = 1.0f - 2.0f * (yy + zz);
-    r[1] = 2.0f * FMA(q.x, q.y, -q.w * q.z);
-    r[2] = 2.0f * FMA(q.x, q.z, q.w * q.y);
-    r[3] = 2.0f * FMA(q.x, q.y, q.w * q.z);
-    r[4] = 1.0f - 2.0f * (xx + zz);
-    r[5] = 2.0f * FMA(q.y, q.z, -q.w * q.x);
-}
-
 /* Accelerometer: tap gate, low-pass in the quasi-inertial frame, tilt correction of q_a, and
  * the bias update in motion from that correction. */
 // NOLINTNEXTLINE(readability-function-cognitive-complexity): one accelerometer step of the filter (tap gate, initial mean, low-pass, tilt, bias update): splitting it would pass half the state through arguments
@@ -628,14 +614,6 @@ static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float
     s->bk_e[1] += ey;
     s->bk_w += w;
     return fl | IMUQ_ROBUST_FLAG_BIAS_LEARNING;
-}
-
-/* Rows 2 of R(q) (earth z components of the sensor axes). */
-static void rot_row2(imuq_quat_f32_t q, float r[3])
-{
-    r[0] = 2.0f * FMA(q.x, q.z, -q.w * q.y);
-    r[1] = 2.0f * FMA(q.y, q.z, q.w * q.x);
-    r[2] = 1.0f - 2.0f * FMA(q.x, q.x, q.y * q.y);
 }
 
 /* Evidence a field sample adds while consistent: time, and the angle turned (a homogeneous
@@ -805,7 +783,7 @@ static void bias_block(imuq_robust_f32_t *s, float dt)
         /* rows 0, 1 of R of the block's mean rotation, through the tilt low-pass at the
          * block's duration */
         float r6[6];
-        rot_rows01(qm, r6);
+        imuq_f32_rot_rows01(qm, r6);
         if (s->rl_ok == 0u) {
             for (int i = 0; i < 6; ++i) {
                 s->rl_y[i] = r6[i];
@@ -827,7 +805,7 @@ static void bias_block(imuq_robust_f32_t *s, float dt)
     }
     if (s->bk_hw > 0.0f) {
         float h[3];
-        rot_row2(qm, h);
+        imuq_f32_rot_row2(qm, h);
         bias_update1(s, h, s->bk_he, s->bk_hw, s->par.bias_r_head);
     }
     if (s->bk_w > 0.0f || s->bk_hw > 0.0f) {
@@ -1037,7 +1015,7 @@ imuq_vec3_f32_t imuq_robust_get_gravity_f32(const imuq_robust_f32_t *self)
     }
     /* R(q)^T (0, 0, 1): the third row of R(q), as the bias update's heading row */
     float r[3];
-    rot_row2(quat_enu(self), r);
+    imuq_f32_rot_row2(quat_enu(self), r);
     up.x = r[0];
     up.y = r[1];
     up.z = r[2];

@@ -69,334 +69,6 @@ const imuq_robust_config_q30_t imuq_robust_default_config_q30 = {
  * Products, shifts and saturation are the math layer's (fixed_internal.h: one multiply rule
  * per core, its inline forms on the hot path, fx_mulq for the products of two fixed-point
  * numbers); what follows is specific to this filter. */
-static int32_t shl_sat(int32_t x, unsigned n)
-{
-    const uint32_t p = (uint32_t)1u << n; /* n <= 5 */
-    return fx_sat32(fx_mul64_inl(x, (int32_t)p));
-}
-
-static int64_t iabs64(int64_t x)
-{
-    return x < 0 ? -x : x;
-}
-
-/* Q1.30 Hamilton product, each component one rounding of an exact int64 sum. */
-static void qmul(const int32_t a[4], const int32_t b[4], int32_t out[4])
-{
-    const int32_t a0 = a[0];
-    const int32_t a1 = a[1];
-    const int32_t a2 = a[2];
-    const int32_t a3 = a[3];
-    const int32_t b0 = b[0];
-    const int32_t b1 = b[1];
-    const int32_t b2 = b[2];
-    const int32_t b3 = b[3];
-    out[0] = fx_sat32((int64_t)fx_mulq(a0, b0, 30) - fx_mulq(a1, b1, 30) - fx_mulq(a2, b2, 30) - fx_mulq(a3, b3, 30));
-    out[1] = fx_sat32((int64_t)fx_mulq(a0, b1, 30) + fx_mulq(a1, b0, 30) + fx_mulq(a2, b3, 30) - fx_mulq(a3, b2, 30));
-    out[2] = fx_sat32((int64_t)fx_mulq(a0, b2, 30) - fx_mulq(a1, b3, 30) + fx_mulq(a2, b0, 30) + fx_mulq(a3, b1, 30));
-    out[3] = fx_sat32((int64_t)fx_mulq(a0, b3, 30) + fx_mulq(a1, b2, 30) - fx_mulq(a2, b1, 30) + fx_mulq(a3, b0, 30));
-}
-
-/* v / |v| in Q1.30 for an int32 vector of any format (n components); false if zero. */
-static bool unitize(int32_t *v, int n)
-{
-    uint64_t n2 = 0u;
-    int e;
-    for (int i = 0; i < n; ++i) {
-        n2 += fx_umul64_inl(fx_uabs32(v[i]), fx_uabs32(v[i]));
-    }
-    if (n2 == 0u) {
-        return false;
-    }
-    const uint32_t m = imuq_rsqrt_u64(n2, &e); /* 1/sqrt(n2) = m 2^-30 2^-e, m <= 2^31 */
-    for (int i = 0; i < n; ++i) {
-        const int64_t p = (int64_t)fx_umul64_inl(fx_uabs32(v[i]), m);
-        const int32_t r = fx_rshr_sat32(p, (unsigned)e);
-        v[i] = v[i] < 0 ? -r : r;
-    }
-    return true;
-}
-
-/* Normalises a Q1.30 quaternion. Nearly unit (| |q|^2 - 1 | < 2^-10, every step of the filter)
- * by one Newton step, 1/sqrt(1 + d) ~ 1 - d/2 (residual 3d^2/8, removed by the next step);
- * otherwise exactly; zero becomes the identity. */
-static void qnormalize(int32_t q[4])
-{
-    const int64_t n2 = (int64_t)fx_mulq(q[0], q[0], 30) + fx_mulq(q[1], q[1], 30) +
-                       fx_mulq(q[2], q[2], 30) + fx_mulq(q[3], q[3], 30);
-    const int64_t d = n2 - ONE_Q30;
-    if (iabs64(d) < P2_20_I64) {
-        const int32_t f = (int32_t)(ONE_Q30 - fx_asr64(d, 1));
-        for (int i = 0; i < 4; ++i) {
-            q[i] = fx_mulq(q[i], f, 30);
-        }
-    } else if (!unitize(q, 4)) {
-        q[0] = ONE_Q30;
-        q[1] = 0;
-        q[2] = 0;
-        q[3] = 0;
-    } else {
-        /* normalised exactly by unitize */
-    }
-}
-
-/* round(q v / 2^15) for |q| <= 2^15 (Q1.15) and |v| < 2^30: two 16 x 16 MULS, all in int32
- * (|q vh 2| <= 2^30, |q vl| < 2^31), |error| <= 1 LSB. q is clamped to +-2^15 first: a Q1.30
- * component a few LSB above 1 (a not yet renormalised state) rounds to 2^15 + 1, and
- * (2^15 + 1) vl + 2^14 would overflow int32 (found by the robust_q30 fuzz target). */
-static inline int32_t mul15(int32_t q15, int32_t v)
-{
-    const int32_t lim = P2_15;
-    const int32_t q = q15 > lim ? lim : (q15 < -lim ? -lim : q15);
-    const int32_t vh = fx_asr32(v, 16); /* |vh| < 2^14 */
-    const uint32_t vlu = (uint32_t)v & 0xFFFFu;
-    const int32_t vl = (int32_t)vlu;
-    return q * vh * 2 + fx_asr32(q * vl + 16384, 15);
-}
-
-static inline int32_t clamp27(int32_t v)
-{
-    const int32_t lim = P2_27;
-    return v > lim ? lim : (v < -lim ? -lim : v);
-}
-
-/* out = R(q) v for unit Q1.30 q, for measurement vectors v in any format with components
- * clamped to +-2^27 (acc Q11.20: +-128 m/s^2; mag Q15.16: +-2048). q is rounded to Q1.15, so
- * the rotation is exact to 2^-15 (3e-5 rad, averaged by the filter's low-passes) and every
- * product is two 16 x 16 multiplies in 32-bit arithmetic (a Cortex-M0 has no long multiply):
- * |t_i| <= 2 sqrt(3) 2^27 < 2^30 and every sum below stays under 2^27 + 3 2^29 < 2^31. */
-static void qrotate(const int32_t q[4], const int32_t v[3], int32_t out[3])
-{
-    const int32_t w = fx_rshr_sat32(q[0], 15);
-    const int32_t x = fx_rshr_sat32(q[1], 15);
-    const int32_t y = fx_rshr_sat32(q[2], 15);
-    const int32_t z = fx_rshr_sat32(q[3], 15);
-    const int32_t vx = clamp27(v[0]);
-    const int32_t vy = clamp27(v[1]);
-    const int32_t vz = clamp27(v[2]);
-    /* t = 2 (u x v), then v + w t + u x t */
-    const int32_t tx = 2 * (mul15(y, vz) - mul15(z, vy));
-    const int32_t ty = 2 * (mul15(z, vx) - mul15(x, vz));
-    const int32_t tz = 2 * (mul15(x, vy) - mul15(y, vx));
-    out[0] = vx + mul15(w, tx) + mul15(y, tz) - mul15(z, ty);
-    out[1] = vy + mul15(w, ty) + mul15(z, tx) - mul15(x, tz);
-    out[2] = vz + mul15(w, tz) + mul15(x, ty) - mul15(y, tx);
-}
-
-/* a (x) b to Q1.15 precision, result in Q1.30: for q6 = q_a (x) q_g, which only rotates the
- * magnetometer (qrotate rounds it to Q1.15 anyway). Sixteen 16 x 16 MULS. */
-static void qmul_coarse(const int32_t a[4], const int32_t b[4], int32_t out[4])
-{
-    const int32_t a0 = fx_rshr_sat32(a[0], 15);
-    const int32_t a1 = fx_rshr_sat32(a[1], 15);
-    const int32_t a2 = fx_rshr_sat32(a[2], 15);
-    const int32_t a3 = fx_rshr_sat32(a[3], 15);
-    const int32_t b0 = fx_rshr_sat32(b[0], 15);
-    const int32_t b1 = fx_rshr_sat32(b[1], 15);
-    const int32_t b2 = fx_rshr_sat32(b[2], 15);
-    const int32_t b3 = fx_rshr_sat32(b[3], 15);
-    /* |a_i b_j| <= 2^30: each product fits int32 (named before widening: MISRA 10.8), the sum
-     * of four does not */
-    const int32_t p00 = a0 * b0;
-    const int32_t p01 = a0 * b1;
-    const int32_t p02 = a0 * b2;
-    const int32_t p03 = a0 * b3;
-    const int32_t p10 = a1 * b0;
-    const int32_t p11 = a1 * b1;
-    const int32_t p12 = a1 * b2;
-    const int32_t p13 = a1 * b3;
-    const int32_t p20 = a2 * b0;
-    const int32_t p21 = a2 * b1;
-    const int32_t p22 = a2 * b2;
-    const int32_t p23 = a2 * b3;
-    const int32_t p30 = a3 * b0;
-    const int32_t p31 = a3 * b1;
-    const int32_t p32 = a3 * b2;
-    const int32_t p33 = a3 * b3;
-    out[0] = fx_sat32((int64_t)p00 - (int64_t)p11 - (int64_t)p22 - (int64_t)p33);
-    out[1] = fx_sat32((int64_t)p01 + (int64_t)p10 + (int64_t)p23 - (int64_t)p32);
-    out[2] = fx_sat32((int64_t)p02 - (int64_t)p13 + (int64_t)p20 + (int64_t)p31);
-    out[3] = fx_sat32((int64_t)p03 + (int64_t)p12 - (int64_t)p21 + (int64_t)p30);
-}
-
-/* corr (x) a for a tilt correction corr = (1 + d0, c1, c2, 0) (unit, Q1.30) as
- * a + (d0, c1, c2, 0)-terms: each product has a small factor, so a in Q1.15 suffices (relative
- * error 2^-15 of the correction itself). */
-static void qcorrect(const int32_t corr[4], const int32_t a[4], int32_t out[4])
-{
-    const int32_t d0 = corr[0] - ONE_Q30;
-    const int32_t c1 = corr[1];
-    const int32_t c2 = corr[2];
-    const int32_t a0 = fx_rshr_sat32(a[0], 15);
-    const int32_t a1 = fx_rshr_sat32(a[1], 15);
-    const int32_t a2 = fx_rshr_sat32(a[2], 15);
-    const int32_t a3 = fx_rshr_sat32(a[3], 15);
-    const int32_t o0 = fx_sat32((int64_t)a[0] + mul15(a0, d0) - mul15(a1, c1) - mul15(a2, c2));
-    const int32_t o1 = fx_sat32((int64_t)a[1] + mul15(a1, d0) + mul15(a0, c1) + mul15(a3, c2));
-    const int32_t o2 = fx_sat32((int64_t)a[2] + mul15(a2, d0) - mul15(a3, c1) + mul15(a0, c2));
-    const int32_t o3 = fx_sat32((int64_t)a[3] + mul15(a3, d0) + mul15(a2, c1) - mul15(a1, c2));
-    out[0] = o0;
-    out[1] = o1;
-    out[2] = o2;
-    out[3] = o3;
-}
-
-/* atan(2^-i) in Q2.29, i = 0..23 */
-static const int32_t k_atan_q29[24] = {
-    421657428, 248918915, 131521918, 66762579, 33510843, 16771758, 8387925, 4194219,
-    2097141,   1048575,   524288,    262144,   131072,   65536,    32768,    16384,
-    8192,      4096,      2048,      1024,     512,      256,      128,      64};
-#define CORDIC_ITER 20u               /* residual angle < atan(2^-19) = 1.9e-6 rad */
-#define CORDIC_INV_GAIN_Q30 652032874 /* round(2^30 / prod sqrt(1 + 2^-2i)) (to 1e-12 for 20) */
-
-/* atan2(y, x) in Q2.29 rad, (-pi, pi], by CORDIC vectoring (20 iterations: error < 2e-6 rad),
- * and *mag = sqrt(x^2 + y^2) in the unit of x and y (relative error ~1e-7). (0, 0) gives 0. */
-static int32_t cordic_atan2(int32_t y, int32_t x, int32_t *mag)
-{
-    int64_t X = x;
-    int64_t Y = y;
-    int32_t z = 0;
-    int32_t off = 0;
-    if (X < 0) {
-        X = -X;
-        Y = -Y;
-        off = y >= 0 ? IMUQ_ANGLE_Q29_PI : -IMUQ_ANGLE_Q29_PI;
-    }
-    /* |X|, |Y| <= 2^31: the larger magnitude fits uint32 */
-    uint32_t mm = (uint32_t)(X > iabs64(Y) ? X : iabs64(Y));
-    if (mm == 0u) {
-        *mag = 0;
-        return 0;
-    }
-    /* bit length of mm, then bring it to [2^27, 2^28]: with the gain 1.65 and sqrt 2 < 2^30 */
-    int len = 1;
-    for (unsigned step = 16u; step > 0u; step >>= 1) {
-        if (mm >= ((uint32_t)1 << step)) {
-            mm >>= step;
-            len += (int)step;
-        }
-    }
-    const int sh = len - 28;
-    int32_t xi;
-    int32_t yi;
-    if (sh > 0) {
-        xi = (int32_t)fx_rshr64_lim(X, (unsigned)sh);
-        yi = (int32_t)fx_rshr64_lim(Y, (unsigned)sh);
-    } else {
-        /* |X|, |Y| < 2^28 here: the scaled values fit int32 */
-        const uint64_t upu = (uint64_t)1u << (unsigned)(-sh);
-        const int64_t up = (int64_t)upu;
-        xi = (int32_t)(X * up);
-        yi = (int32_t)(Y * up);
-    }
-    for (unsigned i = 0u; i < CORDIC_ITER; ++i) {
-        const int32_t dx = fx_asr32(yi, i);
-        const int32_t dy = fx_asr32(xi, i);
-        if (yi > 0) {
-            xi += dx;
-            yi -= dy;
-            z += k_atan_q29[i];
-        } else {
-            xi -= dx;
-            yi += dy;
-            z -= k_atan_q29[i];
-        }
-    }
-    const int64_t r = fx_mulq(xi, CORDIC_INV_GAIN_Q30, 30);
-    if (sh >= 0) {
-        const uint64_t up = (uint64_t)1u << (unsigned)sh;
-        *mag = fx_sat32(r * (int64_t)up);
-    } else {
-        *mag = fx_rshr_sat32(r, (unsigned)(-sh));
-    }
-    const int64_t a = (int64_t)z + off;
-    return a > IMUQ_ANGLE_Q29_PI ? (int32_t)(a - TWO_PI_Q29) : (int32_t)a;
-}
-
-static int32_t wrap_q29(int64_t a)
-{
-    if (a > IMUQ_ANGLE_Q29_PI) {
-        a -= TWO_PI_Q29;
-    } else if (a < -(int64_t)IMUQ_ANGLE_Q29_PI) {
-        a += TWO_PI_Q29;
-    } else {
-        /* within (-pi, pi] */
-    }
-    return fx_sat32(a);
-}
-
-
-static int32_t clamp_abs(int32_t v, int32_t lim)
-{
-    return v > lim ? lim : (v < -lim ? -lim : v);
-}
-
-/* a * b * 2^sh (sh may be negative), saturated at 2^62; a is reduced to 32 bits first
- * (relative precision 2^-31, for the noise densities) */
-static uint64_t mul_pow2_sat(uint64_t a, uint32_t b, int sh)
-{
-    int e = sh;
-    uint64_t x = a;
-    while (x > (uint64_t)UINT32_MAX) {
-        x >>= 1;
-        ++e;
-    }
-    uint64_t p = fx_umul64_inl((uint32_t)x, b);
-    const uint64_t lim = (uint64_t)1u << 62;
-    if (p == 0u) {
-        return 0u;
-    }
-    while (e > 0) {
-        if (p >= lim) {
-            return lim;
-        }
-        p <<= 1;
-        --e;
-    }
-    if (e < 0) {
-        const unsigned r = (unsigned)(-e);
-        p = r >= 64u ? 0u : ((p >> (r - 1u)) + 1u) >> 1;
-    }
-    return p < lim ? p : lim;
-}
-
-/* 1/x ~ m 2^-e for x > 0: x normalised to 16 bits and one 32-bit division (relative
- * precision ~2^-15, ample for a Kalman gain). */
-static uint32_t recip(uint64_t x, int *e)
-{
-    int sh = 0;
-    uint64_t n = x;
-    while (n >= 65536u) {
-        n >>= 1;
-        ++sh;
-    }
-    while (n < 32768u) {
-        n <<= 1;
-        --sh;
-    }
-    *e = 32 + sh;
-    return UINT32_MAX / (uint32_t)n;
-}
-
-/* x 2^-n for a signed 64-bit x, n possibly <= 0 (then a saturated left shift), to int32 */
-static int32_t shift_sat32(int64_t x, int n)
-{
-    if (n > 62) {
-        return 0;
-    }
-    if (n > 0) {
-        return fx_rshr_sat32(x, (unsigned)n);
-    }
-    int64_t v = x;
-    for (int i = 0; i < -n; ++i) {
-        if (iabs64(v) > INT32_MAX) {
-            break;
-        }
-        v *= 2;
-    }
-    return fx_sat32(v);
-}
-
 /* ---- gains -------------------------------------------------------------------------------- */
 typedef struct {
     int32_t ke_m;     /* k_e = ke_m 2^-ke_sh */
@@ -518,7 +190,7 @@ static uint32_t inv_q16(int32_t tau_q16)
 /* a variance in Q50 (rad/s)^2 to the covariance scale 2^-pf */
 static uint64_t var_to_pf(uint64_t v_q50, unsigned pf)
 {
-    return mul_pow2_sat(v_q50, 1u, (int)pf - 50);
+    return fx_mul_pow2_sat(v_q50, 1u, (int)pf - 50);
 }
 
 /* Empties the bias-update block sums (start, reset, set_quat, after each block). */
@@ -650,12 +322,12 @@ static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q3
         }
     }
     /* r = s_m^4 / q = s_m^2 forget ((rad/s)^2 s); heading: times tau_heading / tau_acc */
-    p->bias_r_motion = sm2 > 0u ? mul_pow2_sat(var_to_pf(sm2, pf), (uint32_t)cfg->bias_forget_s_q16, -16) : 0u;
+    p->bias_r_motion = sm2 > 0u ? fx_mul_pow2_sat(var_to_pf(sm2, pf), (uint32_t)cfg->bias_forget_s_q16, -16) : 0u;
     {
         const uint64_t ratio = ((uint64_t)(uint32_t)cfg->tau_heading_s_q16 << 16) / (uint64_t)(uint32_t)cfg->tau_acc_s_q16;
-        p->bias_r_head = mul_pow2_sat(p->bias_r_motion, (uint32_t)ratio, -16);
+        p->bias_r_head = fx_mul_pow2_sat(p->bias_r_motion, (uint32_t)ratio, -16);
     }
-    p->bias_max = shl_sat(cfg->bias_max_rad_s_q25, 5);
+    p->bias_max = fx_shl_sat32(cfg->bias_max_rad_s_q25, 5);
     if (cfg->bias_acc_m_s2_q16 > 0) {
         const uint64_t b2 = fx_umul64_inl((uint32_t)cfg->bias_acc_m_s2_q16, (uint32_t)cfg->bias_acc_m_s2_q16); /* Q32 */
         const uint64_t inv = ((uint64_t)1u << 48) / b2;
@@ -732,7 +404,7 @@ static void bias_clip(imuq_robust_q30_t *s)
         return; /* 0: no clip */
     }
     for (int i = 0; i < 3; ++i) {
-        s->bias[i] = clamp_abs(s->bias[i], s->par.bias_max);
+        s->bias[i] = fx_clamp_abs(s->bias[i], s->par.bias_max);
     }
 }
 
@@ -747,20 +419,20 @@ static void bias_update1(imuq_robust_q30_t *s, const int32_t h[3], int32_t e_dtw
     /* P h and h P h with h rounded to Q1.15 (relative 3e-5, for a gain): 16 x 16 products.
      * |P| <= 2^28 (the scale pf), so |P h| < 2^30 as mul15 requires. */
     const int32_t h15[3] = {fx_rshr_sat32(h[0], 15), fx_rshr_sat32(h[1], 15), fx_rshr_sat32(h[2], 15)};
-    const int32_t ph[3] = {mul15(h15[0], p[0]) + mul15(h15[1], p[1]) + mul15(h15[2], p[2]),
-                           mul15(h15[0], p[1]) + mul15(h15[1], p[3]) + mul15(h15[2], p[4]),
-                           mul15(h15[0], p[2]) + mul15(h15[1], p[4]) + mul15(h15[2], p[5])};
-    const int64_t hph = (int64_t)mul15(h15[0], ph[0]) + mul15(h15[1], ph[1]) + mul15(h15[2], ph[2]);
+    const int32_t ph[3] = {fx_mul15(h15[0], p[0]) + fx_mul15(h15[1], p[1]) + fx_mul15(h15[2], p[2]),
+                           fx_mul15(h15[0], p[1]) + fx_mul15(h15[1], p[3]) + fx_mul15(h15[2], p[4]),
+                           fx_mul15(h15[0], p[2]) + fx_mul15(h15[1], p[4]) + fx_mul15(h15[2], p[5])};
+    const int64_t hph = (int64_t)fx_mul15(h15[0], ph[0]) + fx_mul15(h15[1], ph[1]) + fx_mul15(h15[2], ph[2]);
     const uint64_t hphd = hph > 0 ? fx_umul64_inl((uint32_t)fx_sat32(hph), dtw) >> 32 : 0u;
     const uint64_t sv = hphd + r;
     if (sv == 0u) {
         return;
     }
     int e;
-    const uint32_t m = recip(sv, &e);
+    const uint32_t m = fx_recip(sv, &e);
     for (int i = 0; i < 3; ++i) {
         /* gain per unit of e dtw, Q8.24 1/s: ph m 2^-e */
-        const int32_t kb = shift_sat32(fx_mul64_su_inl(ph[i], m), e - 24);
+        const int32_t kb = fx_shift_sat32(fx_mul64_su_inl(ph[i], m), e - 24);
         s->bias[i] = fx_sat32((int64_t)s->bias[i] + fx_mulq(kb, e_dtw, 24));
         /* the Kalman gain kb dtw, Q3.28; P -= k (P h)^T (the upper triangle) */
         const int32_t k = fx_rshr_sat32(fx_mul64_su_inl(kb, dtw), 28);
@@ -779,7 +451,7 @@ static void bias_update1(imuq_robust_q30_t *s, const int32_t h[3], int32_t e_dtw
  * caller's threshold is below lim^2). The rest thresholds need ~1e-3 relative precision only. */
 static uint32_t sq_small(int64_t d, unsigned sh, int64_t lim, bool *huge)
 {
-    if (iabs64(d) >= lim) {
+    if (fx_iabs64(d) >= lim) {
         *huge = true;
         return 0u;
     }
@@ -885,7 +557,7 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
         }
     }
     /* up to 32 rad per step: halve until every component is below 0.5 rad */
-    while ((iabs64(h64[0]) | iabs64(h64[1]) | iabs64(h64[2])) >= P2_29_I64 &&
+    while ((fx_iabs64(h64[0]) | fx_iabs64(h64[1]) | fx_iabs64(h64[2])) >= P2_29_I64 &&
            halvings < 16u) {
         for (int i = 0; i < 3; ++i) {
             h64[i] = fx_rshr64_lim(h64[i], 1);
@@ -916,23 +588,10 @@ static void strapdown(imuq_robust_q30_t *s, const int32_t w25[3], imuq_dt_q32_t 
     int32_t dq[4] = {fx_sat32(cs), fx_mulq(sc, h[0], 30), fx_mulq(sc, h[1], 30),
                      fx_mulq(sc, h[2], 30)};
     for (unsigned i = 0u; i < halvings; ++i) {
-        qmul(dq, dq, dq);
+        fx_q30_mul(dq, dq, dq);
     }
-    qmul(s->qg, dq, s->qg);
-    qnormalize(s->qg);
-}
-
-/* out = R(q) v at the full Q1.30 precision of q (the tilt loop: its correction c / dt is a
- * bias measurement, so the 2^-15 rotation of qrotate would be noise of ~1e-2 rad/s); v in any
- * format with |v| < 2^30, out saturated. */
-static void qrotate_fine(const int32_t q[4], const int32_t v[3], int32_t out[3])
-{
-    const int32_t tx = fx_sat32(2 * ((int64_t)fx_mulq(q[2], v[2], 30) - fx_mulq(q[3], v[1], 30)));
-    const int32_t ty = fx_sat32(2 * ((int64_t)fx_mulq(q[3], v[0], 30) - fx_mulq(q[1], v[2], 30)));
-    const int32_t tz = fx_sat32(2 * ((int64_t)fx_mulq(q[1], v[1], 30) - fx_mulq(q[2], v[0], 30)));
-    out[0] = fx_sat32((int64_t)v[0] + fx_mulq(q[0], tx, 30) + fx_mulq(q[2], tz, 30) - fx_mulq(q[3], ty, 30));
-    out[1] = fx_sat32((int64_t)v[1] + fx_mulq(q[0], ty, 30) + fx_mulq(q[3], tx, 30) - fx_mulq(q[1], tz, 30));
-    out[2] = fx_sat32((int64_t)v[2] + fx_mulq(q[0], tz, 30) + fx_mulq(q[1], ty, 30) - fx_mulq(q[2], tx, 30));
+    fx_q30_mul(s->qg, dq, s->qg);
+    fx_q30_normalize(s->qg);
 }
 
 /* vz^2 > 16 (vx^2 + vy^2) on Q15 parts: |xs|, |ys| < h15 <= 32767 first, so the squares and
@@ -951,11 +610,11 @@ static bool small_tilt(int32_t xs, int32_t ys, int32_t h15)
 static void tilt_step(imuq_robust_q30_t *s, int32_t *cx, int32_t *cy)
 {
     /* y in Q8.23 (|y| < 2^30: the low-pass input is clamped to 221 m/s^2 per axis) */
-    const int32_t y23[3] = {clamp_abs(fx_rshr_sat32(s->lp_y[0], 17), 0x3FFFFFFF),
-                            clamp_abs(fx_rshr_sat32(s->lp_y[1], 17), 0x3FFFFFFF),
-                            clamp_abs(fx_rshr_sat32(s->lp_y[2], 17), 0x3FFFFFFF)};
+    const int32_t y23[3] = {fx_clamp_abs(fx_rshr_sat32(s->lp_y[0], 17), 0x3FFFFFFF),
+                            fx_clamp_abs(fx_rshr_sat32(s->lp_y[1], 17), 0x3FFFFFFF),
+                            fx_clamp_abs(fx_rshr_sat32(s->lp_y[2], 17), 0x3FFFFFFF)};
     int32_t v[3];
-    qrotate_fine(s->qa, y23, v);
+    fx_q30_rotate_fine(s->qa, y23, v);
     int32_t corr[4] = {ONE_Q30, 0, 0, 0};
     bool have = false;
     *cx = 0;
@@ -983,13 +642,13 @@ static void tilt_step(imuq_robust_q30_t *s, int32_t *cx, int32_t *cy)
         for (int i = 0; i < 3; ++i) {
             n2 += fx_umul64_inl(fx_uabs32(v[i]), fx_uabs32(v[i]));
         }
-        if (n2 > (ACC_MIN_SQ_Q40 << 6) && unitize(v, 3)) { /* Q46 */
+        if (n2 > (ACC_MIN_SQ_Q40 << 6) && fx_unitize_q30(v, 3)) { /* Q46 */
             if (v[2] > VZ_FLIP_Q30) {
                 /* (1 + vz, vy, -vx, 0) / 2, normalised */
                 corr[0] = (int32_t)(((int64_t)ONE_Q30 + v[2]) / 2);
                 corr[1] = v[1] / 2;
                 corr[2] = -(v[0] / 2);
-                qnormalize(corr);
+                fx_q30_normalize(corr);
             } else {
                 corr[0] = 0;
                 corr[1] = ONE_Q30;
@@ -1002,46 +661,13 @@ static void tilt_step(imuq_robust_q30_t *s, int32_t *cx, int32_t *cy)
         *cy = fx_sat32(2 * (int64_t)corr[2]);
         if (corr[0] > (ONE_Q30 / 2) && corr[1] < P2_26 && corr[1] > -P2_26 && corr[2] < P2_26 &&
             corr[2] > -P2_26) {
-            qcorrect(corr, s->qa, s->qa); /* every step: a small correction */
+            fx_q30_correct(corr, s->qa, s->qa); /* every step: a small correction */
         } else {
-            qmul(corr, s->qa, s->qa); /* start-up or upside down */
+            fx_q30_mul(corr, s->qa, s->qa); /* start-up or upside down */
         }
-        qnormalize(s->qa);
+        fx_q30_normalize(s->qa);
     }
 }
-
-/* Rows 0 and 1 (r[0..5]) or row 2 (r[0..2]) of R(q), Q1.30, from q to Q1.15. */
-static void rot_rows(const int32_t q[4], int32_t r[6], bool row2_only)
-{
-    const int32_t w = clamp_abs(fx_rshr_sat32(q[0], 15), P2_15);
-    const int32_t x = clamp_abs(fx_rshr_sat32(q[1], 15), P2_15);
-    const int32_t y = clamp_abs(fx_rshr_sat32(q[2], 15), P2_15);
-    const int32_t z = clamp_abs(fx_rshr_sat32(q[3], 15), P2_15);
-    /* |component| <= 2^15 (rsh32 of a Q1.30 value near unit): each product fits int32 (named
-     * before widening), the sums do not */
-    const int32_t xx = x * x;
-    const int32_t yy = y * y;
-    const int32_t xz = x * z;
-    const int32_t wy = w * y;
-    const int32_t yz = y * z;
-    const int32_t wx = w * x;
-    if (row2_only) {
-        r[0] = fx_sat32(2 * ((int64_t)xz - wy));
-        r[1] = fx_sat32(2 * ((int64_t)yz + wx));
-        r[2] = fx_sat32(ONE_Q30 - 2 * ((int64_t)xx + yy));
-        return;
-    }
-    const int32_t zz = z * z;
-    const int32_t xy = x * y;
-    const int32_t wz = w * z;
-    r[0] = fx_sat32(ONE_Q30 - 2 * ((int64_t)yy + zz));
-    r[1] = fx_sat32(2 * ((int64_t)xy - wz));
-    r[2] = fx_sat32(2 * ((int64_t)xz + wy));
-    r[3] = fx_sat32(2 * ((int64_t)xy + wz));
-    r[4] = fx_sat32(ONE_Q30 - 2 * ((int64_t)xx + zz));
-    r[5] = fx_sat32(2 * ((int64_t)yz - wx));
-}
-
 
 /* round(a dt) for a Q-any int32 and dt UQ0.32 */
 static int32_t mul_dt(int32_t a, uint32_t dt)
@@ -1071,7 +697,7 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     int32_t ai[3];
     lp_gains_t g = {0, 40u, 0};
     bool lp_ran = false;
-    qrotate(s->qg, a20, ai);
+    fx_q30_rotate15(s->qg, a20, ai);
     /* tap: jerk |d a_I / dt| against jerk_m_s3, in the quasi-inertial frame (lp_u holds the
      * previous sample there) */
     {
@@ -1156,7 +782,7 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         return fl;
     }
     int32_t q6[4];
-    qmul_coarse(s->qa, s->qg, q6);
+    fx_q30_mul_coarse(s->qa, s->qg, q6);
     for (int i = 0; i < 4; ++i) {
         s->bk_q[i] = fx_sat32((int64_t)s->bk_q[i] + fx_asr64(fx_mul64_su_inl(q6[i], dt), 32));
     }
@@ -1178,7 +804,7 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     for (int j = 0; j < 2; ++j) {
         int32_t e = fx_mulq(fx_sat32(-(int64_t)c01[j]), (int32_t)inv_f, 16);
         if (c->bias_max > 0) {
-            e = clamp_abs(e, bmdt);
+            e = fx_clamp_abs(e, bmdt);
         }
         s->bk_e[j] = fx_sat32((int64_t)s->bk_e[j] + e);
     }
@@ -1194,7 +820,7 @@ static int32_t rel_dev_q15(int32_t num, int32_t ref, int32_t rel)
     if (den <= 0) {
         return num >= 0 ? big : -big;
     }
-    if (iabs64(num) < den) {
+    if (fx_iabs64(num) < den) {
         /* |num| < den: one 32-bit division to Q15 (both scaled so that den < 2^16) */
         int32_t nn = num;
         int32_t dd16 = den;
@@ -1243,16 +869,16 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     }
     int32_t q6[4];
     int32_t me[3];
-    qmul_coarse(s->qa, s->qg, q6);
-    qrotate(q6, m, me);
+    fx_q30_mul_coarse(s->qa, s->qg, q6);
+    fx_q30_rotate15(q6, m, me);
     int32_t hn;
     int32_t norm;
-    const int32_t heading = cordic_atan2(me[0], me[1], &hn);
-    const int32_t dip = cordic_atan2(me[2], hn, &norm);
+    const int32_t heading = fx_cordic_atan2_mag(me[0], me[1], &hn);
+    const int32_t dip = fx_cordic_atan2_mag(me[2], hn, &norm);
     if (norm == 0 || fx_mul64_inl(hn, ONE_Q30) <= fx_mul64_inl(norm, MAG_SIN_MIN_Q30)) {
         return IMUQ_ROBUST_FLAG_IMU_ONLY;
     }
-    const int32_t err = wrap_q29((int64_t)heading - s->delta);
+    const int32_t err = fx_wrap_q29((int64_t)heading - s->delta);
     uint32_t fl = 0u;
     if (s->mag_n < UINT16_MAX) {
         s->mag_n++;
@@ -1268,7 +894,7 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         s->mag_dip = follow(s->mag_dip, k_ref, dip);
         s->cand_norm = s->mag_norm;
         s->cand_dip = s->mag_dip;
-        s->delta = wrap_q29((int64_t)s->delta + fx_mulq(k_head, err, 30));
+        s->delta = fx_wrap_q29((int64_t)s->delta + fx_mulq(k_head, err, 30));
         return 0u;
     }
     /* evidence per sample, Q1.30: dt (|w| / new_field_rad + 1 / new_field_s); |w| only when
@@ -1276,10 +902,10 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
     int32_t ev = -1;
     const int32_t dn = rel_dev_q15(fx_sat32((int64_t)norm - s->mag_norm), s->mag_norm, c->norm_rel);
     const int64_t dd30 = fx_rshr64_lim(fx_mul64_inl(fx_sat32((int64_t)dip - s->mag_dip), c->inv_dip_q16), 15);
-    const int32_t dd = (int32_t)(iabs64(dd30) >= ((int64_t)1 << 36) ? (dd30 < 0 ? -2097152 : 2097152)
+    const int32_t dd = (int32_t)(fx_iabs64(dd30) >= ((int64_t)1 << 36) ? (dd30 < 0 ? -2097152 : 2097152)
                                                                    : fx_rshr64_lim(dd30, 15)); /* Q15 */
     int32_t wt = 0;
-    if (dn < 32768 && dn > -32768 && iabs64(dd30) < ONE_Q30) {
+    if (dn < 32768 && dn > -32768 && fx_iabs64(dd30) < ONE_Q30) {
         const int32_t dn30 = dn * 32768;
         const int32_t wn = ONE_Q30 - fx_mulq(dn30, dn30, 30);
         const int32_t wd = ONE_Q30 - fx_mulq((int32_t)dd30, (int32_t)dd30, 30);
@@ -1304,13 +930,13 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         }
         const int32_t cn = rel_dev_q15(fx_sat32((int64_t)norm - s->cand_norm), s->cand_norm, c->norm_rel);
         const int64_t cd30 = fx_rshr64_lim(fx_mul64_inl(fx_sat32((int64_t)dip - s->cand_dip), c->inv_dip_q16), 15);
-        const int32_t cd = (int32_t)(iabs64(cd30) >= ((int64_t)1 << 36) ? (cd30 < 0 ? -2097152 : 2097152)
+        const int32_t cd = (int32_t)(fx_iabs64(cd30) >= ((int64_t)1 << 36) ? (cd30 < 0 ? -2097152 : 2097152)
                                                                        : fx_rshr64_lim(cd30, 15));
         const int64_t cs = sq_q15(cn) + sq_q15(cd); /* Q30 */
         /* against an established reference the candidate must point where the heading says
          * north is: |err| / mag_dip < 1 (err Q29, inv_dip Q16: the product is Q45) */
         const bool agrees = s->ref_e < ONE_Q30 ||
-                            iabs64(fx_mul64_inl(err, c->inv_dip_q16)) < ((int64_t)1 << 45);
+                            fx_iabs64(fx_mul64_inl(err, c->inv_dip_q16)) < ((int64_t)1 << 45);
         if (cs < ONE_Q30 && !agrees) {
             s->cand_norm = follow(s->cand_norm, k->k1[0], norm);
             s->cand_dip = follow(s->cand_dip, k->k1[0], dip);
@@ -1342,13 +968,13 @@ static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         }
     }
     const int32_t corr = fx_mulq(fx_mulq(k_head, wt, 30), err, 30); /* Q29 rad */
-    s->delta = wrap_q29((int64_t)s->delta + corr);
+    s->delta = fx_wrap_q29((int64_t)s->delta + corr);
     if (bias_ok && c->bias_r_motion > 0u && wt > 0 && kn <= kh) {
         /* the heading correction rate corr / dt undoes a vertical drift; innovation -corr / dt
          * clipped to bias_max, in the integrated form times dt w */
         int32_t e29 = -corr;
         if (c->bias_max > 0) {
-            e29 = clamp_abs(e29, fx_asr32(mul_dt(c->bias_max, dt), 1));
+            e29 = fx_clamp_abs(e29, fx_asr32(mul_dt(c->bias_max, dt), 1));
         }
         const uint32_t dtw = (uint32_t)(fx_umul64_inl(dt, (uint32_t)wt) >> 30);
         const int32_t e_dtw = fx_mulq(fx_sat32(2 * (int64_t)e29), wt, 30);
@@ -1371,14 +997,14 @@ static void bias_block(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
     bias_predict(s, s->bk_t); /* the random walk of the block's duration */
     /* the block's mean rotation (the current one if the tilt low-pass did not run) */
     int32_t qm[4];
-    qmul_coarse(s->qa, s->qg, qm);
+    fx_q30_mul_coarse(s->qa, s->qg, qm);
     int32_t qb[4] = {s->bk_q[0], s->bk_q[1], s->bk_q[2], s->bk_q[3]};
-    if (s->bk_qt > 0u && unitize(qb, 4)) {
+    if (s->bk_qt > 0u && fx_unitize_q30(qb, 4)) {
         for (int i = 0; i < 4; ++i) {
             qm[i] = qb[i];
         }
         int32_t r6[6];
-        rot_rows(qm, r6, false);
+        fx_q30_rot_rows(qm, r6, false);
         if (s->rl_ok == 0u) {
             for (int i = 0; i < 6; ++i) {
                 s->rl_y[i] = r6[i];
@@ -1399,7 +1025,7 @@ static void bias_block(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
     }
     if (s->bk_hw > 0u) {
         int32_t h[6];
-        rot_rows(qm, h, true);
+        fx_q30_rot_rows(qm, h, true);
         bias_update1(s, h, s->bk_he, s->bk_hw, s->par.bias_r_head);
     }
     if (s->bk_w > 0u || s->bk_hw > 0u) {
@@ -1465,8 +1091,8 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
     const imuq_robust_params_q30_t *c = &self->par;
     gains_t k;
     cached_gains(self, dt, &k);
-    const int32_t g30[3] = {shl_sat(gyr.x, 5), shl_sat(gyr.y, 5), shl_sat(gyr.z, 5)};
-    const int32_t a20[3] = {shl_sat(acc.x, 4), shl_sat(acc.y, 4), shl_sat(acc.z, 4)};
+    const int32_t g30[3] = {fx_shl_sat32(gyr.x, 5), fx_shl_sat32(gyr.y, 5), fx_shl_sat32(gyr.z, 5)};
+    const int32_t a20[3] = {fx_shl_sat32(acc.x, 4), fx_shl_sat32(acc.y, 4), fx_shl_sat32(acc.z, 4)};
     uint64_t an2 = 0u;
     for (int i = 0; i < 3; ++i) {
         an2 += fx_umul64_inl(fx_uabs32(a20[i]), fx_uabs32(a20[i]));
@@ -1549,9 +1175,9 @@ static void quat_enu(const imuq_robust_q30_t *s, int32_t q[4])
     int32_t qz[4] = {0, 0, 0, 0};
     int32_t t[4];
     imuq_sincos_q30(imuq_asr_i32(s->delta, 1), &qz[3], &qz[0]);
-    qmul(s->qa, s->qg, t);
-    qmul(qz, t, q);
-    qnormalize(q);
+    fx_q30_mul(s->qa, s->qg, t);
+    fx_q30_mul(qz, t, q);
+    fx_q30_normalize(q);
 }
 
 imuq_quat_q30_t imuq_robust_get_quat_q30(const imuq_robust_q30_t *self)
@@ -1565,8 +1191,8 @@ imuq_quat_q30_t imuq_robust_get_quat_q30(const imuq_robust_q30_t *self)
     int32_t r[4];
     quat_enu(self, q);
     frame_rot(self->earth, r);
-    qmul(r, q, q);
-    qnormalize(q);
+    fx_q30_mul(r, q, q);
+    fx_q30_normalize(q);
     out.w = q[0];
     out.x = q[1];
     out.y = q[2];
@@ -1591,14 +1217,14 @@ imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t 
     if (n2 <= ((uint64_t)1u << 18)) { /* |q|^2 <= 2^-40 */
         return IMUQ_ERR_RANGE;
     }
-    (void)unitize(v, 4);
+    (void)fx_unitize_q30(v, 4);
     int32_t r[4];
     frame_rot(self->earth, r);
     r[1] = -r[1];
     r[2] = -r[2];
     r[3] = -r[3];
-    qmul(r, v, self->qg);
-    qnormalize(self->qg);
+    fx_q30_mul(r, v, self->qg);
+    fx_q30_normalize(self->qg);
     self->qa[0] = ONE_Q30;
     self->qa[1] = 0;
     self->qa[2] = 0;

@@ -5,6 +5,7 @@
 #ifndef IMUQ_FIXED_INTERNAL_H
 #define IMUQ_FIXED_INTERNAL_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "imuq/fixed.h"
@@ -313,6 +314,391 @@ static inline uint64_t fx_umul64_shr62(uint64_t a, uint64_t b)
     const uint64_t lo = (mid << 32) | (uint32_t)p00;
     const uint64_t hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
     return (hi << 2) | (lo >> 62);
+}
+
+/* ---- the filters' fixed-point kernels ----------------------------------------------------
+ * Cost-engineered for the Cortex-M0 (no long multiply): Q1.30 quaternion products and
+ * normalisation built on fx_mulq, measurement rotations with the quaternion rounded to Q1.15
+ * (every product two 16 x 16 MULS), a 20-iteration CORDIC that also gives the magnitude, and
+ * the small scalar helpers of a fixed-point Kalman gain. Used by robust_q30.c; bounds and
+ * errors in the comments, checked by test_fixed_util (also by-parts). */
+#define FX_ONE_Q30 ((int32_t)0x40000000)
+#define FX_TWO_PI_Q29 ((int64_t)3373259426) /* round(2 pi 2^29) */
+#define FX_P2_15 32768
+#define FX_P2_27 134217728
+#define FX_P2_20_I64 ((int64_t)1048576)
+
+static inline int32_t fx_shl_sat32(int32_t x, unsigned n)
+{
+    const uint32_t p = (uint32_t)1u << n; /* n <= 5 */
+    return fx_sat32(fx_mul64_inl(x, (int32_t)p));
+}
+
+static inline int64_t fx_iabs64(int64_t x)
+{
+    return x < 0 ? -x : x;
+}
+
+/* Q1.30 Hamilton product, each component one rounding of an exact int64 sum. */
+static inline void fx_q30_mul(const int32_t a[4], const int32_t b[4], int32_t out[4])
+{
+    const int32_t a0 = a[0];
+    const int32_t a1 = a[1];
+    const int32_t a2 = a[2];
+    const int32_t a3 = a[3];
+    const int32_t b0 = b[0];
+    const int32_t b1 = b[1];
+    const int32_t b2 = b[2];
+    const int32_t b3 = b[3];
+    out[0] = fx_sat32((int64_t)fx_mulq(a0, b0, 30) - fx_mulq(a1, b1, 30) - fx_mulq(a2, b2, 30) - fx_mulq(a3, b3, 30));
+    out[1] = fx_sat32((int64_t)fx_mulq(a0, b1, 30) + fx_mulq(a1, b0, 30) + fx_mulq(a2, b3, 30) - fx_mulq(a3, b2, 30));
+    out[2] = fx_sat32((int64_t)fx_mulq(a0, b2, 30) - fx_mulq(a1, b3, 30) + fx_mulq(a2, b0, 30) + fx_mulq(a3, b1, 30));
+    out[3] = fx_sat32((int64_t)fx_mulq(a0, b3, 30) + fx_mulq(a1, b2, 30) - fx_mulq(a2, b1, 30) + fx_mulq(a3, b0, 30));
+}
+
+/* v / |v| in Q1.30 for an int32 vector of any format (n components); false if zero. */
+static inline bool fx_unitize_q30(int32_t *v, int n)
+{
+    uint64_t n2 = 0u;
+    int e;
+    for (int i = 0; i < n; ++i) {
+        n2 += fx_umul64_inl(fx_uabs32(v[i]), fx_uabs32(v[i]));
+    }
+    if (n2 == 0u) {
+        return false;
+    }
+    const uint32_t m = imuq_rsqrt_u64(n2, &e); /* 1/sqrt(n2) = m 2^-30 2^-e, m <= 2^31 */
+    for (int i = 0; i < n; ++i) {
+        const int64_t p = (int64_t)fx_umul64_inl(fx_uabs32(v[i]), m);
+        const int32_t r = fx_rshr_sat32(p, (unsigned)e);
+        v[i] = v[i] < 0 ? -r : r;
+    }
+    return true;
+}
+
+/* Normalises a Q1.30 quaternion. Nearly unit (| |q|^2 - 1 | < 2^-10, every step of the filter)
+ * by one Newton step, 1/sqrt(1 + d) ~ 1 - d/2 (residual 3d^2/8, removed by the next step);
+ * otherwise exactly; zero becomes the identity. */
+static inline void fx_q30_normalize(int32_t q[4])
+{
+    const int64_t n2 = (int64_t)fx_mulq(q[0], q[0], 30) + fx_mulq(q[1], q[1], 30) +
+                       fx_mulq(q[2], q[2], 30) + fx_mulq(q[3], q[3], 30);
+    const int64_t d = n2 - FX_ONE_Q30;
+    if (fx_iabs64(d) < FX_P2_20_I64) {
+        const int32_t f = (int32_t)(FX_ONE_Q30 - fx_asr64(d, 1));
+        for (int i = 0; i < 4; ++i) {
+            q[i] = fx_mulq(q[i], f, 30);
+        }
+    } else if (!fx_unitize_q30(q, 4)) {
+        q[0] = FX_ONE_Q30;
+        q[1] = 0;
+        q[2] = 0;
+        q[3] = 0;
+    } else {
+        /* normalised exactly by unitize */
+    }
+}
+
+/* round(q v / 2^15) for |q| <= 2^15 (Q1.15) and |v| < 2^30: two 16 x 16 MULS, all in int32
+ * (|q vh 2| <= 2^30, |q vl| < 2^31), |error| <= 1 LSB. q is clamped to +-2^15 first: a Q1.30
+ * component a few LSB above 1 (a not yet renormalised state) rounds to 2^15 + 1, and
+ * (2^15 + 1) vl + 2^14 would overflow int32 (found by the robust_q30 fuzz target). */
+static inline int32_t fx_mul15(int32_t q15, int32_t v)
+{
+    const int32_t lim = FX_P2_15;
+    const int32_t q = q15 > lim ? lim : (q15 < -lim ? -lim : q15);
+    const int32_t vh = fx_asr32(v, 16); /* |vh| < 2^14 */
+    const uint32_t vlu = (uint32_t)v & 0xFFFFu;
+    const int32_t vl = (int32_t)vlu;
+    return q * vh * 2 + fx_asr32(q * vl + 16384, 15);
+}
+
+static inline int32_t fx_clamp27(int32_t v)
+{
+    const int32_t lim = FX_P2_27;
+    return v > lim ? lim : (v < -lim ? -lim : v);
+}
+
+/* out = R(q) v for unit Q1.30 q, for measurement vectors v in any format with components
+ * clamped to +-2^27 (acc Q11.20: +-128 m/s^2; mag Q15.16: +-2048). q is rounded to Q1.15, so
+ * the rotation is exact to 2^-15 (3e-5 rad, averaged by the filter's low-passes) and every
+ * product is two 16 x 16 multiplies in 32-bit arithmetic (a Cortex-M0 has no long multiply):
+ * |t_i| <= 2 sqrt(3) 2^27 < 2^30 and every sum below stays under 2^27 + 3 2^29 < 2^31. */
+static inline void fx_q30_rotate15(const int32_t q[4], const int32_t v[3], int32_t out[3])
+{
+    const int32_t w = fx_rshr_sat32(q[0], 15);
+    const int32_t x = fx_rshr_sat32(q[1], 15);
+    const int32_t y = fx_rshr_sat32(q[2], 15);
+    const int32_t z = fx_rshr_sat32(q[3], 15);
+    const int32_t vx = fx_clamp27(v[0]);
+    const int32_t vy = fx_clamp27(v[1]);
+    const int32_t vz = fx_clamp27(v[2]);
+    /* t = 2 (u x v), then v + w t + u x t */
+    const int32_t tx = 2 * (fx_mul15(y, vz) - fx_mul15(z, vy));
+    const int32_t ty = 2 * (fx_mul15(z, vx) - fx_mul15(x, vz));
+    const int32_t tz = 2 * (fx_mul15(x, vy) - fx_mul15(y, vx));
+    out[0] = vx + fx_mul15(w, tx) + fx_mul15(y, tz) - fx_mul15(z, ty);
+    out[1] = vy + fx_mul15(w, ty) + fx_mul15(z, tx) - fx_mul15(x, tz);
+    out[2] = vz + fx_mul15(w, tz) + fx_mul15(x, ty) - fx_mul15(y, tx);
+}
+
+/* a (x) b to Q1.15 precision, result in Q1.30: for q6 = q_a (x) q_g, which only rotates the
+ * magnetometer (qrotate rounds it to Q1.15 anyway). Sixteen 16 x 16 MULS. */
+static inline void fx_q30_mul_coarse(const int32_t a[4], const int32_t b[4], int32_t out[4])
+{
+    const int32_t a0 = fx_rshr_sat32(a[0], 15);
+    const int32_t a1 = fx_rshr_sat32(a[1], 15);
+    const int32_t a2 = fx_rshr_sat32(a[2], 15);
+    const int32_t a3 = fx_rshr_sat32(a[3], 15);
+    const int32_t b0 = fx_rshr_sat32(b[0], 15);
+    const int32_t b1 = fx_rshr_sat32(b[1], 15);
+    const int32_t b2 = fx_rshr_sat32(b[2], 15);
+    const int32_t b3 = fx_rshr_sat32(b[3], 15);
+    /* |a_i b_j| <= 2^30: each product fits int32 (named before widening: MISRA 10.8), the sum
+     * of four does not */
+    const int32_t p00 = a0 * b0;
+    const int32_t p01 = a0 * b1;
+    const int32_t p02 = a0 * b2;
+    const int32_t p03 = a0 * b3;
+    const int32_t p10 = a1 * b0;
+    const int32_t p11 = a1 * b1;
+    const int32_t p12 = a1 * b2;
+    const int32_t p13 = a1 * b3;
+    const int32_t p20 = a2 * b0;
+    const int32_t p21 = a2 * b1;
+    const int32_t p22 = a2 * b2;
+    const int32_t p23 = a2 * b3;
+    const int32_t p30 = a3 * b0;
+    const int32_t p31 = a3 * b1;
+    const int32_t p32 = a3 * b2;
+    const int32_t p33 = a3 * b3;
+    out[0] = fx_sat32((int64_t)p00 - (int64_t)p11 - (int64_t)p22 - (int64_t)p33);
+    out[1] = fx_sat32((int64_t)p01 + (int64_t)p10 + (int64_t)p23 - (int64_t)p32);
+    out[2] = fx_sat32((int64_t)p02 - (int64_t)p13 + (int64_t)p20 + (int64_t)p31);
+    out[3] = fx_sat32((int64_t)p03 + (int64_t)p12 - (int64_t)p21 + (int64_t)p30);
+}
+
+/* corr (x) a for a tilt correction corr = (1 + d0, c1, c2, 0) (unit, Q1.30) as
+ * a + (d0, c1, c2, 0)-terms: each product has a small factor, so a in Q1.15 suffices (relative
+ * error 2^-15 of the correction itself). */
+static inline void fx_q30_correct(const int32_t corr[4], const int32_t a[4], int32_t out[4])
+{
+    const int32_t d0 = corr[0] - FX_ONE_Q30;
+    const int32_t c1 = corr[1];
+    const int32_t c2 = corr[2];
+    const int32_t a0 = fx_rshr_sat32(a[0], 15);
+    const int32_t a1 = fx_rshr_sat32(a[1], 15);
+    const int32_t a2 = fx_rshr_sat32(a[2], 15);
+    const int32_t a3 = fx_rshr_sat32(a[3], 15);
+    const int32_t o0 = fx_sat32((int64_t)a[0] + fx_mul15(a0, d0) - fx_mul15(a1, c1) - fx_mul15(a2, c2));
+    const int32_t o1 = fx_sat32((int64_t)a[1] + fx_mul15(a1, d0) + fx_mul15(a0, c1) + fx_mul15(a3, c2));
+    const int32_t o2 = fx_sat32((int64_t)a[2] + fx_mul15(a2, d0) - fx_mul15(a3, c1) + fx_mul15(a0, c2));
+    const int32_t o3 = fx_sat32((int64_t)a[3] + fx_mul15(a3, d0) + fx_mul15(a2, c1) - fx_mul15(a1, c2));
+    out[0] = o0;
+    out[1] = o1;
+    out[2] = o2;
+    out[3] = o3;
+}
+
+#define FX_CORDIC20_ITER 20u               /* residual angle < atan(2^-19) = 1.9e-6 rad */
+#define FX_CORDIC20_INV_GAIN_Q30 652032874 /* round(2^30 / prod sqrt(1 + 2^-2i)) (to 1e-12 for 20) */
+
+/* atan2(y, x) in Q2.29 rad, (-pi, pi], by CORDIC vectoring (20 iterations: error < 2e-6 rad),
+ * and *mag = sqrt(x^2 + y^2) in the unit of x and y (1 LSB + 1e-7 relative; INT32_MAX beyond
+ * int32). (0, 0) gives 0. */
+static inline int32_t fx_cordic_atan2_mag(int32_t y, int32_t x, int32_t *mag)
+{
+    static const int32_t k_atan_q29[24] = { /* atan(2^-i) in Q2.29, i = 0..23 */
+        421657428, 248918915, 131521918, 66762579, 33510843, 16771758, 8387925, 4194219,
+        2097141,   1048575,   524288,    262144,   131072,   65536,    32768,    16384,
+        8192,      4096,      2048,      1024,     512,      256,      128,      64};
+    int64_t X = x;
+    int64_t Y = y;
+    int32_t z = 0;
+    int32_t off = 0;
+    if (X < 0) {
+        X = -X;
+        Y = -Y;
+        off = y >= 0 ? IMUQ_ANGLE_Q29_PI : -IMUQ_ANGLE_Q29_PI;
+    }
+    /* |X|, |Y| <= 2^31: the larger magnitude fits uint32 */
+    uint32_t mm = (uint32_t)(X > fx_iabs64(Y) ? X : fx_iabs64(Y));
+    if (mm == 0u) {
+        *mag = 0;
+        return 0;
+    }
+    /* bit length of mm, then bring it to [2^27, 2^28]: with the gain 1.65 and sqrt 2 < 2^30 */
+    int len = 1;
+    for (unsigned step = 16u; step > 0u; step >>= 1) {
+        if (mm >= ((uint32_t)1 << step)) {
+            mm >>= step;
+            len += (int)step;
+        }
+    }
+    const int sh = len - 28;
+    int32_t xi;
+    int32_t yi;
+    if (sh > 0) {
+        xi = (int32_t)fx_rshr64_lim(X, (unsigned)sh);
+        yi = (int32_t)fx_rshr64_lim(Y, (unsigned)sh);
+    } else {
+        /* |X|, |Y| < 2^28 here: the scaled values fit int32 */
+        const uint64_t upu = (uint64_t)1u << (unsigned)(-sh);
+        const int64_t up = (int64_t)upu;
+        xi = (int32_t)(X * up);
+        yi = (int32_t)(Y * up);
+    }
+    for (unsigned i = 0u; i < FX_CORDIC20_ITER; ++i) {
+        const int32_t dx = fx_asr32(yi, i);
+        const int32_t dy = fx_asr32(xi, i);
+        if (yi > 0) {
+            xi += dx;
+            yi -= dy;
+            z += k_atan_q29[i];
+        } else {
+            xi -= dx;
+            yi += dy;
+            z -= k_atan_q29[i];
+        }
+    }
+    const int64_t r = fx_mulq(xi, FX_CORDIC20_INV_GAIN_Q30, 30);
+    if (sh >= 0) {
+        const uint64_t up = (uint64_t)1u << (unsigned)sh;
+        *mag = fx_sat32(r * (int64_t)up);
+    } else {
+        *mag = fx_rshr_sat32(r, (unsigned)(-sh));
+    }
+    const int64_t a = (int64_t)z + off;
+    return a > IMUQ_ANGLE_Q29_PI ? (int32_t)(a - FX_TWO_PI_Q29) : (int32_t)a;
+}
+
+static inline int32_t fx_wrap_q29(int64_t a)
+{
+    if (a > IMUQ_ANGLE_Q29_PI) {
+        a -= FX_TWO_PI_Q29;
+    } else if (a < -(int64_t)IMUQ_ANGLE_Q29_PI) {
+        a += FX_TWO_PI_Q29;
+    } else {
+        /* within (-pi, pi] */
+    }
+    return fx_sat32(a);
+}
+
+
+static inline int32_t fx_clamp_abs(int32_t v, int32_t lim)
+{
+    return v > lim ? lim : (v < -lim ? -lim : v);
+}
+
+/* a * b * 2^sh (sh may be negative), saturated at 2^62; a is reduced to 32 bits first
+ * (relative precision 2^-31, for the noise densities) */
+static inline uint64_t fx_mul_pow2_sat(uint64_t a, uint32_t b, int sh)
+{
+    int e = sh;
+    uint64_t x = a;
+    while (x > (uint64_t)UINT32_MAX) {
+        x >>= 1;
+        ++e;
+    }
+    uint64_t p = fx_umul64_inl((uint32_t)x, b);
+    const uint64_t lim = (uint64_t)1u << 62;
+    if (p == 0u) {
+        return 0u;
+    }
+    while (e > 0) {
+        if (p >= lim) {
+            return lim;
+        }
+        p <<= 1;
+        --e;
+    }
+    if (e < 0) {
+        const unsigned r = (unsigned)(-e);
+        p = r >= 64u ? 0u : ((p >> (r - 1u)) + 1u) >> 1;
+    }
+    return p < lim ? p : lim;
+}
+
+/* 1/x ~ m 2^-e for x > 0: x normalised to 16 bits and one 32-bit division (relative
+ * precision ~2^-15, ample for a Kalman gain). */
+static inline uint32_t fx_recip(uint64_t x, int *e)
+{
+    int sh = 0;
+    uint64_t n = x;
+    while (n >= 65536u) {
+        n >>= 1;
+        ++sh;
+    }
+    while (n < 32768u) {
+        n <<= 1;
+        --sh;
+    }
+    *e = 32 + sh;
+    return UINT32_MAX / (uint32_t)n;
+}
+
+/* x 2^-n for a signed 64-bit x, n possibly <= 0 (then a saturated left shift), to int32 */
+static inline int32_t fx_shift_sat32(int64_t x, int n)
+{
+    if (n > 62) {
+        return 0;
+    }
+    if (n > 0) {
+        return fx_rshr_sat32(x, (unsigned)n);
+    }
+    int64_t v = x;
+    for (int i = 0; i < -n; ++i) {
+        if (fx_iabs64(v) > INT32_MAX) {
+            break;
+        }
+        v *= 2;
+    }
+    return fx_sat32(v);
+}
+
+/* out = R(q) v at the full Q1.30 precision of q (the tilt loop: its correction c / dt is a
+ * bias measurement, so the 2^-15 rotation of fx_q30_rotate15 would be noise of ~1e-2 rad/s); v in any
+ * format with |v| < 2^30, out saturated. */
+static inline void fx_q30_rotate_fine(const int32_t q[4], const int32_t v[3], int32_t out[3])
+{
+    const int32_t tx = fx_sat32(2 * ((int64_t)fx_mulq(q[2], v[2], 30) - fx_mulq(q[3], v[1], 30)));
+    const int32_t ty = fx_sat32(2 * ((int64_t)fx_mulq(q[3], v[0], 30) - fx_mulq(q[1], v[2], 30)));
+    const int32_t tz = fx_sat32(2 * ((int64_t)fx_mulq(q[1], v[1], 30) - fx_mulq(q[2], v[0], 30)));
+    out[0] = fx_sat32((int64_t)v[0] + fx_mulq(q[0], tx, 30) + fx_mulq(q[2], tz, 30) - fx_mulq(q[3], ty, 30));
+    out[1] = fx_sat32((int64_t)v[1] + fx_mulq(q[0], ty, 30) + fx_mulq(q[3], tx, 30) - fx_mulq(q[1], tz, 30));
+    out[2] = fx_sat32((int64_t)v[2] + fx_mulq(q[0], tz, 30) + fx_mulq(q[1], ty, 30) - fx_mulq(q[2], tx, 30));
+}
+
+/* Rows 0 and 1 (r[0..5]) or row 2 (r[0..2]) of R(q), Q1.30, from q to Q1.15. */
+static inline void fx_q30_rot_rows(const int32_t q[4], int32_t r[6], bool row2_only)
+{
+    const int32_t w = fx_clamp_abs(fx_rshr_sat32(q[0], 15), FX_P2_15);
+    const int32_t x = fx_clamp_abs(fx_rshr_sat32(q[1], 15), FX_P2_15);
+    const int32_t y = fx_clamp_abs(fx_rshr_sat32(q[2], 15), FX_P2_15);
+    const int32_t z = fx_clamp_abs(fx_rshr_sat32(q[3], 15), FX_P2_15);
+    /* |component| <= 2^15 (rsh32 of a Q1.30 value near unit): each product fits int32 (named
+     * before widening), the sums do not */
+    const int32_t xx = x * x;
+    const int32_t yy = y * y;
+    const int32_t xz = x * z;
+    const int32_t wy = w * y;
+    const int32_t yz = y * z;
+    const int32_t wx = w * x;
+    if (row2_only) {
+        r[0] = fx_sat32(2 * ((int64_t)xz - wy));
+        r[1] = fx_sat32(2 * ((int64_t)yz + wx));
+        r[2] = fx_sat32(FX_ONE_Q30 - 2 * ((int64_t)xx + yy));
+        return;
+    }
+    const int32_t zz = z * z;
+    const int32_t xy = x * y;
+    const int32_t wz = w * z;
+    r[0] = fx_sat32(FX_ONE_Q30 - 2 * ((int64_t)yy + zz));
+    r[1] = fx_sat32(2 * ((int64_t)xy - wz));
+    r[2] = fx_sat32(2 * ((int64_t)xz + wy));
+    r[3] = fx_sat32(2 * ((int64_t)xy + wz));
+    r[4] = fx_sat32(FX_ONE_Q30 - 2 * ((int64_t)xx + zz));
+    r[5] = fx_sat32(2 * ((int64_t)yz - wx));
 }
 
 #endif /* IMUQ_FIXED_INTERNAL_H */

@@ -168,4 +168,27 @@ static inline float imuq_f32_atan2_fast(float y, float x)
     return y < 0.0f ? -r : r;
 }
 
+/* Rows 0 and 1 of R(q) (r[0..2], r[3..5]: the earth x and y components of the sensor axes),
+ * unit q. */
+static inline void imuq_f32_rot_rows01(imuq_quat_f32_t q, float r[6])
+{
+    const float xx = q.x * q.x;
+    const float yy = q.y * q.y;
+    const float zz = q.z * q.z;
+    r[0] = 1.0f - 2.0f * (yy + zz);
+    r[1] = 2.0f * IMUQ_FMAF(q.x, q.y, -q.w * q.z);
+    r[2] = 2.0f * IMUQ_FMAF(q.x, q.z, q.w * q.y);
+    r[3] = 2.0f * IMUQ_FMAF(q.x, q.y, q.w * q.z);
+    r[4] = 1.0f - 2.0f * (xx + zz);
+    r[5] = 2.0f * IMUQ_FMAF(q.y, q.z, -q.w * q.x);
+}
+
+/* Row 2 of R(q) (the earth z components of the sensor axes), unit q. */
+static inline void imuq_f32_rot_row2(imuq_quat_f32_t q, float r[3])
+{
+    r[0] = 2.0f * IMUQ_FMAF(q.x, q.z, -q.w * q.y);
+    r[1] = 2.0f * IMUQ_FMAF(q.y, q.z, q.w * q.x);
+    r[2] = 1.0f - 2.0f * IMUQ_FMAF(q.x, q.x, q.y * q.y);
+}
+
 #endif /* IMUQ_INTERNAL_F32_UTIL_H */
