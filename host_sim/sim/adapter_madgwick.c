@@ -173,12 +173,7 @@ static uint32_t flags_q30(const void *state)
 static imuq_vec3_f32_t bias_q30(const void *state)
 {
     const madgwick_q30_adapter_t *a = state;
-    const imuq_vec3_q25_t b = imuq_madgwick_get_bias_q30(&a->f);
-    imuq_vec3_f32_t v;
-    v.x = imuq_rate_q25_to_f32(b.x);
-    v.y = imuq_rate_q25_to_f32(b.y);
-    v.z = imuq_rate_q25_to_f32(b.z);
-    return v;
+    return imuq_filter_bias_q25_to_f32(imuq_madgwick_get_bias_q30(&a->f));
 }
 
 const imuq_filter_adapter_t imuq_adapter_madgwick_fixed = {

@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "imuq/conventions.h"
+#include "imuq/fixed_conv.h"
 #include "imuq/quat_f32.h"
 #include "imuq/vec3_f32.h"
 
@@ -47,6 +48,16 @@ typedef struct imuq_filter_adapter {
     /* The filter's gyro bias estimate, rad/s, sensor frame. */
     imuq_vec3_f32_t (*bias)(const void *state);
 } imuq_filter_adapter_t;
+
+/* A fixed-point filter's Q6.25 rad/s bias as float rad/s (the adapters' bias callbacks). */
+static inline imuq_vec3_f32_t imuq_filter_bias_q25_to_f32(imuq_vec3_q25_t b)
+{
+    imuq_vec3_f32_t v;
+    v.x = imuq_rate_q25_to_f32(b.x);
+    v.y = imuq_rate_q25_to_f32(b.y);
+    v.z = imuq_rate_q25_to_f32(b.z);
+    return v;
+}
 
 /* The adapter called name, or NULL. */
 const imuq_filter_adapter_t *imuq_filter_find(const char *name);
