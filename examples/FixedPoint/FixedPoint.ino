@@ -1,7 +1,7 @@
 // FixedPoint -- imuq's robust filter on the integer-only path (Q formats, no floating point),
-// for boards without an FPU: Cortex-M0/M0+ (Zero, Nano 33 IoT, RP2040; about 21 KB of flash)
-// and AVR boards with 64 KB of flash or more (Mega 2560: about 41 KB, as its 64-bit
-// arithmetic is long on AVR). On an Uno or Nano (32 KB) use ImuOnly: float fits in 21 KB.
+// for boards without an FPU: Cortex-M0/M0+ (Zero, Nano 33 IoT, RP2040; about 27 KB of flash)
+// and AVR boards with more than 64 KB of flash (Mega 2560: about 62 KB, as 32-bit arithmetic
+// is long on an 8-bit core). On an Uno or Nano (32 KB) use ImuOnly: float fits in 16 KB.
 //
 // The filter takes gyro rates in Q6.25 rad/s, accelerations in Q15.16 m/s^2 and the time step
 // in UQ0.32 seconds, and returns a Q1.30 quaternion (IMUQ_Q30_ONE is 1.0). read_imu() stands

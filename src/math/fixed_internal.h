@@ -19,10 +19,13 @@ void imuq_fx_sincos_half_q30(imuq_angle_q29_t angle, imuq_q30_t *s, imuq_q30_t *
 /* ARMv6-M (Cortex-M0/M0+, and ARMv8-M baseline) has only a 32x32->32 multiply, and gcc turns
  * a 64-bit product into a call to __aeabi_lmul (a full 64x64 product, ~45 instructions with
  * the call). There the 32x32->64 products below are built from four 16x16->32 MULS (~20
- * instructions, inline). Elsewhere (ARMv7-M SMULL/UMULL, RV32M MULH) the plain C product is
- * already one or two instructions. IMUQ_FIXED_TEST_MUL_BY_PARTS forces the by-parts path on any
- * target, so that host builds test it (`make fixed-parts-test`). */
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__) || \
+ * instructions, inline). AVR (8-bit, a 64-bit product is a call to __muldi3) takes the same
+ * path: the filters' products then stay in 32-bit arithmetic, which is what keeps the robust
+ * fixed-point filter within the 64 KB an Arduino Mega reaches directly (examples/FixedPoint).
+ * Elsewhere (ARMv7-M SMULL/UMULL, RV32M MULH) the plain C product is already one or two
+ * instructions. IMUQ_FIXED_TEST_MUL_BY_PARTS forces the by-parts path on any target, so that
+ * host builds test it (`make fixed-parts-test`). */
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__) || defined(__AVR__) || \
     defined(IMUQ_FIXED_TEST_MUL_BY_PARTS)
 #define FX_MUL_BY_PARTS 1
 #else
