@@ -343,6 +343,54 @@ static void test_gainScalars_WithinTheirBounds(void)
     TEST_ASSERT_EQUAL_INT(-64, fx_shl_sat32(-2, 5));
 }
 
+/* the Madgwick filter's Q15 direction kernels: block15 puts the largest component in
+ * [2^14, 2^15) with one common rounding shift, unit15 gives a Q15 unit vector (2^-15 class),
+ * rsqrt_norm 2^31 / sqrt(x) on [2^30, 2^32) and isqrt_fast sqrt(x) on [2^14, 2^32), both to
+ * 2^-14 relative (plus the final rounding) */
+static void test_q15Kernels_WithinTheirBounds(void)
+{
+    double wu = 0.0, wr = 0.0, wi = 0.0;
+    for (unsigned long i = 0UL; i < N_RANDOM / 4UL; i++) {
+        const int n = (i % 2UL == 0UL) ? 3 : 4;
+        const unsigned bits = 1u + rnd32() % 30u; /* |v_i| <= 2^30 */
+        int32_t v[4], w[4], u[4];
+        double vn = 0.0;
+        for (int k = 0; k < n; k++) {
+            v[k] = (int32_t)((int64_t)(rnd32() % ((1u << bits) + 1u)) - (int64_t)(1u << (bits - 1u)));
+            vn += (double)v[k] * (double)v[k];
+        }
+        const bool nz = vn > 0.0;
+        TEST_ASSERT_TRUE(fx_block15(v, w, n) == nz);
+        TEST_ASSERT_TRUE(fx_unit15(v, u, n) == nz);
+        if (!nz) {
+            continue;
+        }
+        int32_t m = 0;
+        for (int k = 0; k < n; k++) {
+            m = (w[k] < 0 ? -w[k] : w[k]) > m ? (w[k] < 0 ? -w[k] : w[k]) : m;
+        }
+        TEST_ASSERT_TRUE(m >= 16384 - 1 && m <= 32767);
+        vn = sqrt(vn);
+        for (int k = 0; k < n; k++) {
+            wu = fmax(wu, fabs((double)u[k] / 32768.0 - (double)v[k] / vn));
+        }
+        const uint32_t x = 0x40000000u + (rnd32() % 0xC0000000u);
+        wr = fmax(wr, fabs((double)fx_rsqrt_norm(x) * sqrt((double)x) / 2147483648.0 - 1.0));
+        const uint32_t y = 16384u + rnd32() % (UINT32_MAX - 16384u);
+        wi = fmax(wi, (fabs((double)fx_isqrt_fast(y) - sqrt((double)y)) - 0.5) / sqrt((double)y));
+    }
+    imuq_test_printf("    unit15 %.2e, rsqrt_norm %.2e relative, isqrt_fast %.2e relative\n", wu, wr, wi);
+    TEST_ASSERT_TRUE(wu < 2.5e-4);
+    TEST_ASSERT_TRUE(wr < 1e-4);
+    TEST_ASSERT_TRUE(wi < 1e-4);
+    {
+        const int32_t z[3] = {0, 0, 0};
+        int32_t o[3] = {5, 5, 5};
+        TEST_ASSERT_FALSE(fx_unit15(z, o, 3));
+        TEST_ASSERT_EQUAL_INT(0, o[0]);
+    }
+}
+
 int main(void)
 {
     imuq_test_begin("test_fixed_util");
@@ -353,5 +401,6 @@ int main(void)
     RUN_TEST(test_quatKernels_AgainstDouble);
     RUN_TEST(test_cordic_AngleAndMagnitude);
     RUN_TEST(test_gainScalars_WithinTheirBounds);
+    RUN_TEST(test_q15Kernels_WithinTheirBounds);
     return imuq_test_end();
 }

@@ -41,152 +41,6 @@ static inline bool in_limit(int32_t x)
     return (uint32_t)x + IN_LIMIT <= 2u * IN_LIMIT;
 }
 
-/* y ~= 2^31 / sqrt(x) for x in [2^30, 2^32), y in (2^15, 2^16); relative error ~2^-15.
- * Seed: 2^17 / sqrt(i + 1/2) for x in [i 2^28, (i + 1) 2^28); then three Newton steps
- * y <- y (3 - x y^2 / 2^62) / 2 in 32-bit arithmetic (bounds: y < 2^16, t X < 3 2^30). */
-static uint32_t rsqrt_norm(uint32_t x)
-{
-    static const uint16_t seed[12] = {61788u, 55889u, 51411u, 47861u, 44957u, 42525u,
-                                      40450u, 38651u, 37073u, 35673u, 34421u, 33292u};
-    const uint32_t xs = x >> 16; /* [2^14, 2^16) */
-    uint32_t y = seed[(x >> 28) - 4u];
-    int i;
-    for (i = 0; i < 3; ++i) {
-        const uint32_t t = (y * y) >> 16;  /* y^2 / 2^16 < 2^16 */
-        const uint32_t e = 3u * 0x40000000u - t * xs; /* ~2^31 */
-        y = (y * (e >> 16)) >> 15;
-        if (y > 65535u) {
-            y = 65535u;
-        }
-    }
-    return y;
-}
-
-/* Exponent step of block15: the sh for which m / 2^sh lies in [2^14, 2^15), for
- * 1 <= m < 2^31. Binary steps: m down to [2^14, 2^15), or m up to it. */
-static inline int block15_shift(uint32_t m)
-{
-    int sh = 0;
-    if (m >= 0x800000u) {
-        m >>= 8;
-        sh += 8;
-    }
-    if (m >= 0x80000u) {
-        m >>= 4;
-        sh += 4;
-    }
-    if (m >= 0x20000u) {
-        m >>= 2;
-        sh += 2;
-    }
-    if (m >= 0x10000u) {
-        m >>= 1;
-        sh += 1;
-    }
-    if (m >= 0x8000u) {
-        sh += 1;
-    } else {
-        if (m < 0x80u) {
-            m <<= 8;
-            sh -= 8;
-        }
-        if (m < 0x800u) {
-            m <<= 4;
-            sh -= 4;
-        }
-        if (m < 0x2000u) {
-            m <<= 2;
-            sh -= 2;
-        }
-        if (m < 0x4000u) {
-            sh -= 1;
-        }
-    }
-    return sh;
-}
-
-/* Block shift: w_i = round(v_i / 2^sh) with a common sh chosen so that max |w_i| lies in
- * [2^14, 2^15) (n <= 6, |v_i| <= 2^30). Keeps the relative precision of the largest
- * component at 15 bits whatever the scale. Returns false (w zeroed) for a zero vector. */
-static bool block15(const int32_t *v, int32_t *w, int n)
-{
-    uint32_t m = 0u;
-    int i;
-    int sh;
-    for (i = 0; i < n; ++i) {
-        const uint32_t a = (v[i] < 0) ? 0u - (uint32_t)v[i] : (uint32_t)v[i];
-        if (a > m) {
-            m = a;
-        }
-        w[i] = 0;
-    }
-    if (m == 0u) {
-        return false;
-    }
-    sh = block15_shift(m);
-    for (i = 0; i < n; ++i) {
-        if (sh > 0) {
-            w[i] = fx_rshr32_lim(v[i], (unsigned)sh);
-            if (w[i] > 0x7FFF) { /* rounding up to 2^15 */
-                w[i] = 0x7FFF;
-            } else if (w[i] < -0x7FFF) {
-                w[i] = -0x7FFF;
-            } else {
-                /* within 15 bits */
-            }
-        } else {
-            const uint32_t scale = (uint32_t)1u << (unsigned)(-sh);
-            w[i] = v[i] * (int32_t)scale; /* |w| < 2^15: no overflow */
-        }
-    }
-    return true;
-}
-
-/* Normalises v[0..n-1] (n = 3 or 4, any scale, |v_i| <= 2^30) to a unit vector in Q15
- * (relative error ~2^-15). Returns false (out zeroed) for a zero vector.
- * Cost: a few shifts, n + 9 products. */
-static bool unit15(const int32_t *v, int32_t *out, int n)
-{
-    int32_t w[4];
-    uint32_t n2 = 0u;
-    uint32_t r;
-    int i;
-    if (!block15(v, w, n)) {
-        for (i = 0; i < n; ++i) {
-            out[i] = 0;
-        }
-        return false;
-    }
-    for (i = 0; i < n; ++i) {
-        n2 += (uint32_t)w[i] * (uint32_t)w[i];
-    }
-    /* n2 in [2^28, 4 2^30): scale into [2^30, 2^32) */
-    if (n2 < 0x40000000u) {
-        r = rsqrt_norm(n2 << 2) << 1; /* 2^31 / sqrt(n2) */
-    } else {
-        r = rsqrt_norm(n2);
-    }
-    /* out = w / sqrt(n2) * 2^15 = w (r / 2) / 2^15; |w (r / 2)| <= 2^30 */
-    for (i = 0; i < n; ++i) {
-        out[i] = fx_rshr32_lim(w[i] * (int32_t)(r >> 1), 15);
-    }
-    return true;
-}
-
-/* sqrt(x) for x in [2^14, 2^32): round(sqrt(x)) (Q2n in, Qn out). */
-static int32_t isqrt_fast(uint32_t x)
-{
-    unsigned j = 0u;
-    uint32_t s;
-    while (x < 0x40000000u) {
-        x <<= 2;
-        j++;
-    }
-    s = ((x >> 16) * rsqrt_norm(x)) >> 15; /* sqrt(x) in [2^15, 2^16) */
-    s = (s + (((uint32_t)1u << j) >> 1)) >> j;
-    return (int32_t)s;
-}
-
 /* ---- state helpers (frame, quaternion access: madgwick_q30_internal.h) ------------------ */
 static void restart(imuq_madgwick_q30_t *self)
 {
@@ -411,10 +265,10 @@ static int prologue(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, imuq_vec3_q16_
             *st = reject(self);
             return 0;
         }
-        *mag_ok = unit15(mv, m15, 3);
+        *mag_ok = fx_unit15(mv, m15, 3);
     }
     *st = IMUQ_OK;
-    if (!unit15(av, a15, 3)) {
+    if (!fx_unit15(av, a15, 3)) {
         if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) != 0u) {
             *st = integrate(self, g, dt, NULL,
                             IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_GYRO_ONLY);
@@ -445,7 +299,7 @@ static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, i
     const int32_t q1 = fx_rshr32_lim(q15[1], 1);
     const int32_t q2 = fx_rshr32_lim(q15[2], 1);
     const int32_t q3 = fx_rshr32_lim(q15[3], 1);
-    if (!block15(f, g, nf)) {
+    if (!fx_block15(f, g, nf)) {
         s[0] = 0;
         s[1] = 0;
         s[2] = 0;
@@ -502,7 +356,7 @@ static imuq_status_t imu_correct(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, u
     int32_t sh[4];
     gravity_residual(q, a, f);
     gradient(q, f, 3, 0, 0, s);
-    (void)unit15(s, sh, 4); /* s == 0 (at the optimum): no correction */
+    (void)fx_unit15(s, sh, 4); /* s == 0 (at the optimum): no correction */
     return integrate(self, g, dt, sh, flags);
 }
 
@@ -598,7 +452,7 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
                            IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_IMU_ONLY);
     }
     /* corrected reference: b_x = sqrt(h_x^2 + h_y^2), b_z = h_z (Q15, |b| <= 1) */
-    bx = isqrt_fast(hxy);
+    bx = fx_isqrt_fast(hxy);
     bz = hz;
     /* objective f (Q15, |f_i| <= 2); (b_x, b_z) dotted with a unit-norm pair of entries of R
      * stays <= 2^30 */
@@ -607,7 +461,7 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
     f[4] = fx_rshr32_lim(bx * 2 * (q1q2 - q0q3) + bz * 2 * (q0q1 + q2q3), 15) - m[1];
     f[5] = fx_rshr32_lim(bx * 2 * (q0q2 + q1q3) + bz * (0x8000 - 2 * (q1q1 + q2q2)), 15) - m[2];
     gradient(q, f, 6, bx, bz, s);
-    (void)unit15(s, sh, 4);
+    (void)fx_unit15(s, sh, 4);
     return integrate(self, gyr, dt, sh, IMUQ_MADGWICK_FLAG_INITIALISED);
 }
 

@@ -704,4 +704,163 @@ static inline void fx_q30_rot_rows(const int32_t q[4], int32_t r[6], bool row2_o
     r[5] = fx_sat32(2 * ((int64_t)yz - wx));
 }
 
+
+/* ---- the Madgwick filter's Q15 direction kernels ------------------------------------------
+ * Unit directions to 15 bits in 32-bit arithmetic only (a block shift, a seeded 1/sqrt with
+ * three Newton steps): the gradient of the Madgwick filter needs directions, not exact
+ * magnitudes. Checked by test_fixed_util. Plain static (FX_UNUSED: no warning where a source
+ * does not use them), not inline: the compiler's own inlining choice is what the Madgwick
+ * filter's Cortex-M0 counts were measured with. */
+#if defined(__GNUC__)
+#define FX_UNUSED __attribute__((unused))
+#else
+#define FX_UNUSED
+#endif
+/* y ~= 2^31 / sqrt(x) for x in [2^30, 2^32), y in (2^15, 2^16); relative error ~2^-15.
+ * Seed: 2^17 / sqrt(i + 1/2) for x in [i 2^28, (i + 1) 2^28); then three Newton steps
+ * y <- y (3 - x y^2 / 2^62) / 2 in 32-bit arithmetic (bounds: y < 2^16, t X < 3 2^30). */
+static FX_UNUSED uint32_t fx_rsqrt_norm(uint32_t x)
+{
+    static const uint16_t seed[12] = {61788u, 55889u, 51411u, 47861u, 44957u, 42525u,
+                                      40450u, 38651u, 37073u, 35673u, 34421u, 33292u};
+    const uint32_t xs = x >> 16; /* [2^14, 2^16) */
+    uint32_t y = seed[(x >> 28) - 4u];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        const uint32_t t = (y * y) >> 16;  /* y^2 / 2^16 < 2^16 */
+        const uint32_t e = 3u * 0x40000000u - t * xs; /* ~2^31 */
+        y = (y * (e >> 16)) >> 15;
+        if (y > 65535u) {
+            y = 65535u;
+        }
+    }
+    return y;
+}
+
+/* Exponent step of fx_block15: the sh for which m / 2^sh lies in [2^14, 2^15), for
+ * 1 <= m < 2^31. Binary steps: m down to [2^14, 2^15), or m up to it. */
+static inline int fx_block15_shift(uint32_t m)
+{
+    int sh = 0;
+    if (m >= 0x800000u) {
+        m >>= 8;
+        sh += 8;
+    }
+    if (m >= 0x80000u) {
+        m >>= 4;
+        sh += 4;
+    }
+    if (m >= 0x20000u) {
+        m >>= 2;
+        sh += 2;
+    }
+    if (m >= 0x10000u) {
+        m >>= 1;
+        sh += 1;
+    }
+    if (m >= 0x8000u) {
+        sh += 1;
+    } else {
+        if (m < 0x80u) {
+            m <<= 8;
+            sh -= 8;
+        }
+        if (m < 0x800u) {
+            m <<= 4;
+            sh -= 4;
+        }
+        if (m < 0x2000u) {
+            m <<= 2;
+            sh -= 2;
+        }
+        if (m < 0x4000u) {
+            sh -= 1;
+        }
+    }
+    return sh;
+}
+
+/* Block shift: w_i = round(v_i / 2^sh) with a common sh chosen so that max |w_i| lies in
+ * [2^14, 2^15) (n <= 6, |v_i| <= 2^30). Keeps the relative precision of the largest
+ * component at 15 bits whatever the scale. Returns false (w zeroed) for a zero vector. */
+static FX_UNUSED bool fx_block15(const int32_t *v, int32_t *w, int n)
+{
+    uint32_t m = 0u;
+    int i;
+    int sh;
+    for (i = 0; i < n; ++i) {
+        const uint32_t a = (v[i] < 0) ? 0u - (uint32_t)v[i] : (uint32_t)v[i];
+        if (a > m) {
+            m = a;
+        }
+        w[i] = 0;
+    }
+    if (m == 0u) {
+        return false;
+    }
+    sh = fx_block15_shift(m);
+    for (i = 0; i < n; ++i) {
+        if (sh > 0) {
+            w[i] = fx_rshr32_lim(v[i], (unsigned)sh);
+            if (w[i] > 0x7FFF) { /* rounding up to 2^15 */
+                w[i] = 0x7FFF;
+            } else if (w[i] < -0x7FFF) {
+                w[i] = -0x7FFF;
+            } else {
+                /* within 15 bits */
+            }
+        } else {
+            const uint32_t scale = (uint32_t)1u << (unsigned)(-sh);
+            w[i] = v[i] * (int32_t)scale; /* |w| < 2^15: no overflow */
+        }
+    }
+    return true;
+}
+
+/* Normalises v[0..n-1] (n = 3 or 4, any scale, |v_i| <= 2^30) to a unit vector in Q15
+ * (relative error ~2^-15). Returns false (out zeroed) for a zero vector.
+ * Cost: a few shifts, n + 9 products. */
+static FX_UNUSED bool fx_unit15(const int32_t *v, int32_t *out, int n)
+{
+    int32_t w[4];
+    uint32_t n2 = 0u;
+    uint32_t r;
+    int i;
+    if (!fx_block15(v, w, n)) {
+        for (i = 0; i < n; ++i) {
+            out[i] = 0;
+        }
+        return false;
+    }
+    for (i = 0; i < n; ++i) {
+        n2 += (uint32_t)w[i] * (uint32_t)w[i];
+    }
+    /* n2 in [2^28, 4 2^30): scale into [2^30, 2^32) */
+    if (n2 < 0x40000000u) {
+        r = fx_rsqrt_norm(n2 << 2) << 1; /* 2^31 / sqrt(n2) */
+    } else {
+        r = fx_rsqrt_norm(n2);
+    }
+    /* out = w / sqrt(n2) * 2^15 = w (r / 2) / 2^15; |w (r / 2)| <= 2^30 */
+    for (i = 0; i < n; ++i) {
+        out[i] = fx_rshr32_lim(w[i] * (int32_t)(r >> 1), 15);
+    }
+    return true;
+}
+
+/* sqrt(x) for x in [2^14, 2^32) (Q2n in, Qn out), within 2^-14 relative plus the final rounding
+ * (the 1/sqrt of fx_rsqrt_norm; test_fixed_util). */
+static FX_UNUSED int32_t fx_isqrt_fast(uint32_t x)
+{
+    unsigned j = 0u;
+    uint32_t s;
+    while (x < 0x40000000u) {
+        x <<= 2;
+        j++;
+    }
+    s = ((x >> 16) * fx_rsqrt_norm(x)) >> 15; /* sqrt(x) in [2^15, 2^16) */
+    s = (s + (((uint32_t)1u << j) >> 1)) >> j;
+    return (int32_t)s;
+}
+
 #endif /* IMUQ_FIXED_INTERNAL_H */
