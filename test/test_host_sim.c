@@ -471,13 +471,24 @@ static void test_sim_EndToEndWithFdAndTranslation_AllFramesValidNoneLost(void)
     run_sim_mem(true, false);
 }
 
+/* The printed summary of a run, as a malloc'd string (free it). */
+static char *summary_of(const imuq_sim_result_t *res)
+{
+    char *buf = NULL;
+    size_t len = 0U;
+    FILE *f = open_memstream(&buf, &len);
+    TEST_ASSERT_NOT_NULL(f);
+    imuq_sim_print_summary(f, res);
+    fclose(f);
+    return buf;
+}
+
 static void test_sim_SummaryAndCsv_HoldTheFigures(void)
 {
     imuq_sim_config_t cfg = imuq_sim_default_config();
     imuq_sim_result_t res;
     char err[IMUQ_SIM_ERR_LEN] = "";
-    char *buf = NULL;
-    size_t len = 0U;
+    char *buf;
     FILE *f;
     char path[] = "/tmp/imuq_sim_test_XXXXXX";
     int fd;
@@ -486,10 +497,7 @@ static void test_sim_SummaryAndCsv_HoldTheFigures(void)
     cfg.scenario.duration_s = 1.0;
     cfg.record = true;
     TEST_ASSERT_EQUAL_INT(0, imuq_sim_run(&cfg, NULL, 0U, &res, err, sizeof err));
-    f = open_memstream(&buf, &len);
-    TEST_ASSERT_NOT_NULL(f);
-    imuq_sim_print_summary(f, &res);
-    fclose(f);
+    buf = summary_of(&res);
     TEST_ASSERT_NOT_NULL(strstr(buf, "IMUQ_QUAT          200  (200.0 /s)"));
     TEST_ASSERT_NOT_NULL(strstr(buf, "at 500 kbit/s"));
     TEST_ASSERT_NOT_NULL(strstr(buf, "at 1 Mbit/s"));
@@ -522,9 +530,7 @@ static void test_sim_GyroBias_ReportedAgainstTheScenario(void)
     imuq_sim_config_t cfg = imuq_sim_default_config();
     imuq_sim_result_t res;
     char err[IMUQ_SIM_ERR_LEN] = "";
-    char *buf = NULL;
-    size_t len = 0U;
-    FILE *f;
+    char *buf;
     double e2 = 0.0;
     int a;
     cfg.scenario.translate = false;
@@ -541,10 +547,7 @@ static void test_sim_GyroBias_ReportedAgainstTheScenario(void)
     imuq_test_printf("    built-in scenario, 0.5 deg/s per axis: bias error %.4f deg/s after 20 s\n",
                      sqrt(e2) * 180.0 / 3.14159265358979323846);
     TEST_ASSERT_TRUE(sqrt(e2) * 180.0 / 3.14159265358979323846 < 0.1);
-    f = open_memstream(&buf, &len);
-    TEST_ASSERT_NOT_NULL(f);
-    imuq_sim_print_summary(f, &res);
-    fclose(f);
+    buf = summary_of(&res);
     TEST_ASSERT_NOT_NULL(strstr(buf, "gyro bias         estimate ("));
     TEST_ASSERT_NOT_NULL(strstr(buf, "true (0.500, 0.500, 0.500)"));
     free(buf);
