@@ -90,3 +90,15 @@ target-test-os:
 	    $(foreach s,$(filter-out $(IMUQ_TGT_HOSTONLY),$(IMUQ_OS_SUITES)),$(IMUQ_OS_TGT_DIR)/$(IMUQ_OS_TGT)/test/$(s).elf)
 	@sh test/scripts/run_suites.sh -r "sh test/target/run_qemu.sh $(IMUQ_OS_TGT)" \
 	    $(foreach s,$(filter-out $(IMUQ_TGT_HOSTONLY),$(IMUQ_OS_SUITES)),$(IMUQ_OS_TGT_DIR)/$(IMUQ_OS_TGT)/test/$(s).elf)
+
+# ---- issue 13: the robust filters' default params as flash constants -----------------------
+#   make robust-params   regenerate src/filter/robust_params_f32.inc and _q30.inc (committed;
+#                        params_init of the default configs; test_robust_f32/_q30 check them)
+.PHONY: robust-params
+robust-params: $(BUILD)/bin/gen_robust_params
+	$(BUILD)/bin/gen_robust_params src/filter/robust_params_f32.inc src/filter/robust_params_q30.inc
+	@echo "robust-params: src/filter/robust_params_{f32,q30}.inc regenerated"
+tools: $(BUILD)/bin/gen_robust_params
+$(BUILD)/bin/gen_robust_params: test/gen/gen_robust_params.c $(IMUQ_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(LDFLAGS_ALL) -o $@ $^ $(LDLIBS_ALL)

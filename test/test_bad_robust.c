@@ -12,6 +12,7 @@
 
 #include "imuq/imuq.h"
 #include "imuq_test.h"
+#include "util/robust_init.h"
 #include "util/bad_input_util.h"
 
 void setUp(void) {}
@@ -21,7 +22,7 @@ void tearDown(void) {}
 static void ready_f(imuq_robust_f32_t *f)
 {
     int i;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(f, &imuq_robust_default_config_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(f, &imuq_robust_default_params_f32));
     for (i = 0; i < 200; ++i) {
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(f, k_gyr, k_acc, k_mag, DT));
     }
@@ -66,18 +67,20 @@ static void expect_flags_f(imuq_robust_f32_t *f, uint32_t set, uint32_t clear)
 /* ---- robust_f32.h: init ------------------------------------------------------------------------ */
 static void expect_config_f(imuq_robust_config_f32_t c)
 {
+    imuq_robust_params_f32_t par_f32;
     imuq_robust_f32_t f;
     memset(&f, 0x5A, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&f, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_f32(&f, &par_f32, &c));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_update_imu_f32(&f, k_gyr, k_acc, DT));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_reset_f32(&f));
 }
 
 static void expect_config_ok_f(imuq_robust_config_f32_t c)
 {
+    imuq_robust_params_f32_t par_f32;
     imuq_robust_f32_t f;
     int i;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&f, &par_f32, &c));
     for (i = 0; i < 300; ++i) {
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&f, k_gyr, k_acc, k_mag, DT));
     }
@@ -168,9 +171,10 @@ static void test_bad_robust_init_huge(void)
 
 static void test_bad_robust_init_null(void)
 {
+    imuq_robust_params_f32_t par_f32;
     imuq_robust_f32_t f;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_f32(NULL, &imuq_robust_default_config_f32));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_f32(&f, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_f32(NULL, &imuq_robust_default_params_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, robust_init_cfg_f32(&f, &par_f32, NULL));
 }
 
 static void test_bad_robust_reset_null(void)
@@ -261,7 +265,7 @@ static void test_bad_robust_update_denormal(void)
     TEST_ASSERT_EQUAL_UINT(0u, imuq_robust_get_rejected_f32(&f));
     assert_unit_f(imuq_robust_get_quat_f32(&f));
     /* from the start: subnormal dt as the very first samples */
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f, &imuq_robust_default_config_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f, &imuq_robust_default_params_f32));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&f, k_gyr, k_acc, k_mag, DENORM));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&f, k_gyr, k_acc, k_mag, DENORM));
     assert_unit_f(imuq_robust_get_quat_f32(&f));
@@ -308,6 +312,7 @@ static void test_bad_robust_update_null(void)
 /* ---- getters ---------------------------------------------------------------------------------- */
 static void test_bad_robust_getters_null(void)
 {
+    imuq_robust_params_f32_t par_f32;
     imuq_robust_f32_t f;
     const imuq_vec3_f32_t up = imuq_robust_get_gravity_f32(NULL);
     const imuq_vec3_f32_t b = imuq_robust_get_bias_f32(NULL);
@@ -322,7 +327,7 @@ static void test_bad_robust_getters_null(void)
         imuq_robust_config_f32_t bad = imuq_robust_default_config_f32;
         bad.tau_acc_s = -1.0f;
         ready_f(&f);
-        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&f, &bad));
+        TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_f32(&f, &par_f32, &bad));
     }
     TEST_ASSERT_QUAT_WITHIN(0.0, imuq_quat_identity_f32(), imuq_robust_get_quat_f32(&f));
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, imuq_robust_get_gravity_f32(&f).z);
@@ -391,11 +396,12 @@ static void test_bad_robust_set_quat_nonunit(void)
 
 static void test_bad_robust_set_quat_null(void)
 {
+    imuq_robust_params_f32_t par_f32;
     imuq_robust_f32_t f;
     imuq_robust_config_f32_t bad = imuq_robust_default_config_f32;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_set_quat_f32(NULL, imuq_quat_identity_f32()));
     bad.dt_max_s = 0.0f;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&f, &bad));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_f32(&f, &par_f32, &bad));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_set_quat_f32(&f, imuq_quat_identity_f32()));
 }
 
@@ -619,7 +625,7 @@ static void test_bad_robust_lp2_step_null(void)
 static void ready_q(imuq_robust_q30_t *f)
 {
     int i;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(f, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(f, &imuq_robust_default_params_q30));
     for (i = 0; i < 200; ++i) {
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_q30(f, k_gyr_q, k_acc_q, k_mag_q, DT_Q32));
     }
@@ -627,17 +633,19 @@ static void ready_q(imuq_robust_q30_t *f)
 
 static void expect_config_q(imuq_robust_config_q30_t c)
 {
+    imuq_robust_params_q30_t par_q30;
     imuq_robust_q30_t f;
     memset(&f, 0x5A, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&f, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_q30(&f, &par_q30, &c));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_update_imu_q30(&f, k_gyr_q, k_acc_q, DT_Q32));
 }
 
 static void expect_config_ok_q(imuq_robust_config_q30_t c)
 {
+    imuq_robust_params_q30_t par_q30;
     imuq_robust_q30_t f;
     int i;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_q30(&f, &par_q30, &c));
     for (i = 0; i < 300; ++i) {
         TEST_ASSERT_EQUAL_INT(IMUQ_OK,
                               imuq_robust_update_marg_q30(&f, k_gyr_q, k_acc_q, k_mag_q, DT_Q32));
@@ -709,6 +717,7 @@ static void test_bad_robust_q30_init_huge(void)
 
 static void test_bad_robust_q30_init_dt(void)
 {
+    imuq_robust_params_q30_t par_q30;
     imuq_robust_config_q30_t c = imuq_robust_default_config_q30;
     c.dt_max_s_uq32 = 0u;
     expect_config_q(c);
@@ -721,7 +730,7 @@ static void test_bad_robust_q30_init_dt(void)
     c.dt_max_s_uq32 = 1u; /* the smallest */
     {
         imuq_robust_q30_t f;
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f, &c));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_q30(&f, &par_q30, &c));
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&f, k_gyr_q, k_acc_q, 1u));
         TEST_ASSERT_EQUAL_INT(IMUQ_ERR_RANGE, imuq_robust_update_imu_q30(&f, k_gyr_q, k_acc_q, 2u));
     }
@@ -729,9 +738,10 @@ static void test_bad_robust_q30_init_dt(void)
 
 static void test_bad_robust_q30_init_null(void)
 {
+    imuq_robust_params_q30_t par_q30;
     imuq_robust_q30_t f;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(NULL, &imuq_robust_default_config_q30));
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(&f, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(NULL, &imuq_robust_default_params_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, robust_init_cfg_q30(&f, &par_q30, NULL));
 }
 
 static void test_bad_robust_q30_reset_null(void)
@@ -858,6 +868,7 @@ static void test_bad_robust_q30_update_null(void)
 
 static void test_bad_robust_q30_getters_null(void)
 {
+    imuq_robust_params_q30_t par_q30;
     const imuq_quat_q30_t id = imuq_quat_identity_q30();
     const imuq_quat_q30_t q = imuq_robust_get_quat_q30(NULL);
     const imuq_vec3_q25_t b = imuq_robust_get_bias_q30(NULL);
@@ -883,7 +894,7 @@ static void test_bad_robust_q30_getters_null(void)
         int e;
         for (e = 0; e < 3; ++e) {
             c.earth = e == 0 ? IMUQ_EARTH_ENU : (e == 1 ? IMUQ_EARTH_NED : IMUQ_EARTH_NWU);
-            TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f, &c));
+            TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_q30(&f, &par_q30, &c));
             {
                 const imuq_quat_q30_t q3 = imuq_robust_get_quat_q30(&f);
                 TEST_ASSERT_EQUAL_MEMORY(&id, &q3, sizeof q3);

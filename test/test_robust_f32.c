@@ -10,6 +10,7 @@
 
 #include "imuq/robust_f32.h"
 #include "imuq_test.h"
+#include "util/robust_init.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -141,7 +142,7 @@ static imuq_robust_f32_t filt;
 
 static void init_default(void)
 {
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &imuq_robust_default_config_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &imuq_robust_default_params_f32));
 }
 
 static long steps(double seconds)
@@ -309,6 +310,7 @@ static void test_accel_Oscillating2ms2For10s_TiltMovesLessThanHalfDegree(void)
 
 static double taps_run(float jerk_hold_s, uint32_t *gated_seen)
 {
+    imuq_robust_params_f32_t par_f32;
     /* 20 g spikes, 2 samples (7 ms) long, in varying directions, every 0.5 s for 20 s */
     sim_t s;
     const double w[3] = {0.0, 0.0, 0.0};
@@ -317,7 +319,7 @@ static double taps_run(float jerk_hold_s, uint32_t *gated_seen)
     double tot, hd, inc, worst = 0.0;
     cfg.jerk_hold_s = jerk_hold_s;
     sim_init(&s, -70.0, 5.0, 25.0);
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&filt, &par_f32, &cfg));
     *gated_seen = 0u;
     for (long k = 0; k < steps(30.0); ++k) {
         const double t = (double)k * DT;
@@ -628,12 +630,13 @@ static void test_bias_StartInMotion6D_ConvergesWithoutRest(void)
 
 static void test_bias_MotionEstimationOff_BiasStaysZero(void)
 {
+    imuq_robust_params_f32_t par_f32;
     /* bias_sigma_motion_rad_s = 0 turns the motion updates off (rest updates only) */
     imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
     sim_t s;
     imuq_vec3_f32_t g, a, m;
     cfg.bias_sigma_motion_rad_s = 0.0f;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&filt, &par_f32, &cfg));
     sim_init(&s, 0.0, 0.0, 0.0);
     s.bias[2] = 0.5 * DEG;
     for (long k = 0; k < steps(20.0); ++k) {
@@ -653,12 +656,13 @@ static void test_bias_MotionEstimationOff_BiasStaysZero(void)
  * burst (deg); *clipped_seen gets the flag. */
 static double clip_run(float gyro_range, bool *clipped_seen)
 {
+    imuq_robust_params_f32_t par_f32;
     imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
     sim_t s;
     imuq_vec3_f32_t g, a, m;
     double worst = 0.0, tot, hd, inc;
     cfg.gyro_range_rad_s = gyro_range;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&filt, &par_f32, &cfg));
     sim_init(&s, 0.0, 0.0, 0.0);
     *clipped_seen = false;
     for (long k = 0; k < steps(14.4); ++k) {
@@ -746,12 +750,13 @@ static void test_mag_PoorField_HeadingNotFrozen(void)
 
 static void test_setQuat_RoundTripInEveryFrame(void)
 {
+    imuq_robust_params_f32_t par_f32;
     static const imuq_earth_frame_t frames[3] = {IMUQ_EARTH_ENU, IMUQ_EARTH_NED, IMUQ_EARTH_NWU};
     const imuq_quat_f32_t q = {0.8f, 0.2f, -0.4f, 0.4f}; /* unit */
     for (int i = 0; i < 3; ++i) {
         imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
         cfg.earth = frames[i];
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&filt, &par_f32, &cfg));
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_f32(&filt, q));
         const imuq_quat_f32_t r = imuq_robust_get_quat_f32(&filt);
         const double dot = fabs((double)(r.w * q.w + r.x * q.x + r.y * q.y + r.z * q.z));
@@ -826,6 +831,7 @@ static void test_earth_NedAndNwu_AreEnuRotated(void)
 {
     imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
     imuq_robust_f32_t f[3];
+    imuq_robust_params_f32_t par_f32[3];
     sim_t s;
     const double w[3] = {0.1, -0.2, 0.3};
     imuq_vec3_f32_t g, a, m;
@@ -833,7 +839,7 @@ static void test_earth_NedAndNwu_AreEnuRotated(void)
     sim_init(&s, 30.0, 10.0, 20.0);
     for (int i = 0; i < 3; ++i) {
         cfg.earth = fr[i];
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f[i], &cfg));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&f[i], &par_f32[i], &cfg));
     }
     for (long k = 0; k < 1000; ++k) {
         sim_step(&s, w, &g, &a, &m);
@@ -917,6 +923,7 @@ static void test_badInput_NonFiniteOrBadDt_RejectedStateUnchanged(void)
 
 static void test_badInput_HugeFiniteValues_RejectedStateStaysFinite(void)
 {
+    imuq_robust_params_f32_t par_f32;
     /* found by fuzzing: a finite gyro near FLT_MAX overflowed the rest low-pass into NaN */
     imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
     imuq_robust_f32_t before;
@@ -928,7 +935,7 @@ static void test_badInput_HugeFiniteValues_RejectedStateStaysFinite(void)
     const imuq_vec3_f32_t big_acc = {0.0f, 0.0f, 1e4f};
     const imuq_vec3_f32_t big_mag = {1e12f, 0.0f, 0.0f};
     cfg.rest_min_s = 0.0f; /* bias learning at once: the fuzzer's configuration */
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&filt, &cfg));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&filt, &par_f32, &cfg));
     for (int k = 0; k < 100; ++k) {
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_f32(&filt, ok, okacc, okmag, 0.01f));
     }
@@ -1045,11 +1052,15 @@ static void test_badInput_RandomGarbage_NeverNanAlwaysUnit(void)
 
 static void test_config_InvalidFields_Rejected(void)
 {
+    imuq_robust_params_f32_t par_f32;
     const imuq_robust_config_f32_t d = imuq_robust_default_config_f32;
     const size_t nf = offsetof(imuq_robust_config_f32_t, earth) / sizeof(float);
     const imuq_vec3_f32_t v = {0.0f, 0.0f, 9.81f};
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_f32(NULL, &d));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_f32(NULL, &imuq_robust_default_params_f32));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_f32(&filt, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_update_imu_f32(&filt, v, v, 0.01f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_params_init_f32(NULL, &d));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, robust_init_cfg_f32(&filt, &par_f32, NULL));
     for (size_t i = 0; i < nf; ++i) {
         const float bad[3] = {NAN, INFINITY, -1.0f};
         for (int b = 0; b < 3; ++b) {
@@ -1061,14 +1072,14 @@ static void test_config_InvalidFields_Rejected(void)
             if (b == 2 && i == offsetof(imuq_robust_config_f32_t, mag_latency_s) / sizeof(float)) {
                 continue; /* a negative latency is legal */
             }
-            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&filt, &c));
+            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_f32(&filt, &par_f32, &c));
             TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_update_imu_f32(&filt, v, v, 0.01f));
             TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_reset_f32(&filt));
         }
     }
     imuq_robust_config_f32_t c = d;
     c.earth = (imuq_earth_frame_t)7;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&filt, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_f32(&filt, &par_f32, &c));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_update_imu_f32(NULL, v, v, 0.01f));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_reset_f32(NULL));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_robust_get_flags_f32(NULL));
@@ -1077,12 +1088,61 @@ static void test_config_InvalidFields_Rejected(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0, 1.0, (double)imuq_robust_get_gravity_f32(NULL).z);
 }
 
+/* The flash constant is params_init of the default config, field for field (a changed default
+ * without `make robust-params` fails here). */
+static void test_params_DefaultConstant_EqualsParamsInit(void)
+{
+    imuq_robust_params_f32_t p;
+    memset(&p, 0xA5, sizeof p);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_params_init_f32(&p, &imuq_robust_default_config_f32));
+    TEST_ASSERT_EQUAL_MEMORY(&imuq_robust_default_params_f32, &p, sizeof p);
+}
+
+/* Params from a failed params_init are refused by init, which leaves the filter unusable; a
+ * filter keeps a pointer to its params, so the state is small and params can be shared. */
+static void test_params_Invalid_RefusedByInit(void)
+{
+    imuq_robust_params_f32_t p = imuq_robust_default_params_f32;
+    imuq_robust_config_f32_t c = imuq_robust_default_config_f32;
+    imuq_robust_f32_t f;
+    const imuq_vec3_f32_t v = {0.0f, 0.0f, 9.81f};
+    c.tau_acc_s = -1.0f;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_params_init_f32(&p, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&f, &p));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_update_imu_f32(&f, v, v, 0.01f));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_reset_f32(&f));
+}
+
+/* Two filters sharing one params object run exactly as two with their own copies. */
+static void test_params_Shared_SameAsOwnCopies(void)
+{
+    imuq_robust_params_f32_t own = imuq_robust_default_params_f32;
+    imuq_robust_f32_t a, b, c;
+    sim_t s;
+    const double w[3] = {0.3, -0.2, 0.5};
+    imuq_vec3_f32_t g, acc, m;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&a, &imuq_robust_default_params_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&b, &imuq_robust_default_params_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&c, &own));
+    sim_init(&s, 10.0, -20.0, 30.0);
+    for (long k = 0; k < 2000; ++k) {
+        sim_step(&s, w, &g, &acc, &m);
+        (void)imuq_robust_update_marg_f32(&a, g, acc, m, (float)DT);
+        (void)imuq_robust_update_imu_f32(&b, g, acc, (float)DT);
+        (void)imuq_robust_update_marg_f32(&c, g, acc, m, (float)DT);
+    }
+    const imuq_quat_f32_t qa = imuq_robust_get_quat_f32(&a);
+    const imuq_quat_f32_t qc = imuq_robust_get_quat_f32(&c);
+    TEST_ASSERT_EQUAL_MEMORY(&qa, &qc, sizeof qa);
+    TEST_ASSERT_TRUE(memcmp(&qa, &(imuq_quat_f32_t){1.0f, 0.0f, 0.0f, 0.0f}, sizeof qa) != 0);
+}
+
 static void test_reset_ForgetsEverything(void)
 {
     imuq_robust_f32_t fresh;
     warm_up();
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_reset_f32(&filt));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&fresh, &imuq_robust_default_config_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&fresh, &imuq_robust_default_params_f32));
     TEST_ASSERT_EQUAL_MEMORY(&fresh, &filt, sizeof filt);
 }
 
@@ -1090,6 +1150,9 @@ int main(void)
 {
     imuq_test_begin("test_robust_f32");
     RUN_TEST(test_start_StaticTiltedPose_AlignedWithinOneSecond);
+    RUN_TEST(test_params_DefaultConstant_EqualsParamsInit);
+    RUN_TEST(test_params_Invalid_RefusedByInit);
+    RUN_TEST(test_params_Shared_SameAsOwnCopies);
     RUN_TEST(test_start_FieldFirstSeenAfterInit_SetsHeadingAtOnce);
     RUN_TEST(test_rest_ConstantGyroBias_LearnedWithin20s);
     RUN_TEST(test_rest_SlowConstantRotation_IsNotRest);

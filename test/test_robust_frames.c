@@ -9,6 +9,7 @@
 #include "imuq/robust_f32.h"
 #include "imuq/robust_q30.h"
 #include "imuq_test.h"
+#include "util/robust_init.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -35,12 +36,13 @@ static void assert_identity_q30(imuq_quat_q30_t q)
 
 static void test_robustF32_GetQuatAfterInitBeforeAnySample_IsIdentityInEveryFrame(void)
 {
+    imuq_robust_params_f32_t par_f32;
     int i;
     for (i = 0; i < 3; ++i) {
         imuq_robust_config_f32_t cfg = imuq_robust_default_config_f32;
         imuq_robust_f32_t f;
         cfg.earth = frames[i];
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f, &cfg));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&f, &par_f32, &cfg));
         assert_identity_f32(imuq_robust_get_quat_f32(&f));
     }
 }
@@ -48,6 +50,7 @@ static void test_robustF32_GetQuatAfterInitBeforeAnySample_IsIdentityInEveryFram
 /* A few level samples move the estimate off its start; reset must bring back the identity. */
 static void test_robustF32_GetQuatAfterResetBeforeAnySample_IsIdentityInEveryFrame(void)
 {
+    imuq_robust_params_f32_t par_f32;
     const imuq_vec3_f32_t gyr = {0.3f, -0.2f, 0.1f};
     const imuq_vec3_f32_t acc = {1.0f, 2.0f, 9.0f};
     int i;
@@ -56,7 +59,7 @@ static void test_robustF32_GetQuatAfterResetBeforeAnySample_IsIdentityInEveryFra
         imuq_robust_f32_t f;
         int k;
         cfg.earth = frames[i];
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f, &cfg));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&f, &par_f32, &cfg));
         for (k = 0; k < 50; ++k) {
             TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_f32(&f, gyr, acc, 0.01f));
         }
@@ -67,18 +70,20 @@ static void test_robustF32_GetQuatAfterResetBeforeAnySample_IsIdentityInEveryFra
 
 static void test_robustQ30_GetQuatAfterInitBeforeAnySample_IsIdentityInEveryFrame(void)
 {
+    imuq_robust_params_q30_t par_q30;
     int i;
     for (i = 0; i < 3; ++i) {
         imuq_robust_config_q30_t cfg = imuq_robust_default_config_q30;
         imuq_robust_q30_t f;
         cfg.earth = frames[i];
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f, &cfg));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_q30(&f, &par_q30, &cfg));
         assert_identity_q30(imuq_robust_get_quat_q30(&f));
     }
 }
 
 static void test_robustQ30_GetQuatAfterResetBeforeAnySample_IsIdentityInEveryFrame(void)
 {
+    imuq_robust_params_q30_t par_q30;
     /* rad/s in Q6.25, m/s^2 in Q15.16, dt 0.01 s in UQ0.32 */
     imuq_vec3_q25_t gyr;
     imuq_vec3_q16_t acc;
@@ -95,7 +100,7 @@ static void test_robustQ30_GetQuatAfterResetBeforeAnySample_IsIdentityInEveryFra
         imuq_robust_q30_t f;
         int k;
         cfg.earth = frames[i];
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f, &cfg));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_q30(&f, &par_q30, &cfg));
         for (k = 0; k < 50; ++k) {
             TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&f, gyr, acc, dt));
         }

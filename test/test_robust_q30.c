@@ -9,6 +9,7 @@
 #include "imuq/robust_f32.h"
 #include "imuq/robust_q30.h"
 #include "imuq_test.h"
+#include "util/robust_init.h"
 
 void setUp(void) {}
 void tearDown(void) {}
@@ -53,8 +54,8 @@ static double agreement_run(bool six_d, double seconds)
     double q[4] = {1.0, 0.0, 0.0, 0.0};
     uint32_t rng = 99u;
     double worst = 0.0;
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&ff, &imuq_robust_default_config_f32));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&ff, &imuq_robust_default_params_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_params_q30));
     const long n = (long)(seconds / DT);
     for (long k = 0; k < n; ++k) {
         const double t = (double)k * DT;
@@ -133,8 +134,8 @@ static double moving_start_run(double seconds, double *rejected)
     static const double amp[3] = {0.4, 0.3, 0.15};
     static const double hz[3] = {0.35, 0.5, 0.8};
     static const double ph[3] = {0.0, 0.4, 1.1};
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&ff, &imuq_robust_default_config_f32));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&ff, &imuq_robust_default_params_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_params_q30));
     const long n = (long)(seconds / DT);
     for (long k = 0; k < n; ++k) {
         const double t = (double)k * DT;
@@ -277,14 +278,18 @@ static void test_config_DefaultsEqualFloatDefaults(void)
 
 static void test_config_InvalidFields_Rejected(void)
 {
+    imuq_robust_params_q30_t par_q30;
     const imuq_robust_config_q30_t d = imuq_robust_default_config_q30;
     /* every int32 field up to dt_max_s_uq32 (a uint32 whose extremes are valid steps) */
     const size_t nf = offsetof(imuq_robust_config_q30_t, dt_max_s_uq32) / sizeof(int32_t);
     const size_t i_range = offsetof(imuq_robust_config_q30_t, gyro_range_rad_s_q25) / sizeof(int32_t);
     const imuq_vec3_q25_t g = {0, 0, 0};
     const imuq_vec3_q16_t a = {0, 0, 9 * 65536};
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(NULL, &d));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(NULL, &imuq_robust_default_params_q30));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(&fx, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_update_imu_q30(&fx, g, a, 1000000u));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_params_init_q30(NULL, &d));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, robust_init_cfg_q30(&fx, &par_q30, NULL));
     for (size_t i = 0; i < nf; ++i) {
         const int32_t bad[2] = {INT32_MIN, INT32_MAX};
         for (int b = 0; b < 2; ++b) {
@@ -296,25 +301,25 @@ static void test_config_InvalidFields_Rejected(void)
             memcpy(f, &c, sizeof c);
             f[i] = bad[b];
             memcpy(&c, f, sizeof c);
-            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
+            TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_q30(&fx, &par_q30, &c));
             TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_update_imu_q30(&fx, g, a, 1000000u));
         }
     }
     /* the low-pass step limit: tau_acc 0.1 s with dt_max 0.5 s is refused */
     imuq_robust_config_q30_t c = d;
     c.tau_acc_s_q16 = 6554;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_q30(&fx, &par_q30, &c));
     c.dt_max_s_uq32 = 42949673u; /* 10 ms: fine */
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_q30(&fx, &par_q30, &c));
     c = d;
     c.dt_max_s_uq32 = 0u;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_q30(&fx, &par_q30, &c));
     c = d;
     c.gyro_range_rad_s_q25 = -1;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_q30(&fx, &par_q30, &c));
     c = d;
     c.earth = (imuq_earth_frame_t)9;
-    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&fx, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, robust_init_cfg_q30(&fx, &par_q30, &c));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_update_imu_q30(NULL, g, a, 1000000u));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_reset_q30(NULL));
     TEST_ASSERT_EQUAL_UINT(0u, imuq_robust_get_flags_q30(NULL));
@@ -328,7 +333,7 @@ static void test_badInput_BadDt_RejectedStateUnchanged(void)
     const imuq_vec3_q25_t g = {1000, -2000, 3000};
     const imuq_vec3_q16_t a = {65536, 0, 9 * 65536};
     const imuq_vec3_q16_t m = {20 * 65536, 0, -40 * 65536};
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_params_q30));
     for (int k = 0; k < 500; ++k) {
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_q30(&fx, g, a, m, 15032385u));
     }
@@ -352,7 +357,7 @@ static void test_badInput_ZeroAccAndBadMag_Fallbacks(void)
     const imuq_vec3_q16_t zero = {0, 0, 0};
     const imuq_vec3_q16_t a = {0, 0, 9 * 65536};
     const imuq_vec3_q16_t vert = {0, 0, -40 * 65536};
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_params_q30));
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_q30(&fx, g, a, zero, 42949673u));
     TEST_ASSERT_TRUE(imuq_robust_get_flags_q30(&fx) & IMUQ_ROBUST_FLAG_IMU_ONLY);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_marg_q30(&fx, g, a, vert, 42949673u));
@@ -370,7 +375,7 @@ static void test_badInput_ExtremeIntegers_QuaternionStaysUnit(void)
 {
     uint32_t r = 3u;
     const int32_t specials[6] = {0, 1, -1, INT32_MAX, INT32_MIN, 65536};
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &imuq_robust_default_params_q30));
     for (long k = 0; k < 100000L; ++k) {
         int32_t v[9];
         for (int i = 0; i < 9; ++i) {
@@ -398,17 +403,58 @@ static void test_badInput_ExtremeIntegers_QuaternionStaysUnit(void)
     TEST_ASSERT_TRUE(imuq_robust_get_rejected_q30(&fx) > 0u);
 }
 
+/* The flash constant is params_init of the default config, field for field (a changed default
+ * without `make robust-params` fails here). */
+static void test_params_DefaultConstant_EqualsParamsInit(void)
+{
+    imuq_robust_params_q30_t p;
+    memset(&p, 0xA5, sizeof p);
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_params_init_q30(&p, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_MEMORY(&imuq_robust_default_params_q30, &p, sizeof p);
+}
+
+/* Params from a failed params_init are refused by init (the filter stays unusable); a filter
+ * on the flash constant runs exactly as one on its own copy. */
+static void test_params_InvalidRefused_SharedSameAsOwnCopy(void)
+{
+    imuq_robust_params_q30_t p = imuq_robust_default_params_q30;
+    imuq_robust_config_q30_t c = imuq_robust_default_config_q30;
+    imuq_robust_q30_t f1, f2;
+    const imuq_vec3_q25_t g = {3355443, -1677722, 838861}; /* 0.1, -0.05, 0.025 rad/s */
+    const imuq_vec3_q16_t a = {65536, -32768, 9 * 65536};
+    const imuq_vec3_q16_t m = {20 * 65536, 5 * 65536, -40 * 65536};
+    c.tau_acc_s_q16 = 0;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_params_init_q30(&p, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&f1, &p));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_update_imu_q30(&f1, g, a, 15032385u));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_reset_q30(&f1));
+    p = imuq_robust_default_params_q30;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f1, &imuq_robust_default_params_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f2, &p));
+    for (int k = 0; k < 3000; ++k) {
+        (void)imuq_robust_update_marg_q30(&f1, g, a, m, 15032385u); /* 3.5 ms */
+        (void)imuq_robust_update_marg_q30(&f2, g, a, m, 15032385u);
+    }
+    const imuq_quat_q30_t q1 = imuq_robust_get_quat_q30(&f1);
+    const imuq_quat_q30_t q2 = imuq_robust_get_quat_q30(&f2);
+    TEST_ASSERT_EQUAL_MEMORY(&q1, &q2, sizeof q1);
+    TEST_ASSERT_TRUE(q1.w != IMUQ_Q30_ONE);
+}
+
 static void test_reset_ForgetsEverything(void)
 {
     imuq_robust_q30_t fresh;
+    memset(&fresh, 0, sizeof fresh); /* the padding of a 64-bit host (fx is static: zeroed) */
     (void)agreement_run(false, 5.0);
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_reset_q30(&fx));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fresh, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fresh, &imuq_robust_default_params_q30));
     TEST_ASSERT_EQUAL_MEMORY(&fresh, &fx, sizeof fx);
 }
 
 static void test_setQuat_EveryEarthFrame_GetQuatReturnsItAndEulerGravityAgreeWithFloat(void)
 {
+    imuq_robust_params_q30_t par_q30;
+    imuq_robust_params_f32_t par_f32;
     const imuq_earth_frame_t frames[3] = {IMUQ_EARTH_ENU, IMUQ_EARTH_NED, IMUQ_EARTH_NWU};
     const imuq_quat_f32_t qf = {0.8775826f, 0.2397128f, -0.3595692f, 0.1917702f};
     const imuq_quat_q30_t qq = imuq_quat_q30_from_f32(qf);
@@ -417,8 +463,8 @@ static void test_setQuat_EveryEarthFrame_GetQuatReturnsItAndEulerGravityAgreeWit
         imuq_robust_config_q30_t cq = imuq_robust_default_config_q30;
         cf.earth = frames[e];
         cq.earth = frames[e];
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&ff, &cf));
-        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &cq));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_f32(&ff, &par_f32, &cf));
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_q30(&fx, &par_q30, &cq));
         /* before the first sample: identity in every frame (issue 14, finding 5) */
         TEST_ASSERT_EQUAL_INT(IMUQ_Q30_ONE, imuq_robust_get_quat_q30(&fx).w);
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_set_quat_f32(&ff, qf));
@@ -454,12 +500,13 @@ static void test_setQuat_EveryEarthFrame_GetQuatReturnsItAndEulerGravityAgreeWit
 
 static void test_clipping_GyroAtFullScale_FlaggedThenFastRecovery(void)
 {
+    imuq_robust_params_q30_t par_q30;
     imuq_robust_config_q30_t c = imuq_robust_default_config_q30;
     const imuq_vec3_q16_t a = {0, 0, (int32_t)(9.81 * 65536)};
     const imuq_vec3_q25_t still = {0, 0, 0};
     const imuq_vec3_q25_t clipped = {(int32_t)(0.99 * 10.0 * 33554432.0), 0, 0};
     c.gyro_range_rad_s_q25 = (int32_t)(10.0 * 33554432.0); /* 10 rad/s full scale */
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&fx, &c));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, robust_init_cfg_q30(&fx, &par_q30, &c));
     for (int k = 0; k < 1500; ++k) { /* 5 s at rest */
         TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_update_imu_q30(&fx, still, a, 15032385u));
     }
@@ -481,6 +528,8 @@ static void test_clipping_GyroAtFullScale_FlaggedThenFastRecovery(void)
 int main(void)
 {
     imuq_test_begin("test_robust_q30");
+    RUN_TEST(test_params_DefaultConstant_EqualsParamsInit);
+    RUN_TEST(test_params_InvalidRefused_SharedSameAsOwnCopy);
     RUN_TEST(test_agreement_Marg_FixedWithin0p01DegOfFloat);
     RUN_TEST(test_agreement_Imu_FixedWithin0p01DegOfFloat);
     RUN_TEST(test_agreement_BiasMatchesFloat);

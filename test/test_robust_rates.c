@@ -28,7 +28,7 @@ static double scenario_rms(double rate_hz, bool marg)
     long n = 0;
     sc.rate_hz = rate_hz;
     TEST_ASSERT_EQUAL_INT(0, imuq_scenario_init(&s, &sc));
-    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f, &imuq_robust_default_config_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f, &imuq_robust_default_params_f32));
     while (imuq_scenario_next(&s, &x) == 1) {
         const imuq_vec3_f32_t g = {x.gyr[0], x.gyr[1], x.gyr[2]};
         const imuq_vec3_f32_t a = {x.acc[0], x.acc[1], x.acc[2]};

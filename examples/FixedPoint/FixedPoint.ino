@@ -46,7 +46,7 @@ static void print_q30(imuq_q30_t v) {
 
 void setup() {
   Serial.begin(115200);
-  if (imuq_robust_init_q30(&filter, &imuq_robust_default_config_q30) != IMUQ_OK) {
+  if (imuq_robust_init_q30(&filter, &imuq_robust_default_params_q30) != IMUQ_OK) {
     Serial.println("imuq: filter init failed");
   }
   last_us = micros();

@@ -25,7 +25,7 @@ static void read_marg(imuq_vec3_f32_t *gyr_rad_s, imuq_vec3_f32_t *acc_m_s2,
 
 void setup() {
   Serial.begin(115200);
-  if (imuq_robust_init_f32(&filter, &imuq_robust_default_config_f32) != IMUQ_OK) {
+  if (imuq_robust_init_f32(&filter, &imuq_robust_default_params_f32) != IMUQ_OK) {
     Serial.println("imuq: filter init failed");
   }
   last_us = micros();

@@ -143,7 +143,7 @@ int main(void)
     uart_puts("imuq example firmware: robust filter, ");
     uart_put_uint(EXAMPLE_RECORDING_LEN);
     uart_puts(" samples at " EXAMPLE_SAMPLE_RATE_TEXT " Hz\r\n");
-    if (imuq_robust_init_f32(&filter, &imuq_robust_default_config_f32) != IMUQ_OK) {
+    if (imuq_robust_init_f32(&filter, &imuq_robust_default_params_f32) != IMUQ_OK) {
         uart_puts("error: filter init\r\n");
         return 1;
     }

@@ -40,6 +40,7 @@ static void destroy(void *state)
 /* ---- float ------------------------------------------------------------------------------- */
 typedef struct {
     imuq_robust_f32_t f;
+    imuq_robust_params_f32_t par; /* the filter keeps a pointer to these */
     bool six_d;
 } robust_f32_adapter_t;
 
@@ -57,7 +58,10 @@ static void *create_f32(const imuq_filter_options_t *opt, char *err, size_t err_
         (void)snprintf(err, err_len, "out of memory");
         return NULL;
     }
-    st = imuq_robust_init_f32(&a->f, &cfg);
+    st = imuq_robust_params_init_f32(&a->par, &cfg);
+    if (st == IMUQ_OK) {
+        st = imuq_robust_init_f32(&a->f, &a->par);
+    }
     if (st != IMUQ_OK) {
         (void)snprintf(err, err_len, "robust: invalid configuration (%s)", imuq_status_str(st));
         free(a);
@@ -102,6 +106,7 @@ const imuq_filter_adapter_t imuq_adapter_robust = {
  * and mag Q15.16, dt UQ0.32 s), output converted back to float ---------------------------- */
 typedef struct {
     imuq_robust_q30_t f;
+    imuq_robust_params_q30_t par; /* the filter keeps a pointer to these */
     bool six_d;
 } robust_q30_adapter_t;
 
@@ -119,7 +124,10 @@ static void *create_q30(const imuq_filter_options_t *opt, char *err, size_t err_
         (void)snprintf(err, err_len, "out of memory");
         return NULL;
     }
-    st = imuq_robust_init_q30(&a->f, &cfg);
+    st = imuq_robust_params_init_q30(&a->par, &cfg);
+    if (st == IMUQ_OK) {
+        st = imuq_robust_init_q30(&a->f, &a->par);
+    }
     if (st != IMUQ_OK) {
         (void)snprintf(err, err_len, "robust-fixed: invalid configuration (%s)",
                        imuq_status_str(st));

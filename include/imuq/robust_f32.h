@@ -18,8 +18,12 @@
 /// touches q_a, so a magnetic disturbance cannot tilt the estimate. Design, numerics and the
 /// parameter table: docs/robust-filter.md.
 ///
-/// State lives in a caller-owned imuq_robust_f32_t (no globals, no allocation). Every function
-/// taking `self` requires a successful imuq_robust_init_f32 first.
+/// State lives in a caller-owned imuq_robust_f32_t (no globals, no allocation; 300 bytes on a
+/// 32-bit target). The configuration is validated once into an imuq_robust_params_f32_t
+/// (imuq_robust_params_init_f32), which the filter reads and never writes: it may be const, in
+/// flash, and shared by any number of filters (imuq_robust_default_params_f32 is the defaults'
+/// one, 120 bytes of flash). Every function taking `self` requires a successful
+/// imuq_robust_init_f32 first, and the params it was given must outlive the filter unchanged.
 ///
 /// Bad-input contract (update_imu / update_marg), as for the Madgwick filter:
 /// - NULL self: IMUQ_ERR_NULL, nothing happens.
@@ -127,7 +131,8 @@ extern const imuq_robust_config_f32_t imuq_robust_default_config_f32;
 /// MAG_REJECTED, MAG_NEW_FIELD, GYRO_CLIPPED, CLIP_RECOVERY: bits 0-10). All but INITIALISED
 /// describe the last update.
 
-/// Parameters derived from the config by init (private).
+/// Parameters derived from a validated config by imuq_robust_params_init_f32. Members private;
+/// read-only to the filters that use it.
 typedef struct imuq_robust_params_f32 {
     float half_wc;       ///< rad/s: w_c / 2 = sqrt(2) / (2 tau_acc).
     float inv_tau_rest;  ///< 1/s.
@@ -158,6 +163,9 @@ typedef struct imuq_robust_params_f32 {
     float init_s;        ///< s.
     float settle_s;      ///< s: init_s + 2 tau_acc: the tilt low-pass has settled.
     float dt_max_s;      ///< s.
+    uint8_t earth;       ///< imuq_earth_frame_t of the outputs.
+    uint8_t ready;       ///< 1u after a successful imuq_robust_params_init_f32.
+    uint8_t reserved[2];
 } imuq_robust_params_f32_t;
 
 /// Filter state. Caller-owned; treat the members as private (use the functions below).
@@ -193,25 +201,37 @@ typedef struct imuq_robust_f32 {
     float bk_he;      ///< rad/s s: block sum of the weighted heading innovations.
     imuq_quat_f32_t bk_q; ///< s: block sum of q(t) dt (the block's mean rotation).
     float bk_qt;      ///< s: time summed in bk_q.
-    imuq_robust_params_f32_t par; ///< From the validated config.
+    const imuq_robust_params_f32_t *par; ///< The validated configuration (not owned).
     uint32_t flags;   ///< IMUQ_ROBUST_FLAG_* bits.
     uint32_t rejected; ///< Samples rejected since init/reset (saturates).
     uint16_t acc_n;   ///< Samples in the initial low-pass mean (saturates).
     uint16_t mag_n;   ///< Field samples in the growing memory (saturates at UINT16_MAX).
-    uint8_t earth;    ///< imuq_earth_frame_t of the outputs.
     uint8_t ready;    ///< Init marker (1u after a successful init).
     uint8_t rl_ok;    ///< 1u once the R low-passes run.
-    uint8_t reserved;
+    uint8_t reserved[2];
 } imuq_robust_f32_t;
 
-/// Validates cfg and initialises self (identity, zero bias, counters zero). The ranges are
-/// those of the field comments; "> 0" fields need at least 1e-9 (a subnormal is rejected), and
-/// the fields whose range starts at 0 accept 0 and subnormals.
-/// @return IMUQ_OK; IMUQ_ERR_NULL if self or cfg is NULL; IMUQ_ERR_CONFIG if a field is out of
-///         range or not finite (self is then left unusable: updates return IMUQ_ERR_NOT_INIT).
-imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_config_f32_t *cfg);
+/// Validates cfg and derives the filter's parameters into *par. The ranges are those of the
+/// field comments; "> 0" fields need at least 1e-9 (a subnormal is rejected), and the fields
+/// whose range starts at 0 accept 0 and subnormals.
+/// @return IMUQ_OK; IMUQ_ERR_NULL if par or cfg is NULL (a non-NULL par is marked invalid); IMUQ_ERR_CONFIG if a field is out of
+///         range or not finite (*par is then marked invalid: imuq_robust_init_f32 refuses it).
+imuq_status_t imuq_robust_params_init_f32(imuq_robust_params_f32_t *par,
+                                          const imuq_robust_config_f32_t *cfg);
 
-/// Forgets orientation, bias, references, flags and counters; keeps the config.
+/// imuq_robust_params_init_f32 of imuq_robust_default_config_f32, as a constant (flash); a unit
+/// test checks the two agree bit for bit.
+extern const imuq_robust_params_f32_t imuq_robust_default_params_f32;
+
+/// Initialises self (identity, zero bias, counters zero) to run with par, which self keeps a
+/// pointer to: par must stay valid and unchanged while self is used (a const or static object,
+/// or one that outlives the filter); several filters may share one.
+/// @return IMUQ_OK; IMUQ_ERR_NULL if self or par is NULL (a non-NULL self is left unusable); IMUQ_ERR_CONFIG if par did not come
+///         from a successful imuq_robust_params_init_f32 (self is then left unusable: updates
+///         return IMUQ_ERR_NOT_INIT).
+imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_params_f32_t *par);
+
+/// Forgets orientation, bias, references, flags and counters; keeps the params.
 /// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT before a successful init.
 imuq_status_t imuq_robust_reset_f32(imuq_robust_f32_t *self);
 

@@ -11,7 +11,11 @@
 /// checks the Cortex-M0 object). Every product is formed in int64_t; values that cannot fit
 /// saturate.
 ///
-/// State lives in a caller-owned imuq_robust_q30_t (496 bytes; no globals, no allocation).
+/// State lives in a caller-owned imuq_robust_q30_t (no globals, no allocation; 316 bytes on a
+/// 32-bit target). The configuration is validated once into an imuq_robust_params_q30_t
+/// (imuq_robust_params_init_q30), which the filter reads and never writes: it may be const, in
+/// flash, and shared by any number of filters (imuq_robust_default_params_q30 is the defaults'
+/// one, 140 bytes of flash); it must outlive every filter initialised with it, unchanged.
 ///
 /// Bad-input contract (every int32 is a number, so there is no NaN case):
 /// - NULL self: IMUQ_ERR_NULL. Before a successful init: IMUQ_ERR_NOT_INIT.
@@ -125,7 +129,8 @@ typedef struct imuq_robust_params_q30 {
     uint32_t dt_max;        ///< UQ0.32 s.
     uint8_t pf;             ///< fraction bits of the bias covariance (30 + exponent).
     uint8_t bias_q_sh;
-    uint8_t reserved[2];
+    uint8_t earth;          ///< imuq_earth_frame_t of the outputs.
+    uint8_t ready;          ///< 1u after a successful imuq_robust_params_init_q30.
 } imuq_robust_params_q30_t;
 
 /// Filter state. Caller-owned; members private. Formats in the comments.
@@ -164,29 +169,37 @@ typedef struct imuq_robust_q30 {
     int32_t bk_he;        ///< Q1.30 rad: block sum of the weighted heading innovations.
     int32_t bk_q[4];      ///< Q1.30 s: block sum of q(t) dt (the block's mean rotation).
     uint32_t bk_qt;       ///< UQ0.32 s: time summed in bk_q.
-    uint32_t gk_dt;       ///< UQ0.32 s: the dt of the cached gains below (0: none).
-    int32_t gk_k1[4];     ///< Cached first-order gains dt / tau, Q1.30 (rest, bias, ref, heading).
-    uint32_t gk_dt_t;     ///< Cached dt, Q12.20 s.
-    uint32_t gk_dt_t16;   ///< Cached dt, Q16.16 s.
-    imuq_robust_params_q30_t par; ///< From the validated config.
+    const imuq_robust_params_q30_t *par; ///< The validated configuration (not owned).
     uint32_t rejected;    ///< Rejected samples (saturates).
     int32_t lp_ke_m;      ///< Cached k_e = lp_ke_m 2^-lp_ke_sh.
     uint16_t acc_n;       ///< Samples in the initial low-pass mean.
     uint16_t mag_n;       ///< Field samples in the growing memory (saturates).
-    uint8_t earth;        ///< imuq_earth_frame_t.
+    uint8_t reserved;
     uint8_t ready;        ///< Init marker (1u after a successful init).
     uint8_t rl_ok;        ///< 1u once the R low-passes run.
     uint8_t lp_ke_sh;     ///< Cached k_e exponent (no padding anywhere in the struct).
 } imuq_robust_q30_t;
 
-/// Validates cfg and initialises self (identity, zero bias, counters zero). Ranges: the field
-/// comments ("(0, x]" fields reject 0; the fields whose range starts at 0 accept it);
-/// dt_max_s_uq32 >= 1 and tau_acc >= 2.83 dt_max.
-/// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_CONFIG for a field out of range, INT32 extremes
-///         included (self left unusable: updates return IMUQ_ERR_NOT_INIT).
-imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_config_q30_t *cfg);
+/// Validates cfg and derives the filter's parameters into *par. Ranges: the field comments
+/// ("(0, x]" fields reject 0; the fields whose range starts at 0 accept it); dt_max_s_uq32 >= 1
+/// and tau_acc >= 2.83 dt_max.
+/// @return IMUQ_OK; IMUQ_ERR_NULL if par or cfg is NULL (a non-NULL par is marked invalid); IMUQ_ERR_CONFIG for a field out of
+///         range, INT32 extremes included (*par is then marked invalid: init refuses it).
+imuq_status_t imuq_robust_params_init_q30(imuq_robust_params_q30_t *par,
+                                          const imuq_robust_config_q30_t *cfg);
 
-/// Forgets orientation, bias, references, flags and counters; keeps the config.
+/// imuq_robust_params_init_q30 of imuq_robust_default_config_q30, as a constant (flash); a unit
+/// test checks the two agree field for field.
+extern const imuq_robust_params_q30_t imuq_robust_default_params_q30;
+
+/// Initialises self (identity, zero bias, counters zero) to run with par, which self keeps a
+/// pointer to: par must stay valid and unchanged while self is used; filters may share one.
+/// @return IMUQ_OK; IMUQ_ERR_NULL if self or par is NULL (a non-NULL self is left unusable); IMUQ_ERR_CONFIG if par did not come
+///         from a successful imuq_robust_params_init_q30 (self left unusable: updates return
+///         IMUQ_ERR_NOT_INIT).
+imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_params_q30_t *par);
+
+/// Forgets orientation, bias, references, flags and counters; keeps the params.
 /// @return IMUQ_OK; IMUQ_ERR_NULL; IMUQ_ERR_NOT_INIT.
 imuq_status_t imuq_robust_reset_q30(imuq_robust_q30_t *self);
 

@@ -307,6 +307,10 @@ typedef struct {
         imuq_robust_config_f32_t rf;
         imuq_robust_config_q30_t rq;
     } cfg;
+    union { /* the robust filters keep a pointer to these */
+        imuq_robust_params_f32_t rf;
+        imuq_robust_params_q30_t rq;
+    } par;
 } FilterObject;
 
 static imuq_vec3_f32_t v3(const float *p)
@@ -390,8 +394,14 @@ static imuq_status_t filter_init(FilterObject *f)
     switch (f->kind) {
     case K_MADGWICK_F32: return imuq_madgwick_init_f32(&f->u.mf, &f->cfg.mf);
     case K_MADGWICK_Q30: return imuq_madgwick_init_q30(&f->u.mq, &f->cfg.mq);
-    case K_ROBUST_F32: return imuq_robust_init_f32(&f->u.rf, &f->cfg.rf);
-    default: return imuq_robust_init_q30(&f->u.rq, &f->cfg.rq);
+    case K_ROBUST_F32: {
+        const imuq_status_t st = imuq_robust_params_init_f32(&f->par.rf, &f->cfg.rf);
+        return st != IMUQ_OK ? st : imuq_robust_init_f32(&f->u.rf, &f->par.rf);
+    }
+    default: {
+        const imuq_status_t st = imuq_robust_params_init_q30(&f->par.rq, &f->cfg.rq);
+        return st != IMUQ_OK ? st : imuq_robust_init_q30(&f->u.rq, &f->par.rq);
+    }
     }
 }
 

@@ -225,12 +225,12 @@ static void reset_state(imuq_robust_f32_t *s)
         s->rl_p[i] = 0.0f;
     }
     /* P0 = sigma_init^2 I */
-    s->bias_p[0] = s->par.bias_p0;
+    s->bias_p[0] = s->par->bias_p0;
     s->bias_p[1] = 0.0f;
     s->bias_p[2] = 0.0f;
-    s->bias_p[3] = s->par.bias_p0;
+    s->bias_p[3] = s->par->bias_p0;
     s->bias_p[4] = 0.0f;
-    s->bias_p[5] = s->par.bias_p0;
+    s->bias_p[5] = s->par->bias_p0;
     s->qg = id;
     s->qa = id;
     s->delta = 0.0f;
@@ -260,16 +260,20 @@ static void reset_state(imuq_robust_f32_t *s)
     s->bk_qt = 0.0f;
 }
 
-imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_config_f32_t *cfg)
+imuq_status_t imuq_robust_params_init_f32(imuq_robust_params_f32_t *par,
+                                          const imuq_robust_config_f32_t *cfg)
 {
-    if (self == NULL || cfg == NULL) {
+    if (par == NULL) {
         return IMUQ_ERR_NULL;
     }
-    self->ready = 0u;
+    par->ready = 0u;
+    if (cfg == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     if (!config_valid(cfg)) {
         return IMUQ_ERR_CONFIG;
     }
-    imuq_robust_params_f32_t *p = &self->par;
+    imuq_robust_params_f32_t *p = par;
     const float s_m2 = cfg->bias_sigma_motion_rad_s * cfg->bias_sigma_motion_rad_s;
     const float s_r2 = cfg->bias_sigma_rest_rad_s * cfg->bias_sigma_rest_rad_s;
     p->half_wc = SQRT_HALF_F / cfg->tau_acc_s;
@@ -308,8 +312,28 @@ imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_co
     p->init_s = cfg->init_s;
     p->settle_s = cfg->init_s + 2.0f * cfg->tau_acc_s;
     p->dt_max_s = cfg->dt_max_s;
-    self->earth = (uint8_t)cfg->earth;
-    self->reserved = 0u;
+    p->earth = (uint8_t)cfg->earth;
+    p->reserved[0] = 0u;
+    p->reserved[1] = 0u;
+    p->ready = 1u;
+    return IMUQ_OK;
+}
+
+imuq_status_t imuq_robust_init_f32(imuq_robust_f32_t *self, const imuq_robust_params_f32_t *par)
+{
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    self->ready = 0u;
+    if (par == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (par->ready != 1u) {
+        return IMUQ_ERR_CONFIG;
+    }
+    self->par = par;
+    self->reserved[0] = 0u;
+    self->reserved[1] = 0u;
     reset_state(self);
     self->ready = 1u;
     return IMUQ_OK;
@@ -333,8 +357,8 @@ imuq_status_t imuq_robust_reset_f32(imuq_robust_f32_t *self)
  * the start-up value, not beyond). */
 static void bias_predict(imuq_robust_f32_t *s, float dt)
 {
-    const float q = s->par.bias_q * dt;
-    const float cap = s->par.bias_p0;
+    const float q = s->par->bias_q * dt;
+    const float cap = s->par->bias_p0;
     static const int diag[3] = {0, 3, 5};
     for (int i = 0; i < 3; ++i) {
         const float v = s->bias_p[diag[i]] + q;
@@ -386,7 +410,7 @@ static void bias_update1(imuq_robust_f32_t *s, const float h[3], float e_sum, fl
  * below zero. */
 static void bias_clip(imuq_robust_f32_t *s)
 {
-    const float m = s->par.bias_max;
+    const float m = s->par->bias_max;
     if (m > 0.0f) { /* 0: no clip */
         for (int i = 0; i < 3; ++i) {
             s->bias[i] = clampf(s->bias[i], m);
@@ -417,7 +441,7 @@ static void bias_block_clear(imuq_robust_f32_t *s)
 static uint32_t rest_step(imuq_robust_f32_t *s, float dt, const float g[3],
                           const float a[3], bool acc_ok, float *dev_a2)
 {
-    const imuq_robust_params_f32_t *c = &s->par;
+    const imuq_robust_params_f32_t *c = s->par;
     const float k_rest = gain1(dt, c->inv_tau_rest);
     float dg2 = 0.0f;
     float da2 = 0.0f;
@@ -492,7 +516,7 @@ static void strapdown(imuq_robust_f32_t *s, const float w[3], float dt)
 static uint32_t acc_step(imuq_robust_f32_t *s, const float a[3], float dt, float dev_a2,
                          bool at_rest, imuq_quat_f32_t *q6_out)
 {
-    const imuq_robust_params_f32_t *c = &s->par;
+    const imuq_robust_params_f32_t *c = s->par;
     uint32_t fl = 0u;
     float ai[3];
     float k_e = 0.0f;
@@ -630,7 +654,7 @@ static float evidence(const float w[3], float dt, const imuq_robust_params_f32_t
 static uint32_t mag_step(imuq_robust_f32_t *s, const float m_in[3], const float w[3], float dt,
                          bool bias_ok, imuq_quat_f32_t q6)
 {
-    const imuq_robust_params_f32_t *c = &s->par;
+    const imuq_robust_params_f32_t *c = s->par;
     float m[3] = {m_in[0], m_in[1], m_in[2]};
     if (c->latency_s > 0.0f || c->latency_s < 0.0f) {
         const float td = c->latency_s;
@@ -793,20 +817,20 @@ static void bias_block(imuq_robust_f32_t *s, float dt)
         } else {
             float k_e;
             float k_p;
-            lp2_gains(s->par.half_wc, s->bk_qt, &k_e, &k_p);
+            lp2_gains(s->par->half_wc, s->bk_qt, &k_e, &k_p);
             for (int i = 0; i < 6; ++i) {
                 lp2_step_x(k_e, k_p, &s->rl_y[i], &s->rl_p[i], r6[i]);
             }
         }
     }
     if (s->bk_w > 0.0f) {
-        bias_update1(s, &s->rl_y[0], s->bk_e[0], s->bk_w, s->par.bias_r_motion);
-        bias_update1(s, &s->rl_y[3], s->bk_e[1], s->bk_w, s->par.bias_r_motion);
+        bias_update1(s, &s->rl_y[0], s->bk_e[0], s->bk_w, s->par->bias_r_motion);
+        bias_update1(s, &s->rl_y[3], s->bk_e[1], s->bk_w, s->par->bias_r_motion);
     }
     if (s->bk_hw > 0.0f) {
         float h[3];
         imuq_f32_rot_row2(qm, h);
-        bias_update1(s, h, s->bk_he, s->bk_hw, s->par.bias_r_head);
+        bias_update1(s, h, s->bk_he, s->bk_hw, s->par->bias_r_head);
     }
     if (s->bk_w > 0.0f || s->bk_hw > 0.0f) {
         bias_clip(s);
@@ -832,7 +856,7 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
     const float a2 = sq3(acc);
     const float m2 = mag != NULL ? sq3(*mag) : 0.0f;
     if (!(g2 < GYR_MAX_SQ && a2 < ACC_MAX_SQ && m2 < MAG_MAX_SQ && dt > 0.0f &&
-          dt <= self->par.dt_max_s)) {
+          dt <= self->par->dt_max_s)) {
         float probe = probe3(gyr) + probe3(acc) + (dt - dt);
         if (mag != NULL) {
             probe += probe3(*mag);
@@ -854,11 +878,11 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
             self->acc_lp[i] = a[i];
         }
     }
-    const float clip = self->par.clip_rad_s;
+    const float clip = self->par->clip_rad_s;
     if (clip > 0.0f && (IMUQ_FABSF(g[0]) >= clip || IMUQ_FABSF(g[1]) >= clip ||
                         IMUQ_FABSF(g[2]) >= clip)) {
         fl |= IMUQ_ROBUST_FLAG_GYRO_CLIPPED;
-        self->clip_t = self->par.clip_recover_s;
+        self->clip_t = self->par->clip_recover_s;
     } else if (self->clip_t > 0.0f) {
         self->clip_t -= dt;
     } else {
@@ -881,13 +905,13 @@ static imuq_status_t update(imuq_robust_f32_t *self, imuq_vec3_f32_t gyr, imuq_v
         const float m[3] = {mag->x, mag->y, mag->z};
         if (self->acc_n > 0u) {
             fl |= mag_step(self, m, w, dt,
-                           rest_fl == 0u && self->clip_t <= 0.0f && self->t >= self->par.init_s, q6);
+                           rest_fl == 0u && self->clip_t <= 0.0f && self->t >= self->par->init_s, q6);
         } else {
             fl |= IMUQ_ROBUST_FLAG_IMU_ONLY;
         }
     }
     bias_block(self, dt);
-    if (self->t < self->par.settle_s) {
+    if (self->t < self->par->settle_s) {
         self->t += dt;
     }
     if (self->t <= 0.0f) {
@@ -943,7 +967,7 @@ imuq_quat_f32_t imuq_robust_get_quat_f32(const imuq_robust_f32_t *self)
          * earth frame (as the Madgwick filters) */
         return out;
     }
-    return imuq_f32_qnormalise(imuq_f32_qmul(frame_rot(self->earth), quat_enu(self)));
+    return imuq_f32_qnormalise(imuq_f32_qmul(frame_rot(self->par->earth), quat_enu(self)));
 }
 
 imuq_status_t imuq_robust_set_quat_f32(imuq_robust_f32_t *self, imuq_quat_f32_t q)
@@ -962,7 +986,7 @@ imuq_status_t imuq_robust_set_quat_f32(imuq_robust_f32_t *self, imuq_quat_f32_t 
     /* q_enu = r* (x) q; held as q_g with no tilt or heading correction on top. The tilt
      * low-pass restarts at the orientation's gravity (the estimate does not jump back), the
      * heading memory restarts (the field is compared with the new heading). */
-    imuq_quat_f32_t rc = frame_rot(self->earth);
+    imuq_quat_f32_t rc = frame_rot(self->par->earth);
     rc.x = -rc.x;
     rc.y = -rc.y;
     rc.z = -rc.z;
@@ -984,8 +1008,8 @@ imuq_status_t imuq_robust_set_quat_f32(imuq_robust_f32_t *self, imuq_quat_f32_t 
     if (self->acc_n == 0u) {
         self->acc_n = 1u;
     }
-    if (self->t < self->par.init_s) {
-        self->t = self->par.init_s; /* an orientation is given: no initial alignment */
+    if (self->t < self->par->init_s) {
+        self->t = self->par->init_s; /* an orientation is given: no initial alignment */
     }
     self->rl_ok = 0u;
     bias_block_clear(self);
@@ -1089,3 +1113,5 @@ uint32_t imuq_robust_get_rejected_f32(const imuq_robust_f32_t *self)
 {
     return self == NULL ? 0u : self->rejected;
 }
+
+#include "robust_params_f32.inc"

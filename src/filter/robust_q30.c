@@ -223,12 +223,12 @@ static void reset_state(imuq_robust_q30_t *s)
         s->rl_y[i] = 0;
         s->rl_p[i] = 0;
     }
-    s->bias_p[0] = s->par.bias_p0;
+    s->bias_p[0] = s->par->bias_p0;
     s->bias_p[1] = 0;
     s->bias_p[2] = 0;
-    s->bias_p[3] = s->par.bias_p0;
+    s->bias_p[3] = s->par->bias_p0;
     s->bias_p[4] = 0;
-    s->bias_p[5] = s->par.bias_p0;
+    s->bias_p[5] = s->par->bias_p0;
     s->qg[0] = ONE_Q30;
     s->qa[0] = ONE_Q30;
     for (int i = 1; i < 4; ++i) {
@@ -257,12 +257,6 @@ static void reset_state(imuq_robust_q30_t *s)
     s->lp_ke_m = 0;
     s->lp_ke_sh = 0u;
     bias_block_clear(s);
-    s->gk_dt = 0u; /* no gains cached (dt 0 is never accepted) */
-    for (int i = 0; i < 4; ++i) {
-        s->gk_k1[i] = 0;
-    }
-    s->gk_dt_t = 0u;
-    s->gk_dt_t16 = 0u;
 }
 
 static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q30_t *cfg)
@@ -352,22 +346,41 @@ static void init_params(imuq_robust_params_q30_t *p, const imuq_robust_config_q3
     p->init = (uint32_t)cfg->init_s_q16 << 4;
     p->settle = p->init + ((uint32_t)cfg->tau_acc_s_q16 << 5); /* init + 2 tau_acc, 2^-20 s */
     p->dt_max = cfg->dt_max_s_uq32;
-    p->reserved[0] = 0u;
-    p->reserved[1] = 0u;
+    p->earth = (uint8_t)cfg->earth;
 }
 
-imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_config_q30_t *cfg)
+imuq_status_t imuq_robust_params_init_q30(imuq_robust_params_q30_t *par,
+                                          const imuq_robust_config_q30_t *cfg)
 {
-    if (self == NULL || cfg == NULL) {
+    if (par == NULL) {
         return IMUQ_ERR_NULL;
     }
-    self->ready = 0u;
+    par->ready = 0u;
+    if (cfg == NULL) {
+        return IMUQ_ERR_NULL;
+    }
     if (!config_valid(cfg)) {
         return IMUQ_ERR_CONFIG;
     }
-    init_params(&self->par, cfg);
-    self->earth = (uint8_t)cfg->earth;
+    init_params(par, cfg);
+    par->ready = 1u;
+    return IMUQ_OK;
+}
 
+imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_params_q30_t *par)
+{
+    if (self == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    self->ready = 0u;
+    if (par == NULL) {
+        return IMUQ_ERR_NULL;
+    }
+    if (par->ready != 1u) {
+        return IMUQ_ERR_CONFIG;
+    }
+    self->par = par;
+    self->reserved = 0u;
     reset_state(self);
     self->ready = 1u;
     return IMUQ_OK;
@@ -388,7 +401,7 @@ imuq_status_t imuq_robust_reset_q30(imuq_robust_q30_t *self)
 /* ---- bias: a Kalman filter on the three components (robust_f32.c) -------------------------- */
 static void bias_predict(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
 {
-    const imuq_robust_params_q30_t *c = &s->par;
+    const imuq_robust_params_q30_t *c = s->par;
     const uint64_t qd = fx_umul64_inl(c->bias_q_m, dt) >> c->bias_q_sh;
     const int64_t q = qd > (uint64_t)INT32_MAX ? INT32_MAX : (int64_t)qd;
     static const int diag[3] = {0, 3, 5};
@@ -400,11 +413,11 @@ static void bias_predict(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
 
 static void bias_clip(imuq_robust_q30_t *s)
 {
-    if (s->par.bias_max <= 0) {
+    if (s->par->bias_max <= 0) {
         return; /* 0: no clip */
     }
     for (int i = 0; i < 3; ++i) {
-        s->bias[i] = fx_clamp_abs(s->bias[i], s->par.bias_max);
+        s->bias[i] = fx_clamp_abs(s->bias[i], s->par->bias_max);
     }
 }
 
@@ -482,7 +495,7 @@ static uint32_t rest_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t 
                           const int32_t g30[3], const int32_t a20[3], bool acc_ok,
                           uint32_t *dev_a2)
 {
-    const imuq_robust_params_q30_t *c = &s->par;
+    const imuq_robust_params_q30_t *c = s->par;
     /* gyro differences in Q1.15 (|d| < 1 rad/s, the largest threshold), squares Q2.30; acc
      * differences Q20, squares Q40 -> Q20 */
     uint32_t dg2 = 0u;
@@ -692,7 +705,7 @@ static void lp_step_x(const lp_gains_t *g, int32_t *y, int32_t *p, int32_t x)
 static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t dt,
                          const int32_t a20[3], uint32_t dev_a2, bool at_rest)
 {
-    const imuq_robust_params_q30_t *c = &s->par;
+    const imuq_robust_params_q30_t *c = s->par;
     uint32_t fl = 0u;
     int32_t ai[3];
     lp_gains_t g = {0, 40u, 0};
@@ -857,7 +870,7 @@ static int32_t evidence(const imuq_robust_params_q30_t *c, const int32_t w25[3],
 static uint32_t mag_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t dt,
                          imuq_vec3_q16_t mag, const int32_t w25[3], bool bias_ok)
 {
-    const imuq_robust_params_q30_t *c = &s->par;
+    const imuq_robust_params_q30_t *c = s->par;
     int32_t m[3] = {mag.x, mag.y, mag.z};
     if (c->latency_q16 != 0) {
         const int32_t cr[3] = {fx_rshr_sat32(fx_mul64_inl(mag.y, w25[2]) - fx_mul64_inl(mag.z, w25[1]), 25),
@@ -1013,20 +1026,20 @@ static void bias_block(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
             s->rl_ok = 1u;
         } else {
             lp_gains_t g;
-            lp_gains(s->par.half_wc_q24, s->bk_qt, &g);
+            lp_gains(s->par->half_wc_q24, s->bk_qt, &g);
             for (int i = 0; i < 6; ++i) {
                 lp_step_x(&g, &s->rl_y[i], &s->rl_p[i], r6[i]);
             }
         }
     }
     if (s->bk_w > 0u) {
-        bias_update1(s, &s->rl_y[0], s->bk_e[0], s->bk_w, s->par.bias_r_motion);
-        bias_update1(s, &s->rl_y[3], s->bk_e[1], s->bk_w, s->par.bias_r_motion);
+        bias_update1(s, &s->rl_y[0], s->bk_e[0], s->bk_w, s->par->bias_r_motion);
+        bias_update1(s, &s->rl_y[3], s->bk_e[1], s->bk_w, s->par->bias_r_motion);
     }
     if (s->bk_hw > 0u) {
         int32_t h[6];
         fx_q30_rot_rows(qm, h, true);
-        bias_update1(s, h, s->bk_he, s->bk_hw, s->par.bias_r_head);
+        bias_update1(s, h, s->bk_he, s->bk_hw, s->par->bias_r_head);
     }
     if (s->bk_w > 0u || s->bk_hw > 0u) {
         bias_clip(s);
@@ -1034,35 +1047,14 @@ static void bias_block(imuq_robust_q30_t *s, imuq_dt_q32_t dt)
     bias_block_clear(s);
 }
 
-/* The dt-dependent gains: computed again only when dt changes (fixed-rate sampling, the usual
- * case, pays for them once). */
-static void cached_gains(imuq_robust_q30_t *s, imuq_dt_q32_t dt, gains_t *k)
-{
-    if (dt != s->gk_dt) {
-        make_gains(&s->par, dt, k);
-        for (int i = 0; i < 4; ++i) {
-            s->gk_k1[i] = k->k1[i];
-        }
-        s->gk_dt_t = k->dt_t;
-        s->gk_dt_t16 = k->dt_t16;
-        s->gk_dt = dt;
-    } else {
-        for (int i = 0; i < 4; ++i) {
-            k->k1[i] = s->gk_k1[i];
-        }
-        k->dt_t = s->gk_dt_t;
-        k->dt_t16 = s->gk_dt_t16;
-    }
-}
-
 /* Gyro clipping: an axis at or beyond the threshold flags the sample and starts the recovery
  * time; otherwise the recovery time runs down. Returns the flag it sets. */
 static uint32_t clip_step(imuq_robust_q30_t *s, imuq_vec3_q25_t gyr, uint32_t dt_t)
 {
-    const int32_t clip = s->par.clip_q25;
+    const int32_t clip = s->par->clip_q25;
     if (clip > 0 && (fx_uabs32(gyr.x) >= (uint32_t)clip || fx_uabs32(gyr.y) >= (uint32_t)clip ||
                      fx_uabs32(gyr.z) >= (uint32_t)clip)) {
-        s->clip_t = s->par.clip_recover;
+        s->clip_t = s->par->clip_recover;
         return IMUQ_ROBUST_FLAG_GYRO_CLIPPED;
     }
     if (s->clip_t > 0u) {
@@ -1081,16 +1073,16 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
         return IMUQ_ERR_NOT_INIT;
     }
     const uint32_t keep = self->flags & IMUQ_ROBUST_FLAG_INITIALISED;
-    if (dt == 0u || dt > self->par.dt_max) {
+    if (dt == 0u || dt > self->par->dt_max) {
         if (self->rejected < UINT32_MAX) {
             self->rejected++;
         }
         self->flags = keep | IMUQ_ROBUST_FLAG_REJECTED;
         return IMUQ_ERR_RANGE;
     }
-    const imuq_robust_params_q30_t *c = &self->par;
+    const imuq_robust_params_q30_t *c = self->par;
     gains_t k;
-    cached_gains(self, dt, &k);
+    make_gains(self->par, dt, &k); /* four products: cheaper than caching them per dt */
     const int32_t g30[3] = {fx_shl_sat32(gyr.x, 5), fx_shl_sat32(gyr.y, 5), fx_shl_sat32(gyr.z, 5)};
     const int32_t a20[3] = {fx_shl_sat32(acc.x, 4), fx_shl_sat32(acc.y, 4), fx_shl_sat32(acc.z, 4)};
     uint64_t an2 = 0u;
@@ -1190,7 +1182,7 @@ imuq_quat_q30_t imuq_robust_get_quat_q30(const imuq_robust_q30_t *self)
     int32_t q[4];
     int32_t r[4];
     quat_enu(self, q);
-    frame_rot(self->earth, r);
+    frame_rot(self->par->earth, r);
     fx_q30_mul(r, q, q);
     fx_q30_normalize(q);
     out.w = q[0];
@@ -1219,7 +1211,7 @@ imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t 
     }
     (void)fx_unitize_q30(v, 4);
     int32_t r[4];
-    frame_rot(self->earth, r);
+    frame_rot(self->par->earth, r);
     r[1] = -r[1];
     r[2] = -r[2];
     r[3] = -r[3];
@@ -1247,8 +1239,8 @@ imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t 
     if (self->acc_n == 0u) {
         self->acc_n = 1u;
     }
-    if (self->t < self->par.init) {
-        self->t = self->par.init;
+    if (self->t < self->par->init) {
+        self->t = self->par->init;
     }
     if (self->t == 0u) {
         self->t = 1u;
@@ -1340,3 +1332,5 @@ imuq_status_t imuq_robust_get_linear_accel_q30(const imuq_robust_q30_t *self, im
     }
     return IMUQ_OK;
 }
+
+#include "robust_params_q30.inc"

@@ -11,7 +11,7 @@ int main(void)
     const imuq_vec3_f32_t acc = {0.0f, 0.0f, 9.81f};
     imuq_quat_f32_t q;
     int i;
-    if (imuq_robust_init_f32(&f, &imuq_robust_default_config_f32) != IMUQ_OK) {
+    if (imuq_robust_init_f32(&f, &imuq_robust_default_params_f32) != IMUQ_OK) {
         return 1;
     }
     for (i = 0; i < 100; ++i) {

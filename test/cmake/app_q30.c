@@ -12,7 +12,7 @@ int main(void)
     const imuq_dt_q32_t dt = 42949673u;         /* 0.01 s */
     imuq_quat_q30_t q;
     int i;
-    if (imuq_robust_init_q30(&f, &imuq_robust_default_config_q30) != IMUQ_OK) {
+    if (imuq_robust_init_q30(&f, &imuq_robust_default_params_q30) != IMUQ_OK) {
         return 1;
     }
     for (i = 0; i < 100; ++i) {

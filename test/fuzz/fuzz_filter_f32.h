@@ -48,7 +48,8 @@ typedef struct fzf_f32_ops {
 } fzf_f32_ops_t;
 
 /* Wrappers of the API every float filter has, named imuq_<pfx>_<op>_f32, and the table
- * entries for them. config_fn(imuq_<pfx>_config_f32_t *, uint8_t b, fz_cursor_t *) fuzzes the
+ * entries for them; the target defines <pfx>_init_from_cfg(void *, const config *) (init from
+ * a config) first. config_fn(imuq_<pfx>_config_f32_t *, uint8_t b, fz_cursor_t *) fuzzes the
  * target's configuration fields. */
 #define FZF_F32_FILTER(pfx, config_fn)                                                        \
     static imuq_status_t pfx##_fzf_init_fuzzed(void *f, uint8_t b, fz_cursor_t *c,          \
@@ -57,12 +58,12 @@ typedef struct fzf_f32_ops {
         imuq_##pfx##_config_f32_t cfg = imuq_##pfx##_default_config_f32;                       \
         config_fn(&cfg, b, c);                                                                 \
         *dt_max_s = cfg.dt_max_s;                                                              \
-        return imuq_##pfx##_init_f32(f, &cfg);                                                 \
+        return pfx##_init_from_cfg(f, &cfg);                                                   \
     }                                                                                          \
     static imuq_status_t pfx##_fzf_init_default(void *f, float *dt_max_s)                     \
     {                                                                                          \
         *dt_max_s = imuq_##pfx##_default_config_f32.dt_max_s;                                  \
-        return imuq_##pfx##_init_f32(f, &imuq_##pfx##_default_config_f32);                     \
+        return pfx##_init_from_cfg(f, &imuq_##pfx##_default_config_f32);                       \
     }                                                                                          \
     static imuq_status_t pfx##_fzf_reset(void *f) { return imuq_##pfx##_reset_f32(f); }      \
     static imuq_status_t pfx##_fzf_update_imu(void *f, imuq_vec3_f32_t g, imuq_vec3_f32_t a,  \

@@ -58,18 +58,19 @@ typedef struct fzf_q30_ops {
 } fzf_q30_ops_t;
 
 /* Wrappers of the API every fixed-point filter has, named imuq_<pfx>_<op>_q30, and the table
- * entries for them. config_fn(imuq_<pfx>_config_q30_t *, uint8_t b, fz_cursor_t *) fuzzes
+ * entries for them; the target defines <pfx>_init_from_cfg(void *, const config *) (init from
+ * a config) first. config_fn(imuq_<pfx>_config_q30_t *, uint8_t b, fz_cursor_t *) fuzzes
  * the target's configuration fields. */
 #define FZF_Q30_FILTER(pfx, config_fn)                                                        \
     static imuq_status_t pfx##_fzf_init_fuzzed(void *f, uint8_t b, fz_cursor_t *c)           \
     {                                                                                          \
         imuq_##pfx##_config_q30_t cfg = imuq_##pfx##_default_config_q30;                       \
         config_fn(&cfg, b, c);                                                                 \
-        return imuq_##pfx##_init_q30(f, &cfg);                                                 \
+        return pfx##_init_from_cfg(f, &cfg);                                                   \
     }                                                                                          \
     static imuq_status_t pfx##_fzf_init_default(void *f)                                       \
     {                                                                                          \
-        return imuq_##pfx##_init_q30(f, &imuq_##pfx##_default_config_q30);                     \
+        return pfx##_init_from_cfg(f, &imuq_##pfx##_default_config_q30);                       \
     }                                                                                          \
     static imuq_status_t pfx##_fzf_reset(void *f) { return imuq_##pfx##_reset_q30(f); }      \
     static imuq_status_t pfx##_fzf_update_imu(void *f, imuq_vec3_q25_t g, imuq_vec3_q16_t a,  \

@@ -30,6 +30,11 @@ static void madgwick_config(imuq_madgwick_config_f32_t *cfg, uint8_t b, fz_curso
     cfg->start = (imuq_madgwick_start_t)((b >> 5) % 3U); /* 2 is invalid */
 }
 
+static imuq_status_t madgwick_init_from_cfg(void *f, const imuq_madgwick_config_f32_t *cfg)
+{
+    return imuq_madgwick_init_f32(f, cfg);
+}
+
 FZF_F32_FILTER(madgwick, madgwick_config)
 
 static imuq_status_t set_quaternion(void *f, imuq_quat_f32_t q)

@@ -34,6 +34,11 @@ static void madgwick_config(imuq_madgwick_config_q30_t *cfg, uint8_t b, fz_curso
     cfg->start = (imuq_madgwick_start_t)((b >> 5) % 3U); /* 2 is invalid */
 }
 
+static imuq_status_t madgwick_init_from_cfg(void *f, const imuq_madgwick_config_q30_t *cfg)
+{
+    return imuq_madgwick_init_q30(f, cfg);
+}
+
 FZF_Q30_FILTER(madgwick, madgwick_config)
 
 static imuq_status_t set_quaternion(void *f, imuq_quat_q30_t q)

@@ -8,7 +8,8 @@
  * counter; getters return finite values (gravity a unit vector, Euler angles in range).
  * The driver and the full list: fuzz_filter_f32.h.
  *
- * fuzz-needs: imuq_robust_init_f32 imuq_robust_update_imu_f32 imuq_robust_update_marg_f32
+ * fuzz-needs: imuq_robust_params_init_f32 imuq_robust_init_f32
+ * fuzz-needs: imuq_robust_update_imu_f32 imuq_robust_update_marg_f32
  * fuzz-needs: imuq_robust_get_quat_f32 imuq_robust_default_config_f32
  * fuzz-args: -max_len=4096 */
 #include "fuzz_filter_f32.h"
@@ -41,6 +42,16 @@ static void robust_config(imuq_robust_config_f32_t *cfg, uint8_t b, fz_cursor_t 
         cfg->clip_recover_s = fz_float(c);
     }
     cfg->earth = (imuq_earth_frame_t)((b >> 3) % 4U); /* 3 is invalid */
+}
+
+/* The filter keeps a pointer to its params: one object for the process's one filter. */
+static imuq_robust_params_f32_t g_par;
+
+static imuq_status_t robust_init_from_cfg(void *f, const imuq_robust_config_f32_t *cfg)
+{
+    const imuq_status_t st = imuq_robust_params_init_f32(&g_par, cfg);
+    const imuq_status_t st_init = imuq_robust_init_f32(f, &g_par);
+    return st != IMUQ_OK ? st : st_init;
 }
 
 FZF_F32_FILTER(robust, robust_config)

@@ -8,7 +8,8 @@
  * the documented ones; a rejected sample (IMUQ_ERR_RANGE) leaves the state unchanged except
  * the flags and the rejection counter. The driver and the full list: fuzz_filter_q30.h.
  *
- * fuzz-needs: imuq_robust_init_q30 imuq_robust_update_imu_q30 imuq_robust_update_marg_q30
+ * fuzz-needs: imuq_robust_params_init_q30 imuq_robust_init_q30
+ * fuzz-needs: imuq_robust_update_imu_q30 imuq_robust_update_marg_q30
  * fuzz-needs: imuq_robust_default_config_q30 imuq_robust_get_quat_q30 imuq_robust_set_quat_q30
  * fuzz-needs: imuq_robust_get_euler_q30 imuq_robust_get_gravity_q30
  * fuzz-args: -max_len=4096 */
@@ -28,6 +29,16 @@ static void robust_config(imuq_robust_config_q30_t *cfg, uint8_t b, fz_cursor_t 
         cfg->bias_sigma_motion_rad_s_q25 = fzf_q30_i32(c);
     }
     cfg->earth = (imuq_earth_frame_t)((b >> 3) % 4U); /* 3 is invalid */
+}
+
+/* The filter keeps a pointer to its params: one object for the process's one filter. */
+static imuq_robust_params_q30_t g_par;
+
+static imuq_status_t robust_init_from_cfg(void *f, const imuq_robust_config_q30_t *cfg)
+{
+    const imuq_status_t st = imuq_robust_params_init_q30(&g_par, cfg);
+    const imuq_status_t st_init = imuq_robust_init_q30(f, &g_par);
+    return st != IMUQ_OK ? st : st_init;
 }
 
 FZF_Q30_FILTER(robust, robust_config)

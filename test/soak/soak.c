@@ -247,13 +247,13 @@ int main(int argc, char **argv)
         return 2;
     }
 #if defined(SOAK_ROBUST_F32)
-    if (imuq_robust_init_f32(&rf, &imuq_robust_default_config_f32) != IMUQ_OK) {
+    if (imuq_robust_init_f32(&rf, &imuq_robust_default_params_f32) != IMUQ_OK) {
         fprintf(stderr, "soak: robust init failed\n");
         return 2;
     }
 #endif
 #if defined(SOAK_ROBUST_Q30)
-    if (imuq_robust_init_q30(&rq, &imuq_robust_default_config_q30) != IMUQ_OK) {
+    if (imuq_robust_init_q30(&rq, &imuq_robust_default_params_q30) != IMUQ_OK) {
         fprintf(stderr, "soak: robust_q30 init failed\n");
         return 2;
     }

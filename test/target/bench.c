@@ -353,7 +353,7 @@ static void mq_one_marg(void)
 
 #if IMUQ_BENCH_HAVE_ROBUST_F32
 static imuq_robust_f32_t g_rf;
-static void rf_init(void) { (void)imuq_robust_init_f32(&g_rf, &imuq_robust_default_config_f32); }
+static void rf_init(void) { (void)imuq_robust_init_f32(&g_rf, &imuq_robust_default_params_f32); }
 static void rf_step_imu(unsigned n)
 {
     const sample_t s = make_sample(n);
@@ -378,7 +378,7 @@ static void rf_one_marg(void)
 
 #if IMUQ_BENCH_HAVE_ROBUST_Q30
 static imuq_robust_q30_t g_rq;
-static void rq_init(void) { (void)imuq_robust_init_q30(&g_rq, &imuq_robust_default_config_q30); }
+static void rq_init(void) { (void)imuq_robust_init_q30(&g_rq, &imuq_robust_default_params_q30); }
 static void rq_step_imu(unsigned n)
 {
     const sample_q_t s = to_q(make_sample(n));

@@ -58,7 +58,7 @@ static float in_f(int i)
 #define F_Q imuq_quat_f32_t
 #elif FW_FILTER == 3
 #define F_T imuq_robust_f32_t
-#define F_INIT(s) imuq_robust_init_f32((s), &imuq_robust_default_config_f32)
+#define F_INIT(s) imuq_robust_init_f32((s), &imuq_robust_default_params_f32)
 #define F_IMU imuq_robust_update_imu_f32
 #define F_MARG imuq_robust_update_marg_f32
 #define F_GET imuq_robust_get_quat_f32
@@ -72,7 +72,7 @@ static float in_f(int i)
 #define F_Q imuq_quat_q30_t
 #elif FW_FILTER == 4
 #define F_T imuq_robust_q30_t
-#define F_INIT(s) imuq_robust_init_q30((s), &imuq_robust_default_config_q30)
+#define F_INIT(s) imuq_robust_init_q30((s), &imuq_robust_default_params_q30)
 #define F_IMU imuq_robust_update_imu_q30
 #define F_MARG imuq_robust_update_marg_q30
 #define F_GET imuq_robust_get_quat_q30
