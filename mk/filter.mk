@@ -92,12 +92,16 @@ target-test-os:
 	    $(foreach s,$(filter-out $(IMUQ_TGT_HOSTONLY),$(IMUQ_OS_SUITES)),$(IMUQ_OS_TGT_DIR)/$(IMUQ_OS_TGT)/test/$(s).elf)
 
 # ---- issue 13: the robust filters' default params as flash constants -----------------------
-#   make robust-params   regenerate src/filter/robust_params_f32.inc and _q30.inc (committed;
-#                        params_init of the default configs; test_robust_f32/_q30 check them)
+#   make robust-params   rewrite the generated block (params_init of the default config) at the
+#                        end of src/filter/robust_f32.c and robust_q30.c; test_robust_f32/_q30
+#                        check the committed constants against params_init
 .PHONY: robust-params
 robust-params: $(BUILD)/bin/gen_robust_params
-	$(BUILD)/bin/gen_robust_params src/filter/robust_params_f32.inc src/filter/robust_params_q30.inc
-	@echo "robust-params: src/filter/robust_params_{f32,q30}.inc regenerated"
+	$(BUILD)/bin/gen_robust_params f32 > $(BUILD)/robust_params_f32.txt
+	$(BUILD)/bin/gen_robust_params q30 > $(BUILD)/robust_params_q30.txt
+	sh test/gen/splice_generated.sh src/filter/robust_f32.c $(BUILD)/robust_params_f32.txt
+	sh test/gen/splice_generated.sh src/filter/robust_q30.c $(BUILD)/robust_params_q30.txt
+	@echo "robust-params: the default params of src/filter/robust_{f32,q30}.c regenerated"
 tools: $(BUILD)/bin/gen_robust_params
 $(BUILD)/bin/gen_robust_params: test/gen/gen_robust_params.c $(IMUQ_LIB)
 	@mkdir -p $(@D)

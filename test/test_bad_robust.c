@@ -175,6 +175,15 @@ static void test_bad_robust_init_null(void)
     imuq_robust_f32_t f;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_f32(NULL, &imuq_robust_default_params_f32));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, robust_init_cfg_f32(&f, &par_f32, NULL));
+    /* params_init(NULL par) and init(NULL par); a par left by params_init(par, NULL) is refused */
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_params_init_f32(NULL, &imuq_robust_default_config_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_f32(&f, &imuq_robust_default_params_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_f32(&f, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_reset_f32(&f));
+    par_f32 = imuq_robust_default_params_f32;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_params_init_f32(&par_f32, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_f32(&f, &par_f32));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_reset_f32(&f));
 }
 
 static void test_bad_robust_reset_null(void)
@@ -742,6 +751,15 @@ static void test_bad_robust_q30_init_null(void)
     imuq_robust_q30_t f;
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(NULL, &imuq_robust_default_params_q30));
     TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, robust_init_cfg_q30(&f, &par_q30, NULL));
+    /* params_init(NULL par) and init(NULL par); a par left by params_init(par, NULL) is refused */
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_params_init_q30(NULL, &imuq_robust_default_config_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_robust_init_q30(&f, &imuq_robust_default_params_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_init_q30(&f, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_reset_q30(&f));
+    par_q30 = imuq_robust_default_params_q30;
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NULL, imuq_robust_params_init_q30(&par_q30, NULL));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_CONFIG, imuq_robust_init_q30(&f, &par_q30));
+    TEST_ASSERT_EQUAL_INT(IMUQ_ERR_NOT_INIT, imuq_robust_reset_q30(&f));
 }
 
 static void test_bad_robust_q30_reset_null(void)
