@@ -11,11 +11,11 @@
 /// checks the Cortex-M0 object). Every product is formed in int64_t; values that cannot fit
 /// saturate.
 ///
-/// State lives in a caller-owned imuq_robust_q30_t (no globals, no allocation; 316 bytes on a
+/// State lives in a caller-owned imuq_robust_q30_t (no globals, no allocation; 320 bytes on a
 /// 32-bit target). The configuration is validated once into an imuq_robust_params_q30_t
 /// (imuq_robust_params_init_q30), which the filter reads and never writes: it may be const, in
 /// flash, and shared by any number of filters (imuq_robust_default_params_q30 is the defaults'
-/// one, 140 bytes of flash); it must outlive every filter initialised with it, unchanged.
+/// one, 136 bytes of flash); it must outlive every filter initialised with it, unchanged.
 ///
 /// Bad-input contract (every int32 is a number, so there is no NaN case):
 /// - NULL self: IMUQ_ERR_NULL. Before a successful init: IMUQ_ERR_NOT_INIT.
@@ -159,9 +159,6 @@ typedef struct imuq_robust_q30 {
     int32_t ref_e;        ///< Q1.30 evidence for the reference field.
     uint32_t clip_t;      ///< Q12.20 s of clip recovery left.
     uint32_t t;           ///< Q12.20 s since start-up (saturates at settle).
-    uint32_t flags;       ///< IMUQ_ROBUST_FLAG_* bits.
-    uint32_t lp_dt;       ///< UQ0.32 s: the dt of the cached low-pass gains (0: none).
-    int32_t lp_kp;        ///< Cached low-pass gain k_p, Q1.30.
     uint32_t bk_t;        ///< UQ0.32 s in the current bias-update block.
     uint32_t bk_w;        ///< UQ0.32 s: block sum of the tilt-measurement weights.
     int32_t bk_e[2];      ///< Q1.30 rad: block sums of the weighted tilt innovations (x, y).
@@ -171,13 +168,11 @@ typedef struct imuq_robust_q30 {
     uint32_t bk_qt;       ///< UQ0.32 s: time summed in bk_q.
     const imuq_robust_params_q30_t *par; ///< The validated configuration (not owned).
     uint32_t rejected;    ///< Rejected samples (saturates).
-    int32_t lp_ke_m;      ///< Cached k_e = lp_ke_m 2^-lp_ke_sh.
+    uint16_t flags;       ///< IMUQ_ROBUST_FLAG_* bits (0-10).
     uint16_t acc_n;       ///< Samples in the initial low-pass mean.
     uint16_t mag_n;       ///< Field samples in the growing memory (saturates).
-    uint8_t reserved;
     uint8_t ready;        ///< Init marker (1u after a successful init).
-    uint8_t rl_ok;        ///< 1u once the R low-passes run.
-    uint8_t lp_ke_sh;     ///< Cached k_e exponent (no padding anywhere in the struct).
+    uint8_t rl_ok;        ///< 1u once the R low-passes run (no padding: 320 bytes on 32 bits).
 } imuq_robust_q30_t;
 
 /// Validates cfg and derives the filter's parameters into *par. Ranges: the field comments

@@ -7,6 +7,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+/* The state keeps the flags word in 16 bits. */
+typedef char robust_q30_flags_fit_16_bits[(IMUQ_ROBUST_FLAG_CLIP_RECOVERY <= 0x8000u) ? 1 : -1];
+
 #define ONE_Q30 ((int32_t)0x40000000)
 /* UQ0.32 s: the bias measurement updates run once per 0.1 s (bias_block) */
 #define BIAS_BLOCK_T 429496730u
@@ -28,6 +31,7 @@
 #define P2_24 16777216
 #define P2_26 67108864
 #define P2_27 134217728
+#define P2_28 268435456
 #define P2_20_I64 ((int64_t)1048576)
 #define P2_24_I64 ((int64_t)16777216)
 #define P2_29_I64 ((int64_t)536870912)
@@ -83,9 +87,13 @@ typedef struct {
 } gains_t;
 
 /* Butterworth gains as in robust_f32.c: x = w_c dt / 2, C = tan x ~ x (1 + x^2 / 3),
- * D = 1 + sqrt(2) C + C^2, k_e = C^2 / D, k_p = (2 sqrt(2) C + 2 C^2) / D, 1/D by Newton.
- * x is limited to 0.25 (config validation keeps the normal gains there; the 10x faster clip
- * recovery is clamped to it). */
+ * D = 1 + sqrt(2) C + C^2, k_e = C^2 / D, k_p = (2 sqrt(2) C + 2 C^2) / D. Computed every
+ * update (no cache in the state), so the usual case is cheap: below x = 2^-7 (tau_acc 3 s:
+ * any rate above 30 Hz) C = x, whose relative error x^2 / 3 < 2.1e-5 moves the cutoff by as
+ * much (the low-pass's unit DC gain does not depend on the gains), and below D - 1 = 2^-6 the
+ * series 1/D = 1 - sqrt(2) C + C^2 - C^4 is exact to C^5 (< 0.25 LSB); larger steps take the
+ * x^3 term and Newton's 1/D. x is limited to 0.25 (config validation keeps the normal gains
+ * there; the 10x faster clip recovery is clamped to it). */
 static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, lp_gains_t *g)
 {
     uint64_t x40 = fx_umul64_inl(half_wc_q24, dt) >> 16; /* Q56 -> Q40 */
@@ -93,10 +101,13 @@ static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, lp_gains_t *g)
     if (x40 > xmax) {
         x40 = xmax;
     }
-    const int32_t x30 = (int32_t)(x40 >> 10);
-    const int32_t x2_30 = fx_mulq(x30, x30, 30);
-    const int32_t x3_30 = fx_mulq(x2_30, x30, 30);
-    const int64_t c40 = (int64_t)x40 + fx_rshr64_lim(fx_mul64_inl(x3_30, 1431655765), 32) * 1024; /* + x^3/3 */
+    int64_t c40 = (int64_t)x40;
+    if (x40 >= ((uint64_t)1u << 33)) { /* x >= 2^-7: + x^3 / 3 */
+        const int32_t x30 = (int32_t)(x40 >> 10);
+        const int32_t x2_30 = fx_mulq(x30, x30, 30);
+        const int32_t x3_30 = fx_mulq(x2_30, x30, 30);
+        c40 += fx_rshr64_lim(fx_mul64_inl(x3_30, 1431655765), 32) * 1024;
+    }
     unsigned sh = 0u;
     int64_t cm = c40;
     while (cm >= P2_31_I64) {
@@ -104,23 +115,33 @@ static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, lp_gains_t *g)
         ++sh;
     }
     const int32_t c30 = (int32_t)fx_rshr64_lim(c40, 10);
-    const int32_t c2_30 = fx_mulq(c30, c30, 30);
-    const int32_t d = fx_mulq((int32_t)SQRT2_Q30, c30, 30) + c2_30; /* D - 1, Q30 */
-    int32_t r = ONE_Q30 - d + fx_mulq(d, d, 30);                    /* 1/D to O(d^3) */
-    int iters = 3;
-    if (d < P2_24) {
-        iters = 1; /* d < 2^-6: d^3 is already < 4 LSB */
-    }
-    for (int i = 0; i < iters; ++i) {
-        const int32_t dr = fx_mulq(ONE_Q30 + d, r, 30); /* D r, Q30 */
-        r = fx_mulq(r, fx_sat32(2 * (int64_t)ONE_Q30 - dr), 30); /* 2 - D r ~ 1 */
-    }
-    /* k_e = cm^2 2^(2 sh - 80) r 2^-30, kept as a 31-bit mantissa: k_e = ke_m 2^-(49 - 2 sh) */
+    /* C^2 = c2m 2^-(49 - 2 sh), a 31-bit mantissa; in Q30 for the sums */
     const int32_t c2m = (int32_t)fx_rshr64_lim(fx_mul64_inl((int32_t)cm, (int32_t)cm), 31);
-    g->ke_m = fx_mulq(c2m, r, 30);
+    const int32_t c2_30 = fx_rshr32_lim(c2m, 19u - 2u * sh);
+    int32_t s2;      /* sqrt(2) C, Q30 */
+    if (c30 <= P2_28) {
+        s2 = fx_mulq30_small((int32_t)SQRT2_Q30, c30); /* within 2 LSB */
+    } else {
+        s2 = fx_mulq((int32_t)SQRT2_Q30, c30, 30);
+    }
+    const int32_t d = s2 + c2_30; /* D - 1, Q30 */
+    int32_t r;
+    if (d < P2_24) {
+        r = ONE_Q30 - s2 + c2_30;
+        if (c2_30 >= P2_15) { /* C^4 below 1 LSB otherwise */
+            r -= fx_mulq(c2_30, c2_30, 30);
+        }
+    } else {
+        r = ONE_Q30 - d + fx_mulq(d, d, 30); /* 1/D to O(d^3), then Newton */
+        for (int i = 0; i < 3; ++i) {
+            const int32_t dr = fx_mulq(ONE_Q30 + d, r, 30); /* D r, Q30 */
+            r = fx_mulq(r, fx_sat32(2 * (int64_t)ONE_Q30 - dr), 30); /* 2 - D r ~ 1 */
+        }
+    }
+    g->ke_m = fx_mulq(c2m, r, 30); /* k_e = ke_m 2^-(49 - 2 sh) */
     g->ke_sh = 49u - 2u * sh;
-    const int32_t kp0 = fx_mulq((int32_t)SQRT2_Q30, c30, 29) + 2 * c2_30; /* Q30 */
-    g->kp = fx_mulq(kp0, r, 30);
+    const int32_t kp0 = 2 * (s2 + c2_30); /* Q30 */
+    g->kp = (kp0 <= P2_28 && r < ONE_Q30 + P2_28) ? fx_mulq30_small(r, kp0) : fx_mulq(kp0, r, 30);
 }
 
 static void make_gains(const imuq_robust_params_q30_t *p, imuq_dt_q32_t dt, gains_t *g)
@@ -252,10 +273,6 @@ static void reset_state(imuq_robust_q30_t *s)
     s->rl_ok = 0u;
     s->flags = 0u;
     s->rejected = 0u;
-    s->lp_dt = 0u;
-    s->lp_kp = 0;
-    s->lp_ke_m = 0;
-    s->lp_ke_sh = 0u;
     bias_block_clear(s);
 }
 
@@ -380,7 +397,6 @@ imuq_status_t imuq_robust_init_q30(imuq_robust_q30_t *self, const imuq_robust_pa
         return IMUQ_ERR_CONFIG;
     }
     self->par = par;
-    self->reserved = 0u;
     reset_state(self);
     self->ready = 1u;
     return IMUQ_OK;
@@ -748,17 +764,8 @@ static uint32_t acc_step(imuq_robust_q30_t *s, const gains_t *k, imuq_dt_q32_t d
         const bool fast = s->clip_t > 0u && (uint64_t)dev_a2 < 16u * (uint64_t)c->rest_acc_sq;
         if (fast) {
             lp_gains(c->half_wc_q24 * 10u, dt, &g);
-        } else if (dt == s->lp_dt) {
-            /* the same dt as before (the usual case): the same gains */
-            g.ke_m = s->lp_ke_m;
-            g.ke_sh = s->lp_ke_sh;
-            g.kp = s->lp_kp;
         } else {
             lp_gains(c->half_wc_q24, dt, &g);
-            s->lp_dt = dt;
-            s->lp_ke_m = g.ke_m;
-            s->lp_ke_sh = (uint8_t)g.ke_sh;
-            s->lp_kp = g.kp;
         }
         /* the increment form of robust_f32.c, in Q40 with exact int64 accumulation */
         const unsigned ke_shift = g.ke_sh + 22u - 40u;
@@ -1077,7 +1084,7 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
         if (self->rejected < UINT32_MAX) {
             self->rejected++;
         }
-        self->flags = keep | IMUQ_ROBUST_FLAG_REJECTED;
+        self->flags = (uint16_t)(keep | IMUQ_ROBUST_FLAG_REJECTED);
         return IMUQ_ERR_RANGE;
     }
     const imuq_robust_params_q30_t *c = self->par;
@@ -1126,7 +1133,7 @@ static imuq_status_t update(imuq_robust_q30_t *self, imuq_vec3_q25_t gyr, imuq_v
     if (self->t == 0u) {
         self->t = 1u; /* init 0 or dt below 0.5 us: still mark the first sample as done */
     }
-    self->flags = fl;
+    self->flags = (uint16_t)fl; /* bits 0-10 (the check below the includes) */
     return IMUQ_OK;
 }
 
@@ -1248,7 +1255,7 @@ imuq_status_t imuq_robust_set_quat_q30(imuq_robust_q30_t *self, imuq_quat_q30_t 
     self->rl_ok = 0u;
     bias_block_clear(self);
     self->mag_n = 0u;
-    self->flags |= IMUQ_ROBUST_FLAG_INITIALISED;
+    self->flags = (uint16_t)(self->flags | IMUQ_ROBUST_FLAG_INITIALISED);
     return IMUQ_OK;
 }
 
