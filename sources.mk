@@ -31,7 +31,7 @@ IMUQ_TESTS_FIXED := test_fixed test_fixed_util test_quat_q30 test_bad_fixed
 IMUQ_TESTS_FILTER := test_madgwick_f32 test_madgwick_q30 test_madgwick_broad test_bad_filter
 IMUQ_TESTS_CAN := test_can test_bad_can test_can_q30
 IMUQ_TESTS_BUS := test_dronecan test_canopen test_bad_bus
-IMUQ_TESTS_ROBUST := test_robust_lp test_robust_f32 test_robust_q30 test_bad_robust test_robust_frames
+IMUQ_TESTS_ROBUST := test_robust_lp test_robust_f32 test_robust_q30 test_robust_q30_gains test_bad_robust test_robust_frames
 IMUQ_TESTS_SENSOR := test_align test_calib test_magcal test_bad_sensor
 IMUQ_TESTS_HOST := test_host_transport test_host_sim test_host_can_values test_robust_rates
 # Suites written before the code that passes them: built and run by `make test-pending`, not by

@@ -23,14 +23,15 @@ fixed-parts-test:
 	$(MAKE) BUILD=$(BUILD)/fixed-parts EXTRA_CFLAGS="-DIMUQ_FIXED_TEST_MUL_BY_PARTS -fsanitize=undefined -fno-sanitize-recover=all" \
 	    EXTRA_LDFLAGS=-fsanitize=undefined $(BUILD)/fixed-parts/test/test_fixed $(BUILD)/fixed-parts/test/test_fixed_util $(BUILD)/fixed-parts/test/test_quat_q30 \
 	    $(BUILD)/fixed-parts/test/test_bad_fixed $(BUILD)/fixed-parts/test/test_madgwick_q30 \
-	    $(BUILD)/fixed-parts/test/test_robust_q30 $(BUILD)/fixed-parts/test/test_bad_filter \
-	    $(BUILD)/fixed-parts/test/test_bad_robust
+	    $(BUILD)/fixed-parts/test/test_robust_q30 $(BUILD)/fixed-parts/test/test_robust_q30_gains \
+	    $(BUILD)/fixed-parts/test/test_bad_filter $(BUILD)/fixed-parts/test/test_bad_robust
 	$(BUILD)/fixed-parts/test/test_fixed
 	$(BUILD)/fixed-parts/test/test_fixed_util
 	$(BUILD)/fixed-parts/test/test_quat_q30
 	$(BUILD)/fixed-parts/test/test_bad_fixed
 	$(BUILD)/fixed-parts/test/test_madgwick_q30
 	$(BUILD)/fixed-parts/test/test_robust_q30
+	$(BUILD)/fixed-parts/test/test_robust_q30_gains
 	$(BUILD)/fixed-parts/test/test_bad_filter
 	$(BUILD)/fixed-parts/test/test_bad_robust
 

@@ -108,16 +108,27 @@ static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, lp_gains_t *g)
         const int32_t x3_30 = fx_mulq(x2_30, x30, 30);
         c40 += fx_rshr64_lim(fx_mul64_inl(x3_30, 1431655765), 32) * 1024;
     }
+    /* C = cm 2^(sh - up - 40) with cm in [2^30, 2^31) (a long tau at a high rate makes C
+     * small: its square keeps 30 bits all the same) */
     unsigned sh = 0u;
+    unsigned up = 0u;
     int64_t cm = c40;
     while (cm >= P2_31_I64) {
         cm = fx_asr64(cm, 1);
         ++sh;
     }
+    uint32_t cu = (uint32_t)cm; /* < 2^31 */
+    if (cu < 0x40000000u) {
+        while (cu != 0u && cu < 0x40000000u && up < 15u) {
+            cu <<= 1;
+            ++up;
+        }
+    }
     const int32_t c30 = (int32_t)fx_rshr64_lim(c40, 10);
-    /* C^2 = c2m 2^-(49 - 2 sh), a 31-bit mantissa; in Q30 for the sums */
-    const int32_t c2m = (int32_t)fx_rshr64_lim(fx_mul64_inl((int32_t)cm, (int32_t)cm), 31);
-    const int32_t c2_30 = fx_rshr32_lim(c2m, 19u - 2u * sh);
+    /* C^2 = c2m 2^-(49 - 2 sh + 2 up), a 31-bit mantissa; in Q30 for the sums */
+    const int32_t c2m = (int32_t)fx_rshr64_lim(fx_mul64_inl((int32_t)cu, (int32_t)cu), 31);
+    const unsigned c2_sh = 19u + 2u * up - 2u * sh;
+    const int32_t c2_30 = c2_sh <= 31u ? fx_rshr32(c2m, c2_sh) : 0; /* (c2m may be near INT32_MAX) */
     int32_t s2;      /* sqrt(2) C, Q30 */
     if (c30 <= P2_28) {
         s2 = fx_mulq30_small((int32_t)SQRT2_Q30, c30); /* within 2 LSB */
@@ -138,8 +149,8 @@ static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, lp_gains_t *g)
             r = fx_mulq(r, fx_sat32(2 * (int64_t)ONE_Q30 - dr), 30); /* 2 - D r ~ 1 */
         }
     }
-    g->ke_m = fx_mulq(c2m, r, 30); /* k_e = ke_m 2^-(49 - 2 sh) */
-    g->ke_sh = 49u - 2u * sh;
+    g->ke_m = fx_mulq(c2m, r, 30); /* k_e = ke_m 2^-(49 - 2 sh + 2 up) */
+    g->ke_sh = 49u + 2u * up - 2u * sh;
     const int32_t kp0 = 2 * (s2 + c2_30); /* Q30 */
     g->kp = (kp0 <= P2_28 && r < ONE_Q30 + P2_28) ? fx_mulq30_small(r, kp0) : fx_mulq(kp0, r, 30);
 }
