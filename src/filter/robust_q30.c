@@ -118,11 +118,9 @@ static void lp_gains(uint32_t half_wc_q24, imuq_dt_q32_t dt, lp_gains_t *g)
         ++sh;
     }
     uint32_t cu = (uint32_t)cm; /* < 2^31 */
-    if (cu < 0x40000000u) {
-        while (cu != 0u && cu < 0x40000000u && up < 15u) {
-            cu <<= 1;
-            ++up;
-        }
+    while (cu != 0u && cu < 0x40000000u && up < 15u) {
+        cu <<= 1;
+        ++up;
     }
     const int32_t c30 = (int32_t)fx_rshr64_lim(c40, 10);
     /* C^2 = c2m 2^-(49 - 2 sh + 2 up), a 31-bit mantissa; in Q30 for the sums */

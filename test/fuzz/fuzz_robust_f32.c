@@ -15,6 +15,7 @@
 #include "fuzz_filter_f32.h"
 
 #include "imuq/robust_f32.h"
+#include "../util/robust_init.h"
 
 static void robust_config(imuq_robust_config_f32_t *cfg, uint8_t b, fz_cursor_t *c)
 {
@@ -49,9 +50,7 @@ static imuq_robust_params_f32_t g_par;
 
 static imuq_status_t robust_init_from_cfg(void *f, const imuq_robust_config_f32_t *cfg)
 {
-    const imuq_status_t st = imuq_robust_params_init_f32(&g_par, cfg);
-    const imuq_status_t st_init = imuq_robust_init_f32(f, &g_par);
-    return st != IMUQ_OK ? st : st_init;
+    return robust_init_cfg_f32(f, &g_par, cfg);
 }
 
 FZF_F32_FILTER(robust, robust_config)

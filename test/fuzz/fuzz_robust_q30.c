@@ -16,6 +16,7 @@
 #include "fuzz_filter_q30.h"
 
 #include "imuq/robust_q30.h"
+#include "../util/robust_init.h"
 
 static void robust_config(imuq_robust_config_q30_t *cfg, uint8_t b, fz_cursor_t *c)
 {
@@ -36,9 +37,7 @@ static imuq_robust_params_q30_t g_par;
 
 static imuq_status_t robust_init_from_cfg(void *f, const imuq_robust_config_q30_t *cfg)
 {
-    const imuq_status_t st = imuq_robust_params_init_q30(&g_par, cfg);
-    const imuq_status_t st_init = imuq_robust_init_q30(f, &g_par);
-    return st != IMUQ_OK ? st : st_init;
+    return robust_init_cfg_q30(f, &g_par, cfg);
 }
 
 FZF_Q30_FILTER(robust, robust_config)
