@@ -229,6 +229,55 @@ static void test_firstSample_MatchesTheFloatFilter(void)
     }
 }
 
+/* A large gyro-only step (|w| dt / 2 up to 0.35 rad: |n|^2 - 1 beyond the series' 2^-7, so
+ * the 1/|n| prescale runs before the series) lands where the double-precision first-order step
+ * n = q + q (x) (0, w dt / 2), q' = n / |n| does: direction within 1e-7 rad, |q'| = 1. */
+static void test_integrate_LargeStep_PrescaleKeepsTheDirection(void)
+{
+    imuq_madgwick_config_q30_t c = imuq_madgwick_default_config_q30;
+    imuq_madgwick_q30_t x;
+    double worst = 0.0;
+    int far = 0;
+    int k;
+    c.earth = IMUQ_EARTH_NWU;
+    c.start = IMUQ_MADGWICK_START_IDENTITY;
+    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&x, &c));
+    for (k = 0; k < 500; ++k) {
+        const qd_t t = qd_norm(qd(rnd(), rnd(), rnd(), rnd()));
+        const imuq_quat_q30_t q0 = {(int32_t)lrint(t.w * 1073741824.0), (int32_t)lrint(t.x * 1073741824.0),
+                                    (int32_t)lrint(t.y * 1073741824.0), (int32_t)lrint(t.z * 1073741824.0)};
+        const imuq_vec3_q25_t w = {(int32_t)lrint(20.0 * rnd() * 33554432.0), (int32_t)lrint(20.0 * rnd() * 33554432.0),
+                                   (int32_t)lrint(20.0 * rnd() * 33554432.0)};
+        const uint32_t dt = 85899346u; /* 0.02 s */
+        const double h = (double)dt / 4294967296.0 / 2.0 / 33554432.0;
+        qd_t s, n;
+        imuq_quat_q30_t q;
+        double e2;
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_set_quat_q30(&x, q0));
+        q = imuq_madgwick_get_quat_q30(&x);
+        s = qd((double)q.w, (double)q.x, (double)q.y, (double)q.z);
+        n = qd_mul(s, qd(0.0, (double)w.x * h, (double)w.y * h, (double)w.z * h));
+        n = qd(s.w + n.w, s.x + n.x, s.y + n.y, s.z + n.z);
+        e2 = (n.w * n.w + n.x * n.x + n.y * n.y + n.z * n.z) / (1073741824.0 * 1073741824.0) - 1.0;
+        far += (fabs(e2) > 1.0 / 128.0) ? 1 : 0;
+        n = qd_norm(n);
+        TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_q30(&x, w, vq16(0, 0, 0), dt));
+        TEST_ASSERT_EQUAL_HEX(IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_GYRO_ONLY, imuq_madgwick_get_flags_q30(&x));
+        q = imuq_madgwick_get_quat_q30(&x);
+        {
+            const double a[4] = {(double)q.w, (double)q.x, (double)q.y, (double)q.z};
+            const double b[4] = {n.w, n.x, n.y, n.z};
+            const double e = imuq_test_quat_angle(a, b);
+            const double len = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]);
+            worst = (e > worst) ? e : worst;
+            TEST_ASSERT_TRUE(e < 1e-7);
+            TEST_ASSERT_FLOAT_WITHIN(4.0, 1073741824.0, len);
+        }
+    }
+    imuq_test_printf("  large steps: %d of 500 beyond the series, max %.2e rad\n", far, worst);
+    TEST_ASSERT_TRUE(far > 400);
+}
+
 /* ---- bad input ----------------------------------------------------------------------------- */
 static imuq_madgwick_q30_t started_q30(void)
 {
@@ -501,6 +550,7 @@ int main(void)
     RUN_TEST(test_agreement_Marg_FixedWithinTenthDegreeOfFloat);
     RUN_TEST(test_agreement_Imu_FixedWithinTenthDegreeOfFloat);
     RUN_TEST(test_firstSample_MatchesTheFloatFilter);
+    RUN_TEST(test_integrate_LargeStep_PrescaleKeepsTheDirection);
     RUN_TEST(test_badInput_BadDtOrOutOfRangeComponent_RejectedStateUnchanged);
     RUN_TEST(test_badInput_ZeroAcceleration_GyroOnlyAndZeroMag_ImuOnly);
     RUN_TEST(test_property_RandomIntegerInputs_KeepTheQuaternionUnit);

@@ -10,8 +10,8 @@
  *   the comments);
  * - unit directions come from a block shift (to 15 bits) and a 1/sqrt with a 12-entry seed and
  *   three Newton steps in 32-bit arithmetic (relative error ~2^-15);
- * - renormalisation of q uses the series 1/sqrt(1 + e) = 1 - e/2 + 3e^2/8 for |e| < 2^-7
- *   (the filter case), else the general imuq_quat_normalize_q30.
+ * - renormalisation of q uses the series 1/sqrt(1 + e) = 1 - e/2 + 3e^2/8 - 5e^3/16 for
+ *   |e| < 2^-7 (the filter case), after a 15-bit 1/|n| prescale otherwise (normalise()).
  * No float, no double, no division. Right shifts of signed values go through fx_asr32(), which is
  * defined for negative values (complement trick) and compiles to one arithmetic shift.
  * The rarely used API (start-up from the first sample, set_quat, the raw-count updates,
@@ -121,44 +121,99 @@ static imuq_status_t reject(imuq_madgwick_q30_t *self)
     return IMUQ_ERR_RANGE;
 }
 
+/* q = n / |n| for |n| in [1/2, 2) (n = q + d with a unit q: |d| <= 0.44 + 0.25). |n|^2 in Q30
+ * from n = nh 2^15 + nl: n^2 / 2^30 = nh^2 + 2 nh nl / 2^15 (+ < 1 LSB); sum nh^2 < 4 2^30
+ * fits uint32, |nh nl| < 2^31. Near the unit sphere (|e| = ||n|^2 - 1| < 2^-7, the filter
+ * case) the series 1 / sqrt(1 + e) = 1 - e/2 + 3 e^2/8 - 5 e^3/16 (truncation 35 e^4 / 128 <
+ * 2^-29 e); farther out (a large step) n is first scaled by a 15-bit 1/|n| (fx_rsqrt_norm),
+ * which brings |e| below 2^-12, and the series then finishes in a second pass. */
+static void normalise(imuq_madgwick_q30_t *self, int32_t *n)
+{
+    int pass;
+    int i;
+    for (pass = 0; pass < 2; ++pass) {
+        uint32_t sq = 0u;
+        int32_t cross = 0;
+        for (i = 0; i < 4; ++i) {
+            const int32_t nh = fx_asr32(n[i], 15);
+            const uint32_t nlu = (uint32_t)n[i] & 0x7FFFu;
+            const int32_t nl = (int32_t)nlu;
+            const uint32_t ah = (nh < 0) ? (uint32_t)-nh : (uint32_t)nh;
+            sq += ah * ah;
+            cross += fx_asr32(nh * nl + 0x2000, 14);
+        }
+        if (sq > 0x40000000u - 0x800000u && sq < 0x40000000u + 0x800000u) {
+            /* 1 / sqrt(1 + e) = 1 - delta: q = n - n delta */
+            int32_t e2;
+            int32_t delta;
+            int32_t eps;
+            if (sq >= 0x40000000u) {
+                const uint32_t above = sq - 0x40000000u;
+                eps = (int32_t)above;
+            } else {
+                const uint32_t below = 0x40000000u - sq;
+                eps = -(int32_t)below;
+            }
+            eps += cross;
+            e2 = fx_asr32(fx_asr32(eps, 8) * fx_asr32(eps, 8), 14); /* e^2 in Q30, < 2^17 */
+            delta = fx_asr32(eps, 1) - fx_asr32(3 * e2, 3) + fx_asr32(5 * fx_mulq30_small(e2, eps), 4);
+            for (i = 0; i < 4; ++i) {
+                self->q[i] = n[i] - fx_mulq30_small(n[i], delta);
+            }
+            return;
+        }
+        if (sq >= 0x10000000u) {
+            /* r = 2^15 / |n| (< 2^16 + 1): sq in [2^30, 2^32) gives 2^16 / |n|, sq in
+             * [2^28, 2^30) (times 4) 2^15 / |n|; n r / 2^15 = nh r + nl r / 2^15, |nh r| <= 2^30 */
+            const uint32_t r = (sq >= 0x40000000u) ? (fx_rsqrt_norm(sq) >> 1) : fx_rsqrt_norm(sq << 2);
+            for (i = 0; i < 4; ++i) {
+                const uint32_t nlu = (uint32_t)n[i] & 0x7FFFu;
+                n[i] = fx_asr32(n[i], 15) * (int32_t)r + (int32_t)((nlu * r + 0x4000u) >> 15);
+            }
+        } else {
+            break; /* |n| < 1/2: not reachable from a unit q; q is kept */
+        }
+    }
+}
+
 /* Integrates q' = q + q (x) (0, (w - b) dt / 2) - k s_hat (k = beta dt; s_hat Q15 unit or
- * NULL for gyro only), updates the bias (zeta > 0), renormalises and commits. */
+ * NULL for gyro only; q15: q in Q15, as q15_of, needed with s_hat), updates the bias
+ * (zeta > 0), renormalises and commits. */
 static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uint32_t dt,
-                               const int32_t *sh, uint32_t flags)
+                               const int32_t *q15, const int32_t *sh, uint32_t flags)
 {
     const int32_t q0 = self->q[0];
     const int32_t q1 = self->q[1];
     const int32_t q2 = self->q[2];
     const int32_t q3 = self->q[3];
-    int32_t b[3];
+    int32_t *const b = self->bias; /* updated in place (integrate always commits) */
     int32_t th[3];
     int32_t n[4];
     const int32_t gv[3] = {g.x, g.y, g.z};
     int32_t d[4];
     int i;
-    b[0] = self->bias[0];
-    b[1] = self->bias[1];
-    b[2] = self->bias[2];
     if (sh != NULL && self->zeta > 0) {
         /* Madgwick eqs. (47)-(48): w_e = 2 q* (x) s_hat (Q15 q and s_hat: Q30, |w_e / 2| <= 1);
          * b += zeta dt w_e */
-        const int32_t a0 = fx_rshr32_lim(q0, 15);
-        const int32_t a1 = fx_rshr32_lim(q1, 15);
-        const int32_t a2 = fx_rshr32_lim(q2, 15);
-        const int32_t a3 = fx_rshr32_lim(q3, 15);
+        const int32_t a0 = q15[0];
+        const int32_t a1 = q15[1];
+        const int32_t a2 = q15[2];
+        const int32_t a3 = q15[3];
         int32_t we[3];
         const int64_t kz = fx_mul64_su_inl(self->zeta, dt); /* zeta dt, Q57 */
-        const int32_t kz25 = (int32_t)fx_rshr64_lim(kz, 32);          /* Q25, <= 16 */
+        const int64_t kz25 = fx_rshr64_lim(kz, 32); /* Q25, in [0, 16] */
+        const uint32_t kz25u = (uint32_t)kz25;
         we[0] = a0 * sh[1] - a1 * sh[0] - a2 * sh[3] + a3 * sh[2];
         we[1] = a0 * sh[2] + a1 * sh[3] - a2 * sh[0] - a3 * sh[1];
         we[2] = a0 * sh[3] - a1 * sh[2] + a2 * sh[1] - a3 * sh[0];
         for (i = 0; i < 3; ++i) {
-            b[i] = fx_sat32((int64_t)b[i] + fx_rshr64_lim(fx_mul64_inl(kz25, we[i]), 29));
+            /* |kz25 we| <= 2^29 2^30 (+ rounding): the shifted product fits int32 */
+            b[i] = fx_add_sat32(b[i], (int32_t)fx_rshr64_lim(fx_mul64_su_inl(we[i], kz25u), 29));
         }
     }
     for (i = 0; i < 3; ++i) {
         /* half-angle (w - b) dt / 2: Q25 x UQ0.32 = Q57, / 2 -> Q30 is >> 28 */
-        const int32_t w = fx_sat32((int64_t)gv[i] - b[i]);
+        const int32_t w = fx_sub_sat32(gv[i], b[i]);
         int64_t t = fx_rshr64_lim(fx_mul64_su_inl(w, dt), 28);
         if (t > STEP_LIMIT_Q30) {
             t = STEP_LIMIT_Q30;
@@ -197,51 +252,7 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
     n[1] = q1 + d[1];
     n[2] = q2 + d[2];
     n[3] = q3 + d[3];
-    /* |n|^2 in Q30 from n = nh 2^15 + nl: n^2 / 2^30 = nh^2 + 2 nh nl / 2^15 (+ < 1 LSB);
-     * |n| <= 1 + 0.433 + 0.25, so sum nh^2 < 2.9 2^30 fits uint32, |nh nl| < 1.75 2^30 */
-    {
-        uint32_t sq = 0u;
-        int32_t cross = 0;
-        for (i = 0; i < 4; ++i) {
-            const int32_t nh = fx_asr32(n[i], 15);
-            const uint32_t nlu = (uint32_t)n[i] & 0x7FFFu;
-            const int32_t nl = (int32_t)nlu;
-            const uint32_t ah = (nh < 0) ? (uint32_t)-nh : (uint32_t)nh;
-            sq += ah * ah;
-            cross += fx_asr32(nh * nl + 0x2000, 14);
-        }
-        if (sq > 0x40000000u - 0x800000u && sq < 0x40000000u + 0x800000u) {
-            /* 1 / sqrt(1 + e) = 1 - delta, |e| < 2^-7: q = n - n delta */
-            int32_t e2;
-            int32_t delta;
-            int32_t eps;
-            if (sq >= 0x40000000u) {
-                const uint32_t above = sq - 0x40000000u;
-                eps = (int32_t)above;
-            } else {
-                const uint32_t below = 0x40000000u - sq;
-                eps = -(int32_t)below;
-            }
-            eps += cross;
-            e2 = fx_asr32(fx_asr32(eps, 8) * fx_asr32(eps, 8), 14); /* e^2 in Q30, < 2^17 */
-            /* delta = e/2 - 3 e^2/8 + 5 e^3/16 (truncation 35 e^4 / 128 < 2^-29 e) */
-            delta = fx_asr32(eps, 1) - fx_asr32(3 * e2, 3) + fx_asr32(5 * fx_mulq30_small(e2, eps), 4);
-            for (i = 0; i < 4; ++i) {
-                self->q[i] = n[i] - fx_mulq30_small(n[i], delta);
-            }
-        } else {
-            imuq_quat_q30_t qn;
-            qn.w = n[0];
-            qn.x = n[1];
-            qn.y = n[2];
-            qn.z = n[3];
-            (void)imuq_quat_normalize_q30(qn, &qn);
-            store_quat(self, qn);
-        }
-    }
-    self->bias[0] = b[0];
-    self->bias[1] = b[1];
-    self->bias[2] = b[2];
+    normalise(self, n);
     self->flags = flags;
     return IMUQ_OK;
 }
@@ -270,7 +281,7 @@ static int prologue(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, imuq_vec3_q16_
     *st = IMUQ_OK;
     if (!fx_unit15(av, a15, 3)) {
         if ((self->flags & IMUQ_MADGWICK_FLAG_INITIALISED) != 0u) {
-            *st = integrate(self, g, dt, NULL,
+            *st = integrate(self, g, dt, NULL, NULL,
                             IMUQ_MADGWICK_FLAG_INITIALISED | IMUQ_MADGWICK_FLAG_GYRO_ONLY);
         } else {
             self->flags = IMUQ_MADGWICK_FLAG_GYRO_ONLY;
@@ -299,13 +310,7 @@ static void gradient(const int32_t *q15, const int32_t *f, int nf, int32_t bx, i
     const int32_t q1 = fx_rshr32_lim(q15[1], 1);
     const int32_t q2 = fx_rshr32_lim(q15[2], 1);
     const int32_t q3 = fx_rshr32_lim(q15[3], 1);
-    if (!fx_block15(f, g, nf)) {
-        s[0] = 0;
-        s[1] = 0;
-        s[2] = 0;
-        s[3] = 0;
-        return;
-    }
+    (void)fx_block15(f, g, nf); /* f == 0: g zeroed, so s == 0 below */
     s[0] = fx_asr32(-q2 * g[0], 4) + fx_asr32(q1 * g[1], 4);
     s[1] = fx_asr32(q3 * g[0], 4) + fx_asr32(q0 * g[1], 4) - fx_asr32(q1 * g[2], 3);
     s[2] = fx_asr32(-q0 * g[0], 4) + fx_asr32(q3 * g[1], 4) - fx_asr32(q2 * g[2], 3);
@@ -357,7 +362,7 @@ static imuq_status_t imu_correct(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, u
     gravity_residual(q, a, f);
     gradient(q, f, 3, 0, 0, s);
     (void)fx_unit15(s, sh, 4); /* s == 0 (at the optimum): no correction */
-    return integrate(self, g, dt, sh, flags);
+    return integrate(self, g, dt, q, sh, flags);
 }
 
 imuq_status_t imuq_madgwick_update_imu_q30(imuq_madgwick_q30_t *self, imuq_vec3_q25_t gyr,
@@ -462,7 +467,7 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
     f[5] = fx_rshr32_lim(bx * 2 * (q0q2 + q1q3) + bz * (0x8000 - 2 * (q1q1 + q2q2)), 15) - m[2];
     gradient(q, f, 6, bx, bz, s);
     (void)fx_unit15(s, sh, 4);
-    return integrate(self, gyr, dt, sh, IMUQ_MADGWICK_FLAG_INITIALISED);
+    return integrate(self, gyr, dt, q, sh, IMUQ_MADGWICK_FLAG_INITIALISED);
 }
 
 imuq_quat_q30_t imuq_madgwick_get_quat_q30(const imuq_madgwick_q30_t *self)

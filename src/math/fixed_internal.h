@@ -190,6 +190,30 @@ static inline int32_t fx_sat32(int64_t x)
     return x > INT32_MAX ? INT32_MAX : (x < INT32_MIN ? INT32_MIN : (int32_t)x);
 }
 
+/* a + b and a - b saturated to int32, in 32-bit arithmetic (the same results as fx_sat32 of
+ * the 64-bit sum, without 64-bit compares: much smaller code on the M0). */
+static inline int32_t fx_add_sat32(int32_t a, int32_t b)
+{
+    if (b > 0 && a > INT32_MAX - b) {
+        return INT32_MAX;
+    }
+    if (b < 0 && a < INT32_MIN - b) {
+        return INT32_MIN;
+    }
+    return a + b;
+}
+
+static inline int32_t fx_sub_sat32(int32_t a, int32_t b)
+{
+    if (b < 0 && a > INT32_MAX + b) {
+        return INT32_MAX;
+    }
+    if (b > 0 && a < INT32_MIN + b) {
+        return INT32_MIN;
+    }
+    return a - b;
+}
+
 /* x * 2^n for |x * 2^n| < 2^63 and n <= 62 (signed left shift without UB; the power of two
  * is formed unsigned, MISRA 10.1). */
 static inline int64_t fx_shl64(int64_t x, unsigned n)
@@ -738,46 +762,10 @@ static FX_UNUSED uint32_t fx_rsqrt_norm(uint32_t x)
 }
 
 /* Exponent step of fx_block15: the sh for which m / 2^sh lies in [2^14, 2^15), for
- * 1 <= m < 2^31. Binary steps: m down to [2^14, 2^15), or m up to it. */
+ * 1 <= m < 2^31: 17 - clz(m) (m = 2^14 has 17 leading zeros). */
 static inline int fx_block15_shift(uint32_t m)
 {
-    int sh = 0;
-    if (m >= 0x800000u) {
-        m >>= 8;
-        sh += 8;
-    }
-    if (m >= 0x80000u) {
-        m >>= 4;
-        sh += 4;
-    }
-    if (m >= 0x20000u) {
-        m >>= 2;
-        sh += 2;
-    }
-    if (m >= 0x10000u) {
-        m >>= 1;
-        sh += 1;
-    }
-    if (m >= 0x8000u) {
-        sh += 1;
-    } else {
-        if (m < 0x80u) {
-            m <<= 8;
-            sh -= 8;
-        }
-        if (m < 0x800u) {
-            m <<= 4;
-            sh -= 4;
-        }
-        if (m < 0x2000u) {
-            m <<= 2;
-            sh -= 2;
-        }
-        if (m < 0x4000u) {
-            sh -= 1;
-        }
-    }
-    return sh;
+    return 17 - (int)fx_clz32(m);
 }
 
 /* Block shift: w_i = round(v_i / 2^sh) with a common sh chosen so that max |w_i| lies in
@@ -824,19 +812,18 @@ static FX_UNUSED bool fx_unit15(const int32_t *v, int32_t *out, int n)
 {
     int32_t w[4];
     uint32_t n2 = 0u;
-    uint32_t r;
+    uint32_t r = 0u;
     int i;
-    if (!fx_block15(v, w, n)) {
-        for (i = 0; i < n; ++i) {
-            out[i] = 0;
-        }
-        return false;
-    }
+    /* a zero vector leaves w zeroed and r = 0, so the last loop writes the zero output (one
+     * loop for both cases: a separate zeroing loop would become a memset call) */
+    const bool ok = fx_block15(v, w, n);
     for (i = 0; i < n; ++i) {
         n2 += (uint32_t)w[i] * (uint32_t)w[i];
     }
     /* n2 in [2^28, 4 2^30): scale into [2^30, 2^32) */
-    if (n2 < 0x40000000u) {
+    if (!ok) {
+        /* r stays 0 */
+    } else if (n2 < 0x40000000u) {
         r = fx_rsqrt_norm(n2 << 2) << 1; /* 2^31 / sqrt(n2) */
     } else {
         r = fx_rsqrt_norm(n2);
@@ -845,7 +832,7 @@ static FX_UNUSED bool fx_unit15(const int32_t *v, int32_t *out, int n)
     for (i = 0; i < n; ++i) {
         out[i] = fx_rshr32_lim(w[i] * (int32_t)(r >> 1), 15);
     }
-    return true;
+    return ok;
 }
 
 /* sqrt(x) for x in [2^14, 2^32) (Q2n in, Qn out), within 2^-14 relative plus the final rounding
