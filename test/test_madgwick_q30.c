@@ -229,6 +229,47 @@ static void test_firstSample_MatchesTheFloatFilter(void)
     }
 }
 
+/* The integer start-up in the directions where a half-angle formula degenerates (upside down,
+ * acc along +-x and +-y, the field's horizontal part due south) and a field along acc (IMU
+ * start, IMU_ONLY): the float filter's orientation and flags, MARG and IMU. */
+static void test_firstSample_DegenerateDirections_MatchTheFloatFilter(void)
+{
+    static const double dirs[][3] = {{0, 0, 9.8}, {0, 0, -9.8}, {9.8, 0, 0}, {-9.8, 0, 0}, {0, 9.8, 0},
+                                     {0, -9.8, 0}, {0, 1e-4, -9.8}, {0.3, -0.4, -9.7}};
+    static const double fields[][3] = {{20, 0, -40}, {-20, 0, -40}, {0, 30, 10}, {5, -30, 2}};
+    int i, j, mode;
+    for (mode = 0; mode < 2; ++mode) {
+        for (i = 0; i < (int)(sizeof dirs / sizeof dirs[0]); ++i) {
+            for (j = 0; j < 5; ++j) {
+                /* j == 4: the field along acc */
+                const double *m = (j < 4) ? fields[j] : dirs[i];
+                imuq_madgwick_f32_t f;
+                imuq_madgwick_q30_t x = make_q30(0.1f);
+                const imuq_vec3_f32_t af = v3(dirs[i][0], dirs[i][1], dirs[i][2]);
+                const imuq_vec3_f32_t mf = v3(m[0], m[1], m[2]);
+                double e;
+                TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_f32(&f, &imuq_madgwick_default_config_f32));
+                if (mode == 0) {
+                    (void)imuq_madgwick_update_marg_f32(&f, v3(0, 0, 0), af, mf, 0.01f);
+                    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_marg_q30(&x, (imuq_vec3_q25_t){0, 0, 0},
+                                                                                 imuq_vec3_q16_from_f32(af),
+                                                                                 imuq_vec3_q16_from_f32(mf), 42950000u));
+                } else {
+                    (void)imuq_madgwick_update_imu_f32(&f, v3(0, 0, 0), af, 0.01f);
+                    TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_update_imu_q30(&x, (imuq_vec3_q25_t){0, 0, 0},
+                                                                                imuq_vec3_q16_from_f32(af), 42950000u));
+                }
+                TEST_ASSERT_EQUAL_HEX(imuq_madgwick_get_flags_f32(&f), imuq_madgwick_get_flags_q30(&x));
+                e = angle_q30_f32(imuq_madgwick_get_quat_q30(&x), imuq_madgwick_get_quat_f32(&f));
+                TEST_ASSERT_TRUE(e < 2e-4);
+                if (mode == 1) {
+                    break; /* no field in IMU mode */
+                }
+            }
+        }
+    }
+}
+
 /* A large gyro-only step (|w| dt / 2 up to 0.35 rad: |n|^2 - 1 beyond the series' 2^-7, so
  * the 1/|n| prescale runs before the series) lands where the double-precision first-order step
  * n = q + q (x) (0, w dt / 2), q' = n / |n| does: direction within 1e-7 rad, |q'| = 1. */
@@ -550,6 +591,7 @@ int main(void)
     RUN_TEST(test_agreement_Marg_FixedWithinTenthDegreeOfFloat);
     RUN_TEST(test_agreement_Imu_FixedWithinTenthDegreeOfFloat);
     RUN_TEST(test_firstSample_MatchesTheFloatFilter);
+    RUN_TEST(test_firstSample_DegenerateDirections_MatchTheFloatFilter);
     RUN_TEST(test_integrate_LargeStep_PrescaleKeepsTheDirection);
     RUN_TEST(test_badInput_BadDtOrOutOfRangeComponent_RejectedStateUnchanged);
     RUN_TEST(test_badInput_ZeroAcceleration_GyroOnlyAndZeroMag_ImuOnly);

@@ -139,8 +139,20 @@ static bool gain_in_range(float g)
 
 static void restart(imuq_madgwick_f32_t *self)
 {
-    /* the identity in the configured frame: q_NWU = c* */
-    store_quat(self, imuq_quat_conj_f32(frame_from_nwu(self->earth)));
+    /* the identity in the configured frame: q_NWU = c* (frame_c), written out */
+    self->q[0] = 1.0f;
+    self->q[1] = 0.0f;
+    self->q[2] = 0.0f;
+    self->q[3] = 0.0f;
+    if (self->earth == (uint8_t)IMUQ_EARTH_ENU) {
+        self->q[0] = SQRT_HALF_F;
+        self->q[3] = -SQRT_HALF_F;
+    } else if (self->earth == (uint8_t)IMUQ_EARTH_NED) {
+        self->q[0] = 0.0f;
+        self->q[1] = -1.0f;
+    } else {
+        /* NWU: the identity */
+    }
     self->bias[0] = 0.0f;
     self->bias[1] = 0.0f;
     self->bias[2] = 0.0f;
@@ -438,6 +450,8 @@ static void first_sample(imuq_madgwick_f32_t *self, const float am[6], uint8_t u
     float sr;
     float cp;
     float sp;
+    float zc = 1.0f;
+    float zs = 0.0f;
     float q0;
     float q1;
     float q2;
@@ -450,38 +464,29 @@ static void first_sample(imuq_madgwick_f32_t *self, const float am[6], uint8_t u
     q2 = sp * cr;
     q3 = -sp * sr;
     if (use_mag) {
-        /* h = q m q* (horizontal part only): t = 2 v x m, h = m + q0 t + v x t, v = (q1, q2, q3) */
-        const float tx = 2.0f * (q2 * mz - q3 * my);
-        const float ty = 2.0f * (q3 * mx - q1 * mz);
-        const float tz = 2.0f * (q1 * my - q2 * mx);
-        const float hx = FMA(q0, tx, mx) + (q2 * tz - q3 * ty);
-        const float hy = FMA(q0, ty, my) + (q3 * tx - q1 * tz);
+        /* h = Ry(pitch) Rx(roll) m (horizontal part): Rx m = (m_x, c m_y - s m_z,
+         * s m_y + c m_z) with the full roll (c, s) = (cr^2 - sr^2, 2 cr sr), then
+         * h_x = cos p m_x + sin p t with (cos p, sin p) = (ryz, -u_x) */
+        const float c = FMA(cr, cr, -sr * sr);
+        const float s = 2.0f * cr * sr;
+        const float hy = FMA(c, my, -s * mz);
+        const float t = FMA(s, my, c * mz);
+        const float hx = FMA(ryz, mx, -ux * t);
         const float hxy = FMA(hy, hy, hx * hx);
         const float m2 = FMA(mz, mz, FMA(my, my, mx * mx));
         if (f32_bits(hxy) > f32_bits(MAG_HORIZ_SQ_MIN * m2) && f32_bits(m2) > BITS_NORM_SQ_MIN) {
-            /* turn about up by -heading, heading = atan2(h_y, h_x): qz = (c, 0, 0, s) */
-            const float w0 = q0;
-            const float w1 = q1;
-            const float w2 = q2;
-            const float w3 = q3;
-            float c;
-            float s;
-            half_angle(hx, -hy, IMUQ_SQRTF(hxy), &c, &s);
-            q0 = c * w0 - s * w3;
-            q1 = c * w1 - s * w2;
-            q2 = c * w2 + s * w1;
-            q3 = c * w3 + s * w0;
+            /* turn about up by -heading, heading = atan2(h_y, h_x) */
+            half_angle(hx, -hy, IMUQ_SQRTF(hxy), &zc, &zs);
         } else {
             flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
         }
     }
-    {
-        const float rn = 1.0f / IMUQ_SQRTF(FMA(q3, q3, FMA(q2, q2, FMA(q1, q1, q0 * q0))));
-        self->q[0] = q0 * rn;
-        self->q[1] = q1 * rn;
-        self->q[2] = q2 * rn;
-        self->q[3] = q3 * rn;
-    }
+    /* q = qz (x) q with qz = (zc, 0, 0, zs) (the identity without a heading); a product of
+     * unit quaternions: unit to the float rounding, like any normalised q */
+    self->q[0] = FMA(zc, q0, -zs * q3);
+    self->q[1] = FMA(zc, q1, -zs * q2);
+    self->q[2] = FMA(zc, q2, zs * q1);
+    self->q[3] = FMA(zc, q3, zs * q0);
     self->flags = flags;
 }
 
@@ -606,12 +611,38 @@ imuq_status_t imuq_madgwick_update_marg_f32(imuq_madgwick_f32_t *self, imuq_vec3
                        mag.y, mag.z, dt_s, true);
 }
 
+/* c (x) q for the frame's c (frame_c), written out: the same operations as
+ * imuq_quat_mul_f32 without its products by 0 and 1 (the same results), in less code. */
+static imuq_quat_f32_t to_frame(uint8_t earth, imuq_quat_f32_t q)
+{
+    imuq_quat_f32_t r = q; /* NWU: the identity */
+    if (earth == (uint8_t)IMUQ_EARTH_ENU) {
+        const float w = SQRT_HALF_F * q.w;
+        const float x = SQRT_HALF_F * q.x;
+        const float y = SQRT_HALF_F * q.y;
+        const float z = SQRT_HALF_F * q.z;
+        r.w = w - z;
+        r.x = x - y;
+        r.y = y + x;
+        r.z = z + w;
+    } else if (earth == (uint8_t)IMUQ_EARTH_NED) {
+        r.w = -q.x;
+        r.x = q.w;
+        r.y = -q.z;
+        r.z = q.y;
+    } else {
+        /* NWU */
+    }
+    return r;
+}
+
 imuq_quat_f32_t imuq_madgwick_get_quat_f32(const imuq_madgwick_f32_t *self)
 {
-    if (self == NULL || !is_ready(self)) {
-        return imuq_quat_identity_f32();
+    imuq_quat_f32_t q = {1.0f, 0.0f, 0.0f, 0.0f}; /* the identity (inline: no library call) */
+    if (self != NULL && is_ready(self)) {
+        q = to_frame(self->earth, nwu_quat(self));
     }
-    return imuq_quat_mul_f32(frame_from_nwu(self->earth), nwu_quat(self));
+    return q;
 }
 
 imuq_vec3_f32_t imuq_madgwick_get_bias_f32(const imuq_madgwick_f32_t *self)

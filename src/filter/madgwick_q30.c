@@ -42,10 +42,25 @@ static inline bool in_limit(int32_t x)
 }
 
 /* ---- state helpers (frame, quaternion access: madgwick_q30_internal.h) ------------------ */
+static void first_sample(imuq_madgwick_q30_t *self, const int32_t *a15, const int32_t *m15,
+                         uint8_t use_mag);
+
 static void restart(imuq_madgwick_q30_t *self)
 {
-    /* the identity in the configured frame: q_NWU = c* */
-    store_quat(self, imuq_quat_conj_q30(frame_from_nwu(self->earth)));
+    /* the identity in the configured frame: q_NWU = c* (frame_from_nwu), written out */
+    self->q[0] = IMUQ_Q30_ONE;
+    self->q[1] = 0;
+    self->q[2] = 0;
+    self->q[3] = 0;
+    if (self->earth == (uint8_t)IMUQ_EARTH_ENU) {
+        self->q[0] = SQRT_HALF_Q30;
+        self->q[3] = -SQRT_HALF_Q30;
+    } else if (self->earth == (uint8_t)IMUQ_EARTH_NED) {
+        self->q[0] = 0;
+        self->q[1] = -IMUQ_Q30_ONE;
+    } else {
+        /* NWU: the identity */
+    }
     self->bias[0] = 0;
     self->bias[1] = 0;
     self->bias[2] = 0;
@@ -77,8 +92,7 @@ imuq_status_t imuq_madgwick_init_q30(imuq_madgwick_q30_t *self,
     self->gyro_lsb_q37 = cfg->gyro_lsb_q37;
     self->earth = (uint8_t)cfg->earth;
     self->start = (uint8_t)cfg->start;
-    self->startup = (cfg->start == IMUQ_MADGWICK_START_FIRST_SAMPLE) ? imuq_madgwick_first_sample_q30
-                                                                     : NULL;
+    self->startup = (cfg->start == IMUQ_MADGWICK_START_FIRST_SAMPLE) ? first_sample : NULL;
     restart(self);
     self->ready = READY_MARK;
     return IMUQ_OK;
@@ -257,6 +271,78 @@ static imuq_status_t integrate(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, uin
     return IMUQ_OK;
 }
 
+/* (cos t/2, sin t/2) in Q15 of the angle t with len (cos t, sin t) = (c, s) (Q15): the
+ * direction of (len + c, s) or, when c < 0, of (s, len - c) (the same rotation), so no
+ * vanishing pair is normalised; len = 0 gives the angle 0. */
+static void half_angle15(int32_t c, int32_t s, int32_t len, int32_t *h)
+{
+    int32_t v[2];
+    v[0] = (c < 0) ? s : len + c;
+    v[1] = (c < 0) ? len - c : s;
+    if (!fx_unit15(v, h, 2)) {
+        h[0] = 0x8000;
+    }
+}
+
+/* The first valid sample (a15, m15: Q15 unit vectors; use_mag 0 for IMU), in closed form as
+ * the float filter's first_sample (no trigonometry): the tilt q = qy(pitch) (x) qx(roll)
+ * (yaw 0; roll = atan2(a_y, a_z), pitch = atan2(-a_x, |(a_y, a_z)|)), then, with a field
+ * that has a horizontal part, a turn about up by minus the heading of h = Ry Rx m. Q15
+ * pieces (the start-up needs no more), q renormalised to Q1.30 by normalise(). Called
+ * through self->startup (init sets it for START_FIRST_SAMPLE): the updates do not reference
+ * it, so a firmware links it only through init. */
+static void first_sample(imuq_madgwick_q30_t *self, const int32_t *a15, const int32_t *m15,
+                         uint8_t use_mag)
+{
+    const imuq_vec3_q25_t still = {0, 0, 0};
+    uint32_t flags = IMUQ_MADGWICK_FLAG_INITIALISED;
+    int32_t r[2];
+    int32_t hr[2];
+    int32_t hp[2];
+    int32_t q[4];
+    int32_t z[2] = {0x8000, 0};
+    int32_t ryz;
+    /* full roll angle (cos, sin) = unit (a_z, a_y), (1, 0) when a is along x; then
+     * |(a_y, a_z)| = (a_z, a_y) . r (cos pitch, Q15; each a unit pair dotted: <= 2^30) */
+    r[0] = a15[2];
+    r[1] = a15[1];
+    if (!fx_unit15(r, r, 2)) {
+        r[0] = 0x8000;
+    }
+    ryz = fx_rshr32_lim(a15[2] * r[0] + a15[1] * r[1], 15);
+    half_angle15(r[0], r[1], 0x8000, hr);
+    half_angle15(ryz, -a15[0], 0x8000, hp);
+    q[0] = fx_mul_rshr32(hp[0], hr[0], 15u);
+    q[1] = fx_mul_rshr32(hp[0], hr[1], 15u);
+    q[2] = fx_mul_rshr32(hp[1], hr[0], 15u);
+    q[3] = -fx_mul_rshr32(hp[1], hr[1], 15u);
+    if (use_mag != 0u) {
+        int32_t h[2];
+        int32_t t;
+        /* Rx m = (m_x, c m_y - s m_z, s m_y + c m_z), then Ry: h_x = cos p m_x + sin p t;
+         * each a unit pair dotted with a part of the unit m: <= 2^30 */
+        h[1] = fx_rshr32_lim(r[0] * m15[1] - r[1] * m15[2], 15);
+        t = fx_rshr32_lim(r[1] * m15[1] + r[0] * m15[2], 15);
+        h[0] = fx_rshr32_lim(ryz * m15[0] - a15[0] * t, 15);
+        if ((uint32_t)(h[0] * h[0]) + (uint32_t)(h[1] * h[1]) > (uint32_t)MAG_HORIZ_SQ_MIN_Q30) {
+            /* half of -heading from the unit (h_x, h_y) */
+            int32_t u[2];
+            (void)fx_unit15(h, u, 2);
+            half_angle15(u[0], -u[1], 0x8000, z);
+        } else {
+            flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
+        }
+    }
+    /* q = qz (x) q with qz = (z_0, 0, 0, z_1) (the identity (2^15, 0) without a heading): Q30,
+     * a unit pair dotted with a pair of q's components: <= 2^30 */
+    self->q[0] = z[0] * q[0] - z[1] * q[3];
+    self->q[1] = z[0] * q[1] - z[1] * q[2];
+    self->q[2] = z[0] * q[2] + z[1] * q[1];
+    self->q[3] = z[0] * q[3] + z[1] * q[0];
+    /* |q| = 1 within ~2^-13: renormalised and committed by a step without rotation */
+    (void)integrate(self, still, 0u, NULL, NULL, flags);
+}
+
 /* Validates dt and acc (and mag when given); returns 1 to go on, 0 when the sample was fully
  * handled (rejected, gyro-only or start-up), with *st set. a15/m15 receive the directions. */
 static int prologue(imuq_madgwick_q30_t *self, imuq_vec3_q25_t g, imuq_vec3_q16_t acc,
@@ -369,7 +455,7 @@ imuq_status_t imuq_madgwick_update_imu_q30(imuq_madgwick_q30_t *self, imuq_vec3_
                                            imuq_vec3_q16_t acc, imuq_dt_q32_t dt)
 {
     int32_t a[3];
-    int32_t m[3] = {0, 0, 0};
+    int32_t m[3]; /* not read without a field (use_mag 0) */
     int32_t q[4];
     bool mag_ok;
     imuq_status_t st;
@@ -470,12 +556,42 @@ imuq_status_t imuq_madgwick_update_marg_q30(imuq_madgwick_q30_t *self, imuq_vec3
     return integrate(self, gyr, dt, q, sh, IMUQ_MADGWICK_FLAG_INITIALISED);
 }
 
+/* sqrt(1/2) d in Q1.30, d = a + b or a - b of two components of a unit q (|d| <= sqrt(2)
+ * 2^30 + a few LSB: fits int32), rounded */
+static int32_t half_sum_q30(int32_t d)
+{
+    return (int32_t)fx_rshr64_lim(fx_mul64_su_inl(d, (uint32_t)SQRT_HALF_Q30), 30u);
+}
+
+/* c (x) q for the frame's c (frame_from_nwu), written out: imuq_quat_mul_q30 without its
+ * products by 0 and 2^30 (ENU: sqrt(1/2) times a sum, within 1 LSB of the general product),
+ * in less code. */
+static imuq_quat_q30_t to_frame(uint8_t earth, imuq_quat_q30_t q)
+{
+    imuq_quat_q30_t r = q; /* NWU: the identity */
+    if (earth == (uint8_t)IMUQ_EARTH_ENU) {
+        r.w = half_sum_q30(q.w - q.z);
+        r.x = half_sum_q30(q.x - q.y);
+        r.y = half_sum_q30(q.y + q.x);
+        r.z = half_sum_q30(q.z + q.w);
+    } else if (earth == (uint8_t)IMUQ_EARTH_NED) {
+        r.w = -q.x; /* |q_i| <= 2^30 + a few LSB: no overflow */
+        r.x = q.w;
+        r.y = -q.z;
+        r.z = q.y;
+    } else {
+        /* NWU */
+    }
+    return r;
+}
+
 imuq_quat_q30_t imuq_madgwick_get_quat_q30(const imuq_madgwick_q30_t *self)
 {
-    if (self == NULL || !is_ready(self)) {
-        return imuq_quat_identity_q30();
+    imuq_quat_q30_t q = {IMUQ_Q30_ONE, 0, 0, 0}; /* the identity (inline: no library call) */
+    if (self != NULL && is_ready(self)) {
+        q = to_frame(self->earth, nwu_quat(self));
     }
-    return imuq_quat_mul_q30(frame_from_nwu(self->earth), nwu_quat(self));
+    return q;
 }
 
 imuq_vec3_q25_t imuq_madgwick_get_bias_q30(const imuq_madgwick_q30_t *self)

@@ -55,9 +55,4 @@ static inline bool is_ready(const imuq_madgwick_q30_t *self)
     return self->ready == READY_MARK;
 }
 
-/* First valid sample (madgwick_q30_util.c): a15, m15 Q15 unit vectors; use_mag false for IMU.
- * Sets the quaternion and the flags. */
-void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a15,
-                                    const int32_t *m15, uint8_t use_mag);
-
 #endif /* IMUQ_INTERNAL_MADGWICK_Q30_H */

@@ -1,5 +1,5 @@
 /* Madgwick filter, integer-only fixed point: the rarely used part of the API (see
- * madgwick_q30.c for init and the update path): start-up from the first sample,
+ * madgwick_q30.c for init, the update path and the start-up from the first sample):
  * set_quat, the residual, the raw-count updates, Euler, gravity and linear acceleration. A separate
  * object, so that an application links only what it calls. No float, no division. */
 #include <stddef.h>
@@ -26,44 +26,6 @@ imuq_status_t imuq_madgwick_set_quat_q30(imuq_madgwick_q30_t *self, imuq_quat_q3
     store_quat(self, n);
     self->flags |= IMUQ_MADGWICK_FLAG_INITIALISED;
     return IMUQ_OK;
-}
-
-/* First valid sample (as the float filter: imuq_quat_from_gravity_f32 with yaw 0, then the
- * heading from the magnetometer). a15, m15: Q15 unit vectors; use_mag 0 for IMU. Called
- * through self->startup (init sets it for START_FIRST_SAMPLE): the updates do not reference
- * it, so a firmware links it only through init. */
-void imuq_madgwick_first_sample_q30(imuq_madgwick_q30_t *self, const int32_t *a15,
-                                    const int32_t *m15, uint8_t use_mag)
-{
-    imuq_euler_q29_t e;
-    imuq_quat_q30_t qt;
-    uint32_t flags = IMUQ_MADGWICK_FLAG_INITIALISED;
-    const uint32_t yz = (uint32_t)a15[1] * (uint32_t)a15[1] + (uint32_t)a15[2] * (uint32_t)a15[2]; /* Q30 */
-    e.yaw = 0;
-    e.roll = imuq_atan2_q29(a15[1], a15[2]);
-    e.pitch = imuq_atan2_q29(-a15[0], (int32_t)imuq_isqrt_u32(yz));
-    qt = imuq_quat_from_euler_q30(e);
-    if (use_mag != 0u) {
-        imuq_vec3_q30_t m;
-        imuq_vec3_q30_t h;
-        m.x = m15[0] * 32768; /* Q15 -> Q30 (|m15| <= 2^15) */
-        m.y = m15[1] * 32768;
-        m.z = m15[2] * 32768;
-        h = imuq_quat_rotate_q30(qt, m);
-        if (imuq_mul_q30(h.x, h.x) + imuq_mul_q30(h.y, h.y) > MAG_HORIZ_SQ_MIN_Q30) {
-            imuq_quat_q30_t qz;
-            /* rotate about up by -heading: half angle -atan2(h_y, h_x) / 2 */
-            const imuq_angle_q29_t half = -fx_asr32(imuq_atan2_q29(h.y, h.x), 1);
-            imuq_sincos_q30(half, &qz.z, &qz.w);
-            qz.x = 0;
-            qz.y = 0;
-            (void)imuq_quat_normalize_q30(imuq_quat_mul_q30(qz, qt), &qt);
-        } else {
-            flags |= IMUQ_MADGWICK_FLAG_IMU_ONLY;
-        }
-    }
-    store_quat(self, qt);
-    self->flags = flags;
 }
 
 /* raw counts * gyro_lsb_q37 -> Q6.25 rad/s (>> 12), saturating */
