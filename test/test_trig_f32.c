@@ -109,6 +109,46 @@ static void test_sinCos_SpecialValues_FollowC99(void)
     TEST_ASSERT_FLOAT_WITHIN(0.0, imuq_cosf(2.5f), imuq_cosf(-2.5f));  /* even */
 }
 
+/* imuq_sincosf_small: bit for bit imuq_sinf and imuq_cosf up to |x| = 65536 (a sweep of
+ * every quadrant and scale, both signs, the quadrant boundaries); beyond, finite and near the
+ * unit circle; |x| > 2^30 gives (0, 1); NaN and +-Inf give NaN. */
+static void test_sincosSmall_EqualsSinAndCosWhereExactAndStaysFinite(void)
+{
+    static const float big[] = {65537.0f, 1e6f, 4e6f, 12345678.0f, 1e9f};
+    uint32_t u = 1u;
+    int i;
+    float s, c;
+    for (i = 0; i < 200000; ++i) {
+        float x;
+        u = u * 1664525u + 1013904223u;
+        x = from_bits(0x30000000u + (u >> 4) % (bits(65536.0f) - 0x30000000u));
+        x = ((u & 1u) != 0u) ? -x : x;
+        if (i < 64) {
+            x = (float)i * 0.785398163f; /* near the quadrant boundaries k pi/4 */
+        }
+        imuq_sincosf_small(x, &s, &c);
+        TEST_ASSERT_EQUAL_HEX(bits(imuq_sinf(x)), bits(s));
+        TEST_ASSERT_EQUAL_HEX(bits(imuq_cosf(x)), bits(c));
+    }
+    imuq_sincosf_small(65536.0f, &s, &c);
+    TEST_ASSERT_EQUAL_HEX(bits(imuq_sinf(65536.0f)), bits(s));
+    TEST_ASSERT_EQUAL_HEX(bits(imuq_cosf(65536.0f)), bits(c));
+    imuq_sincosf_small(-0.0f, &s, &c);
+    TEST_ASSERT_EQUAL_HEX(0x80000000u, bits(s));
+    TEST_ASSERT_EQUAL_HEX(bits(1.0f), bits(c));
+    for (i = 0; i < N_OF(big); ++i) {
+        imuq_sincosf_small(big[i], &s, &c);
+        TEST_ASSERT_FLOAT_WITHIN(1e-6, 1.0, (double)s * (double)s + (double)c * (double)c);
+    }
+    imuq_sincosf_small(3e30f, &s, &c);
+    TEST_ASSERT_EQUAL_HEX(0u, bits(s));
+    TEST_ASSERT_EQUAL_HEX(bits(1.0f), bits(c));
+    imuq_sincosf_small(NAN, &s, &c);
+    TEST_ASSERT_TRUE(isnan(s) && isnan(c));
+    imuq_sincosf_small(-INFINITY, &s, &c);
+    TEST_ASSERT_TRUE(isnan(s) && isnan(c));
+}
+
 static void test_atan2_AllQuadrantsAndScales_Within2p5Ulp(void)
 {
     int i;
@@ -250,6 +290,7 @@ int main(void)
     RUN_TEST(test_sinCos_LargeArguments_Within3UlpOr12e8);
     RUN_TEST(test_sinCos_HugeFiniteArguments_StayOnUnitCircle);
     RUN_TEST(test_sinCos_SpecialValues_FollowC99);
+    RUN_TEST(test_sincosSmall_EqualsSinAndCosWhereExactAndStaysFinite);
     RUN_TEST(test_atan2_AllQuadrantsAndScales_Within2p5Ulp);
     RUN_TEST(test_atan2_ZerosAndInfinities_FollowC99);
     RUN_TEST(test_asinAcos_UnitInterval_Within3Ulp);

@@ -93,7 +93,14 @@ static inline void lp2_gains(float half_wc, float dt, float *k_e, float *k_p)
     const float x = half_wc * dt;
     /* C = tan(x): x < 0.1 rad at any sane rate (tau >= 20 dt); the series' next term,
      * 2x^5/15, is below 1.4e-5 of x there */
-    const float cc = x < 0.1f ? x * FMA(x * x, 1.0f / 3.0f, 1.0f) : IMUQ_SINF(x) / IMUQ_COSF(x);
+    float cc = x * FMA(x * x, 1.0f / 3.0f, 1.0f);
+    if (!(x < 0.1f)) {
+        /* x = half_wc dt <= 141 (tau >= 0.05 s, dt <= 10 s): the short reduction is exact */
+        float sn;
+        float cs;
+        imuq_sincosf_small(x, &sn, &cs);
+        cc = sn / cs;
+    }
     const float inv_d = 1.0f / FMA(cc, cc, FMA(SQRT2_F, cc, 1.0f));
     *k_e = cc * cc * inv_d;
     *k_p = FMA(2.0f * SQRT2_F, cc, 2.0f * cc * cc) * inv_d;
@@ -954,8 +961,8 @@ static imuq_quat_f32_t frame_rot(uint8_t earth)
 /* Estimate in ENU. */
 static imuq_quat_f32_t quat_enu(const imuq_robust_f32_t *s)
 {
-    const float h = 0.5f * s->delta;
-    const imuq_quat_f32_t qz = {IMUQ_COSF(h), 0.0f, 0.0f, IMUQ_SINF(h)};
+    imuq_quat_f32_t qz = {1.0f, 0.0f, 0.0f, 0.0f};
+    imuq_sincosf_small(0.5f * s->delta, &qz.z, &qz.w); /* |delta| <= pi */
     return imuq_f32_qnormalise(imuq_f32_qmul(qz, imuq_f32_qmul(s->qa, s->qg)));
 }
 

@@ -112,8 +112,10 @@ static inline void imuq_f32_qrotate3(imuq_quat_f32_t q, const float v[3], float 
 }
 
 /* exp((0, h)) for a half rotation vector h: (cos |h|, sin |h| h / |h|). Below |h|^2 = 0.01
- * (0.1 rad) the series, whose truncation error there is below 3e-13; above, IMUQ_COSF and
- * IMUQ_SINF. The exact exponential map of the strapdown integration. */
+ * (0.1 rad) the series, whose truncation error there is below 3e-13; above,
+ * imuq_sincosf_small (imuq_cosf and imuq_sinf up to |h| = 65536; a step beyond is
+ * physically impossible and stays finite). The exact exponential map of the strapdown
+ * integration. */
 static inline imuq_quat_f32_t imuq_f32_exp_half(float hx, float hy, float hz)
 {
     const float p2 = IMUQ_FMAF(hz, hz, IMUQ_FMAF(hy, hy, hx * hx));
@@ -125,8 +127,9 @@ static inline imuq_quat_f32_t imuq_f32_exp_half(float hx, float hy, float hz)
                        1.0f);
     } else {
         const float p = IMUQ_SQRTF(p2);
-        cs = IMUQ_COSF(p);
-        sc = IMUQ_SINF(p) / p;
+        float sn;
+        imuq_sincosf_small(p, &sn, &cs);
+        sc = sn / p;
     }
     return quat_make(cs, sc * hx, sc * hy, sc * hz);
 }

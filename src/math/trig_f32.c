@@ -38,6 +38,7 @@ static float from_bits(uint32_t u)
 #define P3 1.2665987014770508e-6f
 #define P4 9.920935796805404e-10f
 #define SIN_COS_ACCURATE_MAX 65536.0f /* beyond: reduce_large */
+#define SINCOS_SMALL_MAX 1073741824.0f /* imuq_sincosf_small: kf < 2^30 fits uint32 */
 
 /* sin r and cos r for |r| <= pi/4 (plus rounding): Cephes sinf.c / cosf.c polynomials. */
 static float sin_poly(float r)
@@ -145,6 +146,56 @@ float imuq_sinf(float x)
 float imuq_cosf(float x)
 {
     return sin_cos(x, 1u);
+}
+
+/* Both at once with the short reduction only (no Payne-Hanek table: the filters' angles are
+ * bounded, and a firmware then links ~400 bytes less; see trig_f32.h). */
+void imuq_sincosf_small(float x, float *s, float *c)
+{
+    const uint32_t sign = bits_of(x) & SIGN_BIT;
+    float ax = IMUQ_FABSF(x);
+    float r;
+    float sv;
+    float cv;
+    float t;
+    uint32_t quadrant;
+    if (!IMUQ_ISFINITE(x)) {
+        *s = x - x; /* NaN for NaN and +-Inf */
+        *c = *s;
+        return;
+    }
+    if (ax > SINCOS_SMALL_MAX) {
+        ax = 0.0f; /* outside the documented domain: taken as 0 */
+    } else if (ax > SIN_COS_ACCURATE_MAX) {
+        /* a whole number of turns off, in float (inexact: a point on the circle, not the
+         * sine of x), then the short reduction of a small argument */
+        const float turns = (float)(uint32_t)(ax * 0.159154943f);
+        ax = FMA(-turns, 6.28318548f, ax);
+        if (ax < 0.0f) {
+            ax = 0.0f;
+        }
+    } else {
+        /* the exact short reduction below */
+    }
+    {
+        /* as sin_cos for ax <= 65536 (the same operations: the same results) */
+        const float kf = (float)(uint32_t)FMA(ax, TWO_OVER_PI, 0.5f);
+        r = FMA(-kf, P4, FMA(-kf, P3, FMA(-kf, P2, FMA(-kf, P1, ax))));
+        quadrant = (uint32_t)kf & 3u;
+    }
+    sv = sin_poly(r);
+    cv = cos_poly(r);
+    if ((quadrant & 1u) != 0u) { /* sin(r + pi/2) = cos r, cos(r + pi/2) = -sin r */
+        t = sv;
+        sv = cv;
+        cv = -t;
+    }
+    if ((quadrant & 2u) != 0u) {
+        sv = -sv;
+        cv = -cv;
+    }
+    *s = (sign != 0u) ? -sv : sv;
+    *c = cv;
 }
 
 /* ---- arc tangent ------------------------------------------------------------------------- */

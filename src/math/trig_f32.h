@@ -24,6 +24,11 @@
 
 float imuq_sinf(float x);
 float imuq_cosf(float x);
+/* sin x and cos x at once, for the filters' bounded angles: for |x| <= 65536 exactly the
+ * values of imuq_sinf and imuq_cosf (the same operations); beyond, the short reduction is no
+ * longer exact (finite results within 1e-6 of the unit circle, not the sine of x), and
+ * |x| > 2^30 gives (0, 1); NaN and +-Inf give NaN. No Payne-Hanek table (smaller firmware). */
+void imuq_sincosf_small(float x, float *s, float *c);
 float imuq_atan2f(float y, float x);
 float imuq_asinf(float x);
 float imuq_acosf(float x);
