@@ -270,6 +270,12 @@ static void test_firstSample_DegenerateDirections_MatchTheFloatFilter(void)
     }
 }
 
+/* nearest integer (the target libc has no lrint) */
+static int32_t round_i32(double v)
+{
+    return (int32_t)(v >= 0.0 ? v + 0.5 : v - 0.5);
+}
+
 /* A large gyro-only step (|w| dt / 2 up to 0.35 rad: |n|^2 - 1 beyond the series' 2^-7, so
  * the 1/|n| prescale runs before the series) lands where the double-precision first-order step
  * n = q + q (x) (0, w dt / 2), q' = n / |n| does: direction within 1e-7 rad, |q'| = 1. */
@@ -285,10 +291,10 @@ static void test_integrate_LargeStep_PrescaleKeepsTheDirection(void)
     TEST_ASSERT_EQUAL_INT(IMUQ_OK, imuq_madgwick_init_q30(&x, &c));
     for (k = 0; k < 500; ++k) {
         const qd_t t = qd_norm(qd(rnd(), rnd(), rnd(), rnd()));
-        const imuq_quat_q30_t q0 = {(int32_t)lrint(t.w * 1073741824.0), (int32_t)lrint(t.x * 1073741824.0),
-                                    (int32_t)lrint(t.y * 1073741824.0), (int32_t)lrint(t.z * 1073741824.0)};
-        const imuq_vec3_q25_t w = {(int32_t)lrint(20.0 * rnd() * 33554432.0), (int32_t)lrint(20.0 * rnd() * 33554432.0),
-                                   (int32_t)lrint(20.0 * rnd() * 33554432.0)};
+        const imuq_quat_q30_t q0 = {round_i32(t.w * 1073741824.0), round_i32(t.x * 1073741824.0),
+                                    round_i32(t.y * 1073741824.0), round_i32(t.z * 1073741824.0)};
+        const imuq_vec3_q25_t w = {round_i32(20.0 * rnd() * 33554432.0), round_i32(20.0 * rnd() * 33554432.0),
+                                   round_i32(20.0 * rnd() * 33554432.0)};
         const uint32_t dt = 85899346u; /* 0.02 s */
         const double h = (double)dt / 4294967296.0 / 2.0 / 33554432.0;
         qd_t s, n;

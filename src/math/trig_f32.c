@@ -157,7 +157,6 @@ void imuq_sincosf_small(float x, float *s, float *c)
     float r;
     float sv;
     float cv;
-    float t;
     uint32_t quadrant;
     if (!IMUQ_ISFINITE(x)) {
         *s = x - x; /* NaN for NaN and +-Inf */
@@ -186,7 +185,7 @@ void imuq_sincosf_small(float x, float *s, float *c)
     sv = sin_poly(r);
     cv = cos_poly(r);
     if ((quadrant & 1u) != 0u) { /* sin(r + pi/2) = cos r, cos(r + pi/2) = -sin r */
-        t = sv;
+        const float t = sv;
         sv = cv;
         cv = -t;
     }

@@ -229,6 +229,9 @@ fw_mf_b_m0=$(fw "Madgwick float32" "init + both updates + get_quat" m0)
 fw_mq_a_m0=$(fw "Madgwick Q1.30" "MARG update only" m0)
 fw_rf_a_m4f=$(fw "robust float32" "MARG update only" m4f)
 fw_rq_a_m0=$(fw "robust Q1.30" "MARG update only" m0)
+fw_mq_b_m0=$(fw "Madgwick Q1.30" "init + both updates + get_quat" m0)
+fw_rf_b_m4f=$(fw "robust float32" "init + both updates + get_quat" m4f)
+fw_rq_b_m0=$(fw "robust Q1.30" "init + both updates + get_quat" m0)
 net_imu=$(net "$res/m4f-O2.txt" madgwick_f32_imu)
 net_marg=$(net "$res/m4f-O2.txt" madgwick_f32_marg)
 cyc_imu=$(addf "$net_imu" "$(per_kind "$res/m4f-O2.txt" madgwick_f32_imu slow)" 13)
@@ -260,6 +263,9 @@ Issue 20 (flash, cycles): the firmware and cycle tables above and below.
 | Madgwick Q1.30, MARG-only firmware, M0, bytes | 3000 | ${fw_mq_a_m0} | $(check "$fw_mq_a_m0" 3000) |
 | robust f32, MARG-only firmware, M4F, bytes | 4500 | ${fw_rf_a_m4f} | $(check "$fw_rf_a_m4f" 4500) |
 | robust Q1.30, MARG-only firmware, M0, bytes | 8000 | ${fw_rq_a_m0} | $(check "$fw_rq_a_m0" 8000) |
+| Madgwick Q1.30, full firmware, M0, bytes (1.3 x 3000) | 3900 | ${fw_mq_b_m0} | $(check "$fw_mq_b_m0" 3900) |
+| robust f32, full firmware, M4F, bytes (1.3 x 4500) | 5850 | ${fw_rf_b_m4f} | $(check "$fw_rf_b_m4f" 5850) |
+| robust Q1.30, full firmware, M0, bytes (1.3 x 8000) | 10400 | ${fw_rq_b_m0} | $(check "$fw_rq_b_m0" 10400) |
 | Madgwick f32 IMU, M4F cycle estimate (Fusion 217) | 217 | ${cyc_imu} | $(check "$cyc_imu" 217) |
 | Madgwick f32 MARG, M4F cycle estimate (Fusion 290) | 290 | ${cyc_marg} | $(check "$cyc_marg" 290) |
 | Madgwick f32 IMU, M4F net instructions (128 + 10 %) | 141 | ${net_imu} | $(check "$net_imu" 141) |
