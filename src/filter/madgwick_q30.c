@@ -455,7 +455,6 @@ imuq_status_t imuq_madgwick_update_imu_q30(imuq_madgwick_q30_t *self, imuq_vec3_
                                            imuq_vec3_q16_t acc, imuq_dt_q32_t dt)
 {
     int32_t a[3];
-    int32_t m[3]; /* not read without a field (use_mag 0) */
     int32_t q[4];
     bool mag_ok;
     imuq_status_t st;
@@ -465,7 +464,8 @@ imuq_status_t imuq_madgwick_update_imu_q30(imuq_madgwick_q30_t *self, imuq_vec3_
     if (!is_ready(self)) {
         return IMUQ_ERR_NOT_INIT;
     }
-    if (!prologue(self, gyr, acc, NULL, dt, a, m, &mag_ok, &st)) {
+    /* no field: prologue writes no m15, and the start-up reads none (use_mag 0) */
+    if (!prologue(self, gyr, acc, NULL, dt, a, NULL, &mag_ok, &st)) {
         return st;
     }
     q15_of(self, q);
