@@ -288,7 +288,8 @@ static void half_angle15(int32_t c, int32_t s, int32_t len, int32_t *h)
  * the float filter's first_sample (no trigonometry): the tilt q = qy(pitch) (x) qx(roll)
  * (yaw 0; roll = atan2(a_y, a_z), pitch = atan2(-a_x, |(a_y, a_z)|)), then, with a field
  * that has a horizontal part, a turn about up by minus the heading of h = Ry Rx m. Q15
- * pieces (the start-up needs no more), q renormalised to Q1.30 by normalise(). Called
+ * pieces (the start-up needs no more), committed through integrate() (its renormalisation
+ * to Q1.30, no rotation). Called
  * through self->startup (init sets it for START_FIRST_SAMPLE): the updates do not reference
  * it, so a firmware links it only through init. */
 static void first_sample(imuq_madgwick_q30_t *self, const int32_t *a15, const int32_t *m15,
